@@ -1,0 +1,37 @@
+# Debian packages the build needs (scripts/setup.sh installs them). Each missing one stops the
+# configure step with one line naming the package.
+
+find_path(TETGEN_INCLUDE_DIR tetgen.h)
+find_library(TETGEN_LIBRARY NAMES tet)
+if(NOT TETGEN_INCLUDE_DIR OR NOT TETGEN_LIBRARY)
+  message(FATAL_ERROR "TetGen not found: install the Debian package libtet1.5-dev (scripts/setup.sh)")
+endif()
+add_library(TetGen::tet UNKNOWN IMPORTED)
+set_target_properties(TetGen::tet PROPERTIES IMPORTED_LOCATION "${TETGEN_LIBRARY}"
+                      INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${TETGEN_INCLUDE_DIR}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${TETGEN_INCLUDE_DIR}")
+
+find_path(GLM_INCLUDE_DIR glm/glm.hpp)
+if(NOT GLM_INCLUDE_DIR)
+  message(FATAL_ERROR "GLM not found: install the Debian package libglm-dev (scripts/setup.sh)")
+endif()
+add_library(hs_glm INTERFACE)
+target_include_directories(hs_glm SYSTEM INTERFACE "${GLM_INCLUDE_DIR}")
+
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp)
+if(NOT CLI11_INCLUDE_DIR)
+  message(FATAL_ERROR "CLI11 not found: install the Debian package libcli11-dev (scripts/setup.sh)")
+endif()
+add_library(hs_cli11 INTERFACE)
+target_include_directories(hs_cli11 SYSTEM INTERFACE "${CLI11_INCLUDE_DIR}")
+
+if(HS_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_path(NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp)
+  if(NOT NLOHMANN_JSON_INCLUDE_DIR)
+    message(FATAL_ERROR "nlohmann/json not found: install nlohmann-json3-dev (scripts/setup.sh)")
+  endif()
+endif()
+if(HS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,135 @@
+// hyperslice mesh: build a tet complex from a model and save it.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "complex_io.h"
+#include "json_writer.h"
+#include "mesher.h"
+#include "validate.h"
+
+namespace hs::cli {
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+namespace {
+
+struct MeshArgs {
+  std::string model = "torus3";
+  std::int64_t sites = 6500;
+  int level = 3;
+  std::uint64_t seed = 1;
+  std::vector<std::string> params;
+  std::string curvature = "max";
+  int lattice = 0;
+  std::string output, vtu;
+  bool json = false, quiet = false;
+};
+
+std::map<std::string, double> parse_params(const std::vector<std::string>& items) {
+  std::map<std::string, double> out;
+  for (const auto& s : items) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--param '" + s + "': expected NAME=VALUE");
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(s.substr(eq + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != s.size() - eq - 1)
+      throw std::invalid_argument("--param '" + s + "': '" + s.substr(eq + 1) + "' is not a number");
+    out[s.substr(0, eq)] = v;
+  }
+  return out;
+}
+
+void run_mesh(const MeshArgs& a) {
+  MeshReport report;
+  ProgressFn progress;
+  if (!a.quiet) progress = [](const std::string& line) { std::cerr << "[mesh] " << line << std::endl; };
+  TetComplex c;
+  if (a.model == "sphere3") {
+    if (!a.params.empty()) throw std::invalid_argument("sphere3 takes no --param (use --level)");
+    c = make_sphere3(a.level, &report, progress);
+  } else {
+    Model m = make_model(a.model, parse_params(a.params));
+    SiteOptions o;
+    o.sites = a.sites;
+    o.seed = a.seed;
+    o.lattice = a.lattice;
+    if (a.curvature == "max") o.measure = CurvatureMeasure::MaxPrincipal;
+    else if (a.curvature == "gauss") o.measure = CurvatureMeasure::GaussKronecker;
+    else throw std::invalid_argument("--curvature must be max or gauss, got '" + a.curvature + "'");
+    c = mesh_model(m, o, &report, progress);
+  }
+  if (progress) progress("save: " + a.output);
+  auto t0 = std::chrono::steady_clock::now();
+  save_complex(c, a.output);
+  if (!a.vtu.empty()) write_vtu(c, a.vtu);
+  report.stages.push_back({"save", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+  const Topology top = validate(c).topology;
+  if (a.json) {
+    JsonWriter j;
+    j.begin().field("file", a.output).field("provenance", c.provenance)
+        .field("sites", report.sites).field("steiner_points", report.steiner_points)
+        .field("vertices", top.vertices).field("tets", top.tets).field("euler", top.euler)
+        .field("closed", top.closed).field("orientable", top.orientable)
+        .field("seconds", report.total_seconds()).field("peak_rss_mib", peak_rss_mib());
+    j.key("stages").begin();
+    for (const auto& s : report.stages) j.field(s.name, s.seconds);
+    j.end().end();
+    std::cout << j.str() << "\n";
+    return;
+  }
+  std::cout << "meshed " << c.provenance << " -> " << a.output << "\n"
+            << "  sites " << report.sites << " (corners " << report.corners << ", edges " << report.on_edges
+            << ", facets " << report.on_facets << ", interior " << report.interior << "), Steiner points "
+            << report.steiner_points << "\n"
+            << "  " << top.vertices << " vertices, " << top.edges << " edges, " << top.facets << " facets, "
+            << top.tets << " tetrahedra; Euler characteristic " << top.euler << "; "
+            << (top.closed ? "closed" : "with boundary") << ", " << (top.orientable ? "orientable" : "non-orientable")
+            << "\n  time";
+  for (const auto& s : report.stages) std::cout << " " << s.name << " " << std::fixed << std::setprecision(3) << s.seconds;
+  std::cout << " s; total " << report.total_seconds() << " s; peak memory " << std::setprecision(0)
+            << peak_rss_mib() << " MiB\n";
+}
+
+}  // namespace
+
+void add_mesh_command(CLI::App& app) {
+  auto a = std::make_shared<MeshArgs>();
+  CLI::App* cmd = app.add_subcommand("mesh", "Triangulate a model into a closed tet complex and save it");
+  cmd->add_option("--model", a->model, "torus3 (the paper's 3-torus) or sphere3 (the unit 3-sphere)")
+      ->capture_default_str();
+  cmd->add_option("--sites", a->sites, "sites in P (torus3)")->capture_default_str()->check(CLI::Range(8, 100000000));
+  cmd->add_option("--level", a->level, "edge-midpoint subdivisions of the 16-cell (sphere3), 0..6")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "random seed; the same seed gives the same file bit for bit")
+      ->capture_default_str();
+  cmd->add_option("--param", a->params, "model parameter NAME=VALUE (torus3: a=4, b=2; a - 1 > b > 1)");
+  cmd->add_option("--curvature", a->curvature, "site density from max (largest principal curvature) or gauss")
+      ->capture_default_str();
+  cmd->add_option("--lattice", a->lattice, "curvature lattice nodes per axis (0: automatic)")->capture_default_str();
+  cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
+  cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
+  cmd->add_flag("--json", a->json, "print one JSON object instead of the summary");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress on stderr");
+  cmd->callback([a] { run_mesh(*a); });
+}
+
+}  // namespace hs::cli

@@ -1,0 +1,31 @@
+// hyperslice: cut 3-manifolds in R^4 by hyperplanes (Laszlo 1990).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hyperslice: makes 3-manifolds in R^4 visible by cutting them with hyperplanes"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "hyperslice 0.1");
+  hs::cli::add_mesh_command(app);
+  hs::cli::add_info_command(app);
+  hs::cli::add_validate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "hyperslice: " << e.what() << " (see hyperslice --help)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "hyperslice: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
