@@ -77,12 +77,13 @@ TriKey sorted_key(std::int32_t a, std::int32_t b, std::int32_t c) {
   return {a, b, c};
 }
 
-void finish(TetComplex& c, StageTimer& timer) {
+void finish(TetComplex& c, StageTimer& timer, MeshReport* report) {
   timer.start("normals");
   compute_vertex_normals(c);
   timer.start("validate", std::to_string(c.num_tets()) + " tetrahedra");
   const Validation v = validate(c);
   if (!v.ok) throw std::runtime_error("the meshed complex is invalid: " + v.error);
+  if (report) report->topology = v.topology;
   timer.stop();
 }
 
@@ -217,6 +218,12 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
       std::swap(nb[2], nb[3]);
     }
     for (int i = 0; i < 4; ++i) c.tet_vertices[4 * t + i] = point_vertex[pt[i]];
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < i; ++j)
+        if (c.tet_vertices[4 * t + i] == c.tet_vertices[4 * t + j])
+          throw std::runtime_error(model.name + " with " + std::to_string(options.sites) +
+                                   " sites is too coarse: a tetrahedron joins two copies of one "
+                                   "identified point of P; use more --sites");
   }
   timer.start("renumber");
   std::vector<std::int64_t> order;
@@ -269,7 +276,7 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
     }
     glue_facets(c, ta, ia, tb, ib, Perm(img[0], img[1], img[2], img[3]));
   }
-  finish(c, timer);
+  finish(c, timer, report);
   return c;
 }
 
@@ -331,7 +338,7 @@ TetComplex make_sphere3(int level, MeshReport* report, const ProgressFn& progres
     for (std::int64_t t = 0; t < c.num_tets(); ++t) std::swap(c.tet_vertices[4 * t + 2], c.tet_vertices[4 * t + 3]);
     glue_by_points(c, c.tet_vertices, neighbours_by_points(c.tet_vertices));
   }
-  finish(c, timer);
+  finish(c, timer, report);
   if (report) report->sites = c.num_vertices();
   return c;
 }

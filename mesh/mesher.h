@@ -10,6 +10,7 @@
 #include "complex.h"
 #include "model.h"
 #include "sites.h"
+#include "validate.h"
 
 namespace hs {
 
@@ -23,6 +24,7 @@ struct MeshReport {
   std::int64_t sites = 0, corners = 0, on_edges = 0, on_facets = 0, interior = 0;
   std::int64_t steiner_points = 0;       // points TetGen added (inside P only)
   std::int64_t boundary_triangles = 0;   // triangles on the boundary of P, before gluing
+  Topology topology;                     // of the finished complex, from its validation
   double total_seconds() const;
 };
 

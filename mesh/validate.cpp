@@ -20,6 +20,10 @@ Perm edge_tuple_labels(int e) {
 
 namespace {
 
+std::string format_half(std::int64_t twice) {
+  return std::to_string(twice / 2) + (twice % 2 ? ".5" : "");
+}
+
 struct DisjointSets {
   std::vector<std::int64_t> parent;
   explicit DisjointSets(std::int64_t n) : parent(static_cast<std::size_t>(n)) {
@@ -204,7 +208,7 @@ class Checker {
       std::int64_t expected = link_boundary_edges[v] > 0 ? 2 : 4;
       if (twice_chi != expected)
         return fail(-1, -1, "the link of vertex " + std::to_string(v) + " has Euler characteristic " +
-                                (std::ostringstream() << twice_chi / 2.0).str() + ", not that of a " +
+                                format_half(twice_chi) + ", not that of a " +
                                 (expected == 4 ? "sphere" : "disc")), false;
     }
     result_.topology.manifold = true;

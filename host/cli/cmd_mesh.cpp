@@ -82,7 +82,7 @@ void run_mesh(const MeshArgs& a) {
   save_complex(c, a.output);
   if (!a.vtu.empty()) write_vtu(c, a.vtu);
   report.stages.push_back({"save", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
-  const Topology top = validate(c).topology;
+  const Topology& top = report.topology;
   if (a.json) {
     JsonWriter j;
     j.begin().field("file", a.output).field("provenance", c.provenance)

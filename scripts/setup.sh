@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian package hyperslice needs to build, test and run. Idempotent: when all
+# are present it only checks (well under a second); otherwise it runs apt-get update first,
+# since a fresh machine's package lists may be empty.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libtet1.5-dev                       # TetGen, the library
+  pocl-opencl-icd ocl-icd-opencl-dev  # PoCL (OpenCL on the CPU) and the ICD loader
+  opencl-headers opencl-clhpp-headers # CL/cl.h and CL/opencl.hpp
+  libglm-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then sudo="sudo"; else
+    echo "setup: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,137 @@
+// The command-line program end to end: mesh, info, validate, --help, bad input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int rc;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  return {std::istreambuf_iterator<char>(f), {}};
+}
+
+// One folder per test, since ctest runs tests in parallel.
+std::string dir() {
+  const std::string d = std::string(HS_TEST_TMP) + "/cli-" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::create_directories(d);
+  return d;
+}
+
+Result run(const std::string& args) {
+  const std::string out = dir() + "/stdout", err = dir() + "/stderr";
+  const std::string cmd = std::string(HS_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, MeshThenInfoJsonReportsAClosedOrientableManifold) {
+  const std::string file = dir() + "/t.hsc", vtu = dir() + "/t.vtu";
+  Result r = run("mesh --sites 600 --seed 3 -o " + file + " --vtu " + vtu);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("[mesh] tetgen"), std::string::npos);  // progress on stderr
+  EXPECT_NE(r.out.find("Euler characteristic 0"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(vtu));
+  r = run("info " + file + " --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"vertices", "edges", "facets", "tets", "euler", "closed", "orientable", "manifold",
+                        "boundary_facets", "edge_degree", "bytes_per_tet"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["euler"], 0);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_EQ(j["orientable"], true);
+  EXPECT_EQ(j["manifold"], true);
+  EXPECT_EQ(j["boundary_facets"], 0);
+  EXPECT_EQ(j["vertices"].get<long>() - j["edges"].get<long>() + j["facets"].get<long>() - j["tets"].get<long>(), 0);
+  EXPECT_LE(j["edge_degree"]["min"].get<int>(), j["edge_degree"]["max"].get<int>());
+  EXPECT_LE(j["bytes_per_tet"].get<double>(), 40.0);
+  r = run("validate " + file);
+  EXPECT_EQ(r.rc, 0) << r.err;
+}
+
+TEST(Cli, Sphere3AndMeshJson) {
+  const std::string file = dir() + "/s.hsc";
+  Result r = run("mesh --model sphere3 --level 2 -q --json -o " + file);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["tets"], 16 * 64);
+  EXPECT_EQ(j["euler"], 0);
+  EXPECT_TRUE(j.contains("stages"));
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* c : {"", "mesh ", "info ", "validate "}) {
+    const Result r = run(std::string(c) + "--help");
+    EXPECT_EQ(r.rc, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c << r.out;
+  }
+}
+
+TEST(Cli, BadInputGetsOneClearLineAndNoFile) {
+  const std::string file = dir() + "/never.hsc";
+  fs::remove(file);
+  Result r = run("mesh --param a=3 --param b=2 -o " + file);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("a - 1 must exceed b"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file));
+
+  r = run("mesh --param a=four -o " + file);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("not a number"), std::string::npos) << r.err;
+  r = run("mesh --model klein -o " + file);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("unknown model"), std::string::npos) << r.err;
+  r = run("mesh --model sphere3 --level 9 -q -o " + file);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("--level"), std::string::npos) << r.err;
+  r = run("mesh --sites 600 -q -o " + dir() + "/no/such/dir/x.hsc");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("no/such/dir/x.hsc"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file));
+
+  r = run("info " + dir() + "/missing.hsc");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_EQ(lines(r.err), 1);
+  EXPECT_NE(r.err.find("missing.hsc"), std::string::npos) << r.err;
+
+  std::ofstream(dir() + "/garbage.hsc") << "not a complex at all, just some words in a file, long enough to hold a header";
+  r = run("validate " + dir() + "/garbage.hsc");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("magic"), std::string::npos) << r.err;
+
+  r = run("mesh --sites 40 -q -o " + file);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("too coarse"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file));
+
+  r = run("frobnicate");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+}  // namespace

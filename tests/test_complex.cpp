@@ -1,0 +1,239 @@
+// Properties of every complex the project builds: tnext, closedness, orientation, Euler
+// characteristic, vertex 4-normals, locality order.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "common/cell_tuple.h"
+#include "test_support.h"
+#include "validate.h"
+
+namespace hs {
+namespace {
+
+struct Case {
+  std::string name;
+  std::function<const TetComplex&()> get;
+};
+
+std::vector<Case> cases() {
+  return {{"torus3_1000", [] { return std::cref(test::torus3(1000)); }},
+          {"torus3_2000", [] { return std::cref(test::torus3(2000)); }},
+          {"torus3_paper_6500", [] { return std::cref(test::torus3(6500)); }},
+          {"torus3_2000_seed7", [] { return std::cref(test::torus3(2000, test::seed() + 6)); }},
+          {"sphere3_level0", [] { return std::cref(test::sphere3(0)); }},
+          {"sphere3_level1", [] { return std::cref(test::sphere3(1)); }},
+          {"sphere3_level2", [] { return std::cref(test::sphere3(2)); }},
+          {"sphere3_level3", [] { return std::cref(test::sphere3(3)); }}};
+}
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class EveryComplex : public ::testing::TestWithParam<Case> {};
+
+std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
+  return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
+}
+
+TEST_P(EveryComplex, IsAClosedOrientedManifoldWithEulerZero) {
+  const TetComplex& c = GetParam().get();
+  const Validation v = validate(c);
+  ASSERT_TRUE(v.ok) << v.error;
+  EXPECT_TRUE(v.topology.closed);
+  EXPECT_TRUE(v.topology.orientable);
+  EXPECT_TRUE(v.topology.oriented);
+  EXPECT_TRUE(v.topology.manifold);
+  EXPECT_EQ(v.topology.euler, 0);
+  EXPECT_EQ(v.topology.boundary_facets, 0);
+  EXPECT_EQ(v.topology.facets, 2 * c.num_tets());
+}
+
+// For every edge: the tnext walk closes after deg(e) steps (deg counted by brute force over
+// the tetrahedra's vertex pairs), visits only tetrahedra containing the edge, and the degrees
+// sum to 6T.
+TEST_P(EveryComplex, TnextWalksCloseAfterTheEdgeDegree) {
+  const TetComplex& c = GetParam().get();
+  const std::int64_t T = c.num_tets();
+  std::map<std::uint64_t, int> degree;
+  for (std::int64_t t = 0; t < T; ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) ++degree[edge_key(c.vertex(t, i), c.vertex(t, j))];
+  std::int64_t sum = 0;
+  for (const auto& [e, d] : degree) sum += d;
+  EXPECT_EQ(sum, 6 * T);
+  for (std::int64_t t = 0; t < T; ++t)
+    for (int e = 0; e < 6; ++e) {
+      const CellTuple start{static_cast<std::int32_t>(t), edge_tuple_labels(e)};
+      const std::int32_t a = c.vertex(t, start.labels[0]), b = c.vertex(t, start.labels[1]);
+      const int deg = degree.at(edge_key(a, b));
+      CellTuple x = start;
+      for (int step = 1; step <= deg; ++step) {
+        x = tnext(c, x);
+        ASSERT_GE(x.tet, 0);
+        ASSERT_EQ(c.vertex(x.tet, x.labels[0]), a) << "tet " << t << " edge " << e << " step " << step;
+        ASSERT_EQ(c.vertex(x.tet, x.labels[1]), b);
+        if (step < deg) {
+          ASSERT_FALSE(x == start) << "closed early at step " << step << " of " << deg;
+        }
+      }
+      ASSERT_TRUE(x == start) << "tet " << t << " edge " << e << " did not close after " << deg;
+    }
+}
+
+// The paper's Figure 5 (no swap of the last two labels) steps back across the same facet.
+TEST_P(EveryComplex, PaperTnextWithoutTheSwapReturnsAfterTwoSteps) {
+  const TetComplex& c = GetParam().get();
+  auto paper_tnext = [&](CellTuple a) {
+    const Perm s = c.gluing(a.tet, a.labels[3]);
+    return CellTuple{c.neighbour(a.tet, a.labels[3]),
+                     Perm(s[a.labels[0]], s[a.labels[1]], s[a.labels[2]], s[a.labels[3]])};
+  };
+  for (std::int64_t t = 0; t < std::min<std::int64_t>(c.num_tets(), 500); ++t) {
+    const CellTuple a{static_cast<std::int32_t>(t), Perm()};
+    EXPECT_TRUE(paper_tnext(paper_tnext(a)) == a);
+    EXPECT_FALSE(tnext(c, tnext(c, a)) == a);  // every edge has degree >= 3
+  }
+}
+
+// The device form (packed gluing words) walks exactly like the host form, for all 24
+// labellings of every tetrahedron.
+TEST_P(EveryComplex, PackedGluingsWalkLikeAdjAndPmt) {
+  const TetComplex& c = GetParam().get();
+  const std::vector<std::uint32_t> glue = pack_gluings(c);
+  for (std::int64_t t = 0; t < c.num_tets(); ++t)
+    for (Perm p : Perm::all()) {
+      const hs_cell_tuple a{static_cast<hs_int>(t), p.code()};
+      const hs_cell_tuple packed = hs_tnext_glued(a, glue.data());
+      const CellTuple host = tnext(c, CellTuple{a.tet, p});
+      ASSERT_EQ(packed.tet, host.tet);
+      ASSERT_EQ(packed.perm, host.labels.code());
+    }
+}
+
+TEST_P(EveryComplex, VertexNormalsAreUnitAndDeviceBytesWithinBudget) {
+  const TetComplex& c = GetParam().get();
+  ASSERT_EQ(c.normal4.size(), c.position.size());
+  for (const auto& n : c.normal4) ASSERT_NEAR(glm::length(n), 1.0f, 1e-4f);
+  if (c.num_tets() >= 1000) {
+    EXPECT_LE(device_bytes_per_tet(c), 40.0);
+  }
+}
+
+TEST_P(EveryComplex, TetrahedraAreSortedByTheirSmallestVertex) {
+  const TetComplex& c = GetParam().get();
+  std::int32_t prev = -1;
+  for (std::int64_t t = 0; t < c.num_tets(); ++t) {
+    std::int32_t m = std::min(std::min(c.vertex(t, 0), c.vertex(t, 1)), std::min(c.vertex(t, 2), c.vertex(t, 3)));
+    ASSERT_GE(m, prev);
+    prev = m;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Complexes, EveryComplex, ::testing::ValuesIn(cases()),
+                         [](const auto& test_info) { return test_info.param.name; });
+
+TEST(Torus3, EveryTetrahedronIsPositiveInP) {
+  const TetComplex& c = test::torus3(6500);
+  ASSERT_TRUE(c.has_param());
+  const double period = 2.0 * M_PI;
+  for (std::int64_t t = 0; t < c.num_tets(); ++t) {
+    glm::dvec3 p[4];
+    for (int i = 0; i < 4; ++i) {
+      p[i] = glm::dvec3(c.param[c.vertex(t, i)]);
+      // Unwrap across the identified faces: the tetrahedron is small against the period.
+      for (int k = 0; k < 3 && i > 0; ++k) p[i][k] -= period * std::round((p[i][k] - p[0][k]) / period);
+    }
+    const double det = glm::dot(p[1] - p[0], glm::cross(p[2] - p[0], p[3] - p[0]));
+    ASSERT_GT(det, 0.0) << "tetrahedron " << t;
+  }
+}
+
+TEST(Torus3, VertexPositionsAreOnTheImmersionAndNormalsFollowIt) {
+  const TetComplex& c = test::torus3(2000);
+  const Model m = make_torus3();
+  std::int64_t close = 0, positive = 0, negative = 0;
+  for (std::int64_t v = 0; v < c.num_vertices(); ++v) {
+    const glm::dvec3 p(c.param[v]);
+    const glm::dvec4 x = m.phi->eval(p);
+    ASSERT_LT(glm::length(x - glm::dvec4(c.position[v])), 1e-5);
+    // The exact unit normal of this immersion is the theta-circle's radial direction.
+    const glm::dvec4 r(std::cos(p.z) * std::cos(p.y) * std::cos(p.x), std::sin(p.y) * std::cos(p.x),
+                       std::sin(p.x), std::sin(p.z) * std::cos(p.y) * std::cos(p.x));
+    const double d = glm::dot(r, glm::dvec4(c.normal4[v]));
+    close += std::abs(d) > 0.9;
+    positive += d > 0.3;
+    negative += d < -0.3;
+  }
+  // The averaged normal follows the exact one: the mesh is isotropic in P while phi stretches
+  // alpha by up to 7, so thin tetrahedra bend a few vertex normals, but the side is global.
+  EXPECT_GT(double(close), 0.95 * double(c.num_vertices()));
+  EXPECT_EQ(std::min(positive, negative), 0) << positive << " vs " << negative;
+}
+
+TEST(Sphere3, VerticesOnTheUnitSphereNormalsOutward) {
+  for (int level = 0; level <= 3; ++level) {
+    const TetComplex& c = test::sphere3(level);
+    EXPECT_EQ(c.num_tets(), 16 * (1 << (3 * level)));
+    for (std::int64_t v = 0; v < c.num_vertices(); ++v) {
+      ASSERT_NEAR(glm::length(c.position[v]), 1.0f, 1e-6f);
+      ASSERT_GT(glm::dot(c.normal4[v], c.position[v]), level == 0 ? 0.4f : 0.9f);
+    }
+  }
+}
+
+TEST(Sphere3, RefusesLevelsOutOfRange) {
+  EXPECT_THROW(make_sphere3(-1), std::invalid_argument);
+  EXPECT_THROW(make_sphere3(7), std::invalid_argument);
+}
+
+TEST(Torus3, ParametersOutsideTheImmersionRangeAreRefused) {
+  EXPECT_THROW(make_torus3(3.0, 2.0), std::invalid_argument);  // a - 1 = b
+  EXPECT_THROW(make_torus3(4.0, 1.0), std::invalid_argument);  // b = 1
+  EXPECT_THROW(make_torus3(NAN, 2.0), std::invalid_argument);
+  try {
+    make_torus3(3.0, 2.5);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a - 1 must exceed b"), std::string::npos);
+  }
+  EXPECT_THROW(make_model("torus3", {{"c", 1.0}}), std::invalid_argument);
+  EXPECT_THROW(make_model("klein", {}), std::invalid_argument);
+}
+
+TEST(Torus3, SameSeedSameComplexOtherSeedOther) {
+  SiteOptions o;
+  o.sites = 800;
+  o.seed = test::seed();
+  const TetComplex a = mesh_model(make_torus3(), o), b = mesh_model(make_torus3(), o);
+  EXPECT_EQ(a.tet_vertices, b.tet_vertices);
+  EXPECT_EQ(a.adj, b.adj);
+  ASSERT_EQ(a.position.size(), b.position.size());
+  EXPECT_EQ(0, std::memcmp(a.position.data(), b.position.data(), a.position.size() * sizeof(a.position[0])));
+  o.seed += 1;
+  const TetComplex d = mesh_model(make_torus3(), o);
+  EXPECT_NE(a.tet_vertices, d.tet_vertices);
+}
+
+// Vertices along the Hilbert curve: consecutive vertices are close in R^4 compared with a
+// random pair.
+TEST(SpatialOrder, ConsecutiveVerticesAreNear) {
+  const TetComplex& c = test::torus3(6500);
+  double consecutive = 0.0, spread = 0.0, edge = 0.0;
+  const std::int64_t V = c.num_vertices(), T = c.num_tets();
+  for (std::int64_t v = 1; v < V; ++v) {
+    consecutive += glm::length(c.position[v] - c.position[v - 1]);
+    spread += glm::length(c.position[v] - c.position[(v * 7919) % V]);
+  }
+  for (std::int64_t t = 0; t < T; ++t) edge += glm::length(c.position[c.vertex(t, 0)] - c.position[c.vertex(t, 1)]);
+  EXPECT_LT(consecutive, 0.25 * spread);
+  EXPECT_LT(consecutive / double(V - 1), 2.5 * edge / double(T));
+}
+
+}  // namespace
+}  // namespace hs

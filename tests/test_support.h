@@ -1,0 +1,66 @@
+// Shared helpers for the test suite: seeds, small complexes, relabelling.
+#pragma once
+
+#include <cstdint>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "complex.h"
+#include "mesher.h"
+#include "model.h"
+
+namespace hs::test {
+
+// The seed of seeded tests: 1, or HS_TEST_SEED when set.
+inline std::uint64_t seed() {
+  const char* s = std::getenv("HS_TEST_SEED");
+  return s ? std::strtoull(s, nullptr, 10) : 1;
+}
+
+// Meshes of torus3 (a = 4, b = 2), cached per (sites, seed) for the whole test run.
+inline const TetComplex& torus3(std::int64_t sites, std::uint64_t s = seed()) {
+  static std::map<std::pair<std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
+  auto& slot = cache[{sites, s}];
+  if (!slot) {
+    SiteOptions o;
+    o.sites = sites;
+    o.seed = s;
+    slot = std::make_unique<TetComplex>(mesh_model(make_torus3(), o));
+  }
+  return *slot;
+}
+
+inline const TetComplex& sphere3(int level) {
+  static std::map<int, std::unique_ptr<TetComplex>> cache;
+  auto& slot = cache[level];
+  if (!slot) slot = std::make_unique<TetComplex>(make_sphere3(level));
+  return *slot;
+}
+
+// Renames the labels of tetrahedron t: old label i becomes label q[i]. Gluings on both sides
+// are updated, so the complex stays valid; an odd q reverses t's orientation.
+inline void relabel(TetComplex& c, std::int64_t t, Perm q) {
+  std::int32_t v[4], adj[4];
+  Perm pmt[4];
+  const Perm qi = q.inverse();
+  for (int i = 0; i < 4; ++i) {
+    v[q[i]] = c.tet_vertices[4 * t + i];
+    adj[q[i]] = c.adj[4 * t + i];
+    pmt[q[i]] = c.pmt[4 * t + i] * qi;
+  }
+  for (int i = 0; i < 4; ++i) {
+    c.tet_vertices[4 * t + i] = v[i];
+    c.adj[4 * t + i] = adj[i];
+    c.pmt[4 * t + i] = pmt[i];
+  }
+  for (int i = 0; i < 4; ++i) {
+    const std::int32_t u = adj[i];
+    if (u < 0 || u == t) continue;
+    const int back = pmt[i][i];
+    c.pmt[4 * u + back] = q * c.pmt[4 * u + back];
+  }
+}
+
+}  // namespace hs::test
