@@ -1,0 +1,70 @@
+// Meshing throughput: sites, TetGen, gluing and validation at the paper's size and beyond.
+//
+//   build/bench/hs_bench_mesh                                  # all sizes (about a minute)
+//   build/bench/hs_bench_mesh --benchmark_filter='/6500'       # paper size only
+//
+// Counters: tets, per-stage seconds of the last run, peak resident memory (MiB).
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include "complex_io.h"
+#include "mesher.h"
+#include "validate.h"
+
+namespace {
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+void BM_MeshTorus3(benchmark::State& state) {
+  hs::SiteOptions o;
+  o.sites = state.range(0);
+  o.seed = 1;
+  hs::MeshReport report;
+  std::int64_t tets = 0;
+  for (auto _ : state) {
+    report = hs::MeshReport();
+    hs::TetComplex c = hs::mesh_model(hs::make_torus3(), o, &report);
+    tets = c.num_tets();
+    benchmark::DoNotOptimize(c.adj.data());
+  }
+  state.counters["tets"] = double(tets);
+  for (const auto& s : report.stages) state.counters[s.name + "_s"] = s.seconds;
+  state.counters["peak_MiB"] = peak_rss_mib();
+  state.counters["tets_per_s"] = benchmark::Counter(double(tets), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_MeshTorus3)->Arg(6500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_MeshTorus3)->Arg(150000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_MeshTorus3)->Arg(800000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_MeshSphere3(benchmark::State& state) {
+  std::int64_t tets = 0;
+  for (auto _ : state) {
+    hs::TetComplex c = hs::make_sphere3(static_cast<int>(state.range(0)));
+    tets = c.num_tets();
+  }
+  state.counters["tets"] = double(tets);
+}
+BENCHMARK(BM_MeshSphere3)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
+
+void BM_ValidateAndSave(benchmark::State& state) {
+  hs::SiteOptions o;
+  o.sites = state.range(0);
+  const hs::TetComplex c = hs::mesh_model(hs::make_torus3(), o);
+  const std::string path = "/tmp/hs_bench_validate.hsc";
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(hs::validate(c).ok);
+    hs::save_complex(c, path);
+  }
+  state.counters["tets"] = double(c.num_tets());
+  std::remove(path.c_str());
+}
+BENCHMARK(BM_ValidateAndSave)->Arg(6500)->Arg(150000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
