@@ -1,8 +1,26 @@
-# The command-line program.
+# The engine (OpenCL runtime, virtual-processor layer, both slicing paths), surface writers,
+# and the command-line program.
+find_package(OpenCL REQUIRED)
+
+add_library(hyperslice_engine STATIC
+  cl/runtime.cpp
+  engine/engine_opencl.cpp
+  engine/engine_serial.cpp
+  engine/hyperplane.cpp
+  engine/resident.cpp
+  engine/surface.cpp
+  io/surface_writers.cpp
+)
+target_include_directories(hyperslice_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/engine")
+target_link_libraries(hyperslice_engine PUBLIC hyperslice_mesh OpenCL::OpenCL PRIVATE hs_embedded_kernels hs_warnings)
+# The sequential path must round like the kernels (which turn FP_CONTRACT off).
+target_compile_options(hyperslice_engine PRIVATE -ffp-contract=off)
+
 add_executable(hyperslice
   cli/main.cpp
-  cli/cmd_mesh.cpp
   cli/cmd_info.cpp
+  cli/cmd_mesh.cpp
+  cli/cmd_slice.cpp
 )
 target_include_directories(hyperslice PRIVATE cli)
-target_link_libraries(hyperslice PRIVATE hyperslice_mesh hs_cli11 hs_warnings)
+target_link_libraries(hyperslice PRIVATE hyperslice_engine hs_cli11 hs_warnings)

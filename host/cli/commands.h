@@ -10,6 +10,7 @@ namespace hs::cli {
 void add_mesh_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
+void add_slice_command(CLI::App& app);
 
 // Peak resident memory of this process, in MiB.
 double peak_rss_mib();

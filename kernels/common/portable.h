@@ -1,25 +1,51 @@
 /* Definitions that let one header be compiled both as OpenCL C and as C++17.
  *
- * Per-tetrahedron logic (permutations, tnext, the slicing tables) is written once, in headers
- * that include this file, so the OpenCL path and the sequential path cannot drift apart. */
+ * Per-tetrahedron logic (permutations, tnext, the slicing tables and steps) is written once,
+ * in headers that include this file, so the OpenCL path and the sequential path cannot drift
+ * apart. Arithmetic is spelled out operation by operation (no dot(), no fused multiply-add:
+ * the kernels turn FP_CONTRACT off and the host is built with -ffp-contract=off), so both
+ * paths compute edge points to the same bits. */
 #ifndef HS_KERNELS_COMMON_PORTABLE_H
 #define HS_KERNELS_COMMON_PORTABLE_H
 
 #ifdef __OPENCL_VERSION__
+#pragma OPENCL FP_CONTRACT OFF
 #define HS_GLOBAL __global
 #define HS_CONSTANT __constant
-#define HS_INLINE inline
+#define HS_INLINE static inline
 typedef uint hs_uint;
 typedef uchar hs_uchar;
 typedef int hs_int;
+typedef float4 hs_float4;
+typedef int4 hs_int4;
+typedef uint4 hs_uint4;
+#define HS_F4(a, b, c, d) ((float4)((a), (b), (c), (d)))
+#define HS_SQRT(x) sqrt(x)
+#define HS_RSQRT(x) rsqrt(x)
+#define HS_ACOS(x) acos(x)
+#define HS_FLOOR(x) floor(x)
+#define HS_FMIN(a, b) fmin((a), (b))
+#define HS_FMAX(a, b) fmax((a), (b))
 #else
+#include <cmath>
 #include <cstdint>
+#include <glm/vec4.hpp>
 #define HS_GLOBAL
-#define HS_CONSTANT static constexpr
+#define HS_CONSTANT inline constexpr
 #define HS_INLINE inline
 typedef std::uint32_t hs_uint;
 typedef std::uint8_t hs_uchar;
 typedef std::int32_t hs_int;
+typedef glm::vec4 hs_float4;
+typedef glm::ivec4 hs_int4;
+typedef glm::uvec4 hs_uint4;
+#define HS_F4(a, b, c, d) glm::vec4((a), (b), (c), (d))
+#define HS_SQRT(x) std::sqrt(x)
+#define HS_RSQRT(x) (1.0f / std::sqrt(x))
+#define HS_ACOS(x) std::acos(x)
+#define HS_FLOOR(x) std::floor(x)
+#define HS_FMIN(a, b) std::fmin((a), (b))
+#define HS_FMAX(a, b) std::fmax((a), (b))
 #endif
 
 #endif

@@ -1,0 +1,73 @@
+#include "runtime.h"
+
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace hs {
+
+std::vector<ClDevice> enumerate_cl_devices() {
+  std::vector<ClDevice> out;
+  std::vector<cl::Platform> platforms;
+  try {
+    cl::Platform::get(&platforms);
+  } catch (const cl::Error&) {
+    return out;  // no ICD or no platform
+  }
+  for (const auto& p : platforms) {
+    std::vector<cl::Device> devices;
+    try {
+      p.getDevices(CL_DEVICE_TYPE_ALL, &devices);
+    } catch (const cl::Error&) {
+      continue;
+    }
+    for (const auto& d : devices) {
+      const cl_device_type type = d.getInfo<CL_DEVICE_TYPE>();
+      const std::string kind = type & CL_DEVICE_TYPE_GPU ? "GPU" : type & CL_DEVICE_TYPE_CPU ? "CPU" : "other";
+      out.push_back({p, d, p.getInfo<CL_PLATFORM_NAME>() + " / " + d.getInfo<CL_DEVICE_NAME>() + " (" + kind + ")"});
+    }
+  }
+  return out;
+}
+
+ClRuntime::ClRuntime(int index) {
+  const std::vector<ClDevice> all = enumerate_cl_devices();
+  if (all.empty())
+    throw std::runtime_error("no OpenCL platform or device found (install pocl-opencl-icd, or use --backend serial)");
+  std::size_t pick = 0;
+  if (index >= 0) {
+    if (static_cast<std::size_t>(index) >= all.size())
+      throw std::runtime_error("--device " + std::to_string(index) + ": there are only " +
+                               std::to_string(all.size()) + " OpenCL devices (see --device list)");
+    pick = static_cast<std::size_t>(index);
+  } else {
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i].description.find("Portable Computing Language") != std::string::npos &&
+          (all[i].device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU)) {
+        pick = i;
+        break;
+      }
+  }
+  device_ = all[pick].device;
+  description_ = all[pick].description;
+  context_ = cl::Context(device_);
+  queue_ = cl::CommandQueue(context_, device_);
+}
+
+cl::Program ClRuntime::build(const char* source, const std::string& name, const std::string& options) const {
+  cl::Program program(context_, std::string(source));
+  try {
+    program.build({device_}, options.c_str());
+  } catch (const cl::Error&) {
+    const std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device_);
+    std::istringstream in(source);
+    std::string line;
+    int n = 0;
+    std::cerr << "OpenCL build of " << name << " failed on " << description_ << ":\n" << log << "\nsource:\n";
+    while (std::getline(in, line)) std::cerr << ++n << ": " << line << "\n";
+    throw std::runtime_error("OpenCL build of " + name + " failed: " + log.substr(0, 400));
+  }
+  return program;
+}
+
+}  // namespace hs

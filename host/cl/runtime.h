@@ -1,0 +1,42 @@
+// The OpenCL runtime layer: device choice, context, queue, program builds. RAII throughout
+// (opencl.hpp's wrappers); no global state: an engine owns its runtime.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cl_config.h"
+
+namespace hs {
+
+struct ClDevice {
+  cl::Platform platform;
+  cl::Device device;
+  std::string description;  // "platform / device (CPU)"
+};
+
+// Every device of every platform, in a stable order. Empty when there is no platform.
+std::vector<ClDevice> enumerate_cl_devices();
+
+class ClRuntime {
+ public:
+  // index < 0: PoCL's CPU device if there is one, else the first device. Throws
+  // std::runtime_error when there is no OpenCL device, or the index is out of range.
+  explicit ClRuntime(int index = -1);
+  const cl::Context& context() const { return context_; }
+  const cl::Device& device() const { return device_; }
+  cl::CommandQueue& queue() { return queue_; }
+  const std::string& description() const { return description_; }
+
+  // Builds `source` for this device. On failure throws std::runtime_error with the build log,
+  // after printing the log and the numbered source to stderr.
+  cl::Program build(const char* source, const std::string& name, const std::string& options = "") const;
+
+ private:
+  cl::Device device_;
+  cl::Context context_;
+  cl::CommandQueue queue_;
+  std::string description_;
+};
+
+}  // namespace hs

@@ -1,0 +1,47 @@
+// The slicing engine: a complex made resident once, sliced by any number of hyperplanes.
+//
+// Two backends with one interface (OpenMM's Reference platform pattern): the OpenCL path (the
+// Connection Machine emulated: one work-item per virtual processor) and the sequential path
+// (the same steps as plain loops on one thread). Both call the per-processor steps of
+// kernels/common/slice.h in the same order, so they return the same triangles in the same
+// order; positions agree to the bit where the device rounds like the host, normals and angles
+// to a few ulps.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "complex.h"
+#include "hyperplane.h"
+#include "surface.h"
+
+namespace hs {
+
+enum class Backend { OpenCL, Serial };
+enum class HueMode { Routed, Vertex };  // routed 4-normals (default), or the paper's variant
+
+struct EngineOptions {
+  Backend backend = Backend::OpenCL;
+  int device = -1;  // index into list_opencl_devices(); -1: PoCL's CPU device, else the first
+  HueMode hue = HueMode::Routed;
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  // Slices the resident complex by H into `out`, reusing its buffers. An empty surface (the
+  // hyperplane misses the manifold) is not an error.
+  virtual void slice(const Hyperplane& h, Surface& out) = 0;
+  virtual std::string backend() const = 0;
+  virtual std::string device() const = 0;
+};
+
+// Uploads the complex. Throws std::runtime_error when OpenCL has no platform or device (the
+// message says so and suggests --backend serial), std::invalid_argument for a complex the
+// engine cannot hold.
+std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& options = {});
+
+// "index: platform / device (type)" for every OpenCL device, in the order --device counts.
+std::vector<std::string> list_opencl_devices();
+
+}  // namespace hs

@@ -1,0 +1,30 @@
+// Pieces the two backends share.
+#pragma once
+
+#include <memory>
+
+#include "common/slice.h"
+#include "engine.h"
+#include "hyperplane.h"
+
+namespace hs {
+
+// Tetrahedra per block of the enumeration scan (one virtual processor of block_count and
+// compact handles one block, in order, so slots come out in tetrahedron order).
+constexpr hs_uint kScanBlock = 256;
+inline hs_uint scan_blocks(hs_uint tets) { return (tets + kScanBlock - 1) / kScanBlock; }
+
+inline hs_plane to_plane(const Hyperplane& h) {
+  hs_plane p;
+  p.n = h.normal;
+  p.e1 = h.e1;
+  p.e2 = h.e2;
+  p.e3 = h.e3;
+  p.d = h.offset;
+  return p;
+}
+
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, HueMode hue);
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, int device, HueMode hue);
+
+}  // namespace hs

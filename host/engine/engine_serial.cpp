@@ -1,0 +1,83 @@
+// The sequential path: the slicing steps of kernels/common/slice.h as plain loops on one
+// thread, over the same arrays and in the same order as the OpenCL path. It is the baseline
+// of every throughput figure and the reference of the parity tests.
+#include <memory>
+
+#include "common/slice.h"
+#include "engine.h"
+#include "engine_internal.h"
+#include "resident.h"
+
+namespace hs {
+
+namespace {
+
+class SerialEngine final : public Engine {
+ public:
+  explicit SerialEngine(const TetComplex& c, HueMode hue) : r_(make_resident(c)), hue_(hue) {
+    s_.resize(r_.num_vertices());
+    cases_.resize(r_.num_tets());
+    slot_of_.resize(r_.num_tets());
+    sums_.resize(scan_blocks(r_.num_tets()) + 1);
+  }
+
+  void slice(const Hyperplane& h, Surface& out) override {
+    const hs_plane H = to_plane(h);
+    const hs_uint V = r_.num_vertices(), T = r_.num_tets(), B = kScanBlock;
+    const hs_uint nblocks = scan_blocks(T);
+    for (hs_uint v = 0; v < V; ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
+    for (hs_uint t = 0; t < T; ++t) cases_[t] = static_cast<hs_uchar>(hs_classify(r_.tets[t], s_.data()));
+    for (hs_uint b = 0; b < nblocks; ++b)
+      sums_[b] = hs_block_count(b * B, std::min(T, (b + 1) * B), cases_.data(), r_.owner_mask.data());
+    hs_scan_blocks(nblocks, sums_.data());
+    const hs_uint4 total = sums_[nblocks];
+    const hs_uint A = total.y;
+    out.active_tets.resize(A);
+    bases_.resize(2 * static_cast<std::size_t>(A));
+    poly_normal_.resize(A);
+    tet_normal_.resize(A);
+    edge_vertex_.resize(6 * static_cast<std::size_t>(A));
+    out.position.resize(total.z);
+    out.normal.resize(total.z);
+    out.rgba.resize(total.z);
+    out.triangles.resize(3 * static_cast<std::size_t>(total.x));
+    out.triangle_tet.resize(total.x);
+    for (hs_uint b = 0; b < nblocks; ++b)
+      hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[b], cases_.data(), r_.owner_mask.data(),
+                       out.active_tets.data(), slot_of_.data(), bases_.data());
+    for (hs_uint i = 0; i < A; ++i) {
+      const hs_int t = out.active_tets[i];
+      hs_polygon(t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, &poly_normal_[i], &tet_normal_[i]);
+    }
+    const hs_uint mode = hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED;
+    for (hs_uint i = 0; i < A; ++i)
+      hs_route(i, out.active_tets.data(), slot_of_.data(), r_.tets.data(), r_.glue.data(), r_.owner_mask.data(),
+               cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, bases_.data(),
+               poly_normal_.data(), tet_normal_.data(), edge_vertex_.data(), out.position.data(),
+               out.normal.data(), out.rgba.data());
+    for (hs_uint i = 0; i < A; ++i)
+      hs_triangles(i, out.active_tets.data(), cases_.data(), bases_.data(), edge_vertex_.data(),
+                   out.triangles.data(), out.triangle_tet.data());
+  }
+
+  std::string backend() const override { return "serial"; }
+  std::string device() const override { return "host (one thread)"; }
+
+ private:
+  ResidentComplex r_;
+  HueMode hue_;
+  std::vector<float> s_;
+  std::vector<hs_uchar> cases_;
+  std::vector<hs_int> slot_of_, edge_vertex_;
+  std::vector<hs_uint4> sums_;
+  std::vector<hs_uint> bases_;
+  std::vector<hs_float4> poly_normal_, tet_normal_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, HueMode hue) {
+  return std::make_unique<SerialEngine>(c, hue);
+}
+
+}  // namespace hs

@@ -1,0 +1,62 @@
+#include "hyperplane.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+namespace hs {
+
+Hyperplane Hyperplane::make(const glm::dvec4& normal, double offset) {
+  for (int i = 0; i < 4; ++i)
+    if (!std::isfinite(normal[i])) throw std::invalid_argument("the hyperplane normal must be finite");
+  if (!std::isfinite(offset)) throw std::invalid_argument("the hyperplane offset must be finite");
+  const double len = glm::length(normal);
+  if (!(len > 1e-30)) throw std::invalid_argument("the hyperplane normal must not be zero");
+  const glm::dvec4 n = normal / len;
+  // Gram-Schmidt on the axes in order, leaving out the one most aligned with n.
+  int skip = 0;
+  for (int i = 1; i < 4; ++i)
+    if (std::abs(n[i]) > std::abs(n[skip])) skip = i;
+  glm::dvec4 basis[3];
+  int k = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (i == skip) continue;
+    glm::dvec4 e(0.0);
+    e[i] = 1.0;
+    e -= glm::dot(e, n) * n;
+    for (int j = 0; j < k; ++j) e -= glm::dot(e, basis[j]) * basis[j];
+    basis[k++] = e / glm::length(e);
+  }
+  Hyperplane h;
+  h.normal = glm::vec4(n);
+  h.offset = static_cast<float>(offset);
+  h.e1 = glm::vec4(basis[0]);
+  h.e2 = glm::vec4(basis[1]);
+  h.e3 = glm::vec4(basis[2]);
+  return h;
+}
+
+glm::dvec4 Hyperplane::parse_normal(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size())
+      throw std::invalid_argument("--normal '" + text + "': '" + item + "' is not a number");
+    v.push_back(x);
+  }
+  if (v.size() != 4) throw std::invalid_argument("--normal '" + text + "': expected four numbers n1,n2,n3,n4");
+  return {v[0], v[1], v[2], v[3]};
+}
+
+}  // namespace hs

@@ -1,0 +1,24 @@
+// The cutting hyperplane H = {x : n.x = d} and the 3D coordinates of its points.
+#pragma once
+
+#include <string>
+
+#include <glm/vec4.hpp>
+
+namespace hs {
+
+struct Hyperplane {
+  glm::vec4 normal{0.0f, 0.0f, 0.0f, 1.0f};  // unit
+  float offset = 0.0f;
+  // Orthonormal basis of n's complement: a point x of H has coordinates (x.e1, x.e2, x.e3).
+  // For n along an axis it is the other three axes in order (w = d gives plain x, y, z).
+  glm::vec4 e1{1, 0, 0, 0}, e2{0, 1, 0, 0}, e3{0, 0, 1, 0};
+
+  // Normalizes `normal`. Throws std::invalid_argument for a zero or non-finite normal or a
+  // non-finite offset.
+  static Hyperplane make(const glm::dvec4& normal, double offset);
+  // Parses "n1,n2,n3,n4". Throws std::invalid_argument naming the problem.
+  static glm::dvec4 parse_normal(const std::string& text);
+};
+
+}  // namespace hs

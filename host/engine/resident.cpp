@@ -1,0 +1,36 @@
+#include "resident.h"
+
+#include <stdexcept>
+
+#include "common/slice.h"
+
+namespace hs {
+
+ResidentComplex make_resident(const TetComplex& c) {
+  if (c.normal4.size() != c.position.size())
+    throw std::invalid_argument("the complex has no vertex 4-normals");
+  ResidentComplex r;
+  r.position.assign(c.position.begin(), c.position.end());
+  r.vertex_normal4.assign(c.normal4.begin(), c.normal4.end());
+  const std::int64_t T = c.num_tets();
+  r.tets.resize(T);
+  for (std::int64_t t = 0; t < T; ++t)
+    r.tets[t] = hs_int4(c.vertex(t, 0), c.vertex(t, 1), c.vertex(t, 2), c.vertex(t, 3));
+  r.glue = pack_gluings(c);
+  r.owner_mask.assign(T, 0);
+  std::vector<hs_uchar> seen(T, 0);
+  for (std::int64_t t = 0; t < T; ++t)
+    for (hs_uint e = 0; e < 6; ++e) {
+      if (seen[t] & (1u << e)) continue;
+      r.owner_mask[t] |= static_cast<hs_uchar>(1u << e);
+      hs_cell_tuple a{static_cast<hs_int>(t), HS_EDGE_TUPLE[e]};
+      for (int step = 0; step < HS_MAX_RING && a.tet >= 0; ++step) {
+        seen[a.tet] |= static_cast<hs_uchar>(1u << HS_EDGE_OF[hs_perm_image(a.perm, 0)][hs_perm_image(a.perm, 1)]);
+        a = hs_tnext_glued(a, r.glue.data());
+        if (a.tet == t && a.perm == HS_EDGE_TUPLE[e]) break;
+      }
+    }
+  return r;
+}
+
+}  // namespace hs

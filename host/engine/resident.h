@@ -1,0 +1,30 @@
+// The complex as the engine keeps it resident (DESIGN.md's SoA parallel variables), the same
+// arrays for the sequential path and the OpenCL path.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/portable.h"
+#include "complex.h"
+
+namespace hs {
+
+struct ResidentComplex {
+  std::vector<hs_float4> position;        // R^4, per vertex
+  std::vector<hs_float4> vertex_normal4;  // unit, per vertex (the paper's hue mode)
+  std::vector<hs_int4> tets;              // vertex ids, per tetrahedron
+  std::vector<hs_uint> glue;              // packed gluing words, four per tetrahedron
+  std::vector<hs_uchar> owner_mask;       // bit e: this tetrahedron owns its local edge e
+
+  std::uint32_t num_vertices() const { return static_cast<std::uint32_t>(position.size()); }
+  std::uint32_t num_tets() const { return static_cast<std::uint32_t>(tets.size()); }
+};
+
+// Flattens a complex for the engine. Edge owners are found by walking every edge ring with
+// tnext once: the owner is the ring's first (tetrahedron, local edge) in tetrahedron order.
+// Throws std::invalid_argument for a complex without vertex 4-normals or beyond 2^27
+// tetrahedra.
+ResidentComplex make_resident(const TetComplex& c);
+
+}  // namespace hs

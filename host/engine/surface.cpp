@@ -1,0 +1,53 @@
+#include "surface.h"
+
+#include <algorithm>
+#include <numeric>
+#include <utility>
+
+namespace hs {
+
+SurfaceTopology analyze(const Surface& s) {
+  SurfaceTopology r;
+  r.vertices = static_cast<std::int64_t>(s.num_vertices());
+  r.faces = static_cast<std::int64_t>(s.num_triangles());
+  // Directed edges, sorted: each undirected edge must appear once in each direction.
+  std::vector<std::uint64_t> directed;
+  directed.reserve(s.triangles.size());
+  for (std::size_t f = 0; f < s.num_triangles(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const std::uint64_t a = s.triangles[3 * f + i], b = s.triangles[3 * f + (i + 1) % 3];
+      directed.push_back((a << 32) | b);
+    }
+  std::vector<std::uint64_t> undirected(directed.size());
+  std::transform(directed.begin(), directed.end(), undirected.begin(), [](std::uint64_t e) {
+    const std::uint64_t a = e >> 32, b = e & 0xFFFFFFFFu;
+    return a < b ? e : (b << 32) | a;
+  });
+  std::sort(directed.begin(), directed.end());
+  std::sort(undirected.begin(), undirected.end());
+  r.watertight = true;
+  for (std::size_t i = 0; i < undirected.size();) {
+    std::size_t j = i;
+    while (j < undirected.size() && undirected[j] == undirected[i]) ++j;
+    if (j - i != 2) r.watertight = false;
+    ++r.edges;
+    i = j;
+  }
+  r.oriented = r.watertight && std::adjacent_find(directed.begin(), directed.end()) == directed.end();
+  r.euler = r.vertices - r.edges + r.faces;
+  std::vector<std::int64_t> parent(s.num_vertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::int64_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (std::size_t f = 0; f < s.num_triangles(); ++f)
+    for (int i = 1; i < 3; ++i) {
+      const std::int64_t a = find(s.triangles[3 * f]), b = find(s.triangles[3 * f + i]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  for (std::size_t v = 0; v < s.num_vertices(); ++v) r.components += find(static_cast<std::int64_t>(v)) == static_cast<std::int64_t>(v);
+  return r;
+}
+
+}  // namespace hs

@@ -1,0 +1,132 @@
+#include "surface_writers.h"
+
+#include <cstring>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "complex_io.h"
+
+namespace hs {
+
+namespace {
+
+template <class T>
+void put(std::ostream& f, const T& v) {
+  f.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+void write_ply(const Surface& s, const std::string& path) {
+  write_file_atomically(path, [&](std::ostream& f) {
+    f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice cross-section\n"
+      << "element vertex " << s.num_vertices() << "\n"
+      << "property float x\nproperty float y\nproperty float z\n"
+      << "property float nx\nproperty float ny\nproperty float nz\n"
+      << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float angle\n"
+      << "element face " << s.num_triangles() << "\nproperty list uchar uint vertex_indices\nend_header\n";
+    std::vector<char> buf;
+    buf.reserve(s.num_vertices() * 31);
+    for (std::size_t v = 0; v < s.num_vertices(); ++v) {
+      const float xyz[7] = {s.position[v].x, s.position[v].y, s.position[v].z,
+                            s.normal[v].x,   s.normal[v].y,   s.normal[v].z, s.normal[v].w};
+      const char* p = reinterpret_cast<const char*>(xyz);
+      buf.insert(buf.end(), p, p + 24);
+      const std::uint32_t c = s.rgba[v];
+      const unsigned char rgb[3] = {static_cast<unsigned char>(c & 0xFF), static_cast<unsigned char>((c >> 8) & 0xFF),
+                                    static_cast<unsigned char>((c >> 16) & 0xFF)};
+      buf.insert(buf.end(), rgb, rgb + 3);
+      buf.insert(buf.end(), p + 24, p + 28);
+    }
+    f.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+    for (std::size_t t = 0; t < s.num_triangles(); ++t) {
+      put(f, static_cast<unsigned char>(3));
+      f.write(reinterpret_cast<const char*>(&s.triangles[3 * t]), 12);
+    }
+  });
+}
+
+void write_obj(const Surface& s, const std::string& path) {
+  write_file_atomically(path, [&](std::ostream& f) {
+    f << "# hyperslice cross-section: " << s.num_vertices() << " vertices, " << s.num_triangles() << " triangles\n";
+    f.precision(9);
+    for (const auto& p : s.position) f << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (const auto& n : s.normal) f << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+    for (std::size_t t = 0; t < s.num_triangles(); ++t) {
+      f << 'f';
+      for (int i = 0; i < 3; ++i) {
+        const std::uint32_t v = s.triangles[3 * t + i] + 1;
+        f << ' ' << v << "//" << v;
+      }
+      f << '\n';
+    }
+  });
+}
+
+void write_vtp(const Surface& s, const std::string& path) {
+  const std::size_t V = s.num_vertices(), F = s.num_triangles();
+  std::vector<float> xyz(3 * V), nrm(3 * V), angle(V);
+  std::vector<std::uint8_t> rgb(3 * V);
+  for (std::size_t v = 0; v < V; ++v) {
+    for (int k = 0; k < 3; ++k) {
+      xyz[3 * v + k] = s.position[v][k];
+      nrm[3 * v + k] = s.normal[v][k];
+      rgb[3 * v + k] = static_cast<std::uint8_t>((s.rgba[v] >> (8 * k)) & 0xFF);
+    }
+    angle[v] = s.normal[v].w;
+  }
+  std::vector<std::int64_t> offsets(F);
+  for (std::size_t t = 0; t < F; ++t) offsets[t] = static_cast<std::int64_t>(3 * (t + 1));
+  std::vector<std::int64_t> conn(s.triangles.begin(), s.triangles.end());
+  struct Block { const void* data; std::uint64_t bytes; };
+  std::vector<Block> blocks;
+  std::ostringstream xml;
+  std::uint64_t offset = 0;
+  auto array = [&](const char* type, const char* name, int comps, const void* data, std::uint64_t bytes) {
+    xml << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\"" << comps
+        << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
+    blocks.push_back({data, bytes});
+    offset += 8 + bytes;
+  };
+  xml << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n  <PolyData>\n    <Piece NumberOfPoints=\""
+      << V << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << F
+      << "\">\n      <PointData Normals=\"Normals\">\n";
+  array("Float32", "Normals", 3, nrm.data(), 12 * V);
+  array("Float32", "angle", 1, angle.data(), 4 * V);
+  array("UInt8", "rgb", 3, rgb.data(), 3 * V);
+  xml << "      </PointData>\n      <Points>\n";
+  array("Float32", "Points", 3, xyz.data(), 12 * V);
+  xml << "      </Points>\n      <Polys>\n";
+  array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
+  array("Int64", "offsets", 1, offsets.data(), 8 * F);
+  xml << "      </Polys>\n    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _";
+  write_file_atomically(path, [&](std::ostream& f) {
+    f << xml.str();
+    for (const Block& b : blocks) {
+      put(f, b.bytes);
+      f.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));
+    }
+    f << "\n  </AppendedData>\n</VTKFile>\n";
+  });
+}
+
+void check_surface_path(const std::string& path) {
+  if (!ends_with(path, ".ply") && !ends_with(path, ".obj") && !ends_with(path, ".vtp"))
+    throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
+}
+
+void write_surface(const Surface& s, const std::string& path) {
+  if (ends_with(path, ".ply")) return write_ply(s, path);
+  if (ends_with(path, ".obj")) return write_obj(s, path);
+  if (ends_with(path, ".vtp")) return write_vtp(s, path);
+  throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
+}
+
+}  // namespace hs

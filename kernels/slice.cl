@@ -1,0 +1,88 @@
+/* The slicing program: one cross-section of a resident tet complex per run of these kernels,
+ * in this order (DESIGN.md, "The virtual-processor layer"). Each kernel is one step of
+ * common/slice.h over a virtual-processor set; work-items past the set's size return at once,
+ * since global sizes are padded to a multiple of the local size. */
+#include "common/slice.h"
+
+/* One work-item per vertex v < V: s[v] = n.pos[v] - d. */
+__kernel void vertex_side(const uint V, __global const float4* pos, const float4 n, const float d,
+                          __global float* s) {
+  const uint v = get_global_id(0);
+  if (v < V) s[v] = hs_vertex_side(pos[v], n, d);
+}
+
+/* One work-item per tetrahedron t < T: cases[t] = its case index (0..15). */
+__kernel void classify(const uint T, __global const int4* tets, __global const float* s,
+                       __global uchar* cases) {
+  const uint t = get_global_id(0);
+  if (t < T) cases[t] = (uchar)hs_classify(tets[t], s);
+}
+
+/* One work-item per block b of `block` tetrahedra: sums[b] = (triangles, active tetrahedra,
+ * surface vertices) of the block. */
+__kernel void block_count(const uint T, const uint block, const uint nblocks,
+                          __global const uchar* cases, __global const uchar* owner_mask,
+                          __global uint4* sums) {
+  const uint b = get_global_id(0);
+  if (b < nblocks) sums[b] = hs_block_count(b * block, min(T, (b + 1) * block), cases, owner_mask);
+}
+
+/* One work-item: exclusive scan of sums[0..nblocks), totals in sums[nblocks]. */
+__kernel void block_scan(const uint nblocks, __global uint4* sums) {
+  if (get_global_id(0) == 0) hs_scan_blocks(nblocks, sums);
+}
+
+/* One work-item per block: slots of its active tetrahedra (active_tets, slot_of, bases). */
+__kernel void compact(const uint T, const uint block, const uint nblocks,
+                      __global const uchar* cases, __global const uchar* owner_mask,
+                      __global const uint4* sums, __global int* active_tets,
+                      __global int* slot_of, __global uint* bases) {
+  const uint b = get_global_id(0);
+  if (b < nblocks)
+    hs_compact_block(b * block, min(T, (b + 1) * block), sums[b], cases, owner_mask, active_tets,
+                     slot_of, bases);
+}
+
+/* One work-item per active slot i < A: polygon normal and 4-normal of active_tets[i]. */
+__kernel void polygons(const uint A, __global const int* active_tets, __global const int4* tets,
+                       __global const float4* pos, __global const float* s,
+                       __global const uchar* cases, const float4 n, const float4 e1,
+                       const float4 e2, const float4 e3, const float d,
+                       __global float4* poly_normal, __global float4* tet_normal) {
+  const uint i = get_global_id(0);
+  if (i >= A) return;
+  hs_plane H;
+  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d;
+  const int t = active_tets[i];
+  float4 pn, tn;
+  hs_polygon(t, tets, pos, s, cases[t], H, &pn, &tn);
+  poly_normal[i] = pn;
+  tet_normal[i] = tn;
+}
+
+/* One work-item per active slot i < A: the router (hs_route) for the crossed edges it owns. */
+__kernel void route(const uint A, __global const int* active_tets, __global const int* slot_of,
+                    __global const int4* tets, __global const uint* glue,
+                    __global const uchar* owner_mask, __global const uchar* cases,
+                    __global const float4* pos, __global const float* s,
+                    __global const float4* vertex_normal4, const float4 n, const float4 e1,
+                    const float4 e2, const float4 e3, const float d, const uint hue_mode,
+                    __global const uint* bases, __global const float4* poly_normal,
+                    __global const float4* tet_normal, __global int* edge_vertex,
+                    __global float4* out_pos, __global float4* out_normal,
+                    __global uint* out_rgba) {
+  const uint i = get_global_id(0);
+  if (i >= A) return;
+  hs_plane H;
+  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d;
+  hs_route(i, active_tets, slot_of, tets, glue, owner_mask, cases, pos, s, vertex_normal4, H,
+           hue_mode, bases, poly_normal, tet_normal, edge_vertex, out_pos, out_normal, out_rgba);
+}
+
+/* One work-item per active slot i < A: its triangles' surface vertex ids. */
+__kernel void triangles(const uint A, __global const int* active_tets, __global const uchar* cases,
+                        __global const uint* bases, __global const int* edge_vertex,
+                        __global uint* out_triangles, __global int* out_triangle_tet) {
+  const uint i = get_global_id(0);
+  if (i < A) hs_triangles(i, active_tets, cases, bases, edge_vertex, out_triangles, out_triangle_tet);
+}
