@@ -5,13 +5,15 @@ add_executable(hs_tests
   test_complex.cpp
   test_curvature.cpp
   test_delaunay2d.cpp
+  test_engine.cpp
+  test_writers.cpp
   test_io.cpp
   test_perm.cpp
   test_sites.cpp
   test_validate.cpp
 )
 target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" SYSTEM "${NLOHMANN_JSON_INCLUDE_DIR}")
-target_link_libraries(hs_tests PRIVATE hyperslice_mesh GTest::gtest_main hs_warnings)
+target_link_libraries(hs_tests PRIVATE hyperslice_engine GTest::gtest_main hs_warnings)
 target_compile_definitions(hs_tests PRIVATE
   HS_BINARY="$<TARGET_FILE:hyperslice>"
   HS_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -134,4 +134,78 @@ TEST(Cli, BadInputGetsOneClearLineAndNoFile) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
+TEST(Cli, SliceJsonReportsTheSectionOnBothBackends) {
+  const std::string file = dir() + "/s.hsc", ply = dir() + "/s.ply";
+  ASSERT_EQ(run("mesh --model sphere3 --level 3 -q -o " + file).rc, 0);
+  for (const char* backend : {"serial", "opencl"}) {
+    Result r = run("slice " + file + " --offset 0.3 --normal 1,1,1,1 --json --repeat 3 --backend " + backend + " -o " + ply);
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* k : {"offset", "tets", "active_tets", "triangles", "vertices", "euler", "components",
+                          "watertight", "oriented", "backend", "device", "ms"})
+      EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["euler"], 2);
+    EXPECT_EQ(j["components"], 1);
+    EXPECT_EQ(j["watertight"], true);
+    EXPECT_EQ(j["oriented"], true);
+    EXPECT_EQ(j["backend"], backend);
+    EXPECT_GT(j["ms"].get<double>(), 0.0);
+    EXPECT_TRUE(fs::exists(ply));
+  }
+  Result r = run("slice " + file + " --sweep -0.5:0.5:3 --json -o " + dir() + "/sweep.vtp");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 3);
+  for (const char* f : {"/sweep_0000.vtp", "/sweep_0001.vtp", "/sweep_0002.vtp"}) EXPECT_TRUE(fs::exists(dir() + f)) << f;
+  r = run("slice " + file + " --offset 3 --json");  // misses the sphere: empty, not an error
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["triangles"], 0);
+}
+
+TEST(Cli, SliceBadInput) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  struct { std::string args, says; } cases[] = {
+      {"--normal 0,0,0,0", "must not be zero"},
+      {"--normal 1,2,x,4", "is not a number"},
+      {"--normal 1,2,3", "four numbers"},
+      {"--sweep 1:2", "A:B:COUNT"},
+      {"--sweep 1:2:0", "COUNT must be"},
+      {"--sweep a:2:3", "must be numbers"},
+      {"--backend cuda", "--backend"},
+      {"-o " + dir() + "/x.stl", ".ply, .obj or .vtp"},
+      {"-o " + dir() + "/no/such/x.ply", "no/such/x.ply"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run("slice " + file + " " + c.args);
+    EXPECT_NE(r.rc, 0) << c.args;
+    EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir() + "/no/such/x.ply"));
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  bytes[bytes.size() / 2] ^= 1;
+  std::ofstream(dir() + "/damaged.hsc", std::ios::binary) << bytes;
+  const Result r = run("slice " + dir() + "/damaged.hsc");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("checksum"), std::string::npos) << r.err;
+}
+
+TEST(Cli, NoOpenClPlatformIsOneClearLine) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  const std::string empty = dir() + "/no-icd";
+  fs::create_directories(empty);
+  const std::string cmd = "OCL_ICD_VENDORS=" + empty + " OPENCL_VENDOR_PATH=" + empty + " " + std::string(HS_BINARY) +
+                          " slice " + file + " 2>" + dir() + "/err >/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  const std::string err = slurp(dir() + "/err");
+  EXPECT_EQ(lines(err), 1) << err;
+  EXPECT_NE(err.find("--backend serial"), std::string::npos) << err;
+}
+
 }  // namespace

@@ -1,0 +1,302 @@
+// The engine: OpenCL path against the sequential path, geometry and topology oracles that do
+// not use the kernels, routing against brute force, structured hyperplanes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+
+#include <glm/geometric.hpp>
+
+#include "engine.h"
+#include "rng.h"
+#include "test_support.h"
+
+namespace hs {
+namespace {
+
+// Tolerances of the parity tests. Positions are computed with the same float operations in
+// the same order on both paths; normals use rsqrt (a few ulps on the device) and angles acos.
+constexpr float kPositionTol = 1e-6f, kNormalTol = 1e-5f, kAngleTol = 1e-5f;
+
+struct Pair {
+  std::unique_ptr<Engine> serial, opencl;
+};
+
+Pair& engines(const TetComplex& c) {
+  static std::map<const TetComplex*, Pair> cache;
+  Pair& p = cache[&c];
+  if (!p.serial) {
+    p.serial = make_engine(c, {Backend::Serial});
+    p.opencl = make_engine(c, {Backend::OpenCL});
+  }
+  return p;
+}
+
+Hyperplane random_plane(Rng& rng, const TetComplex& c) {
+  glm::dvec4 n;
+  do n = glm::dvec4(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+  while (glm::length(n) < 0.2 || glm::length(n) > 1.0);
+  n /= glm::length(n);
+  double lo = 1e30, hi = -1e30;
+  for (const auto& x : c.position) {
+    const double s = glm::dot(glm::dvec4(x), n);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  return Hyperplane::make(n, lo + (hi - lo) * rng.uniform(0.05, 0.95));
+}
+
+void expect_same(const Surface& a, const Surface& b) {
+  ASSERT_EQ(a.active_tets, b.active_tets);
+  ASSERT_EQ(a.triangles, b.triangles);
+  ASSERT_EQ(a.triangle_tet, b.triangle_tet);
+  ASSERT_EQ(a.num_vertices(), b.num_vertices());
+  for (std::size_t v = 0; v < a.num_vertices(); ++v) {
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_NEAR(a.position[v][k], b.position[v][k], kPositionTol) << "vertex " << v;
+      ASSERT_NEAR(a.normal[v][k], b.normal[v][k], kNormalTol) << "vertex " << v;
+      ASSERT_LE(std::abs(int((a.rgba[v] >> (8 * k)) & 255) - int((b.rgba[v] >> (8 * k)) & 255)), 1);
+    }
+    ASSERT_NEAR(a.normal[v].w, b.normal[v].w, kAngleTol) << "vertex " << v;
+  }
+}
+
+struct Case {
+  std::string name;
+  std::function<const TetComplex&()> get;
+};
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+std::vector<Case> cases() {
+  return {{"torus3_2000", [] { return std::cref(test::torus3(2000)); }},
+          {"torus3_paper_6500", [] { return std::cref(test::torus3(6500)); }},
+          {"sphere3_level2", [] { return std::cref(test::sphere3(2)); }},
+          {"sphere3_level3", [] { return std::cref(test::sphere3(3)); }}};
+}
+
+class EngineOn : public ::testing::TestWithParam<Case> {};
+
+TEST_P(EngineOn, OpenClMatchesSequentialOnRandomHyperplanes) {
+  const TetComplex& c = GetParam().get();
+  Pair& e = engines(c);
+  Rng rng(test::seed() + 100);
+  Surface a, b;
+  for (int k = 0; k < 12; ++k) {
+    const Hyperplane h = random_plane(rng, c);
+    e.serial->slice(h, a);
+    e.opencl->slice(h, b);
+    ASSERT_GT(a.num_triangles(), 0u);
+    expect_same(a, b);
+  }
+}
+
+// Oracles that do not use the kernels: every output point is on H and on a crossed edge of
+// its tetrahedron; there is one output vertex per crossed edge; a generic section of a closed
+// complex is watertight and consistently oriented.
+TEST_P(EngineOn, OutputLiesOnTheHyperplaneAndOnCrossedEdges) {
+  const TetComplex& c = GetParam().get();
+  Pair& e = engines(c);
+  Rng rng(test::seed() + 200);
+  Surface s;
+  for (int k = 0; k < 6; ++k) {
+    const Hyperplane h = random_plane(rng, c);
+    e.opencl->slice(h, s);
+    std::vector<float> side(c.num_vertices());
+    for (std::int64_t v = 0; v < c.num_vertices(); ++v) {
+      const glm::vec4 x = c.position[v];
+      side[v] = h.normal.x * x.x + h.normal.y * x.y + h.normal.z * x.z + h.normal.w * x.w - h.offset;
+    }
+    std::set<std::pair<std::int32_t, std::int32_t>> crossed;
+    for (std::int64_t t = 0; t < c.num_tets(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const std::int32_t a = c.vertex(t, i), b = c.vertex(t, j);
+          if ((side[a] >= 0) != (side[b] >= 0)) crossed.insert({std::min(a, b), std::max(a, b)});
+        }
+    EXPECT_EQ(s.num_vertices(), crossed.size());
+    const SurfaceTopology top = analyze(s);
+    EXPECT_TRUE(top.watertight);
+    EXPECT_TRUE(top.oriented);
+    for (std::size_t f = 0; f < s.num_triangles(); ++f) {
+      const std::int32_t t = s.triangle_tet[f];
+      for (int corner = 0; corner < 3; ++corner) {
+        const glm::vec4 q = s.position[s.triangles[3 * f + corner]];
+        const glm::dvec4 X = glm::dvec4(h.e1) * double(q.x) + glm::dvec4(h.e2) * double(q.y) +
+                             glm::dvec4(h.e3) * double(q.z) + glm::dvec4(h.normal) * double(h.offset);
+        ASSERT_NEAR(glm::dot(X, glm::dvec4(h.normal)), h.offset, 1e-4);
+        double best = 1e30;
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j) {
+            const std::int32_t a = c.vertex(t, i), b = c.vertex(t, j);
+            if ((side[a] >= 0) == (side[b] >= 0)) continue;
+            const glm::dvec4 xa(c.position[a]), xb(c.position[b]);
+            const double u = std::clamp(glm::dot(X - xa, xb - xa) / glm::dot(xb - xa, xb - xa), 0.0, 1.0);
+            best = std::min(best, glm::length(X - (xa + u * (xb - xa))));
+          }
+        ASSERT_LT(best, 1e-4) << "triangle " << f << " corner " << corner;
+      }
+    }
+  }
+}
+
+// The shading normal the router gathers around an edge equals the brute-force average of the
+// polygon normals of the tetrahedra whose polygon has that vertex; the routed hue likewise.
+TEST_P(EngineOn, RoutedNormalsAndAnglesMatchBruteForce) {
+  const TetComplex& c = GetParam().get();
+  Pair& e = engines(c);
+  Rng rng(test::seed() + 300);
+  Surface s;
+  for (int k = 0; k < 4; ++k) {
+    const Hyperplane h = random_plane(rng, c);
+    e.serial->slice(h, s);
+    std::map<std::int32_t, glm::dvec3> poly;  // tetrahedron -> polygon normal
+    std::map<std::int32_t, std::set<std::uint32_t>> corners;
+    for (std::size_t f = 0; f < s.num_triangles(); ++f) {
+      const glm::dvec3 a(s.position[s.triangles[3 * f]]), b(s.position[s.triangles[3 * f + 1]]),
+          q(s.position[s.triangles[3 * f + 2]]);
+      poly[s.triangle_tet[f]] += glm::cross(b - a, q - a);
+      for (int i = 0; i < 3; ++i) corners[s.triangle_tet[f]].insert(s.triangles[3 * f + i]);
+    }
+    std::vector<glm::dvec3> sum(s.num_vertices(), glm::dvec3(0.0));
+    std::vector<glm::dvec4> sum4(s.num_vertices(), glm::dvec4(0.0));
+    for (const auto& [t, vs] : corners) {
+      const glm::dvec4 n4 = tet_normal4(glm::dvec4(c.position[c.vertex(t, 0)]), glm::dvec4(c.position[c.vertex(t, 1)]),
+                                        glm::dvec4(c.position[c.vertex(t, 2)]), glm::dvec4(c.position[c.vertex(t, 3)]));
+      for (std::uint32_t v : vs) {
+        sum[v] += poly[t];
+        sum4[v] += n4;
+      }
+    }
+    for (std::size_t v = 0; v < s.num_vertices(); ++v) {
+      const glm::dvec3 want = glm::normalize(sum[v]);
+      EXPECT_GT(glm::dot(want, glm::dvec3(s.normal[v])), 0.9999) << "vertex " << v;
+      const double theta = std::acos(std::clamp(glm::dot(glm::normalize(sum4[v]), glm::dvec4(h.normal)), -1.0, 1.0));
+      EXPECT_NEAR(theta, s.normal[v].w, 2e-4) << "vertex " << v;
+    }
+  }
+}
+
+TEST_P(EngineOn, PapersVertexHueModeAgreesBetweenPaths) {
+  const TetComplex& c = GetParam().get();
+  auto a = make_engine(c, {Backend::Serial, -1, HueMode::Vertex});
+  auto b = make_engine(c, {Backend::OpenCL, -1, HueMode::Vertex});
+  Rng rng(test::seed() + 400);
+  Surface x, y;
+  const Hyperplane h = random_plane(rng, c);
+  a->slice(h, x);
+  b->slice(h, y);
+  expect_same(x, y);
+}
+
+INSTANTIATE_TEST_SUITE_P(Complexes, EngineOn, ::testing::ValuesIn(cases()),
+                         [](const auto& test_info) { return test_info.param.name; });
+
+TEST(Engine, Sphere3SectionsAreRoundSpheres) {
+  const TetComplex& c = test::sphere3(4);
+  auto e = make_engine(c, {Backend::OpenCL});
+  Rng rng(test::seed() + 500);
+  Surface s;
+  for (int k = 0; k < 6; ++k) {
+    glm::dvec4 n(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const double d = rng.uniform(-0.85, 0.85);
+    const Hyperplane h = Hyperplane::make(n, d);
+    e->slice(h, s);
+    const SurfaceTopology top = analyze(s);
+    EXPECT_EQ(top.euler, 2);
+    EXPECT_EQ(top.components, 1);
+    EXPECT_TRUE(top.oriented);
+    const double r = std::sqrt(1.0 - d * d);
+    for (std::size_t v = 0; v < s.num_vertices(); ++v) {
+      const glm::dvec3 p(s.position[v]);
+      // Edge points lie on chords of S^3: a little inside, never outside.
+      ASSERT_LT(glm::length(p), r + 1e-5);
+      ASSERT_GT(std::sqrt(glm::dot(p, p) + d * d), 0.99);
+      // Outward shading normals, angle acos(d) up to the chords.
+      ASSERT_GT(glm::dot(glm::normalize(p), glm::dvec3(s.normal[v])), 0.95);
+      ASSERT_NEAR(s.normal[v].w, std::acos(d), 0.08);  // the ring spans about one edge (0.1 rad)
+    }
+  }
+}
+
+// The paper's Plates: two tori at w = 0.1, a genus-2 surface at Plate 4, a sphere at Plate 8.
+TEST(Engine, Torus3PlatesHaveThePapersTopology) {
+  const TetComplex& c = test::torus3(6500);
+  auto e = make_engine(c, {Backend::OpenCL});
+  Surface s;
+  const struct { double w; std::int64_t euler, components; } plates[] = {{0.1, 0, 2}, {2.9, -2, 1}, {6.6, 2, 1}};
+  for (const auto& p : plates) {
+    e->slice(Hyperplane::make({0, 0, 0, 1}, p.w), s);
+    const SurfaceTopology top = analyze(s);
+    EXPECT_EQ(top.euler, p.euler) << "w = " << p.w;
+    EXPECT_EQ(top.components, p.components) << "w = " << p.w;
+    EXPECT_TRUE(top.watertight && top.oriented);
+    // w = w0 gives plain (x, y, z): the section's points keep the complex's coordinates.
+    for (std::size_t v = 0; v < s.num_vertices(); ++v) ASSERT_LE(std::abs(s.position[v].x), 7.01f);
+  }
+}
+
+TEST(Engine, StructuredHyperplanes) {
+  const TetComplex& c = test::sphere3(3);
+  Pair& e = engines(c);
+  Surface a, b;
+  auto check = [&](const Hyperplane& h, const char* what) {
+    e.serial->slice(h, a);
+    e.opencl->slice(h, b);
+    expect_same(a, b);
+    for (const auto& p : a.position)
+      for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(p[k])) << what;
+    const SurfaceTopology top = analyze(a);
+    if (a.num_triangles() > 0) {
+      EXPECT_TRUE(top.watertight && top.oriented) << what;
+    }
+    return top;
+  };
+  const glm::vec4 x0 = c.position[0], x1 = c.position[c.vertex(0, 1) == 0 ? c.vertex(0, 0) : c.vertex(0, 1)];
+  // Through a vertex.
+  check(Hyperplane::make({0.3, -0.2, 0.5, 0.7}, glm::dot(glm::dvec4(0.3, -0.2, 0.5, 0.7) / glm::length(glm::dvec4(0.3, -0.2, 0.5, 0.7)), glm::dvec4(x0))), "vertex");
+  // Containing an edge: the normal is orthogonal to the edge.
+  {
+    const glm::dvec4 dir = glm::dvec4(x1 - x0);
+    glm::dvec4 n(0.1, 0.7, -0.3, 0.2);
+    n -= glm::dot(n, dir) / glm::dot(dir, dir) * dir;
+    check(Hyperplane::make(n, glm::dot(glm::normalize(n), glm::dvec4(x0))), "edge");
+  }
+  // Parallel to a facet (through its three vertices).
+  {
+    const glm::dvec4 p0(c.position[c.vertex(5, 0)]), p1(c.position[c.vertex(5, 1)]), p2(c.position[c.vertex(5, 2)]);
+    glm::dvec4 u = p1 - p0, w = p2 - p0, n(0.2, 0.4, 0.6, 0.8);
+    w -= glm::dot(w, u) / glm::dot(u, u) * u;
+    n -= glm::dot(n, u) / glm::dot(u, u) * u;
+    n -= glm::dot(n, w) / glm::dot(w, w) * w;
+    check(Hyperplane::make(n, glm::dot(glm::normalize(n), p0)), "facet");
+  }
+  // Tangent at the north pole, and missing the manifold entirely.
+  check(Hyperplane::make({0, 0, 0, 1}, 1.0), "tangent");
+  const SurfaceTopology none = check(Hyperplane::make({0, 0, 0, 1}, 1.5), "missing");
+  EXPECT_EQ(a.num_triangles(), 0u);
+  EXPECT_EQ(none.vertices, 0);
+}
+
+TEST(Engine, BadHyperplanesAreRefused) {
+  EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), std::invalid_argument);
+  EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 1.0), std::invalid_argument);
+  EXPECT_THROW(Hyperplane::make({0, 0, 0, 1}, INFINITY), std::invalid_argument);
+  EXPECT_THROW(Hyperplane::parse_normal("1,2,3"), std::invalid_argument);
+  EXPECT_THROW(Hyperplane::parse_normal("1,2,x,4"), std::invalid_argument);
+  const Hyperplane h = Hyperplane::make({0, 0, 0, 2}, 0.5);
+  EXPECT_EQ(h.normal, glm::vec4(0, 0, 0, 1));
+  EXPECT_EQ(h.e1, glm::vec4(1, 0, 0, 0));
+  EXPECT_EQ(h.e2, glm::vec4(0, 1, 0, 0));
+  EXPECT_EQ(h.e3, glm::vec4(0, 0, 1, 0));
+  const Hyperplane g = Hyperplane::make({1, 2, 3, 4}, 0.0);
+  for (const glm::vec4& e : {g.e1, g.e2, g.e3}) {
+    EXPECT_NEAR(glm::dot(e, g.normal), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(e), 1.0f, 1e-6f);
+  }
+  EXPECT_NEAR(glm::dot(g.e1, g.e2), 0.0f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace hs
