@@ -208,6 +208,7 @@ TEST(Engine, Sphere3SectionsAreRoundSpheres) {
     EXPECT_EQ(top.components, 1);
     EXPECT_TRUE(top.oriented);
     const double r = std::sqrt(1.0 - d * d);
+    double err = 0.0;
     for (std::size_t v = 0; v < s.num_vertices(); ++v) {
       const glm::dvec3 p(s.position[v]);
       // Edge points lie on chords of S^3: a little inside, never outside.
@@ -215,8 +216,11 @@ TEST(Engine, Sphere3SectionsAreRoundSpheres) {
       ASSERT_GT(std::sqrt(glm::dot(p, p) + d * d), 0.99);
       // Outward shading normals, angle acos(d) up to the chords.
       ASSERT_GT(glm::dot(glm::normalize(p), glm::dvec3(s.normal[v])), 0.95);
-      ASSERT_NEAR(s.normal[v].w, std::acos(d), 0.08);  // the ring spans about one edge (0.1 rad)
+      // The ring's 4-normals average over about one edge (0.1 rad at level 4).
+      ASSERT_NEAR(s.normal[v].w, std::acos(d), 0.12);
+      err += std::abs(s.normal[v].w - std::acos(d));
     }
+    EXPECT_LT(err / double(s.num_vertices()), 0.03);
   }
 }
 
