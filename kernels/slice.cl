@@ -47,12 +47,12 @@ __kernel void compact(const uint T, const uint block, const uint nblocks,
 __kernel void polygons(const uint A, __global const int* active_tets, __global const int4* tets,
                        __global const float4* pos, __global const float* s,
                        __global const uchar* cases, const float4 n, const float4 e1,
-                       const float4 e2, const float4 e3, const float d,
+                       const float4 e2, const float4 e3, const float d, const uint flip,
                        __global float4* poly_normal, __global float4* tet_normal) {
   const uint i = get_global_id(0);
   if (i >= A) return;
   hs_plane H;
-  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d;
+  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = flip;
   const int t = active_tets[i];
   float4 pn, tn;
   hs_polygon(t, tets, pos, s, cases[t], H, &pn, &tn);
@@ -74,15 +74,15 @@ __kernel void route(const uint A, __global const int* active_tets, __global cons
   const uint i = get_global_id(0);
   if (i >= A) return;
   hs_plane H;
-  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d;
+  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = 0u;
   hs_route(i, active_tets, slot_of, tets, glue, owner_mask, cases, pos, s, vertex_normal4, H,
            hue_mode, bases, poly_normal, tet_normal, edge_vertex, out_pos, out_normal, out_rgba);
 }
 
 /* One work-item per active slot i < A: its triangles' surface vertex ids. */
-__kernel void triangles(const uint A, __global const int* active_tets, __global const uchar* cases,
+__kernel void triangles(const uint A, const uint flip, __global const int* active_tets, __global const uchar* cases,
                         __global const uint* bases, __global const int* edge_vertex,
                         __global uint* out_triangles, __global int* out_triangle_tet) {
   const uint i = get_global_id(0);
-  if (i < A) hs_triangles(i, active_tets, cases, bases, edge_vertex, out_triangles, out_triangle_tet);
+  if (i < A) hs_triangles(i, flip, active_tets, cases, bases, edge_vertex, out_triangles, out_triangle_tet);
 }

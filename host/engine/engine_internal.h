@@ -21,6 +21,7 @@ inline hs_plane to_plane(const Hyperplane& h) {
   p.e2 = h.e2;
   p.e3 = h.e3;
   p.d = h.offset;
+  p.flip = h.left_handed ? 1u : 0u;
   return p;
 }
 

@@ -56,6 +56,7 @@ class OpenClEngine final : public Engine {
     cl::CommandQueue& q = rt_.queue();
     const cl_float4 n = f4(h.normal), e1 = f4(h.e1), e2 = f4(h.e2), e3 = f4(h.e3);
     const cl_float d = h.offset;
+    const cl_uint flip = to_plane(h).flip;
     const VpSet vertices{V_}, tets{T_}, blocks{nblocks_, 64}, one{1, 1};
 
     vertex_side_.setArg(0, V_), vertex_side_.setArg(1, pos_.buffer()), vertex_side_.setArg(2, n);
@@ -87,8 +88,8 @@ class OpenClEngine final : public Engine {
       for (const cl::Buffer* b : {&active_.buffer(), &tets_.buffer(), &pos_.buffer(), &s_.buffer(), &cases_.buffer()})
         polygons_.setArg(1 + k++, *b);
       polygons_.setArg(0, A), polygons_.setArg(6, n), polygons_.setArg(7, e1), polygons_.setArg(8, e2);
-      polygons_.setArg(9, e3), polygons_.setArg(10, d), polygons_.setArg(11, poly_normal_.buffer());
-      polygons_.setArg(12, tet_normal_.buffer());
+      polygons_.setArg(9, e3), polygons_.setArg(10, d), polygons_.setArg(11, flip);
+      polygons_.setArg(12, poly_normal_.buffer()), polygons_.setArg(13, tet_normal_.buffer());
       run(polygons_, active);
       k = 0;
       route_.setArg(k++, A);
@@ -101,9 +102,10 @@ class OpenClEngine final : public Engine {
                                   &out_pos_.buffer(), &out_normal_.buffer(), &out_rgba_.buffer()})
         route_.setArg(k++, *b);
       run(route_, active);
-      triangles_.setArg(0, A), triangles_.setArg(1, active_.buffer()), triangles_.setArg(2, cases_.buffer());
-      triangles_.setArg(3, bases_.buffer()), triangles_.setArg(4, edge_vertex_.buffer());
-      triangles_.setArg(5, out_tri_.buffer()), triangles_.setArg(6, out_tri_tet_.buffer());
+      triangles_.setArg(0, A), triangles_.setArg(1, flip), triangles_.setArg(2, active_.buffer());
+      triangles_.setArg(3, cases_.buffer()), triangles_.setArg(4, bases_.buffer());
+      triangles_.setArg(5, edge_vertex_.buffer()), triangles_.setArg(6, out_tri_.buffer());
+      triangles_.setArg(7, out_tri_tet_.buffer());
       run(triangles_, active);
     }
     out.active_tets.resize(A);

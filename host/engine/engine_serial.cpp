@@ -56,7 +56,7 @@ class SerialEngine final : public Engine {
                poly_normal_.data(), tet_normal_.data(), edge_vertex_.data(), out.position.data(),
                out.normal.data(), out.rgba.data());
     for (hs_uint i = 0; i < A; ++i)
-      hs_triangles(i, out.active_tets.data(), cases_.data(), bases_.data(), edge_vertex_.data(),
+      hs_triangles(i, H.flip, out.active_tets.data(), cases_.data(), bases_.data(), edge_vertex_.data(),
                    out.triangles.data(), out.triangle_tet.data());
   }
 

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 namespace hs {
 
@@ -36,6 +38,8 @@ Hyperplane Hyperplane::make(const glm::dvec4& normal, double offset) {
   h.e1 = glm::vec4(basis[0]);
   h.e2 = glm::vec4(basis[1]);
   h.e3 = glm::vec4(basis[2]);
+  const glm::dmat4 frame(basis[0], basis[1], basis[2], n);
+  h.left_handed = glm::determinant(frame) < 0.0;
   return h;
 }
 

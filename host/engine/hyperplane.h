@@ -13,6 +13,9 @@ struct Hyperplane {
   // Orthonormal basis of n's complement: a point x of H has coordinates (x.e1, x.e2, x.e3).
   // For n along an axis it is the other three axes in order (w = d gives plain x, y, z).
   glm::vec4 e1{1, 0, 0, 0}, e2{0, 1, 0, 0}, e3{0, 0, 1, 0};
+  // det(e1, e2, e3, n) < 0: the engine then reverses the winding, so an oriented manifold's
+  // section faces the same geometric way whatever the basis.
+  bool left_handed = false;
 
   // Normalizes `normal`. Throws std::invalid_argument for a zero or non-finite normal or a
   // non-finite offset.

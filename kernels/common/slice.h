@@ -50,10 +50,13 @@ HS_CONSTANT hs_uchar HS_CASE_EDGES[16][6] = {
 #define HS_HUE_VERTEX 1u /* the paper's: vertex 4-normals, angle interpolated along the edge */
 
 /* The slicing hyperplane: unit normal n, offset d, orthonormal basis e1, e2, e3 of n's
- * complement (the 3D coordinates of the output). */
+ * complement (the 3D coordinates of the output). flip is 1 when (e1, e2, e3, n) is
+ * left-handed: the winding is then reversed, so that the surface of an oriented manifold
+ * faces the same geometric way whatever the basis. */
 typedef struct {
   hs_float4 n, e1, e2, e3;
   float d;
+  hs_uint flip;
 } hs_plane;
 
 HS_INLINE float hs_dot4(hs_float4 a, hs_float4 b) {
@@ -184,8 +187,8 @@ HS_INLINE void hs_polygon(hs_int t, HS_GLOBAL const hs_int4* tets, HS_GLOBAL con
   hs_float4 sum = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
   for (hs_uint k = 0u; k < HS_CASE_TRIANGLES[c]; ++k) {
     const hs_float4 q0 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k], pos, s), H);
-    const hs_float4 q1 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k + 1u], pos, s), H);
-    const hs_float4 q2 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k + 2u], pos, s), H);
+    const hs_float4 q1 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k + 1u + H.flip], pos, s), H);
+    const hs_float4 q2 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k + 2u - H.flip], pos, s), H);
     sum = sum + hs_cross3(q1 - q0, q2 - q0);
   }
   *poly_normal = sum;
@@ -248,15 +251,17 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
 }
 
 /* ---- Step 6, one per active tetrahedron: its triangles as surface vertex ids. ---- */
-HS_INLINE void hs_triangles(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_uchar* cases,
+HS_INLINE void hs_triangles(hs_uint slot, hs_uint flip, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_uchar* cases,
                             HS_GLOBAL const hs_uint* bases, HS_GLOBAL const hs_int* edge_vertex,
                             HS_GLOBAL hs_uint* out_triangles, HS_GLOBAL hs_int* out_triangle_tet) {
   const hs_int t = active_tets[slot];
   const hs_uint c = cases[t];
   const hs_uint first = bases[2u * slot];
   for (hs_uint k = 0u; k < HS_CASE_TRIANGLES[c]; ++k) {
-    for (hs_uint j = 0u; j < 3u; ++j)
-      out_triangles[3u * (first + k) + j] = (hs_uint)edge_vertex[6u * slot + HS_CASE_EDGES[c][3u * k + j]];
+    for (hs_uint j = 0u; j < 3u; ++j) {
+      const hs_uint corner = (flip && j > 0u) ? 3u - j : j;
+      out_triangles[3u * (first + k) + j] = (hs_uint)edge_vertex[6u * slot + HS_CASE_EDGES[c][3u * k + corner]];
+    }
     out_triangle_tet[first + k] = t;
   }
 }
