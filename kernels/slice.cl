@@ -15,7 +15,11 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const float4
 __kernel void classify(const uint T, __global const int4* tets, __global const float* s,
                        __global uchar* cases) {
   const uint t = get_global_id(0);
-  if (t < T) cases[t] = (uchar)hs_classify(tets[t], s);
+  if (t < T) {
+    const int4 v = tets[t];
+    const uint c = HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
+    cases[t] = (uchar)c;
+  }
 }
 
 /* One work-item per block b of `block` tetrahedra: sums[b] = (triangles, active tetrahedra,

@@ -30,7 +30,7 @@ std::vector<ClDevice> enumerate_cl_devices() {
   return out;
 }
 
-ClRuntime::ClRuntime(int index) {
+ClRuntime::ClRuntime(int index, bool profiling) {
   const std::vector<ClDevice> all = enumerate_cl_devices();
   if (all.empty())
     throw std::runtime_error("no OpenCL platform or device found (install pocl-opencl-icd, or use --backend serial)");
@@ -51,7 +51,7 @@ ClRuntime::ClRuntime(int index) {
   device_ = all[pick].device;
   description_ = all[pick].description;
   context_ = cl::Context(device_);
-  queue_ = cl::CommandQueue(context_, device_);
+  queue_ = cl::CommandQueue(context_, device_, profiling ? CL_QUEUE_PROFILING_ENABLE : 0);
 }
 
 cl::Program ClRuntime::build(const char* source, const std::string& name, const std::string& options) const {

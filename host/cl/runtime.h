@@ -22,7 +22,7 @@ class ClRuntime {
  public:
   // index < 0: PoCL's CPU device if there is one, else the first device. Throws
   // std::runtime_error when there is no OpenCL device, or the index is out of range.
-  explicit ClRuntime(int index = -1);
+  explicit ClRuntime(int index = -1, bool profiling = false);
   const cl::Context& context() const { return context_; }
   const cl::Device& device() const { return device_; }
   cl::CommandQueue& queue() { return queue_; }

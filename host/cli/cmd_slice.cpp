@@ -23,7 +23,7 @@ namespace {
 struct SliceArgs {
   std::string file, output, sweep, normal = "0,0,0,1", backend = "opencl", device, hue = "routed";
   double offset = 0.0;
-  bool json = false;
+  bool json = false, stages = false;
   int repeat = 1;
 };
 
@@ -69,6 +69,7 @@ void run_slice(const SliceArgs& a) {
   EngineOptions o;
   if (a.backend == "serial") o.backend = Backend::Serial;
   else if (a.backend != "opencl") throw std::invalid_argument("--backend must be opencl or serial, got '" + a.backend + "'");
+  o.profile = a.stages;
   if (a.hue == "vertex") o.hue = HueMode::Vertex;
   else if (a.hue != "routed") throw std::invalid_argument("--hue must be routed or vertex, got '" + a.hue + "'");
   if (!a.device.empty()) {
@@ -87,6 +88,8 @@ void run_slice(const SliceArgs& a) {
   const TetComplex c = load_complex(a.file);
   std::unique_ptr<Engine> engine = make_engine(c, o);
   Surface s;
+  // One slice before timing: PoCL compiles each kernel's work-group function on first use.
+  engine->slice(Hyperplane::make(normal, offsets[0]), s);
   for (std::size_t k = 0; k < offsets.size(); ++k) {
     const Hyperplane h = Hyperplane::make(normal, offsets[k]);
     std::vector<double> ms;
@@ -107,7 +110,13 @@ void run_slice(const SliceArgs& a) {
           .field("vertices", static_cast<std::int64_t>(s.num_vertices())).field("euler", top.euler)
           .field("components", top.components).field("watertight", top.watertight).field("oriented", top.oriented)
           .field("backend", engine->backend()).field("device", engine->device()).field("ms", median)
-          .field("ms_min", ms.front()).field("repeat", a.repeat).end();
+          .field("ms_min", ms.front()).field("repeat", a.repeat);
+      if (a.stages) {
+        j.key("stages_ms").begin();
+        for (const auto& st : engine->last_stages()) j.field(st.name, st.ms);
+        j.end();
+      }
+      j.end();
       std::cout << j.str() << "\n";
     } else {
       std::cout << "offset " << offsets[k] << ": " << s.active_tets.size() << " of " << c.num_tets()
@@ -136,6 +145,7 @@ void add_slice_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "write the section: .ply, .obj or .vtp (numbered for a sweep)");
   cmd->add_flag("--json", a->json, "one JSON object per offset");
   cmd->add_option("--repeat", a->repeat, "slices per offset; ms is their median")->capture_default_str();
+  cmd->add_flag("--stages", a->stages, "with --json: per-stage milliseconds of the last slice (profiling on)");
   cmd->callback([a] { run_slice(*a); });
 }
 

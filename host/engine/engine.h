@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "complex.h"
 #include "hyperplane.h"
@@ -24,6 +25,13 @@ struct EngineOptions {
   Backend backend = Backend::OpenCL;
   int device = -1;  // index into list_opencl_devices(); -1: PoCL's CPU device, else the first
   HueMode hue = HueMode::Routed;
+  bool profile = false;  // record per-stage times (OpenCL events; adds a little overhead)
+};
+
+// Milliseconds of one slice's stages, in order (empty unless EngineOptions::profile).
+struct StageTime {
+  std::string name;
+  double ms = 0.0;
 };
 
 class Engine {
@@ -34,6 +42,11 @@ class Engine {
   virtual void slice(const Hyperplane& h, Surface& out) = 0;
   virtual std::string backend() const = 0;
   virtual std::string device() const = 0;
+  // Per-stage times of the last slice (profile mode), else empty.
+  virtual std::vector<StageTime> last_stages() const { return stages_; }
+
+ protected:
+  std::vector<StageTime> stages_;
 };
 
 // Uploads the complex. Throws std::runtime_error when OpenCL has no platform or device (the

@@ -25,7 +25,7 @@ inline hs_plane to_plane(const Hyperplane& h) {
   return p;
 }
 
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, HueMode hue);
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, int device, HueMode hue);
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o);
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o);
 
 }  // namespace hs

@@ -25,7 +25,7 @@ cl_float4 f4(const glm::vec4& v) { return cl_float4{{v.x, v.y, v.z, v.w}}; }
 
 class OpenClEngine final : public Engine {
  public:
-  OpenClEngine(const TetComplex& c, int device, HueMode hue) : rt_(device), hue_(hue) {
+  OpenClEngine(const TetComplex& c, const EngineOptions& o) : rt_(o.device, o.profile), hue_(o.hue), profile_(o.profile) {
     const ResidentComplex r = make_resident(c);
     V_ = r.num_vertices();
     T_ = r.num_tets();
@@ -58,19 +58,21 @@ class OpenClEngine final : public Engine {
     const cl_float d = h.offset;
     const cl_uint flip = to_plane(h).flip;
     const VpSet vertices{V_}, tets{T_}, blocks{nblocks_, 64}, one{1, 1};
+    stages_.clear();
+    events_.clear();
 
     vertex_side_.setArg(0, V_), vertex_side_.setArg(1, pos_.buffer()), vertex_side_.setArg(2, n);
     vertex_side_.setArg(3, d), vertex_side_.setArg(4, s_.buffer());
-    run(vertex_side_, vertices);
+    run(vertex_side_, vertices, "vertex_side");
     classify_.setArg(0, T_), classify_.setArg(1, tets_.buffer()), classify_.setArg(2, s_.buffer());
     classify_.setArg(3, cases_.buffer());
-    run(classify_, tets);
+    run(classify_, tets, "classify");
     // Enumerate: count per block, scan, then read the totals (16 bytes) to size the outputs.
     block_count_.setArg(0, T_), block_count_.setArg(1, kScanBlock), block_count_.setArg(2, nblocks_);
     block_count_.setArg(3, cases_.buffer()), block_count_.setArg(4, owner_.buffer()), block_count_.setArg(5, sums_.buffer());
-    run(block_count_, blocks);
+    run(block_count_, blocks, "block_count");
     block_scan_.setArg(0, nblocks_), block_scan_.setArg(1, sums_.buffer());
-    run(block_scan_, one);
+    run(block_scan_, one, "block_scan");
     hs_uint4 total;
     q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * nblocks_, sizeof(hs_uint4), &total);
     const hs_uint A = total.y, tris = total.x, verts = total.z;
@@ -81,7 +83,7 @@ class OpenClEngine final : public Engine {
     compact_.setArg(0, T_), compact_.setArg(1, kScanBlock), compact_.setArg(2, nblocks_);
     compact_.setArg(3, cases_.buffer()), compact_.setArg(4, owner_.buffer()), compact_.setArg(5, sums_.buffer());
     compact_.setArg(6, active_.buffer()), compact_.setArg(7, slot_of_.buffer()), compact_.setArg(8, bases_.buffer());
-    run(compact_, blocks);
+    run(compact_, blocks, "compact");
     const VpSet active{A};
     if (A > 0) {
       int k = 0;
@@ -90,7 +92,7 @@ class OpenClEngine final : public Engine {
       polygons_.setArg(0, A), polygons_.setArg(6, n), polygons_.setArg(7, e1), polygons_.setArg(8, e2);
       polygons_.setArg(9, e3), polygons_.setArg(10, d), polygons_.setArg(11, flip);
       polygons_.setArg(12, poly_normal_.buffer()), polygons_.setArg(13, tet_normal_.buffer());
-      run(polygons_, active);
+      run(polygons_, active, "polygons");
       k = 0;
       route_.setArg(k++, A);
       for (const cl::Buffer* b : {&active_.buffer(), &slot_of_.buffer(), &tets_.buffer(), &glue_.buffer(),
@@ -101,12 +103,12 @@ class OpenClEngine final : public Engine {
       for (const cl::Buffer* b : {&bases_.buffer(), &poly_normal_.buffer(), &tet_normal_.buffer(), &edge_vertex_.buffer(),
                                   &out_pos_.buffer(), &out_normal_.buffer(), &out_rgba_.buffer()})
         route_.setArg(k++, *b);
-      run(route_, active);
+      run(route_, active, "route");
       triangles_.setArg(0, A), triangles_.setArg(1, flip), triangles_.setArg(2, active_.buffer());
       triangles_.setArg(3, cases_.buffer()), triangles_.setArg(4, bases_.buffer());
       triangles_.setArg(5, edge_vertex_.buffer()), triangles_.setArg(6, out_tri_.buffer());
       triangles_.setArg(7, out_tri_tet_.buffer());
-      run(triangles_, active);
+      run(triangles_, active, "triangles");
     }
     out.active_tets.resize(A);
     out.position.resize(verts);
@@ -121,19 +123,34 @@ class OpenClEngine final : public Engine {
     read(out_tri_.buffer(), out.triangles);
     read(out_tri_tet_.buffer(), out.triangle_tet);
     q.finish();
+    for (auto& [name, ev] : events_)
+      stages_.push_back({name, 1e-6 * double(ev.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
+                                              ev.getProfilingInfo<CL_PROFILING_COMMAND_START>())});
   }
 
   std::string backend() const override { return "opencl"; }
   std::string device() const override { return rt_.description(); }
 
  private:
-  void run(cl::Kernel& k, const VpSet& set) {
+  void run(cl::Kernel& k, const VpSet& set, const char* name) {
     if (set.count == 0) return;
-    rt_.queue().enqueueNDRangeKernel(k, cl::NullRange, set.global_range(), set.local_range());
+    if (!profile_) {
+      rt_.queue().enqueueNDRangeKernel(k, cl::NullRange, set.global_range(), set.local_range());
+      return;
+    }
+    events_.emplace_back(name, cl::Event());
+    rt_.queue().enqueueNDRangeKernel(k, cl::NullRange, set.global_range(), set.local_range(), nullptr,
+                                     &events_.back().second);
   }
   template <class T>
   void read(const cl::Buffer& b, std::vector<T>& v) {
-    if (!v.empty()) rt_.queue().enqueueReadBuffer(b, CL_FALSE, 0, v.size() * sizeof(T), v.data());
+    if (v.empty()) return;
+    if (!profile_) {
+      rt_.queue().enqueueReadBuffer(b, CL_FALSE, 0, v.size() * sizeof(T), v.data());
+      return;
+    }
+    events_.emplace_back("readback", cl::Event());
+    rt_.queue().enqueueReadBuffer(b, CL_FALSE, 0, v.size() * sizeof(T), v.data(), nullptr, &events_.back().second);
   }
   void reserve_active(std::size_t active, std::size_t verts) {
     const cl::Context& ctx = rt_.context();
@@ -149,6 +166,8 @@ class OpenClEngine final : public Engine {
 
   ClRuntime rt_;
   HueMode hue_;
+  bool profile_;
+  std::vector<std::pair<std::string, cl::Event>> events_;
   hs_uint V_ = 0, T_ = 0, nblocks_ = 0;
   cl::Program program_;
   cl::Kernel vertex_side_, classify_, block_count_, block_scan_, compact_, polygons_, route_, triangles_;
@@ -172,17 +191,17 @@ class OpenClEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, int device, HueMode hue) {
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o) {
   try {
-    return std::make_unique<OpenClEngine>(c, device, hue);
+    return std::make_unique<OpenClEngine>(c, o);
   } catch (const cl::Error& e) {
     throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) + ")");
   }
 }
 
 std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& o) {
-  if (o.backend == Backend::Serial) return make_serial_engine(c, o.hue);
-  return make_opencl_engine(c, o.device, o.hue);
+  if (o.backend == Backend::Serial) return make_serial_engine(c, o);
+  return make_opencl_engine(c, o);
 }
 
 std::vector<std::string> list_opencl_devices() {

@@ -1,6 +1,7 @@
 // The sequential path: the slicing steps of kernels/common/slice.h as plain loops on one
 // thread, over the same arrays and in the same order as the OpenCL path. It is the baseline
 // of every throughput figure and the reference of the parity tests.
+#include <chrono>
 #include <memory>
 
 #include "common/slice.h"
@@ -14,7 +15,7 @@ namespace {
 
 class SerialEngine final : public Engine {
  public:
-  explicit SerialEngine(const TetComplex& c, HueMode hue) : r_(make_resident(c)), hue_(hue) {
+  SerialEngine(const TetComplex& c, const EngineOptions& o) : r_(make_resident(c)), hue_(o.hue), profile_(o.profile) {
     s_.resize(r_.num_vertices());
     cases_.resize(r_.num_tets());
     slot_of_.resize(r_.num_tets());
@@ -25,11 +26,20 @@ class SerialEngine final : public Engine {
     const hs_plane H = to_plane(h);
     const hs_uint V = r_.num_vertices(), T = r_.num_tets(), B = kScanBlock;
     const hs_uint nblocks = scan_blocks(T);
+    stages_.clear();
+    mark_ = std::chrono::steady_clock::now();
     for (hs_uint v = 0; v < V; ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
-    for (hs_uint t = 0; t < T; ++t) cases_[t] = static_cast<hs_uchar>(hs_classify(r_.tets[t], s_.data()));
+    stage("vertex_side");
+    for (hs_uint t = 0; t < T; ++t) {
+      const hs_int4 v = r_.tets[t];
+      cases_[t] = static_cast<hs_uchar>(HS_CASE_INDEX(s_.data(), v.x, v.y, v.z, v.w));
+    }
+    stage("classify");
     for (hs_uint b = 0; b < nblocks; ++b)
       sums_[b] = hs_block_count(b * B, std::min(T, (b + 1) * B), cases_.data(), r_.owner_mask.data());
+    stage("block_count");
     hs_scan_blocks(nblocks, sums_.data());
+    stage("block_scan");
     const hs_uint4 total = sums_[nblocks];
     const hs_uint A = total.y;
     out.active_tets.resize(A);
@@ -45,19 +55,23 @@ class SerialEngine final : public Engine {
     for (hs_uint b = 0; b < nblocks; ++b)
       hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[b], cases_.data(), r_.owner_mask.data(),
                        out.active_tets.data(), slot_of_.data(), bases_.data());
+    stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
       const hs_int t = out.active_tets[i];
       hs_polygon(t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, &poly_normal_[i], &tet_normal_[i]);
     }
+    stage("polygons");
     const hs_uint mode = hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED;
     for (hs_uint i = 0; i < A; ++i)
       hs_route(i, out.active_tets.data(), slot_of_.data(), r_.tets.data(), r_.glue.data(), r_.owner_mask.data(),
                cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, bases_.data(),
                poly_normal_.data(), tet_normal_.data(), edge_vertex_.data(), out.position.data(),
                out.normal.data(), out.rgba.data());
+    stage("route");
     for (hs_uint i = 0; i < A; ++i)
       hs_triangles(i, H.flip, out.active_tets.data(), cases_.data(), bases_.data(), edge_vertex_.data(),
                    out.triangles.data(), out.triangle_tet.data());
+    stage("triangles");
   }
 
   std::string backend() const override { return "serial"; }
@@ -66,6 +80,14 @@ class SerialEngine final : public Engine {
  private:
   ResidentComplex r_;
   HueMode hue_;
+  bool profile_;
+  std::chrono::steady_clock::time_point mark_;
+  void stage(const char* name) {
+    if (!profile_) return;
+    const auto now = std::chrono::steady_clock::now();
+    stages_.push_back({name, std::chrono::duration<double, std::milli>(now - mark_).count()});
+    mark_ = now;
+  }
   std::vector<float> s_;
   std::vector<hs_uchar> cases_;
   std::vector<hs_int> slot_of_, edge_vertex_;
@@ -76,8 +98,8 @@ class SerialEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, HueMode hue) {
-  return std::make_unique<SerialEngine>(c, hue);
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o) {
+  return std::make_unique<SerialEngine>(c, o);
 }
 
 }  // namespace hs

@@ -26,6 +26,7 @@ typedef uint4 hs_uint4;
 #define HS_FLOOR(x) floor(x)
 #define HS_FMIN(a, b) fmin((a), (b))
 #define HS_FMAX(a, b) fmax((a), (b))
+#define HS_AS_UINT(x) as_uint(x)
 #else
 #include <cmath>
 #include <cstdint>
@@ -46,6 +47,13 @@ typedef glm::uvec4 hs_uint4;
 #define HS_FLOOR(x) std::floor(x)
 #define HS_FMIN(a, b) std::fmin((a), (b))
 #define HS_FMAX(a, b) std::fmax((a), (b))
+#include <cstring>
+inline std::uint32_t hs_as_uint(float x) {
+  std::uint32_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+#define HS_AS_UINT(x) hs_as_uint(x)
 #endif
 
 #endif

@@ -105,14 +105,21 @@ HS_INLINE hs_uint hs_angle_rgba(float theta) {
 
 HS_INLINE float hs_clamp_unit(float x) { return HS_FMAX(-1.0f, HS_FMIN(1.0f, x)); }
 
-/* ---- Step 1, one virtual processor per vertex: its signed value. ---- */
-HS_INLINE float hs_vertex_side(hs_float4 x, hs_float4 n, float d) { return hs_dot4(n, x) - d; }
+/* ---- Step 1, one virtual processor per vertex: its signed value. Adding +0 turns a -0
+ * into +0, so that the sign bit alone tells "above or on" (s >= 0) from "below". ---- */
+HS_INLINE float hs_vertex_side(hs_float4 x, hs_float4 n, float d) { return (hs_dot4(n, x) - d) + 0.0f; }
 
-/* ---- Step 2, one per tetrahedron: the case index. ---- */
-HS_INLINE hs_uint hs_classify(hs_int4 v, HS_GLOBAL const float* s) {
-  return (s[v.x] >= 0.0f ? 1u : 0u) | (s[v.y] >= 0.0f ? 2u : 0u) | (s[v.z] >= 0.0f ? 4u : 0u) |
-         (s[v.w] >= 0.0f ? 8u : 0u);
+/* The state bit of a signed value: 1 when s >= 0 (sign bit clear). Integer work rather than
+ * a float compare and select, which PoCL's vectorizer turns into code four times slower. */
+HS_INLINE hs_uint hs_state(HS_GLOBAL const float* s, hs_int v) {
+  return (HS_AS_UINT(s[v]) >> 31) ^ 1u;
 }
+
+/* ---- Step 2, one per tetrahedron: the case index of vertices a, b, c, d (labels 0..3).
+ * A macro, expanded in the kernel's body: measured on PoCL 3.1, a helper function doing the
+ * four gathers runs 4x slower than the same gathers written in the kernel. ---- */
+#define HS_CASE_INDEX(s, a, b, c, d) \
+  (hs_state((s), (a)) | (hs_state((s), (b)) << 1) | (hs_state((s), (c)) << 2) | (hs_state((s), (d)) << 3))
 
 /* ---- Step 3, enumeration by scan, one per block of tetrahedra [first, end). ---- */
 /* Counts of the block: x triangles, y active tetrahedra, z surface vertices (owned crossed
