@@ -11,10 +11,24 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const float4
   if (v < V) s[v] = hs_vertex_side(pos[v], n, d);
 }
 
-/* One work-item per tetrahedron t < T: cases[t] = its case index (0..15). */
-__kernel void classify(const uint T, __global const int4* tets, __global const float* s,
-                       __global uchar* cases) {
-  const uint t = get_global_id(0);
+/* One work-item per block b: live[b] = 1 when H may cut the block (hs_block_straddles). */
+__kernel void cull_blocks(const uint nblocks, __global const float4* box, const float4 n, const float d,
+                          __global uchar* live) {
+  const uint b = get_global_id(0);
+  if (b < nblocks) live[b] = (uchar)hs_block_straddles(box[2 * b], box[2 * b + 1], n, d);
+}
+
+/* One work-item: live_list = the live blocks in order, their count in live_list[nblocks]. */
+__kernel void list_live(const uint nblocks, __global const uchar* live, __global uint* live_list) {
+  if (get_global_id(0) == 0) hs_list_live(nblocks, live, live_list);
+}
+
+/* One work-item per tetrahedron of the live blocks (global size: live blocks x block):
+ * cases[t] = its case index (0..15). Culled blocks keep stale cases, which nothing reads. */
+__kernel void classify(const uint T, const uint block, const uint nlive, __global const uint* live_list,
+                       __global const int4* tets, __global const float* s, __global uchar* cases) {
+  const uint i = get_global_id(0);
+  const uint t = i < nlive * block ? live_list[i / block] * block + i % block : T;
   if (t < T) {
     const int4 v = tets[t];
     const uint c = HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
@@ -22,29 +36,35 @@ __kernel void classify(const uint T, __global const int4* tets, __global const f
   }
 }
 
-/* One work-item per block b of `block` tetrahedra: sums[b] = (triangles, active tetrahedra,
- * surface vertices) of the block. */
-__kernel void block_count(const uint T, const uint block, const uint nblocks,
-                          __global const uchar* cases, __global const uchar* owner_mask,
-                          __global uint4* sums) {
-  const uint b = get_global_id(0);
-  if (b < nblocks) sums[b] = hs_block_count(b * block, min(T, (b + 1) * block), cases, owner_mask);
+/* One work-item per live block i < nlive (block b = live_list[i]): sums[i] = (triangles,
+ * active tetrahedra, surface vertices) of the block. */
+__kernel void block_count(const uint T, const uint block, const uint nlive,
+                          __global const uint* live_list, __global const uchar* cases,
+                          __global const uchar* owner_mask, __global uint4* sums) {
+  const uint i = get_global_id(0);
+  if (i < nlive) {
+    const uint b = live_list[i];
+    sums[i] = hs_block_count(b * block, min(T, (b + 1) * block), cases, owner_mask);
+  }
 }
 
-/* One work-item: exclusive scan of sums[0..nblocks), totals in sums[nblocks]. */
+/* One work-item: exclusive scan of sums[0..nblocks) (here: the live blocks), totals in
+ * sums[nblocks]. */
 __kernel void block_scan(const uint nblocks, __global uint4* sums) {
   if (get_global_id(0) == 0) hs_scan_blocks(nblocks, sums);
 }
 
-/* One work-item per block: slots of its active tetrahedra (active_tets, slot_of, bases). */
-__kernel void compact(const uint T, const uint block, const uint nblocks,
+/* One work-item per live block: slots of its active tetrahedra (active_tets, slot_of, bases). */
+__kernel void compact(const uint T, const uint block, const uint nlive, __global const uint* live_list,
                       __global const uchar* cases, __global const uchar* owner_mask,
                       __global const uint4* sums, __global int* active_tets,
                       __global int* slot_of, __global uint* bases) {
-  const uint b = get_global_id(0);
-  if (b < nblocks)
-    hs_compact_block(b * block, min(T, (b + 1) * block), sums[b], cases, owner_mask, active_tets,
+  const uint i = get_global_id(0);
+  if (i < nlive) {
+    const uint b = live_list[i];
+    hs_compact_block(b * block, min(T, (b + 1) * block), sums[i], cases, owner_mask, active_tets,
                      slot_of, bases);
+  }
 }
 
 /* One work-item per active slot i < A: polygon normal and 4-normal of active_tets[i]. */

@@ -113,7 +113,13 @@ void run_slice(const SliceArgs& a) {
           .field("ms_min", ms.front()).field("repeat", a.repeat);
       if (a.stages) {
         j.key("stages_ms").begin();
-        for (const auto& st : engine->last_stages()) j.field(st.name, st.ms);
+        std::vector<StageTime> merged;  // readbacks are several events: one figure
+        for (const auto& st : engine->last_stages()) {
+          auto it = std::find_if(merged.begin(), merged.end(), [&](const StageTime& m) { return m.name == st.name; });
+          if (it == merged.end()) merged.push_back(st);
+          else it->ms += st.ms;
+        }
+        for (const auto& st : merged) j.field(st.name, st.ms);
         j.end();
       }
       j.end();

@@ -26,7 +26,7 @@ cl_float4 f4(const glm::vec4& v) { return cl_float4{{v.x, v.y, v.z, v.w}}; }
 class OpenClEngine final : public Engine {
  public:
   OpenClEngine(const TetComplex& c, const EngineOptions& o) : rt_(o.device, o.profile), hue_(o.hue), profile_(o.profile) {
-    const ResidentComplex r = make_resident(c);
+    const ResidentComplex r = make_resident(c, kScanBlock);
     V_ = r.num_vertices();
     T_ = r.num_tets();
     nblocks_ = scan_blocks(T_);
@@ -36,6 +36,9 @@ class OpenClEngine final : public Engine {
     tets_.upload(ctx, r.tets.data(), r.tets.size());
     glue_.upload(ctx, r.glue.data(), r.glue.size());
     owner_.upload(ctx, r.owner_mask.data(), r.owner_mask.size());
+    box_.upload(ctx, r.block_box.data(), r.block_box.size());
+    live_.reserve(ctx, nblocks_);
+    live_list_.reserve(ctx, nblocks_ + 1);
     s_.reserve(ctx, V_);
     cases_.reserve(ctx, T_);
     slot_of_.reserve(ctx, T_);
@@ -43,6 +46,8 @@ class OpenClEngine final : public Engine {
     reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
     program_ = rt_.build(hs_kernel_source_slice, "kernels/slice.cl", "-cl-std=CL1.2");
     vertex_side_ = cl::Kernel(program_, "vertex_side");
+    cull_ = cl::Kernel(program_, "cull_blocks");
+    list_live_ = cl::Kernel(program_, "list_live");
     classify_ = cl::Kernel(program_, "classify");
     block_count_ = cl::Kernel(program_, "block_count");
     block_scan_ = cl::Kernel(program_, "block_scan");
@@ -57,33 +62,44 @@ class OpenClEngine final : public Engine {
     const cl_float4 n = f4(h.normal), e1 = f4(h.e1), e2 = f4(h.e2), e3 = f4(h.e3);
     const cl_float d = h.offset;
     const cl_uint flip = to_plane(h).flip;
-    const VpSet vertices{V_}, tets{T_}, blocks{nblocks_, 64}, one{1, 1};
+    const VpSet vertices{V_}, blocks{nblocks_, 64}, one{1, 1};
     stages_.clear();
     events_.clear();
 
     vertex_side_.setArg(0, V_), vertex_side_.setArg(1, pos_.buffer()), vertex_side_.setArg(2, n);
     vertex_side_.setArg(3, d), vertex_side_.setArg(4, s_.buffer());
     run(vertex_side_, vertices, "vertex_side");
-    classify_.setArg(0, T_), classify_.setArg(1, tets_.buffer()), classify_.setArg(2, s_.buffer());
-    classify_.setArg(3, cases_.buffer());
-    run(classify_, tets, "classify");
-    // Enumerate: count per block, scan, then read the totals (16 bytes) to size the outputs.
-    block_count_.setArg(0, T_), block_count_.setArg(1, kScanBlock), block_count_.setArg(2, nblocks_);
-    block_count_.setArg(3, cases_.buffer()), block_count_.setArg(4, owner_.buffer()), block_count_.setArg(5, sums_.buffer());
-    run(block_count_, blocks, "block_count");
-    block_scan_.setArg(0, nblocks_), block_scan_.setArg(1, sums_.buffer());
+    cull_.setArg(0, nblocks_), cull_.setArg(1, box_.buffer()), cull_.setArg(2, n), cull_.setArg(3, d);
+    cull_.setArg(4, live_.buffer());
+    run(cull_, blocks, "cull_blocks");
+    list_live_.setArg(0, nblocks_), list_live_.setArg(1, live_.buffer()), list_live_.setArg(2, live_list_.buffer());
+    run(list_live_, one, "list_live");
+    cl_uint L = 0;
+    q.enqueueReadBuffer(live_list_.buffer(), CL_TRUE, sizeof(cl_uint) * nblocks_, sizeof(cl_uint), &L);
+    const VpSet live_tets{static_cast<std::size_t>(L) * kScanBlock, kScanBlock}, live_blocks{L, 64};
+    classify_.setArg(0, T_), classify_.setArg(1, kScanBlock), classify_.setArg(2, L);
+    classify_.setArg(3, live_list_.buffer()), classify_.setArg(4, tets_.buffer());
+    classify_.setArg(5, s_.buffer()), classify_.setArg(6, cases_.buffer());
+    run(classify_, live_tets, "classify");
+    // Enumerate: count per live block, scan, then read the totals (16 bytes) to size the outputs.
+    block_count_.setArg(0, T_), block_count_.setArg(1, kScanBlock), block_count_.setArg(2, L);
+    block_count_.setArg(3, live_list_.buffer()), block_count_.setArg(4, cases_.buffer());
+    block_count_.setArg(5, owner_.buffer()), block_count_.setArg(6, sums_.buffer());
+    run(block_count_, live_blocks, "block_count");
+    block_scan_.setArg(0, L), block_scan_.setArg(1, sums_.buffer());
     run(block_scan_, one, "block_scan");
     hs_uint4 total;
-    q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * nblocks_, sizeof(hs_uint4), &total);
+    q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * L, sizeof(hs_uint4), &total);
     const hs_uint A = total.y, tris = total.x, verts = total.z;
     reserve_active(A, verts);
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
     out_tri_tet_.reserve(rt_.context(), tris);
 
-    compact_.setArg(0, T_), compact_.setArg(1, kScanBlock), compact_.setArg(2, nblocks_);
-    compact_.setArg(3, cases_.buffer()), compact_.setArg(4, owner_.buffer()), compact_.setArg(5, sums_.buffer());
-    compact_.setArg(6, active_.buffer()), compact_.setArg(7, slot_of_.buffer()), compact_.setArg(8, bases_.buffer());
-    run(compact_, blocks, "compact");
+    compact_.setArg(0, T_), compact_.setArg(1, kScanBlock), compact_.setArg(2, L);
+    compact_.setArg(3, live_list_.buffer()), compact_.setArg(4, cases_.buffer()), compact_.setArg(5, owner_.buffer());
+    compact_.setArg(6, sums_.buffer()), compact_.setArg(7, active_.buffer()), compact_.setArg(8, slot_of_.buffer());
+    compact_.setArg(9, bases_.buffer());
+    run(compact_, live_blocks, "compact");
     const VpSet active{A};
     if (A > 0) {
       int k = 0;
@@ -170,18 +186,19 @@ class OpenClEngine final : public Engine {
   std::vector<std::pair<std::string, cl::Event>> events_;
   hs_uint V_ = 0, T_ = 0, nblocks_ = 0;
   cl::Program program_;
-  cl::Kernel vertex_side_, classify_, block_count_, block_scan_, compact_, polygons_, route_, triangles_;
+  cl::Kernel vertex_side_, cull_, list_live_, classify_, block_count_, block_scan_, compact_, polygons_, route_, triangles_;
   // The resident complex.
   Pvar<hs_float4> pos_, vn4_;
   Pvar<hs_int4> tets_;
   Pvar<hs_uint> glue_;
   Pvar<hs_uchar> owner_;
+  Pvar<hs_float4> box_;
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
   Pvar<float> s_;
-  Pvar<hs_uchar> cases_;
+  Pvar<hs_uchar> cases_, live_;
   Pvar<hs_int> slot_of_, active_, edge_vertex_;
   Pvar<hs_uint4> sums_;
-  Pvar<hs_uint> bases_;
+  Pvar<hs_uint> bases_, live_list_;
   Pvar<hs_float4> poly_normal_, tet_normal_;
   // The surface.
   Pvar<hs_float4> out_pos_, out_normal_;

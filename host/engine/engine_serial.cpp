@@ -15,11 +15,13 @@ namespace {
 
 class SerialEngine final : public Engine {
  public:
-  SerialEngine(const TetComplex& c, const EngineOptions& o) : r_(make_resident(c)), hue_(o.hue), profile_(o.profile) {
+  SerialEngine(const TetComplex& c, const EngineOptions& o) : r_(make_resident(c, kScanBlock)), hue_(o.hue), profile_(o.profile) {
     s_.resize(r_.num_vertices());
     cases_.resize(r_.num_tets());
     slot_of_.resize(r_.num_tets());
     sums_.resize(scan_blocks(r_.num_tets()) + 1);
+    live_.resize(scan_blocks(r_.num_tets()));
+    live_list_.resize(scan_blocks(r_.num_tets()) + 1);
   }
 
   void slice(const Hyperplane& h, Surface& out) override {
@@ -30,17 +32,26 @@ class SerialEngine final : public Engine {
     mark_ = std::chrono::steady_clock::now();
     for (hs_uint v = 0; v < V; ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
     stage("vertex_side");
-    for (hs_uint t = 0; t < T; ++t) {
+    for (hs_uint b = 0; b < nblocks; ++b)
+      live_[b] = static_cast<hs_uchar>(hs_block_straddles(r_.block_box[2 * b], r_.block_box[2 * b + 1], H.n, H.d));
+    hs_list_live(nblocks, live_.data(), live_list_.data());
+    const hs_uint L = live_list_[nblocks];
+    stage("cull_blocks");
+    for (hs_uint i = 0; i < L * B; ++i) {
+      const hs_uint t = live_list_[i / B] * B + i % B;
+      if (t >= T) continue;
       const hs_int4 v = r_.tets[t];
       cases_[t] = static_cast<hs_uchar>(HS_CASE_INDEX(s_.data(), v.x, v.y, v.z, v.w));
     }
     stage("classify");
-    for (hs_uint b = 0; b < nblocks; ++b)
-      sums_[b] = hs_block_count(b * B, std::min(T, (b + 1) * B), cases_.data(), r_.owner_mask.data());
+    for (hs_uint i = 0; i < L; ++i) {
+      const hs_uint b = live_list_[i];
+      sums_[i] = hs_block_count(b * B, std::min(T, (b + 1) * B), cases_.data(), r_.owner_mask.data());
+    }
     stage("block_count");
-    hs_scan_blocks(nblocks, sums_.data());
+    hs_scan_blocks(L, sums_.data());
     stage("block_scan");
-    const hs_uint4 total = sums_[nblocks];
+    const hs_uint4 total = sums_[L];
     const hs_uint A = total.y;
     out.active_tets.resize(A);
     bases_.resize(2 * static_cast<std::size_t>(A));
@@ -52,9 +63,11 @@ class SerialEngine final : public Engine {
     out.rgba.resize(total.z);
     out.triangles.resize(3 * static_cast<std::size_t>(total.x));
     out.triangle_tet.resize(total.x);
-    for (hs_uint b = 0; b < nblocks; ++b)
-      hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[b], cases_.data(), r_.owner_mask.data(),
+    for (hs_uint i = 0; i < L; ++i) {
+      const hs_uint b = live_list_[i];
+      hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[i], cases_.data(), r_.owner_mask.data(),
                        out.active_tets.data(), slot_of_.data(), bases_.data());
+    }
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
       const hs_int t = out.active_tets[i];
@@ -89,10 +102,10 @@ class SerialEngine final : public Engine {
     mark_ = now;
   }
   std::vector<float> s_;
-  std::vector<hs_uchar> cases_;
+  std::vector<hs_uchar> cases_, live_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
-  std::vector<hs_uint> bases_;
+  std::vector<hs_uint> bases_, live_list_;
   std::vector<hs_float4> poly_normal_, tet_normal_;
 };
 

@@ -1,12 +1,16 @@
 #include "resident.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include <glm/common.hpp>
 
 #include "common/slice.h"
 
 namespace hs {
 
-ResidentComplex make_resident(const TetComplex& c) {
+ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
   if (c.normal4.size() != c.position.size())
     throw std::invalid_argument("the complex has no vertex 4-normals");
   ResidentComplex r;
@@ -30,6 +34,18 @@ ResidentComplex make_resident(const TetComplex& c) {
         if (a.tet == t && a.perm == HS_EDGE_TUPLE[e]) break;
       }
     }
+  const std::int64_t nblocks = (T + block - 1) / block;
+  r.block_box.resize(2 * nblocks);
+  for (std::int64_t b = 0; b < nblocks; ++b) {
+    glm::vec4 lo(INFINITY), hi(-INFINITY);
+    for (std::int64_t t = b * block; t < std::min<std::int64_t>(T, (b + 1) * block); ++t)
+      for (int i = 0; i < 4; ++i) {
+        lo = glm::min(lo, c.position[c.vertex(t, i)]);
+        hi = glm::max(hi, c.position[c.vertex(t, i)]);
+      }
+    r.block_box[2 * b] = lo;
+    r.block_box[2 * b + 1] = hi;
+  }
   return r;
 }
 

@@ -16,6 +16,7 @@ struct ResidentComplex {
   std::vector<hs_int4> tets;              // vertex ids, per tetrahedron
   std::vector<hs_uint> glue;              // packed gluing words, four per tetrahedron
   std::vector<hs_uchar> owner_mask;       // bit e: this tetrahedron owns its local edge e
+  std::vector<hs_float4> block_box;       // lo, hi of each scan block's vertices (culling)
 
   std::uint32_t num_vertices() const { return static_cast<std::uint32_t>(position.size()); }
   std::uint32_t num_tets() const { return static_cast<std::uint32_t>(tets.size()); }
@@ -25,6 +26,7 @@ struct ResidentComplex {
 // tnext once: the owner is the ring's first (tetrahedron, local edge) in tetrahedron order.
 // Throws std::invalid_argument for a complex without vertex 4-normals or beyond 2^27
 // tetrahedra.
-ResidentComplex make_resident(const TetComplex& c);
+// Blocks are `block` consecutive tetrahedra.
+ResidentComplex make_resident(const TetComplex& c, hs_uint block);
 
 }  // namespace hs

@@ -26,6 +26,7 @@ typedef uint4 hs_uint4;
 #define HS_FLOOR(x) floor(x)
 #define HS_FMIN(a, b) fmin((a), (b))
 #define HS_FMAX(a, b) fmax((a), (b))
+#define HS_FABS(x) fabs(x)
 #define HS_AS_UINT(x) as_uint(x)
 #else
 #include <cmath>
@@ -47,6 +48,7 @@ typedef glm::uvec4 hs_uint4;
 #define HS_FLOOR(x) std::floor(x)
 #define HS_FMIN(a, b) std::fmin((a), (b))
 #define HS_FMAX(a, b) std::fmax((a), (b))
+#define HS_FABS(x) std::fabs(x)
 #include <cstring>
 inline std::uint32_t hs_as_uint(float x) {
   std::uint32_t u;

@@ -67,9 +67,10 @@ HS_INLINE hs_float4 hs_cross3(hs_float4 a, hs_float4 b) {
   return HS_F4(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x, 0.0f);
 }
 
-HS_INLINE hs_uint hs_popcount6(hs_uint m) {
-  return (m & 1u) + ((m >> 1) & 1u) + ((m >> 2) & 1u) + ((m >> 3) & 1u) + ((m >> 4) & 1u) + ((m >> 5) & 1u);
-}
+HS_CONSTANT hs_uchar HS_POPCOUNT6[64] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 1, 2, 2, 3, 2, 3,
+                                         3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4,
+                                         3, 4, 4, 5, 2, 3, 3, 4, 3, 4, 4, 5, 3, 4, 4, 5, 4, 5, 5, 6};
+HS_INLINE hs_uint hs_popcount6(hs_uint m) { return HS_POPCOUNT6[m & 63u]; }
 
 /* The 4-normal of a tetrahedron: generalized cross product of its edge vectors, with
  * det(e1, e2, e3, N) > 0 (mesh/complex.h, tet_normal4). */
@@ -120,6 +121,26 @@ HS_INLINE hs_uint hs_state(HS_GLOBAL const float* s, hs_int v) {
  * four gathers runs 4x slower than the same gathers written in the kernel. ---- */
 #define HS_CASE_INDEX(s, a, b, c, d) \
   (hs_state((s), (a)) | (hs_state((s), (b)) << 1) | (hs_state((s), (c)) << 2) | (hs_state((s), (d)) << 3))
+
+/* ---- Culling, one per block of tetrahedra: a block whose vertices' bounding box lies
+ * wholly on one side of H (with a margin far above float rounding of s) holds no active
+ * tetrahedron, so classify, count and compact skip it. Blocks are consecutive tetrahedra of
+ * a spatially ordered mesh, so most of them are skipped. ---- */
+HS_INLINE hs_uint hs_block_straddles(hs_float4 lo, hs_float4 hi, hs_float4 n, float d) {
+  const hs_float4 c = (lo + hi) * 0.5f, e = (hi - lo) * 0.5f;
+  const float r = HS_FABS(n.x) * e.x + HS_FABS(n.y) * e.y + HS_FABS(n.z) * e.z + HS_FABS(n.w) * e.w;
+  const float m = hs_dot4(n, c) - d;
+  const float margin = 1e-5f * (HS_FABS(m) + HS_FABS(d) + r) + 1e-30f;
+  return (m - r > margin || m + r < -margin) ? 0u : 1u;
+}
+
+/* The live blocks in order: list[0..count) and list[nblocks] = count. One processor. */
+HS_INLINE void hs_list_live(hs_uint nblocks, HS_GLOBAL const hs_uchar* live, HS_GLOBAL hs_uint* list) {
+  hs_uint n = 0u;
+  for (hs_uint b = 0u; b < nblocks; ++b)
+    if (live[b]) list[n++] = b;
+  list[nblocks] = n;
+}
 
 /* ---- Step 3, enumeration by scan, one per block of tetrahedra [first, end). ---- */
 /* Counts of the block: x triangles, y active tetrahedra, z surface vertices (owned crossed
