@@ -67,21 +67,20 @@ __kernel void compact(const uint T, const uint block, const uint nlive, __global
   }
 }
 
-/* One work-item per active slot i < A: polygon normal and 4-normal of active_tets[i]. */
+/* One work-item per active slot i < A: polygon normal and 4-normal of active_tets[i] into
+ * normals[2i], normals[2i + 1]. */
 __kernel void polygons(const uint A, __global const int* active_tets, __global const int4* tets,
                        __global const float4* pos, __global const float* s,
                        __global const uchar* cases, const float4 n, const float4 e1,
                        const float4 e2, const float4 e3, const float d, const uint flip,
-                       __global float4* poly_normal, __global float4* tet_normal) {
+                       __global float4* normals) {
   const uint i = get_global_id(0);
-  if (i >= A) return;
-  hs_plane H;
-  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = flip;
-  const int t = active_tets[i];
-  float4 pn, tn;
-  hs_polygon(t, tets, pos, s, cases[t], H, &pn, &tn);
-  poly_normal[i] = pn;
-  tet_normal[i] = tn;
+  if (i < A) {
+    hs_plane H;
+    H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = flip;
+    const int t = active_tets[i];
+    hs_polygon(i, t, tets, pos, s, cases[t], H, normals);
+  }
 }
 
 /* One work-item per active slot i < A: the router (hs_route) for the crossed edges it owns. */
@@ -91,16 +90,17 @@ __kernel void route(const uint A, __global const int* active_tets, __global cons
                     __global const float4* pos, __global const float* s,
                     __global const float4* vertex_normal4, const float4 n, const float4 e1,
                     const float4 e2, const float4 e3, const float d, const uint hue_mode,
-                    __global const uint* bases, __global const float4* poly_normal,
-                    __global const float4* tet_normal, __global int* edge_vertex,
+                    __global const uint* bases, __global const float4* normals,
+                    __global int* edge_vertex,
                     __global float4* out_pos, __global float4* out_normal,
                     __global uint* out_rgba) {
   const uint i = get_global_id(0);
-  if (i >= A) return;
-  hs_plane H;
-  H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = 0u;
-  hs_route(i, active_tets, slot_of, tets, glue, owner_mask, cases, pos, s, vertex_normal4, H,
-           hue_mode, bases, poly_normal, tet_normal, edge_vertex, out_pos, out_normal, out_rgba);
+  if (i < A) {
+    hs_plane H;
+    H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = 0u;
+    hs_route(i, active_tets, slot_of, tets, glue, owner_mask, cases, pos, s, vertex_normal4, H,
+             hue_mode, bases, normals, edge_vertex, out_pos, out_normal, out_rgba);
+  }
 }
 
 /* One work-item per active slot i < A: its triangles' surface vertex ids. */

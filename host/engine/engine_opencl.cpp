@@ -107,7 +107,7 @@ class OpenClEngine final : public Engine {
         polygons_.setArg(1 + k++, *b);
       polygons_.setArg(0, A), polygons_.setArg(6, n), polygons_.setArg(7, e1), polygons_.setArg(8, e2);
       polygons_.setArg(9, e3), polygons_.setArg(10, d), polygons_.setArg(11, flip);
-      polygons_.setArg(12, poly_normal_.buffer()), polygons_.setArg(13, tet_normal_.buffer());
+      polygons_.setArg(12, normals_.buffer());
       run(polygons_, active, "polygons");
       k = 0;
       route_.setArg(k++, A);
@@ -116,7 +116,7 @@ class OpenClEngine final : public Engine {
         route_.setArg(k++, *b);
       route_.setArg(k++, n), route_.setArg(k++, e1), route_.setArg(k++, e2), route_.setArg(k++, e3), route_.setArg(k++, d);
       route_.setArg(k++, static_cast<cl_uint>(hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED));
-      for (const cl::Buffer* b : {&bases_.buffer(), &poly_normal_.buffer(), &tet_normal_.buffer(), &edge_vertex_.buffer(),
+      for (const cl::Buffer* b : {&bases_.buffer(), &normals_.buffer(), &edge_vertex_.buffer(),
                                   &out_pos_.buffer(), &out_normal_.buffer(), &out_rgba_.buffer()})
         route_.setArg(k++, *b);
       run(route_, active, "route");
@@ -172,8 +172,7 @@ class OpenClEngine final : public Engine {
     const cl::Context& ctx = rt_.context();
     active_.reserve(ctx, active);
     bases_.reserve(ctx, 2 * active);
-    poly_normal_.reserve(ctx, active);
-    tet_normal_.reserve(ctx, active);
+    normals_.reserve(ctx, 2 * active);
     edge_vertex_.reserve(ctx, 6 * active);
     out_pos_.reserve(ctx, verts);
     out_normal_.reserve(ctx, verts);
@@ -199,7 +198,7 @@ class OpenClEngine final : public Engine {
   Pvar<hs_int> slot_of_, active_, edge_vertex_;
   Pvar<hs_uint4> sums_;
   Pvar<hs_uint> bases_, live_list_;
-  Pvar<hs_float4> poly_normal_, tet_normal_;
+  Pvar<hs_float4> normals_;
   // The surface.
   Pvar<hs_float4> out_pos_, out_normal_;
   Pvar<hs_uint> out_rgba_, out_tri_;

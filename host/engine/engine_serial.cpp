@@ -55,8 +55,7 @@ class SerialEngine final : public Engine {
     const hs_uint A = total.y;
     out.active_tets.resize(A);
     bases_.resize(2 * static_cast<std::size_t>(A));
-    poly_normal_.resize(A);
-    tet_normal_.resize(A);
+    normals_.resize(2 * static_cast<std::size_t>(A));
     edge_vertex_.resize(6 * static_cast<std::size_t>(A));
     out.position.resize(total.z);
     out.normal.resize(total.z);
@@ -71,14 +70,14 @@ class SerialEngine final : public Engine {
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
       const hs_int t = out.active_tets[i];
-      hs_polygon(t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, &poly_normal_[i], &tet_normal_[i]);
+      hs_polygon(i, t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, normals_.data());
     }
     stage("polygons");
     const hs_uint mode = hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED;
     for (hs_uint i = 0; i < A; ++i)
       hs_route(i, out.active_tets.data(), slot_of_.data(), r_.tets.data(), r_.glue.data(), r_.owner_mask.data(),
                cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, bases_.data(),
-               poly_normal_.data(), tet_normal_.data(), edge_vertex_.data(), out.position.data(),
+               normals_.data(), edge_vertex_.data(), out.position.data(),
                out.normal.data(), out.rgba.data());
     stage("route");
     for (hs_uint i = 0; i < A; ++i)
@@ -106,7 +105,7 @@ class SerialEngine final : public Engine {
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
   std::vector<hs_uint> bases_, live_list_;
-  std::vector<hs_float4> poly_normal_, tet_normal_;
+  std::vector<hs_float4> normals_;
 };
 
 }  // namespace

@@ -207,20 +207,24 @@ HS_INLINE hs_float4 hs_in_plane(hs_float4 p, hs_plane H) {
 }
 
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
- * coordinates) and the tetrahedron's 4-normal. ---- */
-HS_INLINE void hs_polygon(hs_int t, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
-                          HS_GLOBAL const float* s, hs_uint c, hs_plane H, hs_float4* poly_normal,
-                          hs_float4* tet_normal) {
+ * coordinates) and the tetrahedron's 4-normal, side by side in normals[2 slot], [2 slot + 1]
+ * so that the router reads one cache line per step. ---- */
+HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
+                          HS_GLOBAL const float* s, hs_uint c, hs_plane H, HS_GLOBAL hs_float4* normals) {
   const hs_int4 v = tets[t];
+  hs_float4 q[6];
+  const hs_uint crossed = HS_CASE_CROSSED[c];
+  for (hs_uint e = 0u; e < 6u; ++e)
+    q[e] = ((crossed >> e) & 1u) ? hs_in_plane(hs_edge_point(v, e, pos, s), H) : HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
   hs_float4 sum = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
   for (hs_uint k = 0u; k < HS_CASE_TRIANGLES[c]; ++k) {
-    const hs_float4 q0 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k], pos, s), H);
-    const hs_float4 q1 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k + 1u + H.flip], pos, s), H);
-    const hs_float4 q2 = hs_in_plane(hs_edge_point(v, HS_CASE_EDGES[c][3u * k + 2u - H.flip], pos, s), H);
+    const hs_float4 q0 = q[HS_CASE_EDGES[c][3u * k]];
+    const hs_float4 q1 = q[HS_CASE_EDGES[c][3u * k + 1u + H.flip]];
+    const hs_float4 q2 = q[HS_CASE_EDGES[c][3u * k + 2u - H.flip]];
     sum = sum + hs_cross3(q1 - q0, q2 - q0);
   }
-  *poly_normal = sum;
-  *tet_normal = hs_tet_normal4(pos[v.x], pos[v.y], pos[v.z], pos[v.w]);
+  normals[2u * slot] = sum;
+  normals[2u * slot + 1u] = hs_tet_normal4(pos[v.x], pos[v.y], pos[v.z], pos[v.w]);
 }
 
 /* ---- Step 5, one per active tetrahedron: the router. For each crossed edge it owns, the
@@ -233,8 +237,8 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
                         HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL const hs_uchar* cases,
                         HS_GLOBAL const hs_float4* pos, HS_GLOBAL const float* s,
                         HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode,
-                        HS_GLOBAL const hs_uint* bases, HS_GLOBAL const hs_float4* poly_normal,
-                        HS_GLOBAL const hs_float4* tet_normal, HS_GLOBAL hs_int* edge_vertex,
+                        HS_GLOBAL const hs_uint* bases, HS_GLOBAL const hs_float4* normals,
+                        HS_GLOBAL hs_int* edge_vertex,
                         HS_GLOBAL hs_float4* out_pos, HS_GLOBAL hs_float4* out_normal,
                         HS_GLOBAL hs_uint* out_rgba) {
   const hs_int t = active_tets[slot];
@@ -249,8 +253,8 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
     a.perm = HS_EDGE_TUPLE[e];
     for (int step = 0; step < HS_MAX_RING; ++step) {
       const hs_int u = slot_of[a.tet];
-      sum_n = sum_n + poly_normal[u];
-      sum_n4 = sum_n4 + tet_normal[u];
+      sum_n = sum_n + normals[2 * u];
+      sum_n4 = sum_n4 + normals[2 * u + 1];
       edge_vertex[6 * u + HS_EDGE_OF[hs_perm_image(a.perm, 0u)][hs_perm_image(a.perm, 1u)]] = (hs_int)vid;
       a = hs_tnext_glued(a, glue);
       if (a.tet < 0 || (a.tet == t && a.perm == HS_EDGE_TUPLE[e])) break;
