@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   hs::cli::add_info_command(app);
   hs::cli::add_validate_command(app);
   hs::cli::add_slice_command(app);
+  hs::cli::add_render_command(app);
+  hs::cli::add_demo_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

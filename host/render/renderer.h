@@ -1,0 +1,46 @@
+// Pictures of cross-sections: OpenGL 3.3 core, offscreen and multisampled, read back to an
+// Image. Shading as the paper's Section 5.2: Lambert's cosine law on the averaged vertex
+// normals for brightness, the orientation angle's colour for hue, both Gouraud-interpolated;
+// two-sided, so inner faces are lit too.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "egl_context.h"
+#include "engine/surface.h"
+#include "image.h"
+
+namespace hs {
+
+// Orbit camera around a target: azimuth and elevation in degrees, distance in scene units.
+struct Camera {
+  glm::vec3 target{0.0f};
+  float azimuth = -35.0f, elevation = 30.0f, distance = 10.0f, fov_degrees = 30.0f;
+  // Frames a bounding box (the section's coordinates can only lie in it), keeping the angles.
+  void frame(const glm::vec3& lo, const glm::vec3& hi);
+  // Parses "AZ,EL[,DIST]"; throws std::invalid_argument naming the problem.
+  void parse(const std::string& text);
+};
+
+class Renderer {
+ public:
+  // Throws std::runtime_error for a size outside 1..8192 or when no headless GL is available.
+  Renderer(int width, int height, int samples = 4);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  Image render(const Surface& s, const Camera& camera, bool wireframe = false);
+  const std::string& gl_renderer() const { return gl_.renderer(); }
+
+ private:
+  struct Gl;
+  HeadlessGl gl_;
+  std::unique_ptr<Gl> g_;
+  int width_, height_;
+};
+
+}  // namespace hs
