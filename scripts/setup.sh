@@ -11,6 +11,9 @@ packages=(
   opencl-headers opencl-clhpp-headers # CL/cl.h and CL/opencl.hpp
   libglm-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  libegl-dev libgl-dev libopengl-dev  # headless OpenGL through EGL (glvnd)
+  libegl-mesa0 libgl1-mesa-dri        # Mesa's EGL and llvmpipe
+  libpng-dev
 )
 
 missing=()

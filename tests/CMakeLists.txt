@@ -19,4 +19,4 @@ target_compile_definitions(hs_tests PRIVATE
   HS_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(hs_tests hyperslice)
 gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;HOME=${CMAKE_BINARY_DIR}")
+  PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")

@@ -64,14 +64,25 @@ std::vector<double> sweep_offsets(const std::string& spec) {
   return out;
 }
 
-// The section's coordinates lie in the complex's projection onto H's basis: frame that box,
-// so every frame of a sweep shares one camera.
-Camera framed_camera(const TetComplex& c, const Hyperplane& h) {
+// One camera for a whole sweep: it frames the union of the sections' bounding boxes (a first
+// pass of slices), or the complex's projection onto H's basis when every section is empty.
+Camera framed_camera(const TetComplex& c, Engine& engine, const glm::dvec4& n, const std::vector<double>& offsets) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& x : c.position) {
-    const glm::vec3 p(glm::dot(x, h.e1), glm::dot(x, h.e2), glm::dot(x, h.e3));
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
+  Surface s;
+  for (double d : offsets) {
+    engine.slice(Hyperplane::make(n, d), s);
+    for (const auto& p : s.position) {
+      lo = glm::min(lo, glm::vec3(p));
+      hi = glm::max(hi, glm::vec3(p));
+    }
+  }
+  if (!(lo.x <= hi.x)) {
+    const Hyperplane h = Hyperplane::make(n, offsets[0]);
+    for (const auto& x : c.position) {
+      const glm::vec3 p(glm::dot(x, h.e1), glm::dot(x, h.e2), glm::dot(x, h.e3));
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
   }
   Camera cam;
   cam.frame(lo, hi);
@@ -84,24 +95,29 @@ std::string fmt(double x, int digits = 2) {
   return s.str();
 }
 
-std::string caption(const glm::dvec4& n, double offset, const Surface& s, const SurfaceTopology& top, std::int64_t tets) {
-  std::ostringstream o;
+// Two lines: the hyperplane, then what the section holds.
+std::vector<std::string> caption(const glm::dvec4& n, double offset, const Surface& s, const SurfaceTopology& top,
+                                 std::int64_t tets, const std::string& title = "") {
+  std::ostringstream l1, o;
   const bool w_axis = n.x == 0 && n.y == 0 && n.z == 0;
-  if (w_axis) o << "W0 = " << fmt(offset);
-  else o << "N = (" << fmt(n.x) << "," << fmt(n.y) << "," << fmt(n.z) << "," << fmt(n.w) << ")  D = " << fmt(offset);
-  o << "   " << s.active_tets.size() << " OF " << tets << " TETS CUT   " << s.num_triangles() << " TRIANGLES";
+  l1 << title << (title.empty() ? "" : "   ");
+  if (w_axis) l1 << "W0 = " << fmt(offset);
+  else l1 << "N = (" << fmt(n.x) << "," << fmt(n.y) << "," << fmt(n.z) << "," << fmt(n.w) << ")   D = " << fmt(offset);
+  o << s.active_tets.size() << " OF " << tets << " TETS CUT   " << s.num_triangles() << " TRIANGLES";
   if (s.num_triangles() > 0)
     o << "   EULER " << top.euler << "   " << top.components << (top.components == 1 ? " COMPONENT" : " COMPONENTS");
   else
     o << "   EMPTY: THE HYPERPLANE MISSES THE MANIFOLD";
-  return o.str();
+  return {l1.str(), o.str()};
 }
 
 // A picture of one section: the render, a caption along the bottom, the colour bar.
-Image picture(Renderer& r, const Surface& s, const Camera& cam, const std::string& text, bool bar, bool wire) {
+Image picture(Renderer& r, const Surface& s, const Camera& cam, const std::vector<std::string>& text, bool bar,
+              bool wire) {
   Image img = r.render(s, cam, wire);
   const int scale = std::max(1, img.height / 360);
-  draw_text(img, 10 * scale, img.height - 12 * scale, text, 0xFFE8E8E8u, scale);
+  for (std::size_t i = 0; i < text.size(); ++i)
+    draw_text(img, 10 * scale, img.height - int(text.size() - i) * 11 * scale - 2 * scale, text[i], 0xFFE8E8E8u, scale);
   if (bar) draw_colour_bar(img);
   return img;
 }
@@ -139,7 +155,7 @@ void run_render(const RenderArgs& a) {
   if (a.backend != "serial" && a.backend != "opencl") throw std::invalid_argument("--backend must be opencl or serial");
   auto engine = make_engine(c, o);
   Renderer renderer(w, h);
-  Camera cam = framed_camera(c, Hyperplane::make(n, offsets[0]));
+  Camera cam = framed_camera(c, *engine, n, offsets);
   if (!a.camera.empty()) cam.parse(a.camera);
   Surface s;
   std::vector<Image> frames;
@@ -200,7 +216,9 @@ void run_demo(const DemoArgs& a) {
   auto engine = make_engine(c, o);
   Renderer renderer(w, h);
   const glm::dvec4 n(0, 0, 0, 1);
-  Camera cam = framed_camera(c, Hyperplane::make(n, 0.0));
+  std::vector<double> w0s;
+  for (int k = 0; k < 8; ++k) w0s.push_back(0.1 + 6.5 * k / 7.0);
+  Camera cam = framed_camera(c, *engine, n, w0s);  // also warms up the kernels
   if (!a.camera.empty()) cam.parse(a.camera);
   struct Row {
     double w0, ms;
@@ -210,9 +228,8 @@ void run_demo(const DemoArgs& a) {
   std::vector<Row> rows;
   std::vector<Image> frames;
   Surface s;
-  engine->slice(Hyperplane::make(n, 2.9), s);  // warm-up: PoCL compiles kernels on first use
   for (int k = 0; k < 8; ++k) {
-    const double w0 = 0.1 + 6.5 * k / 7.0;
+    const double w0 = w0s[k];
     const Hyperplane hp = Hyperplane::make(n, w0);
     std::vector<double> ms;
     for (int r = 0; r < 5; ++r) {
@@ -223,7 +240,7 @@ void run_demo(const DemoArgs& a) {
     std::sort(ms.begin(), ms.end());
     const SurfaceTopology top = analyze(s);
     rows.push_back({w0, ms[2], s.active_tets.size(), s.num_triangles(), top});
-    Image img = picture(renderer, s, cam, "PLATE " + std::to_string(k + 1) + "   " + caption(n, w0, s, top, c.num_tets()), true, false);
+    Image img = picture(renderer, s, cam, caption(n, w0, s, top, c.num_tets(), "PLATE " + std::to_string(k + 1)), true, false);
     write_png(img, dir + "plate_" + std::to_string(k + 1) + ".png");
     if (progress) progress("plate " + std::to_string(k + 1) + ": w0 = " + fmt(w0) + " -> " + dir + "plate_" + std::to_string(k + 1) + ".png");
     frames.push_back(std::move(img));
