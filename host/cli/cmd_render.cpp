@@ -275,7 +275,8 @@ void run_demo(const DemoArgs& a) {
         .field("components", rows[k].top.components).field("ms", rows[k].ms).end();
     plates += (k ? "," : "") + p.str();
   }
-  const std::string json = j.str().substr(0, j.str().size() - 1) + ",\"plates\":" + plates + "]}";
+  j.key("plates").raw_value(plates + "]").end();
+  const std::string json = j.str();
   write_file_atomically(dir + "plates.md", [&](std::ostream& f) { f << md.str(); });
   write_file_atomically(dir + "plates.json", [&](std::ostream& f) { f << json << "\n"; });
   std::cout << md.str() << "\nPictures: " << dir << "plate_1.png .. plate_8.png, contact sheet " << dir

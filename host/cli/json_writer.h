@@ -32,6 +32,8 @@ class JsonWriter {
   JsonWriter& field(const std::string& k, const T& v) { return key(k).value(v); }
   JsonWriter& begin() { comma(); out_ << '{'; fresh_ = true; return *this; }
   JsonWriter& end() { out_ << '}'; fresh_ = false; return *this; }
+  // An already serialized JSON value (an array of objects, say).
+  JsonWriter& raw_value(const std::string& json) { return raw(json); }
   std::string str() const { return out_.str(); }
 
  private:

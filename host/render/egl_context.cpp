@@ -57,6 +57,8 @@ HeadlessGl::HeadlessGl() {
   context_ = ctx;
   const GLubyte* r = glGetString(GL_RENDERER);
   renderer_ = r ? reinterpret_cast<const char*>(r) : "unknown";
+  const GLubyte* v = glGetString(GL_VERSION);
+  version_ = v ? reinterpret_cast<const char*>(v) : "unknown";
 }
 
 HeadlessGl::~HeadlessGl() {

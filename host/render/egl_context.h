@@ -14,11 +14,12 @@ class HeadlessGl {
   HeadlessGl(const HeadlessGl&) = delete;
   HeadlessGl& operator=(const HeadlessGl&) = delete;
   const std::string& renderer() const { return renderer_; }  // GL_RENDERER
+  const std::string& version() const { return version_; }    // GL_VERSION
 
  private:
   void* display_ = nullptr;
   void* context_ = nullptr;
-  std::string renderer_;
+  std::string renderer_, version_;
 };
 
 }  // namespace hs

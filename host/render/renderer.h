@@ -35,6 +35,7 @@ class Renderer {
 
   Image render(const Surface& s, const Camera& camera, bool wireframe = false);
   const std::string& gl_renderer() const { return gl_.renderer(); }
+  const std::string& gl_version() const { return gl_.version(); }
 
  private:
   struct Gl;
