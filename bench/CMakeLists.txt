@@ -1,3 +1,11 @@
-# Google Benchmark programs. Run: build/bench/hs_bench_mesh [--benchmark_filter=...]
+# Google Benchmark programs:
+#   build/bench/hs_bench_mesh   meshing stages (sites, TetGen, glue, validate, save)
+#   build/bench/hs_bench_slice  slicing, both paths, on bench/spec.h's meshes and hyperplanes
+# `hyperslice bench` is the one-command summary with the same spec.
 add_executable(hs_bench_mesh bench_mesh.cpp)
 target_link_libraries(hs_bench_mesh PRIVATE hyperslice_mesh benchmark::benchmark hs_warnings)
+
+add_executable(hs_bench_slice bench_slice.cpp)
+target_include_directories(hs_bench_slice PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hs_bench_slice PRIVATE hyperslice_engine benchmark::benchmark hs_warnings)
+target_compile_definitions(hs_bench_slice PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")

@@ -29,10 +29,11 @@ target_link_libraries(hyperslice_render PUBLIC hyperslice_engine OpenGL::OpenGL 
 
 add_executable(hyperslice
   cli/main.cpp
+  cli/cmd_bench.cpp
   cli/cmd_render.cpp
   cli/cmd_info.cpp
   cli/cmd_mesh.cpp
   cli/cmd_slice.cpp
 )
-target_include_directories(hyperslice PRIVATE cli)
+target_include_directories(hyperslice PRIVATE cli "${PROJECT_SOURCE_DIR}/bench")
 target_link_libraries(hyperslice PRIVATE hyperslice_render hs_cli11 hs_warnings)

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -283,6 +284,39 @@ TEST(Cli, DemoMakesThePlatesAndItsTableAgreesWithSlice) {
     EXPECT_EQ(j["triangles"], p["triangles"]);
     EXPECT_EQ(j["euler"], p["euler"]);
     EXPECT_EQ(j["components"], p["components"]);
+  }
+}
+
+// `bench --quick` runs, and its records are complete and consistent (no timing is checked).
+TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
+  const Result r = run("bench --quick --json --repeat 2 --cache " + dir() + "/cache");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::map<std::string, nlohmann::json> by_key;
+  int records = 0, scaling = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    for (const char* k : {"sites", "tets", "plane", "active_tets", "triangles", "backend", "device", "threads", "ms",
+                          "ms_min", "ms_max", "mtets_per_s", "triangles_per_s", "bytes_per_tet", "bandwidth_gb_s",
+                          "floor_ms", "ratio_to_floor", "peak_mib", "stages_ms"})
+      ASSERT_TRUE(j.contains(k)) << k << " in " << line;
+    EXPECT_LE(j["ms_min"].get<double>(), j["ms"].get<double>());
+    EXPECT_LE(j["ms"].get<double>(), j["ms_max"].get<double>());
+    EXPECT_GT(j["bandwidth_gb_s"].get<double>(), 0.0);
+    EXPECT_LE(j["bytes_per_tet"].get<double>(), 40.0);
+    ++records;
+    if (j["threads"].get<int>() != 2 || j["backend"] != "opencl" || !j.contains("speedup_vs_serial")) {
+      if (j["backend"] == "opencl") ++scaling;
+    }
+    by_key[j["plane"].get<std::string>() + "/" + j["backend"].get<std::string>()] = j;
+  }
+  EXPECT_GE(records, 6 + 6);  // 3 planes x 2 backends, then 3 planes x {1, 2} threads
+  EXPECT_GE(scaling, 3);
+  for (const char* plane : {"w=2.9", "w=6.6", "oblique"}) {
+    const auto& s = by_key.at(std::string(plane) + "/serial");
+    EXPECT_EQ(s["triangles"], by_key.at(std::string(plane) + "/opencl")["triangles"]);
+    EXPECT_TRUE(s["stages_ms"].contains("route"));
   }
 }
 
