@@ -9,3 +9,13 @@ add_executable(hs_bench_slice bench_slice.cpp)
 target_include_directories(hs_bench_slice PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hs_bench_slice PRIVATE hyperslice_engine benchmark::benchmark hs_warnings)
 target_compile_definitions(hs_bench_slice PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
+
+# The VTK peer: configure with -DHS_WITH_VTK=ON where VTK (libvtk9-dev) is installed.
+option(HS_WITH_VTK "Build build/bench/hs_bench_vtk, the VTK peer" OFF)
+if(HS_WITH_VTK)
+  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms FiltersCore)
+  add_executable(hs_bench_vtk bench_vtk.cpp)
+  target_include_directories(hs_bench_vtk PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hs_bench_vtk PRIVATE hyperslice_engine ${VTK_LIBRARIES})
+  target_compile_definitions(hs_bench_vtk PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
+endif()

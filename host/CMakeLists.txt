@@ -29,6 +29,7 @@ target_link_libraries(hyperslice_render PUBLIC hyperslice_engine OpenGL::OpenGL 
 
 add_executable(hyperslice
   cli/main.cpp
+  cli/arguments.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
   cli/cmd_info.cpp

@@ -1,5 +1,7 @@
 #include "validate.h"
 
+#include "common/slice.h"
+
 #include <algorithm>
 #include <numeric>
 #include <sstream>
@@ -7,16 +9,10 @@
 
 namespace hs {
 
-int local_edge_index(int a, int b) {
-  static const int index[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
-  return index[a][b];
-}
+// The tables the kernels use (kernels/common/slice.h), so host and device name edges alike.
+int local_edge_index(int a, int b) { return HS_EDGE_OF[a][b] == 255 ? -1 : HS_EDGE_OF[a][b]; }
 
-Perm edge_tuple_labels(int e) {
-  static const int labels[6][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2},
-                                   {1, 2, 0, 3}, {1, 3, 2, 0}, {2, 3, 0, 1}};
-  return Perm(labels[e][0], labels[e][1], labels[e][2], labels[e][3]);
-}
+Perm edge_tuple_labels(int e) { return Perm::from_code(HS_EDGE_TUPLE[e]); }
 
 namespace {
 

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "arguments.h"
 #include "commands.h"
 #include "complex_io.h"
 #include "engine/engine.h"
@@ -163,12 +164,7 @@ std::vector<StageTime> stages_of(const TetComplex& c, Backend b, const bench::Pl
   std::vector<StageTime> best;
   for (int r = 0; r < 5; ++r) {
     e->slice(h, s);
-    std::vector<StageTime> merged;
-    for (const auto& st : e->last_stages()) {
-      auto it = std::find_if(merged.begin(), merged.end(), [&](const StageTime& x) { return x.name == st.name; });
-      if (it == merged.end()) merged.push_back(st);
-      else it->ms += st.ms;
-    }
+    const std::vector<StageTime> merged = merge_stages(e->last_stages());
     if (best.empty()) best = merged;
     else
       for (std::size_t k = 0; k < best.size() && k < merged.size(); ++k) best[k].ms = std::min(best[k].ms, merged[k].ms);

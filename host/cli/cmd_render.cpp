@@ -17,6 +17,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "arguments.h"
 #include "commands.h"
 #include "complex_io.h"
 #include "engine/engine.h"
@@ -44,24 +45,6 @@ void parse_size(const std::string& text, int& w, int& h) {
     throw std::invalid_argument("--size '" + text + "': expected WIDTHxHEIGHT");
   if (w < 16 || h < 16 || w > 8192 || h > 8192)
     throw std::invalid_argument("--size '" + text + "': width and height must be 16..8192");
-}
-
-std::vector<double> sweep_offsets(const std::string& spec) {
-  const auto a = spec.find(':'), b = a == std::string::npos ? a : spec.find(':', a + 1);
-  if (b == std::string::npos) throw std::invalid_argument("--sweep '" + spec + "': expected A:B:COUNT");
-  double lo = 0, hi = 0;
-  long n = 0;
-  try {
-    lo = std::stod(spec.substr(0, a));
-    hi = std::stod(spec.substr(a + 1, b - a - 1));
-    n = std::stol(spec.substr(b + 1));
-  } catch (const std::exception&) {
-    throw std::invalid_argument("--sweep '" + spec + "': A and B must be numbers and COUNT an integer");
-  }
-  if (n < 1 || n > 10000) throw std::invalid_argument("--sweep '" + spec + "': COUNT must be 1..10000");
-  std::vector<double> out;
-  for (long k = 0; k < n; ++k) out.push_back(n == 1 ? lo : lo + (hi - lo) * double(k) / double(n - 1));
-  return out;
 }
 
 // One camera for a whole sweep: it frames the union of the sections' bounding boxes (a first
@@ -142,7 +125,7 @@ void run_render(const RenderArgs& a) {
   parse_size(a.size, w, h);
   if (a.output.empty()) throw std::invalid_argument("render: -o OUT.png or -o DIR/ is required");
   const glm::dvec4 n = Hyperplane::parse_normal(a.normal);
-  const std::vector<double> offsets = a.sweep.empty() ? std::vector<double>{a.offset} : sweep_offsets(a.sweep);
+  const std::vector<double> offsets = a.sweep.empty() ? std::vector<double>{a.offset} : parse_sweep(a.sweep);
   Hyperplane::make(n, offsets[0]);
   const bool to_dir = offsets.size() > 1 || a.output.back() == '/' || fs::is_directory(a.output);
   if (!to_dir && (a.output.size() < 4 || a.output.substr(a.output.size() - 4) != ".png"))

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.h"
 #include "commands.h"
 #include "complex_io.h"
 #include "engine/engine.h"
@@ -26,28 +27,6 @@ struct SliceArgs {
   bool json = false, stages = false;
   int repeat = 1;
 };
-
-std::vector<double> parse_sweep(const std::string& spec) {
-  const auto a = spec.find(':'), b = spec.find(':', a == std::string::npos ? a : a + 1);
-  if (a == std::string::npos || b == std::string::npos)
-    throw std::invalid_argument("--sweep '" + spec + "': expected A:B:COUNT");
-  double lo = 0, hi = 0;
-  long count = 0;
-  try {
-    std::size_t u1 = 0, u2 = 0, u3 = 0;
-    lo = std::stod(spec.substr(0, a), &u1);
-    hi = std::stod(spec.substr(a + 1, b - a - 1), &u2);
-    count = std::stol(spec.substr(b + 1), &u3);
-    if (u1 != a || u2 != b - a - 1 || u3 != spec.size() - b - 1) throw std::invalid_argument("");
-  } catch (const std::exception&) {
-    throw std::invalid_argument("--sweep '" + spec + "': A and B must be numbers and COUNT an integer");
-  }
-  if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("--sweep '" + spec + "': A and B must be finite");
-  if (count < 1 || count > 100000) throw std::invalid_argument("--sweep '" + spec + "': COUNT must be 1..100000");
-  std::vector<double> out;
-  for (long k = 0; k < count; ++k) out.push_back(count == 1 ? lo : lo + (hi - lo) * double(k) / double(count - 1));
-  return out;
-}
 
 std::string numbered(const std::string& path, std::size_t k, std::size_t count) {
   if (count == 1) return path;
@@ -113,13 +92,7 @@ void run_slice(const SliceArgs& a) {
           .field("ms_min", ms.front()).field("repeat", a.repeat);
       if (a.stages) {
         j.key("stages_ms").begin();
-        std::vector<StageTime> merged;  // readbacks are several events: one figure
-        for (const auto& st : engine->last_stages()) {
-          auto it = std::find_if(merged.begin(), merged.end(), [&](const StageTime& m) { return m.name == st.name; });
-          if (it == merged.end()) merged.push_back(st);
-          else it->ms += st.ms;
-        }
-        for (const auto& st : merged) j.field(st.name, st.ms);
+        for (const auto& st : merge_stages(engine->last_stages())) j.field(st.name, st.ms);
         j.end();
       }
       j.end();

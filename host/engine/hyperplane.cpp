@@ -43,7 +43,7 @@ Hyperplane Hyperplane::make(const glm::dvec4& normal, double offset) {
   return h;
 }
 
-glm::dvec4 Hyperplane::parse_normal(const std::string& text) {
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -55,10 +55,15 @@ glm::dvec4 Hyperplane::parse_normal(const std::string& text) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != item.size())
-      throw std::invalid_argument("--normal '" + text + "': '" + item + "' is not a number");
+    if (used == 0 || used != item.size() || !std::isfinite(x))
+      throw std::invalid_argument(option + " '" + text + "': '" + item + "' is not a number");
     v.push_back(x);
   }
+  return v;
+}
+
+glm::dvec4 Hyperplane::parse_normal(const std::string& text) {
+  const std::vector<double> v = parse_number_list(text, "--normal");
   if (v.size() != 4) throw std::invalid_argument("--normal '" + text + "': expected four numbers n1,n2,n3,n4");
   return {v[0], v[1], v[2], v[3]};
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <glm/vec4.hpp>
 
@@ -23,5 +24,9 @@ struct Hyperplane {
   // Parses "n1,n2,n3,n4". Throws std::invalid_argument naming the problem.
   static glm::dvec4 parse_normal(const std::string& text);
 };
+
+// Parses "a,b,c" into numbers for the command-line option `option` (for messages). Throws
+// std::invalid_argument naming the item that is not a finite number.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 
 }  // namespace hs

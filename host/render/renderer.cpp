@@ -1,5 +1,7 @@
 #include "renderer.h"
 
+#include "engine/hyperplane.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -22,27 +24,13 @@ void Camera::frame(const glm::vec3& lo, const glm::vec3& hi) {
 }
 
 void Camera::parse(const std::string& text) {
-  std::stringstream ss(text);
-  std::string item;
-  std::vector<float> v;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    float x = 0;
-    try {
-      x = std::stof(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(x))
-      throw std::invalid_argument("--camera '" + text + "': '" + item + "' is not a number");
-    v.push_back(x);
-  }
+  const std::vector<double> v = parse_number_list(text, "--camera");
   if (v.size() < 2 || v.size() > 3) throw std::invalid_argument("--camera '" + text + "': expected AZ,EL[,DIST]");
-  azimuth = v[0];
-  elevation = v[1];
+  azimuth = static_cast<float>(v[0]);
+  elevation = static_cast<float>(v[1]);
   if (v.size() == 3) {
     if (!(v[2] > 0)) throw std::invalid_argument("--camera '" + text + "': the distance must be positive");
-    distance = v[2];
+    distance = static_cast<float>(v[2]);
   }
 }
 
