@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
         contour->Modified();
         contour->Update();
       });
-      const vtkIdType contour_tris = contour->GetOutput()->GetNumberOfCells();
+      const vtkIdType contour_tris = vtkPolyData::SafeDownCast(contour->GetOutputDataObject(0))->GetNumberOfCells();
       vtkNew<vtkUnstructuredGrid> cut_grid;
       cut_grid->SetPoints(cut_pts);
       cut_grid->SetCells(types, cells);
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
         cutter->Modified();
         cutter->Update();
       });
-      const vtkIdType cut_tris = cutter->GetOutput()->GetNumberOfCells();
+      const vtkIdType cut_tris = vtkPolyData::SafeDownCast(cutter->GetOutputDataObject(0))->GetNumberOfCells();
       const std::string name = std::to_string(n);
       std::printf("%-8s %-8s %-28s %10zu %10.2f\n", name.c_str(), p.name.c_str(), "hyperslice opencl (full)", ours_tris, ours_cl);
       std::printf("%-8s %-8s %-28s %10zu %10.2f\n", name.c_str(), p.name.c_str(), "hyperslice serial (full)", ours_tris, ours_seq);
