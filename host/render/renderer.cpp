@@ -76,14 +76,80 @@ GLuint compile(GLenum kind, const char* src) {
 
 }  // namespace
 
+SurfaceDrawer::SurfaceDrawer() {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  program_ = glCreateProgram();
+  glAttachShader(program_, vs);
+  glAttachShader(program_, fs);
+  glLinkProgram(program_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("shader link failed");
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glGenBuffers(1, &ebo_);
+}
+
+SurfaceDrawer::~SurfaceDrawer() {
+  glDeleteBuffers(1, &vbo_);
+  glDeleteBuffers(1, &ebo_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteProgram(program_);
+}
+
+void SurfaceDrawer::draw(const Surface& s, const Camera& cam, int width, int height, bool wireframe) {
+  struct Vertex {
+    float p[3], n[3];
+    std::uint32_t rgba;
+  };
+  std::vector<Vertex> verts(s.num_vertices());
+  for (std::size_t v = 0; v < verts.size(); ++v)
+    verts[v] = {{s.position[v].x, s.position[v].y, s.position[v].z},
+                {s.normal[v].x, s.normal[v].y, s.normal[v].z},
+                s.rgba[v]};
+  glViewport(0, 0, width, height);
+  glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_MULTISAMPLE);
+  if (verts.empty()) return;
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(verts.size() * sizeof(Vertex)), verts.data(), GL_STREAM_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(s.triangles.size() * 4), s.triangles.data(), GL_STREAM_DRAW);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(0));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(12));
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), reinterpret_cast<void*>(24));
+  for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
+  const float az = glm::radians(cam.azimuth), el = glm::radians(cam.elevation);
+  // z is up: the section's third coordinate.
+  const glm::vec3 eye =
+      cam.target + cam.distance * glm::vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const glm::mat4 view = glm::lookAt(eye, cam.target, glm::vec3(0, 0, 1));
+  const glm::mat4 proj = glm::perspective(glm::radians(cam.fov_degrees), float(width) / float(height),
+                                          0.01f * cam.distance, 10.0f * cam.distance);
+  glUseProgram(program_);
+  glUniformMatrix4fv(glGetUniformLocation(program_, "view"), 1, GL_FALSE, glm::value_ptr(view));
+  glUniformMatrix4fv(glGetUniformLocation(program_, "projection"), 1, GL_FALSE, glm::value_ptr(proj));
+  glUniform1i(glGetUniformLocation(program_, "flat_colour"), 0);
+  glDrawElements(GL_TRIANGLES, GLsizei(s.triangles.size()), GL_UNSIGNED_INT, nullptr);
+  if (wireframe) {
+    glUniform1i(glGetUniformLocation(program_, "flat_colour"), 1);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(-1.0f, -1.0f);
+    glDrawElements(GL_TRIANGLES, GLsizei(s.triangles.size()), GL_UNSIGNED_INT, nullptr);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  glBindVertexArray(0);
+}
+
 struct Renderer::Gl {
-  GLuint program = 0, vao = 0, vbo = 0, ebo = 0;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0, fbo = 0, colour = 0;
   ~Gl() {
-    glDeleteBuffers(1, &vbo);
-    glDeleteBuffers(1, &ebo);
-    glDeleteVertexArrays(1, &vao);
-    glDeleteProgram(program);
     glDeleteRenderbuffers(1, &msaa_colour);
     glDeleteRenderbuffers(1, &msaa_depth);
     glDeleteRenderbuffers(1, &colour);
@@ -100,19 +166,6 @@ Renderer::Renderer(int width, int height, int samples) : width_(width), height_(
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   samples = std::max(0, std::min(samples, max_samples));
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  g_->program = glCreateProgram();
-  glAttachShader(g_->program, vs);
-  glAttachShader(g_->program, fs);
-  glLinkProgram(g_->program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(g_->program, GL_LINK_STATUS, &ok);
-  if (!ok) throw std::runtime_error("shader link failed");
-  glGenVertexArrays(1, &g_->vao);
-  glGenBuffers(1, &g_->vbo);
-  glGenBuffers(1, &g_->ebo);
   glGenFramebuffers(1, &g_->msaa_fbo);
   glGenRenderbuffers(1, &g_->msaa_colour);
   glGenRenderbuffers(1, &g_->msaa_depth);
@@ -133,56 +186,17 @@ Renderer::Renderer(int width, int height, int samples) : width_(width), height_(
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g_->colour);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("the resolve framebuffer is incomplete");
+  drawer_ = std::make_unique<SurfaceDrawer>();
 }
 
-Renderer::~Renderer() = default;
+Renderer::~Renderer() {
+  drawer_.reset();
+  g_.reset();
+}
 
 Image Renderer::render(const Surface& s, const Camera& cam, bool wireframe) {
-  struct Vertex {
-    float p[3], n[3];
-    std::uint32_t rgba;
-  };
-  std::vector<Vertex> verts(s.num_vertices());
-  for (std::size_t v = 0; v < verts.size(); ++v)
-    verts[v] = {{s.position[v].x, s.position[v].y, s.position[v].z},
-                {s.normal[v].x, s.normal[v].y, s.normal[v].z},
-                s.rgba[v]};
   glBindFramebuffer(GL_FRAMEBUFFER, g_->msaa_fbo);
-  glViewport(0, 0, width_, height_);
-  glClearColor(0.06f, 0.06f, 0.08f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_MULTISAMPLE);
-  if (!verts.empty()) {
-    glBindVertexArray(g_->vao);
-    glBindBuffer(GL_ARRAY_BUFFER, g_->vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(verts.size() * sizeof(Vertex)), verts.data(), GL_STREAM_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g_->ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(s.triangles.size() * 4), s.triangles.data(), GL_STREAM_DRAW);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(0));
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(12));
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(Vertex), reinterpret_cast<void*>(24));
-    for (GLuint a = 0; a < 3; ++a) glEnableVertexAttribArray(a);
-    const float az = glm::radians(cam.azimuth), el = glm::radians(cam.elevation);
-    // z is up: the section's third coordinate.
-    const glm::vec3 eye = cam.target + cam.distance * glm::vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-    const glm::mat4 view = glm::lookAt(eye, cam.target, glm::vec3(0, 0, 1));
-    const glm::mat4 proj = glm::perspective(glm::radians(cam.fov_degrees), float(width_) / float(height_),
-                                            0.01f * cam.distance, 10.0f * cam.distance);
-    glUseProgram(g_->program);
-    glUniformMatrix4fv(glGetUniformLocation(g_->program, "view"), 1, GL_FALSE, glm::value_ptr(view));
-    glUniformMatrix4fv(glGetUniformLocation(g_->program, "projection"), 1, GL_FALSE, glm::value_ptr(proj));
-    glUniform1i(glGetUniformLocation(g_->program, "flat_colour"), 0);
-    glDrawElements(GL_TRIANGLES, GLsizei(s.triangles.size()), GL_UNSIGNED_INT, nullptr);
-    if (wireframe) {
-      glUniform1i(glGetUniformLocation(g_->program, "flat_colour"), 1);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-      glEnable(GL_POLYGON_OFFSET_LINE);
-      glPolygonOffset(-1.0f, -1.0f);
-      glDrawElements(GL_TRIANGLES, GLsizei(s.triangles.size()), GL_UNSIGNED_INT, nullptr);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    }
-  }
+  drawer_->draw(s, cam, width_, height_, wireframe);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g_->msaa_fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g_->fbo);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -25,6 +25,21 @@ struct Camera {
   void parse(const std::string& text);
 };
 
+// Draws a surface into the bound framebuffer of the current OpenGL 3.3 context (a headless
+// one, or a window's). Precondition: a context is current for its whole life.
+class SurfaceDrawer {
+ public:
+  SurfaceDrawer();
+  ~SurfaceDrawer();
+  SurfaceDrawer(const SurfaceDrawer&) = delete;
+  SurfaceDrawer& operator=(const SurfaceDrawer&) = delete;
+  // Clears and draws at viewport size width x height.
+  void draw(const Surface& s, const Camera& camera, int width, int height, bool wireframe = false);
+
+ private:
+  unsigned program_ = 0, vao_ = 0, vbo_ = 0, ebo_ = 0;
+};
+
 class Renderer {
  public:
   // Throws std::runtime_error for a size outside 1..8192 or when no headless GL is available.
@@ -41,6 +56,7 @@ class Renderer {
   struct Gl;
   HeadlessGl gl_;
   std::unique_ptr<Gl> g_;
+  std::unique_ptr<SurfaceDrawer> drawer_;
   int width_, height_;
 };
 
