@@ -27,8 +27,20 @@ add_library(hyperslice_render STATIC
 target_include_directories(hyperslice_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_render PUBLIC hyperslice_engine OpenGL::OpenGL OpenGL::EGL PNG::PNG PRIVATE hs_warnings)
 
+# The interactive viewer: GLFW window, Dear ImGui panel (Debian's libimgui-dev includes the
+# GLFW and OpenGL 3 backends).
+find_package(glfw3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(hyperslice_viewer STATIC viewer/viewer.cpp)
+target_include_directories(hyperslice_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+find_path(IMGUI_BACKENDS_DIR imgui_impl_glfw.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends REQUIRED)
+target_include_directories(hyperslice_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} "${IMGUI_BACKENDS_DIR}")
+target_link_libraries(hyperslice_viewer PUBLIC hyperslice_render PRIVATE glfw PkgConfig::IMGUI hs_warnings)
+
 add_executable(hyperslice
   cli/main.cpp
+  cli/cmd_view.cpp
   cli/arguments.cpp
   cli/cmd_bench.cpp
   cli/cmd_render.cpp
@@ -37,4 +49,4 @@ add_executable(hyperslice
   cli/cmd_slice.cpp
 )
 target_include_directories(hyperslice PRIVATE cli "${PROJECT_SOURCE_DIR}/bench")
-target_link_libraries(hyperslice PRIVATE hyperslice_render hs_cli11 hs_warnings)
+target_link_libraries(hyperslice PRIVATE hyperslice_viewer hs_cli11 hs_warnings)

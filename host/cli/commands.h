@@ -14,6 +14,7 @@ void add_slice_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 // Peak resident memory of this process, in MiB.
 double peak_rss_mib();

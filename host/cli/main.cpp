@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   hs::cli::add_render_command(app);
   hs::cli::add_demo_command(app);
   hs::cli::add_bench_command(app);
+  hs::cli::add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

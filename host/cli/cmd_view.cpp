@@ -1,0 +1,63 @@
+// hyperslice view: the interactive viewer.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "commands.h"
+#include "complex_io.h"
+#include "viewer/viewer.h"
+
+namespace hs::cli {
+
+namespace {
+
+struct ViewArgs {
+  std::string file, normal = "0,0,0,1", camera, size = "1280x720", backend = "opencl", screenshot;
+  double offset = 0.0;
+  int frames = 0;
+  bool quiet = false;
+};
+
+}  // namespace
+
+void add_view_command(CLI::App& app) {
+  auto a = std::make_shared<ViewArgs>();
+  CLI::App* cmd = app.add_subcommand("view", "Interactive viewer: move and turn the hyperplane, watch the section (needs a display)");
+  cmd->add_option("file", a->file, "complex file")->required();
+  auto* off = cmd->add_option("--offset", a->offset, "start offset (default: the middle of the range)");
+  cmd->add_option("--normal", a->normal, "start normal n1,n2,n3,n4")->capture_default_str();
+  cmd->add_option("--camera", a->camera, "AZ,EL[,DIST]");
+  cmd->add_option("--size", a->size, "window size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_option("--backend", a->backend, "opencl or serial")->capture_default_str();
+  cmd->add_option("--frames", a->frames, "render this many frames, then exit (for scripts and tests)");
+  cmd->add_option("--screenshot", a->screenshot, "PNG written after the last frame (with --frames)");
+  cmd->add_flag("-q,--quiet", a->quiet, "no frame-time summary");
+  cmd->callback([a, off] {
+    ViewerOptions o;
+    o.normal = Hyperplane::parse_normal(a->normal);
+    Hyperplane::make(o.normal, 0.0);
+    o.offset = a->offset;
+    o.offset_given = off->count() > 0;
+    o.camera = a->camera;
+    const auto x = a->size.find('x');
+    try {
+      if (x == std::string::npos) throw std::invalid_argument("");
+      o.width = std::stoi(a->size.substr(0, x));
+      o.height = std::stoi(a->size.substr(x + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--size '" + a->size + "': expected WIDTHxHEIGHT");
+    }
+    if (o.width < 64 || o.height < 64 || o.width > 8192 || o.height > 8192)
+      throw std::invalid_argument("--size '" + a->size + "': width and height must be 64..8192");
+    if (a->backend != "opencl" && a->backend != "serial") throw std::invalid_argument("--backend must be opencl or serial");
+    o.backend = a->backend == "serial" ? Backend::Serial : Backend::OpenCL;
+    o.frames = a->frames;
+    o.screenshot = a->screenshot;
+    if (!o.screenshot.empty() && o.frames <= 0) throw std::invalid_argument("--screenshot needs --frames N");
+    o.quiet = a->quiet;
+    const TetComplex c = load_complex(a->file);
+    run_viewer(c, o);
+  });
+}
+
+}  // namespace hs::cli
