@@ -14,6 +14,8 @@ packages=(
   libegl-dev libgl-dev libopengl-dev  # headless OpenGL through EGL (glvnd)
   libegl-mesa0 libgl1-mesa-dri        # Mesa's EGL and llvmpipe
   libpng-dev
+  libglfw3-dev libimgui-dev           # the interactive viewer
+  xvfb xauth                          # its tests run under a virtual X server
 )
 
 missing=()

@@ -320,4 +320,46 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   }
 }
 
+// The viewer under Xvfb: it starts, renders, takes a screenshot that shows the section, and
+// exits; its script flags move the offset and the screenshot changes.
+TEST(Cli, ViewerUnderXvfbShowsTheSectionAndFollowsTheOffset) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing: run scripts/setup.sh";
+  const std::string file = dir() + "/t.hsc";
+  ASSERT_EQ(run("mesh --sites 1500 -q -o " + file).rc, 0);
+  auto shot = [&](const std::string& offset, const std::string& png) {
+    const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(HS_BINARY) + " view " + file +
+                            " --offset " + offset + " --size 960x540 --frames 20 -q --screenshot " + png + " 2>" +
+                            dir() + "/view-err";
+    const int status = std::system(cmd.c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(dir() + "/view-err");
+    return hs::read_png(png);
+  };
+  const hs::Image a = shot("1.0", dir() + "/a.png"), b = shot("6.0", dir() + "/b.png");
+  ASSERT_EQ(a.width, 960);
+  ASSERT_EQ(a.height, 540);
+  // The section is drawn right of the panel (which is about 300 pixels wide): count lit pixels.
+  auto lit = [](const hs::Image& img) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 320; x < img.width; ++x) n += img.at(x, y)[0] + img.at(x, y)[1] + img.at(x, y)[2] > 90;
+    return n;
+  };
+  EXPECT_GT(lit(a), 500);
+  EXPECT_GT(lit(b), 20);
+  EXPECT_NE(a.rgba, b.rgba);
+  EXPECT_GT(lit(a), 2 * lit(b));  // w = 1 cuts far more of the 3-torus than w = 6
+}
+
+TEST(Cli, ViewerWithoutADisplayPointsToRender) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(HS_BINARY) + " view " + file + " 2>" +
+                          dir() + "/err >/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  const std::string err = slurp(dir() + "/err");
+  EXPECT_EQ(lines(err), 1) << err;
+  EXPECT_NE(err.find("hyperslice render"), std::string::npos) << err;
+}
+
 }  // namespace

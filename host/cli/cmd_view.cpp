@@ -1,4 +1,5 @@
 // hyperslice view: the interactive viewer.
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -14,7 +15,7 @@ namespace {
 struct ViewArgs {
   std::string file, normal = "0,0,0,1", camera, size = "1280x720", backend = "opencl", screenshot;
   double offset = 0.0;
-  int frames = 0;
+  int frames = 0, samples = 0;
   bool quiet = false;
 };
 
@@ -31,6 +32,7 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("--backend", a->backend, "opencl or serial")->capture_default_str();
   cmd->add_option("--frames", a->frames, "render this many frames, then exit (for scripts and tests)");
   cmd->add_option("--screenshot", a->screenshot, "PNG written after the last frame (with --frames)");
+  cmd->add_option("--samples", a->samples, "multisampling of the window (0, 2, 4, ...)")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "no frame-time summary");
   cmd->callback([a, off] {
     ViewerOptions o;
@@ -55,6 +57,7 @@ void add_view_command(CLI::App& app) {
     o.screenshot = a->screenshot;
     if (!o.screenshot.empty() && o.frames <= 0) throw std::invalid_argument("--screenshot needs --frames N");
     o.quiet = a->quiet;
+    o.samples = std::max(0, std::min(a->samples, 16));
     const TetComplex c = load_complex(a->file);
     run_viewer(c, o);
   });

@@ -85,7 +85,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_SAMPLES, o.samples);
   GLFWwindow* window = glfwCreateWindow(o.width, o.height, "hyperslice", nullptr, nullptr);
   if (!window) throw std::runtime_error("cannot open an OpenGL 3.3 window: use 'hyperslice render' for pictures without one");
   glfwMakeContextCurrent(window);

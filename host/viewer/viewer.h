@@ -21,6 +21,7 @@ struct ViewerOptions {
   Backend backend = Backend::OpenCL;
   int frames = 0;          // > 0: render this many frames, then exit
   std::string screenshot;  // written at exit when set (PNG)
+  int samples = 0;         // multisampling of the window (llvmpipe: each sample costs frame rate)
   bool quiet = false;
 };
 
