@@ -96,11 +96,12 @@ void run_mesh(const MeshArgs& a) {
     std::cout << j.str() << "\n";
     return;
   }
-  std::cout << "meshed " << c.provenance << " -> " << a.output << "\n"
-            << "  sites " << report.sites << " (corners " << report.corners << ", edges " << report.on_edges
-            << ", facets " << report.on_facets << ", interior " << report.interior << "), Steiner points "
-            << report.steiner_points << "\n"
-            << "  " << top.vertices << " vertices, " << top.edges << " edges, " << top.facets << " facets, "
+  std::cout << "meshed " << c.provenance << " -> " << a.output << "\n";
+  if (c.has_param())
+    std::cout << "  sites " << report.sites << " (corners " << report.corners << ", edges " << report.on_edges
+              << ", facets " << report.on_facets << ", interior " << report.interior << "), Steiner points "
+              << report.steiner_points << "\n";
+  std::cout << "  " << top.vertices << " vertices, " << top.edges << " edges, " << top.facets << " facets, "
             << top.tets << " tetrahedra; Euler characteristic " << top.euler << "; "
             << (top.closed ? "closed" : "with boundary") << ", " << (top.orientable ? "orientable" : "non-orientable")
             << "\n  time";

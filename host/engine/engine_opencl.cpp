@@ -58,6 +58,19 @@ class OpenClEngine final : public Engine {
   }
 
   void slice(const Hyperplane& h, Surface& out) override {
+    try {
+      run_slice(h, out);
+    } catch (const cl::Error& e) {
+      throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
+                               ") while slicing on " + rt_.description());
+    }
+  }
+
+  std::string backend() const override { return "opencl"; }
+  std::string device() const override { return rt_.description(); }
+
+ private:
+  void run_slice(const Hyperplane& h, Surface& out) {
     cl::CommandQueue& q = rt_.queue();
     const cl_float4 n = f4(h.normal), e1 = f4(h.e1), e2 = f4(h.e2), e3 = f4(h.e3);
     const cl_float d = h.offset;
@@ -144,10 +157,6 @@ class OpenClEngine final : public Engine {
                                               ev.getProfilingInfo<CL_PROFILING_COMMAND_START>())});
   }
 
-  std::string backend() const override { return "opencl"; }
-  std::string device() const override { return rt_.description(); }
-
- private:
   void run(cl::Kernel& k, const VpSet& set, const char* name) {
     if (set.count == 0) return;
     if (!profile_) {

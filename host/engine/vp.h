@@ -8,17 +8,16 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdlib>
 
 #include "cl/cl_config.h"
 
 namespace hs {
 
-inline const std::size_t kDefaultLocal = std::getenv("HS_LOCAL") ? std::strtoul(std::getenv("HS_LOCAL"), nullptr, 10) : 256;
-
 struct VpSet {
   std::size_t count = 0;
-  std::size_t local = kDefaultLocal;  // power of two: PoCL vectorizes across it and runs it on one thread
+  // A power of two: PoCL runs a work-group on one thread, vectorized across its work-items;
+  // measured here, 64 to 4096 give the same times.
+  std::size_t local = 256;
   cl::NDRange global_range() const { return cl::NDRange(std::max<std::size_t>(1, (count + local - 1) / local) * local); }
   cl::NDRange local_range() const { return cl::NDRange(local); }
 };
