@@ -24,11 +24,12 @@ __kernel void list_live(const uint nblocks, __global const uchar* live, __global
 }
 
 /* One work-item per tetrahedron of the live blocks (global size: live blocks x block):
- * cases[t] = its case index (0..15). Culled blocks keep stale cases, which nothing reads. */
-__kernel void classify(const uint T, const uint block, const uint nlive, __global const uint* live_list,
+ * cases[t] = its case index (0..15). Culled blocks keep stale cases, which nothing reads.
+ * Blocks are HS_SCAN_BLOCK tetrahedra; the local size is one block. */
+__kernel void classify(const uint T, const uint nlive, __global const uint* live_list,
                        __global const int4* tets, __global const float* s, __global uchar* cases) {
   const uint i = get_global_id(0);
-  const uint t = i < nlive * block ? live_list[i / block] * block + i % block : T;
+  const uint t = i < nlive * HS_SCAN_BLOCK ? live_list[i / HS_SCAN_BLOCK] * HS_SCAN_BLOCK + i % HS_SCAN_BLOCK : T;
   if (t < T) {
     const int4 v = tets[t];
     const uint c = HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);

@@ -11,7 +11,7 @@ namespace hs {
 
 // Tetrahedra per block of the enumeration scan (one virtual processor of block_count and
 // compact handles one block, in order, so slots come out in tetrahedron order).
-constexpr hs_uint kScanBlock = 256;
+constexpr hs_uint kScanBlock = HS_SCAN_BLOCK;
 inline hs_uint scan_blocks(hs_uint tets) { return (tets + kScanBlock - 1) / kScanBlock; }
 
 inline hs_plane to_plane(const Hyperplane& h) {

@@ -90,9 +90,8 @@ class OpenClEngine final : public Engine {
     cl_uint L = 0;
     q.enqueueReadBuffer(live_list_.buffer(), CL_TRUE, sizeof(cl_uint) * nblocks_, sizeof(cl_uint), &L);
     const VpSet live_tets{static_cast<std::size_t>(L) * kScanBlock, kScanBlock}, live_blocks{L, 64};
-    classify_.setArg(0, T_), classify_.setArg(1, kScanBlock), classify_.setArg(2, L);
-    classify_.setArg(3, live_list_.buffer()), classify_.setArg(4, tets_.buffer());
-    classify_.setArg(5, s_.buffer()), classify_.setArg(6, cases_.buffer());
+    classify_.setArg(0, T_), classify_.setArg(1, L), classify_.setArg(2, live_list_.buffer());
+    classify_.setArg(3, tets_.buffer()), classify_.setArg(4, s_.buffer()), classify_.setArg(5, cases_.buffer());
     run(classify_, live_tets, "classify");
     // Enumerate: count per live block, scan, then read the totals (16 bytes) to size the outputs.
     block_count_.setArg(0, T_), block_count_.setArg(1, kScanBlock), block_count_.setArg(2, L);

@@ -25,6 +25,9 @@
 #include "cell_tuple.h"
 
 #define HS_NO_EDGE 255u
+/* Tetrahedra per block of the culling and of the enumeration scan: a compile-time power of two,
+ * so that a work-item finds its block with a shift. */
+#define HS_SCAN_BLOCK 256u
 #define HS_MAX_RING 4096 /* a longer ring means a corrupt complex: the walk stops */
 #define HS_PI 3.14159265358979323846f
 
