@@ -27,6 +27,22 @@ std::vector<double> parse_sweep(const std::string& spec) {
   return out;
 }
 
+void parse_size(const std::string& text, int& w, int& h, int lo) {
+  const auto x = text.find('x');
+  std::size_t u1 = 0, u2 = 0;
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("");
+    w = std::stoi(text.substr(0, x), &u1);
+    h = std::stoi(text.substr(x + 1), &u2);
+  } catch (const std::exception&) {
+    u1 = 0;
+  }
+  if (x == std::string::npos || u1 != x || u2 != text.size() - x - 1)
+    throw std::invalid_argument("--size '" + text + "': expected WIDTHxHEIGHT");
+  if (w < lo || h < lo || w > 8192 || h > 8192)
+    throw std::invalid_argument("--size '" + text + "': width and height must be " + std::to_string(lo) + "..8192");
+}
+
 std::vector<StageTime> merge_stages(const std::vector<StageTime>& stages) {
   std::vector<StageTime> merged;
   for (const auto& st : stages) {

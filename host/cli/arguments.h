@@ -12,6 +12,9 @@ namespace hs::cli {
 // std::invalid_argument naming the problem.
 std::vector<double> parse_sweep(const std::string& spec);
 
+// "WIDTHxHEIGHT" with both sides within [lo, 8192]. Throws std::invalid_argument.
+void parse_size(const std::string& text, int& width, int& height, int lo = 16);
+
 // Stages with the same name (the several readbacks of one slice) summed into one.
 std::vector<StageTime> merge_stages(const std::vector<StageTime>& stages);
 

@@ -31,22 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void parse_size(const std::string& text, int& w, int& h) {
-  const auto x = text.find('x');
-  std::size_t u1 = 0, u2 = 0;
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("");
-    w = std::stoi(text.substr(0, x), &u1);
-    h = std::stoi(text.substr(x + 1), &u2);
-  } catch (const std::exception&) {
-    u1 = 0;
-  }
-  if (x == std::string::npos || u1 != x || u2 != text.size() - x - 1)
-    throw std::invalid_argument("--size '" + text + "': expected WIDTHxHEIGHT");
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw std::invalid_argument("--size '" + text + "': width and height must be 16..8192");
-}
-
 // One camera for a whole sweep: it frames the union of the sections' bounding boxes (a first
 // pass of slices), or the complex's projection onto H's basis when every section is empty.
 Camera framed_camera(const TetComplex& c, Engine& engine, const glm::dvec4& n, const std::vector<double>& offsets) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "arguments.h"
 #include "commands.h"
 #include "complex_io.h"
 #include "viewer/viewer.h"
@@ -41,16 +42,7 @@ void add_view_command(CLI::App& app) {
     o.offset = a->offset;
     o.offset_given = off->count() > 0;
     o.camera = a->camera;
-    const auto x = a->size.find('x');
-    try {
-      if (x == std::string::npos) throw std::invalid_argument("");
-      o.width = std::stoi(a->size.substr(0, x));
-      o.height = std::stoi(a->size.substr(x + 1));
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--size '" + a->size + "': expected WIDTHxHEIGHT");
-    }
-    if (o.width < 64 || o.height < 64 || o.width > 8192 || o.height > 8192)
-      throw std::invalid_argument("--size '" + a->size + "': width and height must be 64..8192");
+    parse_size(a->size, o.width, o.height, 64);
     if (a->backend != "opencl" && a->backend != "serial") throw std::invalid_argument("--backend must be opencl or serial");
     o.backend = a->backend == "serial" ? Backend::Serial : Backend::OpenCL;
     o.frames = a->frames;
