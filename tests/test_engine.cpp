@@ -283,6 +283,22 @@ TEST(Engine, StructuredHyperplanes) {
   EXPECT_EQ(none.vertices, 0);
 }
 
+TEST(Engine, RefusesComplexesWithBoundary) {
+  TetComplex c = test::torus3(300);
+  const std::int32_t u = c.adj[0];
+  const int back = c.pmt[0][0];
+  c.adj[0] = -1;
+  c.adj[4 * u + back] = -1;
+  for (Backend b : {Backend::Serial, Backend::OpenCL}) {
+    try {
+      make_engine(c, {b});
+      FAIL() << "a complex with boundary was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("2 boundary facets"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Engine, BadHyperplanesAreRefused) {
   EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), std::invalid_argument);
   EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 1.0), std::invalid_argument);

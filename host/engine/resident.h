@@ -24,8 +24,8 @@ struct ResidentComplex {
 
 // Flattens a complex for the engine. Edge owners are found by walking every edge ring with
 // tnext once: the owner is the ring's first (tetrahedron, local edge) in tetrahedron order.
-// Throws std::invalid_argument for a complex without vertex 4-normals or beyond 2^27
-// tetrahedra.
+// Throws std::invalid_argument for a complex without vertex 4-normals or with boundary facets
+// (the router needs closed edge rings), std::length_error beyond 2^27 tetrahedra.
 // Blocks are `block` consecutive tetrahedra.
 ResidentComplex make_resident(const TetComplex& c, hs_uint block);
 
