@@ -225,6 +225,12 @@ TEST(Cli, RenderOneSectionAndASweep) {
   EXPECT_NE(r.err.find("[render] 3/3"), std::string::npos) << r.err;  // progress
   for (const char* f : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "sheet.png"})
     EXPECT_TRUE(fs::exists(dir() + "/sweep/" + f)) << f;
+  if (std::system("command -v ffmpeg >/dev/null") == 0) {  // the video is made where ffmpeg is installed
+    EXPECT_GT(fs::file_size(dir() + "/sweep/sweep.mp4"), 0u);
+    EXPECT_GT(fs::file_size(dir() + "/sweep/sweep.gif"), 0u);
+  } else {
+    EXPECT_NE(r.err.find("ffmpeg not installed"), std::string::npos) << r.err;
+  }
   // An offset that misses the manifold: an empty picture with its caption, not an error.
   r = run("render " + file + " --offset 3 --size 160x120 -q -o " + dir() + "/empty.png");
   ASSERT_EQ(r.rc, 0) << r.err;
