@@ -1,5 +1,6 @@
 /* The slicing program: one cross-section of a resident tet complex per run of these kernels,
- * in this order (DESIGN.md, "The virtual-processor layer"). Each kernel is one step of
+ * in this order (DESIGN.md, "The virtual-processor layer"). The host culls blocks of
+ * tetrahedra first (hs_block_straddles) and passes the live ones in live_list. Each kernel is one step of
  * common/slice.h over a virtual-processor set; work-items past the set's size return at once,
  * since global sizes are padded to a multiple of the local size. */
 #include "common/slice.h"
@@ -9,18 +10,6 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const float4
                           __global float* s) {
   const uint v = get_global_id(0);
   if (v < V) s[v] = hs_vertex_side(pos[v], n, d);
-}
-
-/* One work-item per block b: live[b] = 1 when H may cut the block (hs_block_straddles). */
-__kernel void cull_blocks(const uint nblocks, __global const float4* box, const float4 n, const float d,
-                          __global uchar* live) {
-  const uint b = get_global_id(0);
-  if (b < nblocks) live[b] = (uchar)hs_block_straddles(box[2 * b], box[2 * b + 1], n, d);
-}
-
-/* One work-item: live_list = the live blocks in order, their count in live_list[nblocks]. */
-__kernel void list_live(const uint nblocks, __global const uchar* live, __global uint* live_list) {
-  if (get_global_id(0) == 0) hs_list_live(nblocks, live, live_list);
 }
 
 /* One work-item per tetrahedron of the live blocks (global size: live blocks x block):

@@ -36,8 +36,9 @@ class OpenClEngine final : public Engine {
     tets_.upload(ctx, r.tets.data(), r.tets.size());
     glue_.upload(ctx, r.glue.data(), r.glue.size());
     owner_.upload(ctx, r.owner_mask.data(), r.owner_mask.size());
-    box_.upload(ctx, r.block_box.data(), r.block_box.size());
-    live_.reserve(ctx, nblocks_);
+    block_box_ = r.block_box;
+    live_.resize(nblocks_);
+    live_host_.resize(nblocks_ + 1);
     live_list_.reserve(ctx, nblocks_ + 1);
     s_.reserve(ctx, V_);
     cases_.reserve(ctx, T_);
@@ -46,8 +47,6 @@ class OpenClEngine final : public Engine {
     reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
     program_ = rt_.build(hs_kernel_source_slice, "kernels/slice.cl", "-cl-std=CL1.2");
     vertex_side_ = cl::Kernel(program_, "vertex_side");
-    cull_ = cl::Kernel(program_, "cull_blocks");
-    list_live_ = cl::Kernel(program_, "list_live");
     classify_ = cl::Kernel(program_, "classify");
     block_count_ = cl::Kernel(program_, "block_count");
     block_scan_ = cl::Kernel(program_, "block_scan");
@@ -75,20 +74,22 @@ class OpenClEngine final : public Engine {
     const cl_float4 n = f4(h.normal), e1 = f4(h.e1), e2 = f4(h.e2), e3 = f4(h.e3);
     const cl_float d = h.offset;
     const cl_uint flip = to_plane(h).flip;
-    const VpSet vertices{V_}, blocks{nblocks_, 64}, one{1, 1};
+    const VpSet vertices{V_}, one{1, 1};
     stages_.clear();
     events_.clear();
 
     vertex_side_.setArg(0, V_), vertex_side_.setArg(1, pos_.buffer()), vertex_side_.setArg(2, n);
     vertex_side_.setArg(3, d), vertex_side_.setArg(4, s_.buffer());
     run(vertex_side_, vertices, "vertex_side");
-    cull_.setArg(0, nblocks_), cull_.setArg(1, box_.buffer()), cull_.setArg(2, n), cull_.setArg(3, d);
-    cull_.setArg(4, live_.buffer());
-    run(cull_, blocks, "cull_blocks");
-    list_live_.setArg(0, nblocks_), list_live_.setArg(1, live_.buffer()), list_live_.setArg(2, live_list_.buffer());
-    run(list_live_, one, "list_live");
-    cl_uint L = 0;
-    q.enqueueReadBuffer(live_list_.buffer(), CL_TRUE, sizeof(cl_uint) * nblocks_, sizeof(cl_uint), &L);
+    // Culling on the host (the front end, as on the Connection Machine): the live blocks go to
+    // the device with the slice's other parameters, so no read-back is needed to size the
+    // classification.
+    const hs_plane H = to_plane(h);
+    for (hs_uint b = 0; b < nblocks_; ++b)
+      live_[b] = static_cast<hs_uchar>(hs_block_straddles(block_box_[2 * b], block_box_[2 * b + 1], H.n, H.d));
+    hs_list_live(nblocks_, live_.data(), live_host_.data());
+    const hs_uint L = live_host_[nblocks_];
+    if (L > 0) q.enqueueWriteBuffer(live_list_.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, live_host_.data());
     const VpSet live_tets{static_cast<std::size_t>(L) * kScanBlock, kScanBlock}, live_blocks{L, 64};
     classify_.setArg(0, T_), classify_.setArg(1, L), classify_.setArg(2, live_list_.buffer());
     classify_.setArg(3, tets_.buffer()), classify_.setArg(4, s_.buffer()), classify_.setArg(5, cases_.buffer());
@@ -193,16 +194,18 @@ class OpenClEngine final : public Engine {
   std::vector<std::pair<std::string, cl::Event>> events_;
   hs_uint V_ = 0, T_ = 0, nblocks_ = 0;
   cl::Program program_;
-  cl::Kernel vertex_side_, cull_, list_live_, classify_, block_count_, block_scan_, compact_, polygons_, route_, triangles_;
+  cl::Kernel vertex_side_, classify_, block_count_, block_scan_, compact_, polygons_, route_, triangles_;
   // The resident complex.
   Pvar<hs_float4> pos_, vn4_;
   Pvar<hs_int4> tets_;
   Pvar<hs_uint> glue_;
   Pvar<hs_uchar> owner_;
-  Pvar<hs_float4> box_;
+  std::vector<hs_float4> block_box_;  // host copy: culling runs on the host
+  std::vector<hs_uchar> live_;
+  std::vector<hs_uint> live_host_;
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
   Pvar<float> s_;
-  Pvar<hs_uchar> cases_, live_;
+  Pvar<hs_uchar> cases_;
   Pvar<hs_int> slot_of_, active_, edge_vertex_;
   Pvar<hs_uint4> sums_;
   Pvar<hs_uint> bases_, live_list_;
