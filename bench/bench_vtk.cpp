@@ -3,7 +3,8 @@
 //
 //   vtkContour3DLinearGrid   s = n.x - d as point data, contour at 0, merged points, normals
 //   vtk3DLinearGridPlaneCutter  points (x.e1, x.e2, s), cut by the plane z = 0 (its fast path;
-//                               no welding across cells by tnext, no normals)
+//                               no merging, no normals; the plane is touched, not the filter,
+//                               so its sphere tree over the grid is reused)
 //
 // Usage: build/bench/hs_bench_vtk [SITES...]   (default 800000; meshes from build/bench-cache)
 #include <algorithm>
@@ -131,8 +132,10 @@ int main(int argc, char** argv) {
       cutter->MergePointsOff();
       cutter->ComputeNormalsOff();
       cutter->InterpolateAttributesOff();
+      // A new plane each time (as a sweep would), so the cutter keeps the sphere tree it built
+      // over the unchanged grid: its warm path.
       const double vtk_cut = median_ms(11, [&] {
-        cutter->Modified();
+        plane->Modified();
         cutter->Update();
       });
       const vtkIdType cut_tris = vtkPolyData::SafeDownCast(cutter->GetOutputDataObject(0))->GetNumberOfCells();
