@@ -69,18 +69,6 @@ void PolyhedralModel::bounding_box(glm::dvec3& lo, glm::dvec3& hi) const {
   }
 }
 
-double PolyhedralModel::volume() const {
-  double v = 0.0;
-  for (std::size_t f = 0; f < facets.size(); ++f) {
-    const auto& c = facets[f];
-    glm::dvec3 area(0.0);
-    for (std::size_t k = 0; k < c.size(); ++k)
-      area += glm::cross(corners[c[k]], corners[c[(k + 1) % c.size()]]);
-    v += std::abs(glm::dot(area, facet_normal(int(f)))) * 0.5 * facet_offset(int(f)) / 3.0;
-  }
-  return v;
-}
-
 void PolyhedralModel::check() const {
   glm::dvec3 lo, hi;
   bounding_box(lo, hi);
@@ -192,8 +180,6 @@ Model make_torus3(double a, double b) {
   m.phi = std::make_unique<Torus3Immersion>(a, b);
   return m;
 }
-
-std::vector<std::string> model_names() { return {"torus3"}; }
 
 Model make_model(const std::string& name, const std::map<std::string, double>& params) {
   if (name == "torus3") {

@@ -44,7 +44,6 @@ struct PolyhedralModel {
   // Signed distance to the boundary: > 0 inside, 0 on a facet, < 0 outside.
   double inside_distance(const glm::dvec3& p) const;
   void bounding_box(glm::dvec3& lo, glm::dvec3& hi) const;
-  double volume() const;  // by the divergence theorem over the facets
   // Throws std::invalid_argument when facets are not planar, P is not convex or a pairing
   // does not match facets of the same size.
   void check() const;
@@ -66,7 +65,6 @@ Model make_torus3(double a = 4.0, double b = 2.0);
 // The models `hyperslice mesh --model` knows, built from name=value parameters (unset ones
 // take their defaults). Throws std::invalid_argument for an unknown model or parameter.
 Model make_model(const std::string& name, const std::map<std::string, double>& params);
-std::vector<std::string> model_names();  // those with a polyhedral model (not sphere3)
 
 // The cube [lo, hi]^3 with opposite faces identified by translation (a 3-torus domain).
 PolyhedralModel periodic_cube(double lo, double hi);

@@ -12,7 +12,7 @@ packages=(
   libglm-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   libegl-dev libgl-dev libopengl-dev  # headless OpenGL through EGL (glvnd)
-  libegl-mesa0 libgl1-mesa-dri        # Mesa's EGL and llvmpipe
+  libegl-mesa0 libglx-mesa0 libgl1-mesa-dri  # Mesa's EGL and GLX, llvmpipe
   libpng-dev
   libglfw3-dev libimgui-dev           # the interactive viewer
   xvfb xauth                          # its tests run under a virtual X server

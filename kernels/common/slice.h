@@ -24,7 +24,6 @@
 
 #include "cell_tuple.h"
 
-#define HS_NO_EDGE 255u
 /* Tetrahedra per block of the culling and of the enumeration scan: a compile-time power of two,
  * so that a work-item finds its block with a shift. */
 #define HS_SCAN_BLOCK 256u
