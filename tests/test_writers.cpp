@@ -7,9 +7,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "complex_io.h"
-#include "engine.h"
-#include "io/surface_writers.h"
+#include "hyperslice.h"
 #include "test_support.h"
 
 namespace hs {
@@ -106,6 +104,19 @@ TEST(Writers, VtpIsPolyDataWithTheArrays) {
   for (const char* name : {"Name=\"Normals\"", "Name=\"angle\"", "Name=\"rgb\"", "Name=\"connectivity\""})
     EXPECT_NE(b.find(name), std::string::npos) << name;
   EXPECT_NE(b.find("</VTKFile>"), std::string::npos);
+}
+
+// The one-header library API, as its comment shows it.
+TEST(Writers, TheLibraryApiSlicesAndWrites) {
+  const std::string path = tmp("api.hsc");
+  save_complex(test::sphere3(2), path);
+  TetComplex c = load_complex(path);
+  auto engine = make_engine(c, {Backend::OpenCL});
+  Surface s;
+  engine->slice(Hyperplane::make({0, 0, 0, 1}, 0.2), s);
+  EXPECT_EQ(analyze(s).euler, 2);
+  write_surface(s, tmp("api.ply"));
+  EXPECT_TRUE(std::filesystem::exists(tmp("api.ply")));
 }
 
 TEST(Writers, BadExtensionAndUnwritablePath) {
