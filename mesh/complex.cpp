@@ -19,28 +19,28 @@ CellTuple tnext(const TetComplex& c, CellTuple a) {
   return CellTuple{out.tet, Perm::from_code(static_cast<std::uint8_t>(out.perm))};
 }
 
+std::size_t FacetKeyHash::operator()(const FacetKey& k) const {
+  std::uint64_t h = static_cast<std::uint32_t>(k.a);
+  h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
+  h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
+  return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+FacetKey sorted_facet_key(std::int32_t a, std::int32_t b, std::int32_t c) {
+  if (a > b) std::swap(a, b);
+  if (b > c) std::swap(b, c);
+  if (a > b) std::swap(a, b);
+  return {a, b, c};
+}
+
 namespace {
 
-struct FacetKey {
-  std::int32_t a, b, c;
-  bool operator==(const FacetKey& o) const { return a == o.a && b == o.b && c == o.c; }
-};
-struct FacetKeyHash {
-  std::size_t operator()(const FacetKey& k) const {
-    std::uint64_t h = static_cast<std::uint32_t>(k.a);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
-    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-
 FacetKey facet_key(const std::int32_t* v, int i) {
-  std::array<std::int32_t, 3> f{};
+  std::int32_t f[3];
   int n = 0;
   for (int j = 0; j < 4; ++j)
     if (j != i) f[n++] = v[j];
-  std::sort(f.begin(), f.end());
-  return FacetKey{f[0], f[1], f[2]};
+  return sorted_facet_key(f[0], f[1], f[2]);
 }
 
 int label_of(const std::int32_t* v, std::int32_t id) {

@@ -52,6 +52,16 @@ struct CellTuple {
 // not a boundary facet; otherwise the result has tet == -1.
 CellTuple tnext(const TetComplex& c, CellTuple a);
 
+// Three point ids in increasing order: the name of a facet whatever its labels, and its hash.
+struct FacetKey {
+  std::int32_t a, b, c;
+  bool operator==(const FacetKey& o) const { return a == o.a && b == o.b && c == o.c; }
+};
+struct FacetKeyHash {
+  std::size_t operator()(const FacetKey& k) const;
+};
+FacetKey sorted_facet_key(std::int32_t a, std::int32_t b, std::int32_t c);
+
 // For each facet 4t+i, the tetrahedron sharing the same three ids of `tet_points` (-1 if none).
 // Throws std::runtime_error if three ids bound more than two tetrahedra or a tetrahedron
 // repeats an id.

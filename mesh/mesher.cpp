@@ -58,25 +58,6 @@ double det3(const double* p0, const double* p1, const double* p2, const double* 
          a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
-struct TriKey {
-  std::int32_t a, b, c;
-  bool operator==(const TriKey& o) const { return a == o.a && b == o.b && c == o.c; }
-};
-struct TriKeyHash {
-  std::size_t operator()(const TriKey& k) const {
-    std::uint64_t h = (std::uint64_t(std::uint32_t(k.a)) << 32) ^ std::uint32_t(k.b);
-    h *= 0x9E3779B97F4A7C15ull;
-    h ^= std::uint32_t(k.c) + (h >> 31);
-    return static_cast<std::size_t>(h * 0xBF58476D1CE4E5B9ull);
-  }
-};
-TriKey sorted_key(std::int32_t a, std::int32_t b, std::int32_t c) {
-  if (a > b) std::swap(a, b);
-  if (b > c) std::swap(b, c);
-  if (a > b) std::swap(a, b);
-  return {a, b, c};
-}
-
 void finish(TetComplex& c, StageTimer& timer, MeshReport* report) {
   timer.start("normals");
   compute_vertex_normals(c);
@@ -236,14 +217,14 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
   timer.start("glue");
   glue_by_points(c, tet_points, neighbours);
   // Identified facets: every boundary triangle of P must be a facet of TetGen's mesh.
-  std::unordered_map<TriKey, std::int64_t, TriKeyHash> boundary;
+  std::unordered_map<FacetKey, std::int64_t, FacetKeyHash> boundary;
   for (std::int64_t t = 0; t < T; ++t)
     for (int i = 0; i < 4; ++i) {
       if (neighbours[4 * t + i] >= 0) continue;
       std::int32_t f[3], n = 0;
       for (int j = 0; j < 4; ++j)
         if (j != i) f[n++] = tet_points[4 * t + j];
-      boundary.emplace(sorted_key(f[0], f[1], f[2]), 4 * t + i);
+      boundary.emplace(sorted_facet_key(f[0], f[1], f[2]), 4 * t + i);
     }
   if (boundary.size() != sites.boundary_triangles.size())
     throw std::runtime_error("TetGen's boundary has " + std::to_string(boundary.size()) +
@@ -251,7 +232,7 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
                              std::to_string(sites.boundary_triangles.size()));
   auto find_facet = [&](std::size_t k) {
     const auto& tri = sites.boundary_triangles[k];
-    auto it = boundary.find(sorted_key(tri[0], tri[1], tri[2]));
+    auto it = boundary.find(sorted_facet_key(tri[0], tri[1], tri[2]));
     if (it == boundary.end())
       throw std::runtime_error("TetGen did not keep boundary triangle " + std::to_string(k) +
                                ": identified facets are not congruent in the mesh");

@@ -43,16 +43,9 @@ Camera framed_camera(const TetComplex& c, Engine& engine, const glm::dvec4& n, c
       hi = glm::max(hi, glm::vec3(p));
     }
   }
-  if (!(lo.x <= hi.x)) {
-    const Hyperplane h = Hyperplane::make(n, offsets[0]);
-    for (const auto& x : c.position) {
-      const glm::vec3 p(glm::dot(x, h.e1), glm::dot(x, h.e2), glm::dot(x, h.e3));
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  }
   Camera cam;
-  cam.frame(lo, hi);
+  if (lo.x <= hi.x) cam.frame(lo, hi);
+  else cam.frame_projection(c, Hyperplane::make(n, offsets[0]));
   return cam;
 }
 

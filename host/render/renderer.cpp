@@ -11,6 +11,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -21,6 +22,16 @@ void Camera::frame(const glm::vec3& lo, const glm::vec3& hi) {
   target = 0.5f * (lo + hi);
   const float radius = std::max(0.5f * glm::length(hi - lo), 1e-3f);
   distance = 1.08f * radius / std::sin(0.5f * glm::radians(fov_degrees));
+}
+
+void Camera::frame_projection(const TetComplex& c, const Hyperplane& h) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& x : c.position) {
+    const glm::vec3 p(glm::dot(x, h.e1), glm::dot(x, h.e2), glm::dot(x, h.e3));
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  frame(lo, hi);
 }
 
 void Camera::parse(const std::string& text) {

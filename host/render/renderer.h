@@ -10,6 +10,8 @@
 #include <glm/vec3.hpp>
 
 #include "egl_context.h"
+#include "complex.h"
+#include "engine/hyperplane.h"
 #include "engine/surface.h"
 #include "image.h"
 
@@ -21,6 +23,9 @@ struct Camera {
   float azimuth = -35.0f, elevation = 30.0f, distance = 10.0f, fov_degrees = 30.0f;
   // Frames a bounding box (the section's coordinates can only lie in it), keeping the angles.
   void frame(const glm::vec3& lo, const glm::vec3& hi);
+  // Frames the complex's projection onto H's basis: every section by a parallel hyperplane
+  // lies in it.
+  void frame_projection(const TetComplex& c, const Hyperplane& h);
   // Parses "AZ,EL[,DIST]"; throws std::invalid_argument naming the problem.
   void parse(const std::string& text);
 };

@@ -101,17 +101,8 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   st.backend = o.backend;
   offset_range(c, st);
   st.offset = o.offset_given ? o.offset : 0.5 * (st.lo + st.hi);
-  {
-    glm::vec3 lo(INFINITY), hi(-INFINITY);  // frame the complex's projection onto H's basis
-    const Hyperplane h = Hyperplane::make(st.normal, st.offset);
-    for (const auto& x : c.position) {
-      const glm::vec3 p(glm::dot(x, h.e1), glm::dot(x, h.e2), glm::dot(x, h.e3));
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-    st.camera.frame(lo, hi);
-    if (!o.camera.empty()) st.camera.parse(o.camera);
-  }
+  st.camera.frame_projection(c, Hyperplane::make(st.normal, st.offset));
+  if (!o.camera.empty()) st.camera.parse(o.camera);
   std::unique_ptr<Engine> engine = make_engine(c, {st.backend});
   {
     auto drawer = std::make_unique<SurfaceDrawer>();
