@@ -10,6 +10,7 @@ endif()
 
 option(HS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(HS_WITH_GRAPHICS "Build render, demo and view (EGL, OpenGL, GLFW, Dear ImGui, libpng)" ON)
 
 # One place for the warning flags every target of ours uses.
 add_library(hs_warnings INTERFACE)

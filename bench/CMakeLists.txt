@@ -1,13 +1,12 @@
 # Google Benchmark programs:
 #   build/bench/hs_bench_mesh   meshing stages (sites, TetGen, glue, validate, save)
-#   build/bench/hs_bench_slice  slicing, both paths, on bench/spec.h's meshes and hyperplanes
-# `hyperslice bench` is the one-command summary with the same spec.
+#   build/bench/hs_bench_slice  slicing, both paths, on benchsuite/spec.h's meshes and hyperplanes
+# `hyperslice bench` is the one-command summary with the same spec (host/benchsuite).
 add_executable(hs_bench_mesh bench_mesh.cpp)
-target_link_libraries(hs_bench_mesh PRIVATE hyperslice_mesh benchmark::benchmark hs_warnings)
+target_link_libraries(hs_bench_mesh PRIVATE hyperslice_mesh hyperslice_perf benchmark::benchmark hs_warnings)
 
 add_executable(hs_bench_slice bench_slice.cpp)
-target_include_directories(hs_bench_slice PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hs_bench_slice PRIVATE hyperslice_engine benchmark::benchmark hs_warnings)
+target_link_libraries(hs_bench_slice PRIVATE hyperslice_benchsuite benchmark::benchmark hs_warnings)
 target_compile_definitions(hs_bench_slice PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
 
 # The VTK peer: configure with -DHS_WITH_VTK=ON where VTK (libvtk9-dev) is installed.
@@ -15,7 +14,6 @@ option(HS_WITH_VTK "Build build/bench/hs_bench_vtk, the VTK peer" OFF)
 if(HS_WITH_VTK)
   find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms FiltersCore)
   add_executable(hs_bench_vtk bench_vtk.cpp)
-  target_include_directories(hs_bench_vtk PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hs_bench_vtk PRIVATE hyperslice_engine ${VTK_LIBRARIES})
+  target_link_libraries(hs_bench_vtk PRIVATE hyperslice_benchsuite ${VTK_LIBRARIES})
   target_compile_definitions(hs_bench_vtk PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
 endif()

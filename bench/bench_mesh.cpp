@@ -6,19 +6,13 @@
 // Counters: tets, per-stage seconds of the last run, peak resident memory (MiB).
 #include <benchmark/benchmark.h>
 
-#include <sys/resource.h>
-
-#include "complex_io.h"
-#include "mesher.h"
-#include "validate.h"
+#include "complex/complex_file.h"
+#include "complex/validate.h"
+#include "meshing/mesher.h"
+#include "meshing/sphere3.h"
+#include "perf/memory.h"
 
 namespace {
-
-double peak_rss_mib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;
-}
 
 void BM_MeshTorus3(benchmark::State& state) {
   hs::SiteOptions o;
@@ -34,7 +28,7 @@ void BM_MeshTorus3(benchmark::State& state) {
   }
   state.counters["tets"] = double(tets);
   for (const auto& s : report.stages) state.counters[s.name + "_s"] = s.seconds;
-  state.counters["peak_MiB"] = peak_rss_mib();
+  state.counters["peak_MiB"] = hs::peak_rss_mib();
   state.counters["tets_per_s"] = benchmark::Counter(double(tets), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_MeshTorus3)->Arg(6500)->Unit(benchmark::kMillisecond)->MinTime(2.0);

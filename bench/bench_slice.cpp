@@ -5,32 +5,19 @@
 //   build/bench/hs_bench_slice --benchmark_filter='800000'
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <map>
 #include <memory>
 
-#include "complex_io.h"
-#include "engine.h"
-#include "mesher.h"
-#include "spec.h"
+#include "benchsuite/spec.h"
+#include "benchsuite/suite.h"
+#include "engine/engine.h"
 
 namespace {
 
 const hs::TetComplex& mesh(const hs::bench::MeshSpec& m) {
   static std::map<std::int64_t, std::unique_ptr<hs::TetComplex>> cache;
   auto& slot = cache[m.sites];
-  if (!slot) {
-    const std::string path = std::string(HS_BENCH_CACHE) + "/torus3_" + std::to_string(m.sites) + "_seed" +
-                             std::to_string(m.seed) + ".hsc";
-    if (std::filesystem::exists(path)) {
-      slot = std::make_unique<hs::TetComplex>(hs::load_complex(path));
-    } else {
-      hs::SiteOptions o;
-      o.sites = m.sites;
-      o.seed = m.seed;
-      slot = std::make_unique<hs::TetComplex>(hs::mesh_model(hs::make_torus3(), o));
-    }
-  }
+  if (!slot) slot = std::make_unique<hs::TetComplex>(hs::bench::cached_mesh(HS_BENCH_CACHE, m));
   return *slot;
 }
 

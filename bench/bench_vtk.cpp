@@ -8,9 +8,7 @@
 //
 // Usage: build/bench/hs_bench_vtk [SITES...]   (default 800000; meshes from build/bench-cache)
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -30,24 +28,17 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtk3DLinearGridPlaneCutter.h>
 
-#include "complex_io.h"
-#include "engine.h"
-#include "mesher.h"
-#include "spec.h"
+#include "benchsuite/spec.h"
+#include "benchsuite/suite.h"
+#include "engine/engine.h"
+#include "perf/timing.h"
 
 namespace {
 
 template <class F>
 double median_ms(int repeat, F&& f) {
   f();  // warm heap
-  std::vector<double> ms;
-  for (int r = 0; r < repeat; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return hs::time_repeated(repeat, f).median_ms;
 }
 
 }  // namespace
@@ -59,14 +50,7 @@ int main(int argc, char** argv) {
   std::printf("VTK SMP backend %s, %d threads\n", vtkSMPTools::GetBackend(), vtkSMPTools::GetEstimatedNumberOfThreads());
   std::printf("%-8s %-8s %-28s %10s %10s\n", "sites", "plane", "method", "triangles", "ms");
   for (std::int64_t n : sites) {
-    const std::string path = std::string(HS_BENCH_CACHE) + "/torus3_" + std::to_string(n) + "_seed1.hsc";
-    hs::TetComplex c;
-    if (std::filesystem::exists(path)) c = hs::load_complex(path);
-    else {
-      hs::SiteOptions o;
-      o.sites = n;
-      c = hs::mesh_model(hs::make_torus3(), o);
-    }
+    const hs::TetComplex c = hs::bench::cached_mesh(HS_BENCH_CACHE, {n, 1});
     const vtkIdType V = c.num_vertices(), T = c.num_tets();
     vtkNew<vtkIdTypeArray> conn, offsets;
     conn->SetNumberOfValues(4 * T);

@@ -1,52 +1,92 @@
-# The engine (OpenCL runtime, virtual-processor layer, both slicing paths), surface writers,
-# and the command-line program.
+# host/: the engine and everything that runs on the host. One CMake target per folder; every
+# include is module-prefixed from host/ ("engine/engine.h", "cl/runtime.h", ...).
+#
+#   cl          hyperslice_cl          OpenCL runtime: devices, context, queue, program builds
+#   engine      hyperslice_engine      resident complex, virtual-processor layer, both slicing paths
+#   io          hyperslice_io          section writers (PLY, OBJ, VTP)
+#   perf        hyperslice_perf        stopwatch, median-of-repeats, peak memory
+#   benchsuite  hyperslice_benchsuite  the benchmark spec and suite (`hyperslice bench`, bench/)
+#   render      hyperslice_render      headless OpenGL pictures              (graphics)
+#   demo        hyperslice_demo        the paper's Plates                    (graphics)
+#   viewer      hyperslice_viewer      the interactive window                (graphics)
+#   cli         hyperslice             the command line: parse, call, print
 find_package(OpenCL REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-find_package(PNG REQUIRED)
+
+add_library(hyperslice_cl STATIC cl/runtime.cpp)
+target_include_directories(hyperslice_cl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_cl PUBLIC OpenCL::OpenCL PRIVATE hs_warnings)
 
 add_library(hyperslice_engine STATIC
-  cl/runtime.cpp
+  engine/engine.cpp
   engine/engine_opencl.cpp
   engine/engine_serial.cpp
   engine/hyperplane.cpp
   engine/resident.cpp
   engine/surface.cpp
-  io/surface_writers.cpp
 )
-target_include_directories(hyperslice_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/engine")
-target_link_libraries(hyperslice_engine PUBLIC hyperslice_mesh OpenCL::OpenCL PRIVATE hs_embedded_kernels hs_warnings)
+target_include_directories(hyperslice_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_engine PUBLIC hyperslice_complex hyperslice_cl PRIVATE hs_embedded_kernels hs_warnings)
 # The sequential path must round like the kernels (which turn FP_CONTRACT off).
 target_compile_options(hyperslice_engine PRIVATE -ffp-contract=off)
 
-# Pictures: headless OpenGL through EGL, PNG files.
-add_library(hyperslice_render STATIC
-  render/egl_context.cpp
-  render/image.cpp
-  render/renderer.cpp
-)
-target_include_directories(hyperslice_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_render PUBLIC hyperslice_engine OpenGL::OpenGL OpenGL::EGL PNG::PNG PRIVATE hs_warnings)
+add_library(hyperslice_io STATIC io/surface_writers.cpp)
+target_include_directories(hyperslice_io PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_io PUBLIC hyperslice_engine PRIVATE hs_warnings)
 
-# The interactive viewer: GLFW window, Dear ImGui panel (Debian's libimgui-dev includes the
-# GLFW and OpenGL 3 backends).
-find_package(glfw3 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-add_library(hyperslice_viewer STATIC viewer/viewer.cpp)
-target_include_directories(hyperslice_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-find_path(IMGUI_BACKENDS_DIR imgui_impl_glfw.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends REQUIRED)
-target_include_directories(hyperslice_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} "${IMGUI_BACKENDS_DIR}")
-target_link_libraries(hyperslice_viewer PUBLIC hyperslice_render PRIVATE glfw PkgConfig::IMGUI hs_warnings)
+add_library(hyperslice_perf STATIC perf/memory.cpp)
+target_include_directories(hyperslice_perf PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_perf PRIVATE hs_warnings)
 
-add_executable(hyperslice
+add_library(hyperslice_benchsuite STATIC benchsuite/suite.cpp)
+target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_benchsuite PUBLIC hyperslice_engine hyperslice_mesh hyperslice_perf
+                      nlohmann_json::nlohmann_json PRIVATE hs_warnings)
+
+set(HS_CLI_SOURCES
   cli/main.cpp
-  cli/cmd_view.cpp
-  cli/arguments.cpp
+  cli/options.cpp
   cli/cmd_bench.cpp
-  cli/cmd_render.cpp
   cli/cmd_info.cpp
   cli/cmd_mesh.cpp
   cli/cmd_slice.cpp
 )
-target_include_directories(hyperslice PRIVATE cli "${PROJECT_SOURCE_DIR}/bench")
-target_link_libraries(hyperslice PRIVATE hyperslice_viewer hs_cli11 hs_warnings)
+set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_io hyperslice_mesh hs_cli11 nlohmann_json::nlohmann_json)
+
+if(HS_WITH_GRAPHICS)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  find_package(PNG REQUIRED)
+  # Pictures: headless OpenGL through EGL, PNG files.
+  add_library(hyperslice_render STATIC
+    render/egl_context.cpp
+    render/image.cpp
+    render/render_sweep.cpp
+    render/renderer.cpp
+    render/section_picture.cpp
+  )
+  target_include_directories(hyperslice_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice_render PUBLIC hyperslice_engine OpenGL::OpenGL OpenGL::EGL PNG::PNG PRIVATE hs_warnings)
+
+  add_library(hyperslice_demo STATIC demo/plates.cpp)
+  target_include_directories(hyperslice_demo PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice_demo PUBLIC hyperslice_render hyperslice_mesh hyperslice_perf
+                        nlohmann_json::nlohmann_json PRIVATE hs_warnings)
+
+  # The interactive viewer: GLFW window, Dear ImGui panel (Debian's libimgui-dev includes the
+  # GLFW and OpenGL 3 backends).
+  find_package(glfw3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  add_library(hyperslice_viewer STATIC viewer/viewer.cpp)
+  target_include_directories(hyperslice_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  find_path(IMGUI_BACKENDS_DIR imgui_impl_glfw.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends REQUIRED)
+  target_include_directories(hyperslice_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} "${IMGUI_BACKENDS_DIR}")
+  target_link_libraries(hyperslice_viewer PUBLIC hyperslice_render PRIVATE glfw PkgConfig::IMGUI hs_warnings)
+
+  list(APPEND HS_CLI_SOURCES cli/cmd_render.cpp cli/cmd_view.cpp cli/graphics_options.cpp)
+  list(APPEND HS_CLI_LIBS hyperslice_demo hyperslice_viewer)
+else()
+  list(APPEND HS_CLI_SOURCES cli/cmd_no_graphics.cpp)
+endif()
+
+add_executable(hyperslice ${HS_CLI_SOURCES})
+target_link_libraries(hyperslice PRIVATE ${HS_CLI_LIBS} hs_warnings)

@@ -8,16 +8,20 @@
 //   // s.position, s.normal (w: orientation angle), s.rgba, s.triangles
 //   hs::write_surface(s, "plate4.ply");
 //
-// Link the CMake target hyperslice_engine. Errors are exceptions: hs::FileError for files,
-// std::invalid_argument for bad input, std::runtime_error for OpenCL or meshing failures.
+// Link the CMake targets hyperslice_engine, hyperslice_io and (for meshing) hyperslice_mesh.
+// Errors are exceptions: hs::FileError for files, std::invalid_argument for bad input,
+// std::runtime_error for OpenCL or meshing failures.
 #pragma once
 
-#include "complex.h"             // TetComplex, tnext
-#include "complex_io.h"          // load_complex, save_complex, write_vtu, FileError
-#include "engine/engine.h"       // make_engine, Engine, EngineOptions, Backend, HueMode
-#include "engine/hyperplane.h"   // Hyperplane
-#include "engine/surface.h"      // Surface, analyze
-#include "io/surface_writers.h"  // write_ply, write_obj, write_vtp, write_surface
-#include "mesher.h"              // mesh_model, make_sphere3
-#include "model.h"               // make_torus3, make_model
-#include "validate.h"            // validate
+#include "complex/complex.h"       // TetComplex
+#include "complex/cell_tuple.h"    // CellTuple, tnext
+#include "complex/complex_file.h"  // load_complex, save_complex, FileError
+#include "complex/validate.h"      // validate
+#include "complex/vtu_export.h"    // write_vtu
+#include "engine/engine.h"         // make_engine, Engine, EngineOptions, Backend, HueMode
+#include "engine/hyperplane.h"     // Hyperplane
+#include "engine/surface.h"        // Surface, analyze
+#include "io/surface_writers.h"    // write_ply, write_obj, write_vtp, write_surface
+#include "meshing/mesher.h"        // mesh_model
+#include "meshing/model.h"         // make_torus3, make_model
+#include "meshing/sphere3.h"       // make_sphere3

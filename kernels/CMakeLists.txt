@@ -1,22 +1,30 @@
 # Headers valid in both C++ and OpenCL C: per-tetrahedron logic written once for both paths.
+# Included as "common/..." (module-prefixed).
 add_library(hs_kernel_headers INTERFACE)
 target_include_directories(hs_kernel_headers INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hs_kernel_headers INTERFACE hs_glm)
 
 # The OpenCL programs, embedded into the binary as strings at build time (headers expanded,
-# line numbers kept).
+# line numbers kept), each with a generated header of typed kernel signatures
+# (kernels/NAME_signatures.h) and a depfile that tracks every header the program includes.
 add_executable(hs_embed_kernel "${PROJECT_SOURCE_DIR}/cmake/embed_kernel.cpp")
 target_link_libraries(hs_embed_kernel PRIVATE hs_warnings)
-set(HS_KERNEL_HEADERS
-  ${CMAKE_CURRENT_SOURCE_DIR}/common/portable.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/common/perm.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/common/cell_tuple.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/common/slice.h)
-set(HS_EMBEDDED_SLICE "${CMAKE_CURRENT_BINARY_DIR}/slice_cl.cpp")
-add_custom_command(
-  OUTPUT "${HS_EMBEDDED_SLICE}"
-  COMMAND hs_embed_kernel ${CMAKE_CURRENT_SOURCE_DIR}/slice.cl ${CMAKE_CURRENT_SOURCE_DIR}
-          ${HS_EMBEDDED_SLICE} hs_kernel_source_slice
-  DEPENDS hs_embed_kernel slice.cl ${HS_KERNEL_HEADERS}
-  COMMENT "Embedding kernels/slice.cl")
-add_library(hs_embedded_kernels STATIC "${HS_EMBEDDED_SLICE}")
+
+set(HS_KERNEL_GEN "${CMAKE_CURRENT_BINARY_DIR}/include/kernels")
+file(MAKE_DIRECTORY "${HS_KERNEL_GEN}")
+add_library(hs_embedded_kernels STATIC)
+foreach(program slice)
+  set(out_cpp "${CMAKE_CURRENT_BINARY_DIR}/${program}_cl.cpp")
+  set(out_h "${HS_KERNEL_GEN}/${program}_signatures.h")
+  add_custom_command(
+    OUTPUT "${out_cpp}" "${out_h}"
+    COMMAND hs_embed_kernel "${CMAKE_CURRENT_SOURCE_DIR}/${program}.cl" "${CMAKE_CURRENT_SOURCE_DIR}"
+            "${out_cpp}" "${out_h}" "${CMAKE_CURRENT_BINARY_DIR}/${program}_cl.d" ${program}
+    DEPENDS hs_embed_kernel "${program}.cl"
+    DEPFILE "${CMAKE_CURRENT_BINARY_DIR}/${program}_cl.d"
+    COMMENT "Embedding kernels/${program}.cl")
+  target_sources(hs_embedded_kernels PRIVATE "${out_cpp}" "${out_h}")
+endforeach()
+# Included as "kernels/slice_signatures.h".
+target_include_directories(hs_embedded_kernels PUBLIC "${CMAKE_CURRENT_BINARY_DIR}/include")
+target_link_libraries(hs_embedded_kernels PUBLIC hs_kernel_headers)

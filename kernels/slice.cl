@@ -1,20 +1,21 @@
 /* The slicing program: one cross-section of a resident tet complex per run of these kernels,
- * in this order (DESIGN.md, "The virtual-processor layer"). The host culls blocks of
- * tetrahedra first (hs_block_straddles) and passes the live ones in live_list. Each kernel is one step of
+ * in this order (docs/DESIGN.md, "Virtual processors"). The host culls blocks of tetrahedra
+ * first (hs_block_straddles) and passes the live ones in live_list. Each kernel is one step of
  * common/slice.h over a virtual-processor set; work-items past the set's size return at once,
- * since global sizes are padded to a multiple of the local size. */
+ * since global sizes are padded to a multiple of the local size. The host launches each
+ * kernel through the typed signature generated from this file (slice_signatures.h). */
 #include "common/slice.h"
 
-/* One work-item per vertex v < V: s[v] = n.pos[v] - d. */
-__kernel void vertex_side(const uint V, __global const float4* pos, const float4 n, const float d,
-                          __global float* s) {
+/* One work-item per vertex v < V. Reads pos[V]; writes s[v] = n.pos[v] - d.
+ * Global size: V, padded. */
+__kernel void vertex_side(const uint V, __global const float4* pos, const hs_plane H, __global float* s) {
   const uint v = get_global_id(0);
-  if (v < V) s[v] = hs_vertex_side(pos[v], n, d);
+  if (v < V) s[v] = hs_vertex_side(pos[v], H.n, H.d);
 }
 
-/* One work-item per tetrahedron of the live blocks (global size: live blocks x block):
- * cases[t] = its case index (0..15). Culled blocks keep stale cases, which nothing reads.
- * Blocks are HS_SCAN_BLOCK tetrahedra; the local size is one block. */
+/* One work-item per tetrahedron of the live blocks. Reads live_list[nlive], tets[T], s[V];
+ * writes cases[t] = its case index (0..15); culled blocks keep stale cases, which nothing
+ * reads. Global size: nlive x HS_SCAN_BLOCK; local size: one block. */
 __kernel void classify(const uint T, const uint nlive, __global const uint* live_list,
                        __global const int4* tets, __global const float* s, __global uchar* cases) {
   const uint i = get_global_id(0);
@@ -26,8 +27,9 @@ __kernel void classify(const uint T, const uint nlive, __global const uint* live
   }
 }
 
-/* One work-item per live block i < nlive (block b = live_list[i]): sums[i] = (triangles,
- * active tetrahedra, surface vertices) of the block. */
+/* One work-item per live block i < nlive (block b = live_list[i]). Reads cases and owner_mask
+ * of the block's tetrahedra; writes sums[i] = (triangles, active tetrahedra, surface
+ * vertices). Global size: nlive, padded. */
 __kernel void block_count(const uint T, const uint block, const uint nlive,
                           __global const uint* live_list, __global const uchar* cases,
                           __global const uchar* owner_mask, __global uint4* sums) {
@@ -38,13 +40,15 @@ __kernel void block_count(const uint T, const uint block, const uint nlive,
   }
 }
 
-/* One work-item: exclusive scan of sums[0..nblocks) (here: the live blocks), totals in
- * sums[nblocks]. */
+/* One work-item in all: exclusive scan of sums[0..nblocks) in place (here: the live blocks),
+ * totals in sums[nblocks]. Global size: 1. */
 __kernel void block_scan(const uint nblocks, __global uint4* sums) {
   if (get_global_id(0) == 0) hs_scan_blocks(nblocks, sums);
 }
 
-/* One work-item per live block: slots of its active tetrahedra (active_tets, slot_of, bases). */
+/* One work-item per live block i < nlive. Reads cases, owner_mask, sums[i]; writes the slots
+ * of its active tetrahedra in order: active_tets[slot], slot_of[t], bases[2 slot ..].
+ * Global size: nlive, padded. */
 __kernel void compact(const uint T, const uint block, const uint nlive, __global const uint* live_list,
                       __global const uchar* cases, __global const uchar* owner_mask,
                       __global const uint4* sums, __global int* active_tets,
@@ -57,43 +61,40 @@ __kernel void compact(const uint T, const uint block, const uint nlive, __global
   }
 }
 
-/* One work-item per active slot i < A: polygon normal and 4-normal of active_tets[i] into
- * normals[2i], normals[2i + 1]. */
+/* One work-item per active slot i < A. Reads active_tets, tets, pos, s, cases; writes the
+ * polygon normal and 4-normal of active_tets[i] into normals[2i], normals[2i + 1].
+ * Global size: A, padded. */
 __kernel void polygons(const uint A, __global const int* active_tets, __global const int4* tets,
                        __global const float4* pos, __global const float* s,
-                       __global const uchar* cases, const float4 n, const float4 e1,
-                       const float4 e2, const float4 e3, const float d, const uint flip,
-                       __global float4* normals) {
+                       __global const uchar* cases, const hs_plane H, __global float4* normals) {
   const uint i = get_global_id(0);
   if (i < A) {
-    hs_plane H;
-    H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = flip;
     const int t = active_tets[i];
     hs_polygon(i, t, tets, pos, s, cases[t], H, normals);
   }
 }
 
-/* One work-item per active slot i < A: the router (hs_route) for the crossed edges it owns. */
+/* One work-item per active slot i < A: the router (hs_route) for the crossed edges it owns.
+ * Reads the resident complex, the slice's cases, slots, bases and normals; writes
+ * edge_vertex of every tetrahedron on its rings and its surface vertices (out_pos,
+ * out_normal, out_rgba). Global size: A, padded. */
 __kernel void route(const uint A, __global const int* active_tets, __global const int* slot_of,
                     __global const int4* tets, __global const uint* glue,
                     __global const uchar* owner_mask, __global const uchar* cases,
                     __global const float4* pos, __global const float* s,
-                    __global const float4* vertex_normal4, const float4 n, const float4 e1,
-                    const float4 e2, const float4 e3, const float d, const uint hue_mode,
+                    __global const float4* vertex_normal4, const hs_plane H, const uint hue_mode,
                     __global const uint* bases, __global const float4* normals,
                     __global int* edge_vertex,
                     __global float4* out_pos, __global float4* out_normal,
                     __global uint* out_rgba) {
   const uint i = get_global_id(0);
-  if (i < A) {
-    hs_plane H;
-    H.n = n; H.e1 = e1; H.e2 = e2; H.e3 = e3; H.d = d; H.flip = 0u;
+  if (i < A)
     hs_route(i, active_tets, slot_of, tets, glue, owner_mask, cases, pos, s, vertex_normal4, H,
              hue_mode, bases, normals, edge_vertex, out_pos, out_normal, out_rgba);
-  }
 }
 
-/* One work-item per active slot i < A: its triangles' surface vertex ids. */
+/* One work-item per active slot i < A. Reads active_tets, cases, bases, edge_vertex; writes
+ * its triangles' surface vertex ids and source tetrahedra. Global size: A, padded. */
 __kernel void triangles(const uint A, const uint flip, __global const int* active_tets, __global const uchar* cases,
                         __global const uint* bases, __global const int* edge_vertex,
                         __global uint* out_triangles, __global int* out_triangle_tet) {

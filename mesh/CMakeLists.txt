@@ -1,15 +1,33 @@
-# Offline, host-only: models, curvature, sites, TetGen, the complex, validation, files.
+# mesh/complex: the core data type every module shares (permutations, TetComplex, cell-tuples,
+# gluing, validation, the .hsc file, VTU export, atomic file writing, checksums). No TetGen.
+add_library(hyperslice_complex STATIC
+  complex/atomic_file.cpp
+  complex/cell_tuple.cpp
+  complex/checksum.cpp
+  complex/complex_file.cpp
+  complex/gluing.cpp
+  complex/normals.cpp
+  complex/perm.cpp
+  complex/validate.cpp
+  complex/vtk_xml.cpp
+  complex/vtu_export.cpp
+)
+# Included as "complex/...".
+target_include_directories(hyperslice_complex PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_complex PUBLIC hs_kernel_headers hs_glm PRIVATE hs_warnings)
+
+# mesh/meshing: the offline pipeline from a model to a complex (models, curvature, sites,
+# 2D Delaunay of identified facets, TetGen, gluing, renumbering, the 3-sphere). Included as
+# "meshing/...".
 add_library(hyperslice_mesh STATIC
-  complex.cpp
-  complex_io.cpp
-  curvature.cpp
-  delaunay2d.cpp
-  mesher.cpp
-  model.cpp
-  perm.cpp
-  sites.cpp
-  spatial_order.cpp
-  validate.cpp
+  meshing/curvature.cpp
+  meshing/delaunay2d.cpp
+  meshing/mesher.cpp
+  meshing/model.cpp
+  meshing/sites.cpp
+  meshing/spatial_order.cpp
+  meshing/sphere3.cpp
+  meshing/stage_timer.cpp
 )
 target_include_directories(hyperslice_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_mesh PUBLIC hs_kernel_headers hs_glm PRIVATE TetGen::tet hs_warnings)
+target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex PRIVATE TetGen::tet hs_warnings)

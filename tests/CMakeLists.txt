@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_executable(hs_tests
+set(HS_TEST_SOURCES
   test_cli.cpp
   test_complex.cpp
   test_curvature.cpp
@@ -9,16 +9,23 @@ add_executable(hs_tests
   test_writers.cpp
   test_io.cpp
   test_perm.cpp
-  test_render.cpp
   test_sites.cpp
   test_validate.cpp
 )
-target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" SYSTEM "${NLOHMANN_JSON_INCLUDE_DIR}")
-target_link_libraries(hs_tests PRIVATE hyperslice_render GTest::gtest_main hs_warnings)
+set(HS_TEST_LIBS hyperslice_io hyperslice_mesh hyperslice_benchsuite nlohmann_json::nlohmann_json)
+if(HS_WITH_GRAPHICS)
+  list(APPEND HS_TEST_SOURCES test_render.cpp test_demo.cpp)
+  list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)
+endif()
+
+add_executable(hs_tests ${HS_TEST_SOURCES})
+target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hs_tests PRIVATE ${HS_TEST_LIBS} GTest::gtest_main hs_warnings)
 target_compile_definitions(hs_tests PRIVATE
   HS_BINARY="$<TARGET_FILE:hyperslice>"
   HS_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-  HS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  HS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HS_WITH_GRAPHICS=$<BOOL:${HS_WITH_GRAPHICS}>)
 add_dependencies(hs_tests hyperslice)
 gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")

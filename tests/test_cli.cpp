@@ -250,6 +250,8 @@ TEST(Cli, RenderBadInput) {
       {"-o /proc/hyperslice-nowhere/", "/proc/hyperslice-nowhere"},
       {"-o " + dir() + "/a.jpg", ".png"},
       {"--camera 1,2,x -o " + dir() + "/a.png", "--camera"},
+      {"--camera 10 -o " + dir() + "/a.png", "AZ,EL[,DIST]"},
+      {"--camera 10,20,-1 -o " + dir() + "/a.png", "distance must be positive"},
   };
   for (const auto& c : cases) {
     const Result r = run("render " + file + " " + c.args);

@@ -12,7 +12,11 @@
 
 #include "common/cell_tuple.h"
 #include "test_support.h"
-#include "validate.h"
+#include "complex/cell_tuple.h"
+#include "complex/gluing.h"
+#include "complex/normals.h"
+#include "complex/validate.h"
+#include "engine/resident.h"
 
 namespace hs {
 namespace {

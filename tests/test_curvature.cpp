@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "curvature.h"
-#include "rng.h"
+#include "meshing/curvature.h"
+#include "meshing/rng.h"
 #include "test_support.h"
 
 namespace hs {

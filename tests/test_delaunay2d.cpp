@@ -7,8 +7,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "delaunay2d.h"
-#include "rng.h"
+#include "meshing/delaunay2d.h"
+#include "meshing/rng.h"
 #include "test_support.h"
 
 namespace hs {

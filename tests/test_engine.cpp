@@ -9,8 +9,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine.h"
-#include "rng.h"
+#include "complex/normals.h"
+#include "engine/engine.h"
+#include "meshing/rng.h"
 #include "test_support.h"
 
 namespace hs {
@@ -303,8 +304,6 @@ TEST(Engine, BadHyperplanesAreRefused) {
   EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), std::invalid_argument);
   EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 1.0), std::invalid_argument);
   EXPECT_THROW(Hyperplane::make({0, 0, 0, 1}, INFINITY), std::invalid_argument);
-  EXPECT_THROW(Hyperplane::parse_normal("1,2,3"), std::invalid_argument);
-  EXPECT_THROW(Hyperplane::parse_normal("1,2,x,4"), std::invalid_argument);
   const Hyperplane h = Hyperplane::make({0, 0, 0, 2}, 0.5);
   EXPECT_EQ(h.normal, glm::vec4(0, 0, 0, 1));
   EXPECT_EQ(h.e1, glm::vec4(1, 0, 0, 0));

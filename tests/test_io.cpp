@@ -6,7 +6,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "complex_io.h"
+#include "complex/checksum.h"
+#include "complex/complex_file.h"
+#include "complex/vtu_export.h"
 #include "test_support.h"
 
 namespace hs {

@@ -5,7 +5,7 @@
 #include <array>
 #include <set>
 
-#include "perm.h"
+#include "complex/perm.h"
 
 namespace hs {
 namespace {

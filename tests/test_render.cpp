@@ -4,7 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "engine.h"
+#include "engine/engine.h"
 #include "render/renderer.h"
 #include "test_support.h"
 
@@ -123,11 +123,15 @@ TEST(Render, PngRoundTripTextAndContactSheet) {
 
 TEST(Render, BadSizeAndCamera) {
   EXPECT_THROW(Renderer(0, 10), std::runtime_error);
+  // The camera's text form is the command line's (Cli.RenderBadInput); the view it gives keeps
+  // the framed distance unless one is named.
   Camera c;
-  EXPECT_THROW(c.parse("10"), std::invalid_argument);
-  EXPECT_THROW(c.parse("10,x"), std::invalid_argument);
-  EXPECT_THROW(c.parse("10,20,-1"), std::invalid_argument);
-  c.parse("15,25,7");
+  c.distance = 3.0f;
+  c.set_view({15.0f, 25.0f, 0.0f});
+  EXPECT_EQ(c.azimuth, 15.0f);
+  EXPECT_EQ(c.elevation, 25.0f);
+  EXPECT_EQ(c.distance, 3.0f);
+  c.set_view({15.0f, 25.0f, 7.0f});
   EXPECT_EQ(c.distance, 7.0f);
 }
 

@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "sites.h"
+#include "meshing/sites.h"
 #include "test_support.h"
 
 namespace hs {

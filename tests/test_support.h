@@ -7,9 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "complex.h"
-#include "mesher.h"
-#include "model.h"
+#include "complex/complex.h"
+#include "meshing/mesher.h"
+#include "meshing/sphere3.h"
+#include "meshing/model.h"
 
 namespace hs::test {
 

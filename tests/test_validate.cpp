@@ -4,7 +4,8 @@
 #include <string>
 
 #include "test_support.h"
-#include "validate.h"
+#include "complex/gluing.h"
+#include "complex/validate.h"
 
 namespace hs {
 namespace {

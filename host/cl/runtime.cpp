@@ -1,4 +1,4 @@
-#include "runtime.h"
+#include "cl/runtime.h"
 
 #include <iostream>
 #include <sstream>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "cl_config.h"
+#include "cl/cl_config.h"
 
 namespace hs {
 

@@ -5,10 +5,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "commands.h"
-#include "complex_io.h"
-#include "json_writer.h"
-#include "validate.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "complex/complex_file.h"
+#include "complex/validate.h"
+#include "engine/resident.h"
 
 namespace hs::cli {
 
@@ -19,27 +20,30 @@ struct FileArgs {
   bool json = false;
 };
 
-void print_topology_json(JsonWriter& j, const TetComplex& c, const Validation& v) {
-  const Topology& t = v.topology;
-  j.field("vertices", t.vertices).field("edges", t.edges).field("facets", t.facets).field("tets", t.tets)
-      .field("euler", t.euler).field("closed", t.closed).field("orientable", t.orientable)
-      .field("oriented", t.oriented).field("manifold", t.manifold).field("boundary_facets", t.boundary_facets);
-  j.key("edge_degree").begin().field("min", t.min_edge_degree).field("mean", t.mean_edge_degree)
-      .field("max", t.max_edge_degree).end();
-  j.field("bytes_per_tet", device_bytes_per_tet(c)).field("has_param", c.has_param())
-      .field("valid", v.ok).field("error", v.error);
-}
-
 void run_info(const FileArgs& a) {
   const TetComplex c = load_complex(a.file);
   const Validation v = validate(c);
   const Topology& t = v.topology;
   if (a.json) {
-    JsonWriter j;
-    j.begin().field("file", a.file).field("provenance", c.provenance);
-    print_topology_json(j, c, v);
-    j.end();
-    std::cout << j.str() << "\n";
+    nlohmann::ordered_json j;
+    j["file"] = a.file;
+    j["provenance"] = c.provenance;
+    j["vertices"] = t.vertices;
+    j["edges"] = t.edges;
+    j["facets"] = t.facets;
+    j["tets"] = t.tets;
+    j["euler"] = t.euler;
+    j["closed"] = t.closed;
+    j["orientable"] = t.orientable;
+    j["oriented"] = t.oriented;
+    j["manifold"] = t.manifold;
+    j["boundary_facets"] = t.boundary_facets;
+    j["edge_degree"] = {{"min", t.min_edge_degree}, {"mean", t.mean_edge_degree}, {"max", t.max_edge_degree}};
+    j["bytes_per_tet"] = device_bytes_per_tet(c);
+    j["has_param"] = c.has_param();
+    j["valid"] = v.ok;
+    j["error"] = v.error;
+    print_json(j);
     return;
   }
   std::cout << a.file << ": " << c.provenance << "\n"
@@ -53,6 +57,24 @@ void run_info(const FileArgs& a) {
             << t.mean_edge_degree << ", max " << t.max_edge_degree << "\n"
             << "  device-resident " << std::setprecision(1) << device_bytes_per_tet(c) << " bytes per tetrahedron\n"
             << "  " << (v.ok ? "valid: every invariant holds" : "INVALID: " + v.error) << "\n";
+}
+
+void run_validate(const FileArgs& a) {
+  const TetComplex c = load_complex(a.file);
+  const Validation v = validate(c);
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["file"] = a.file;
+    j["valid"] = v.ok;
+    j["error"] = v.error;
+    j["tet"] = v.tet;
+    j["facet"] = v.facet;
+    print_json(j);
+  } else if (v.ok) {
+    std::cout << a.file << ": valid (" << v.topology.tets << " tetrahedra, closed "
+              << (v.topology.closed ? "yes" : "no") << ", Euler characteristic " << v.topology.euler << ")\n";
+  }
+  if (!v.ok) throw std::runtime_error(a.file + ": invalid: " + v.error);
 }
 
 }  // namespace
@@ -70,20 +92,7 @@ void add_validate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("validate", "Check every invariant of a complex file; exit 1 on the first broken one");
   cmd->add_option("file", a->file, "complex file")->required();
   cmd->add_flag("--json", a->json, "print one JSON object");
-  cmd->callback([a] {
-    const TetComplex c = load_complex(a->file);
-    const Validation v = validate(c);
-    if (a->json) {
-      JsonWriter j;
-      j.begin().field("file", a->file).field("valid", v.ok).field("error", v.error)
-          .field("tet", static_cast<std::int64_t>(v.tet)).field("facet", v.facet).end();
-      std::cout << j.str() << "\n";
-    } else if (v.ok) {
-      std::cout << a->file << ": valid (" << v.topology.tets << " tetrahedra, closed "
-                << (v.topology.closed ? "yes" : "no") << ", Euler characteristic " << v.topology.euler << ")\n";
-    }
-    if (!v.ok) throw std::runtime_error(a->file + ": invalid: " + v.error);
-  });
+  cmd->callback([a] { run_validate(*a); });
 }
 
 }  // namespace hs::cli

@@ -1,7 +1,4 @@
 // hyperslice mesh: build a tet complex from a model and save it.
-#include <sys/resource.h>
-
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -10,19 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "commands.h"
-#include "complex_io.h"
-#include "json_writer.h"
-#include "mesher.h"
-#include "validate.h"
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "complex/complex_file.h"
+#include "complex/vtu_export.h"
+#include "meshing/mesher.h"
+#include "meshing/sphere3.h"
+#include "perf/memory.h"
+#include "perf/timing.h"
 
 namespace hs::cli {
-
-double peak_rss_mib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;
-}
 
 namespace {
 
@@ -61,7 +55,7 @@ std::map<std::string, double> parse_params(const std::vector<std::string>& items
 void run_mesh(const MeshArgs& a) {
   MeshReport report;
   ProgressFn progress;
-  if (!a.quiet) progress = [](const std::string& line) { std::cerr << "[mesh] " << line << std::endl; };
+  if (!a.quiet) progress = [](const std::string& line) { progress_line("mesh", line); };
   TetComplex c;
   if (a.model == "sphere3") {
     if (!a.params.empty()) throw std::invalid_argument("sphere3 takes no --param (use --level)");
@@ -78,22 +72,28 @@ void run_mesh(const MeshArgs& a) {
     c = mesh_model(m, o, &report, progress);
   }
   if (progress) progress("save: " + a.output);
-  auto t0 = std::chrono::steady_clock::now();
+  Stopwatch save_clock;
   save_complex(c, a.output);
   if (!a.vtu.empty()) write_vtu(c, a.vtu);
-  report.stages.push_back({"save", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+  report.stages.push_back({"save", save_clock.seconds()});
   const Topology& top = report.topology;
   if (a.json) {
-    JsonWriter j;
-    j.begin().field("file", a.output).field("provenance", c.provenance)
-        .field("sites", report.sites).field("steiner_points", report.steiner_points)
-        .field("vertices", top.vertices).field("tets", top.tets).field("euler", top.euler)
-        .field("closed", top.closed).field("orientable", top.orientable)
-        .field("seconds", report.total_seconds()).field("peak_rss_mib", peak_rss_mib());
-    j.key("stages").begin();
-    for (const auto& s : report.stages) j.field(s.name, s.seconds);
-    j.end().end();
-    std::cout << j.str() << "\n";
+    nlohmann::ordered_json j;
+    j["file"] = a.output;
+    j["provenance"] = c.provenance;
+    j["sites"] = report.sites;
+    j["steiner_points"] = report.steiner_points;
+    j["vertices"] = top.vertices;
+    j["tets"] = top.tets;
+    j["euler"] = top.euler;
+    j["closed"] = top.closed;
+    j["orientable"] = top.orientable;
+    j["seconds"] = report.total_seconds();
+    j["peak_rss_mib"] = peak_rss_mib();
+    nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+    for (const auto& s : report.stages) stages[s.name] = s.seconds;
+    j["stages"] = stages;
+    print_json(j);
     return;
   }
   std::cout << "meshed " << c.provenance << " -> " << a.output << "\n";

@@ -4,9 +4,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "arguments.h"
-#include "commands.h"
-#include "complex_io.h"
+#include "cli/commands.h"
+#include "cli/graphics_options.h"
+#include "cli/options.h"
+#include "complex/complex_file.h"
 #include "viewer/viewer.h"
 
 namespace hs::cli {
@@ -14,7 +15,8 @@ namespace hs::cli {
 namespace {
 
 struct ViewArgs {
-  std::string file, normal = "0,0,0,1", camera, size = "1280x720", backend = "opencl", screenshot;
+  std::string file, normal = "0,0,0,1", camera, size = "1280x720", screenshot;
+  Backend backend = Backend::OpenCL;
   double offset = 0.0;
   int frames = 0, samples = 0;
   bool quiet = false;
@@ -30,21 +32,20 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("--normal", a->normal, "start normal n1,n2,n3,n4")->capture_default_str();
   cmd->add_option("--camera", a->camera, "AZ,EL[,DIST]");
   cmd->add_option("--size", a->size, "window size WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--backend", a->backend, "opencl or serial")->capture_default_str();
+  add_backend_option(cmd, a->backend);
   cmd->add_option("--frames", a->frames, "render this many frames, then exit (for scripts and tests)");
   cmd->add_option("--screenshot", a->screenshot, "PNG written after the last frame (with --frames)");
   cmd->add_option("--samples", a->samples, "multisampling of the window (0, 2, 4, ...)")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "no frame-time summary");
   cmd->callback([a, off] {
     ViewerOptions o;
-    o.normal = Hyperplane::parse_normal(a->normal);
+    o.normal = parse_normal(a->normal);
     Hyperplane::make(o.normal, 0.0);
     o.offset = a->offset;
     o.offset_given = off->count() > 0;
-    o.camera = a->camera;
+    if (!a->camera.empty()) o.camera = parse_camera(a->camera);
     parse_size(a->size, o.width, o.height, 64);
-    if (a->backend != "opencl" && a->backend != "serial") throw std::invalid_argument("--backend must be opencl or serial");
-    o.backend = a->backend == "serial" ? Backend::Serial : Backend::OpenCL;
+    o.backend = a->backend;
     o.frames = a->frames;
     o.screenshot = a->screenshot;
     if (!o.screenshot.empty() && o.frames <= 0) throw std::invalid_argument("--screenshot needs --frames N");

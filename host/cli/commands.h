@@ -1,5 +1,5 @@
-// The subcommands of the hyperslice program. Each returns the process exit code; errors are
-// reported by throwing (main prints one line and exits non-zero).
+// The subcommands of the hyperslice program. Each parses its options, calls one library
+// function and prints; errors are thrown (main prints one line and exits 1, or 2 for usage).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,12 +11,11 @@ void add_mesh_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_slice_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+// The graphics commands; in a build without graphics (-DHS_WITH_GRAPHICS=OFF) they say so in
+// one line and exit 1.
 void add_render_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
-void add_bench_command(CLI::App& app);
 void add_view_command(CLI::App& app);
-
-// Peak resident memory of this process, in MiB.
-double peak_rss_mib();
 
 }  // namespace hs::cli

@@ -3,7 +3,7 @@
 #include <exception>
 #include <iostream>
 
-#include "commands.h"
+#include "cli/commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hyperslice: makes 3-manifolds in R^4 visible by cutting them with hyperplanes"};

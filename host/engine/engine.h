@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "complex.h"
-#include "hyperplane.h"
-#include "surface.h"
+#include "complex/complex.h"
+#include "engine/hyperplane.h"
+#include "engine/surface.h"
 
 namespace hs {
 
@@ -53,6 +53,10 @@ class Engine {
 // message says so and suggests --backend serial), std::invalid_argument for a complex the
 // engine cannot hold.
 std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& options = {});
+
+// Stages with the same name (the several readbacks of one slice) summed into one, in order of
+// first appearance.
+std::vector<StageTime> merge_stages(const std::vector<StageTime>& stages);
 
 // "index: platform / device (type)" for every OpenCL device, in the order --device counts.
 std::vector<std::string> list_opencl_devices();

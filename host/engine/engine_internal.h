@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "common/slice.h"
-#include "engine.h"
-#include "hyperplane.h"
+#include "engine/engine.h"
+#include "engine/hyperplane.h"
 
 namespace hs {
 

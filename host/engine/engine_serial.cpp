@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "common/slice.h"
-#include "engine.h"
-#include "engine_internal.h"
-#include "resident.h"
+#include "engine/engine.h"
+#include "engine/engine_internal.h"
+#include "engine/resident.h"
 
 namespace hs {
 

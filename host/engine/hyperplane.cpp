@@ -1,9 +1,7 @@
-#include "hyperplane.h"
+#include "engine/hyperplane.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
-#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -41,31 +39,6 @@ Hyperplane Hyperplane::make(const glm::dvec4& normal, double offset) {
   const glm::dmat4 frame(basis[0], basis[1], basis[2], n);
   h.left_handed = glm::determinant(frame) < 0.0;
   return h;
-}
-
-std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(x))
-      throw std::invalid_argument(option + " '" + text + "': '" + item + "' is not a number");
-    v.push_back(x);
-  }
-  return v;
-}
-
-glm::dvec4 Hyperplane::parse_normal(const std::string& text) {
-  const std::vector<double> v = parse_number_list(text, "--normal");
-  if (v.size() != 4) throw std::invalid_argument("--normal '" + text + "': expected four numbers n1,n2,n3,n4");
-  return {v[0], v[1], v[2], v[3]};
 }
 
 }  // namespace hs

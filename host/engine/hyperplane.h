@@ -21,12 +21,6 @@ struct Hyperplane {
   // Normalizes `normal`. Throws std::invalid_argument for a zero or non-finite normal or a
   // non-finite offset.
   static Hyperplane make(const glm::dvec4& normal, double offset);
-  // Parses "n1,n2,n3,n4". Throws std::invalid_argument naming the problem.
-  static glm::dvec4 parse_normal(const std::string& text);
 };
-
-// Parses "a,b,c" into numbers for the command-line option `option` (for messages). Throws
-// std::invalid_argument naming the item that is not a finite number.
-std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 
 }  // namespace hs

@@ -1,4 +1,4 @@
-#include "resident.h"
+#include "engine/resident.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,8 @@
 
 #include <glm/common.hpp>
 
-#include "common/slice.h"
+#include "common/cell_tuple.h"
+#include "common/ring.h"
 
 namespace hs {
 
@@ -27,16 +28,16 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
     r.tets[t] = hs_int4(c.vertex(t, 0), c.vertex(t, 1), c.vertex(t, 2), c.vertex(t, 3));
   r.glue = pack_gluings(c);
   r.owner_mask.assign(T, 0);
+  // Owners: the first (tetrahedron, local edge) of each ring in tetrahedron order.
   std::vector<hs_uchar> seen(T, 0);
   for (std::int64_t t = 0; t < T; ++t)
     for (hs_uint e = 0; e < 6; ++e) {
       if (seen[t] & (1u << e)) continue;
       r.owner_mask[t] |= static_cast<hs_uchar>(1u << e);
-      hs_cell_tuple a{static_cast<hs_int>(t), HS_EDGE_TUPLE[e]};
-      for (int step = 0; step < HS_MAX_RING && a.tet >= 0; ++step) {
-        seen[a.tet] |= static_cast<hs_uchar>(1u << HS_EDGE_OF[hs_perm_image(a.perm, 0)][hs_perm_image(a.perm, 1)]);
-        a = hs_tnext_glued(a, r.glue.data());
-        if (a.tet == t && a.perm == HS_EDGE_TUPLE[e]) break;
+      hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), HS_EDGE_TUPLE[e]);
+      for (int step = 0; step < HS_MAX_RING; ++step) {
+        seen[w.at.tet] |= static_cast<hs_uchar>(1u << hs_tuple_edge(w.at.perm));
+        if (!hs_ring_step(&w, r.glue.data())) break;
       }
     }
   const std::int64_t nblocks = (T + block - 1) / block;
@@ -52,6 +53,21 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
     r.block_box[2 * b + 1] = hi;
   }
   return r;
+}
+
+std::vector<std::uint32_t> pack_gluings(const TetComplex& c) {
+  if (c.num_tets() > HS_GLUE_MAX_TETS)
+    throw std::length_error("more than 2^27 tetrahedra do not fit the packed gluing word");
+  std::vector<std::uint32_t> glue(c.adj.size());
+  for (std::size_t k = 0; k < glue.size(); ++k) glue[k] = hs_glue_pack(c.adj[k], c.pmt[k].code());
+  return glue;
+}
+
+double device_bytes_per_tet(const TetComplex& c) {
+  if (c.num_tets() == 0) return 0.0;
+  const double per_tet = 4 * sizeof(std::int32_t) + 4 * sizeof(std::uint32_t);
+  const double per_vertex = 2 * sizeof(glm::vec4);
+  return per_tet + per_vertex * double(c.num_vertices()) / double(c.num_tets());
 }
 
 }  // namespace hs

@@ -1,12 +1,13 @@
-// The complex as the engine keeps it resident (DESIGN.md's SoA parallel variables), the same
-// arrays for the sequential path and the OpenCL path.
+// The complex as the engine keeps it resident (docs/DESIGN.md, "Virtual processors": the SoA
+// parallel variables), the same arrays for the sequential path and the OpenCL path. Device
+// packing lives here, with the engine, not with the complex.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "common/portable.h"
-#include "complex.h"
+#include "complex/complex.h"
 
 namespace hs {
 
@@ -28,5 +29,15 @@ struct ResidentComplex {
 // (the router needs closed edge rings), std::length_error beyond 2^27 tetrahedra.
 // Blocks are `block` consecutive tetrahedra.
 ResidentComplex make_resident(const TetComplex& c, hs_uint block);
+
+// The device-resident form of the gluings: one word per facet, (neighbour << 5) | permutation
+// index, HS_GLUE_BOUNDARY on a boundary facet (kernels/common/cell_tuple.h). Throws
+// std::length_error beyond 2^27 tetrahedra.
+std::vector<std::uint32_t> pack_gluings(const TetComplex& c);
+
+// Bytes the engine keeps on the device per tetrahedron, vertices included: tet_vertices
+// (int4) and packed gluings (uint4) per tetrahedron, position and normal4 (float4 each) per
+// vertex.
+double device_bytes_per_tet(const TetComplex& c);
 
 }  // namespace hs

@@ -1,8 +1,9 @@
-#include "surface.h"
+#include "engine/surface.h"
 
 #include <algorithm>
-#include <numeric>
 #include <utility>
+
+#include "complex/union_find.h"
 
 namespace hs {
 
@@ -35,18 +36,10 @@ SurfaceTopology analyze(const Surface& s) {
   }
   r.oriented = r.watertight && std::adjacent_find(directed.begin(), directed.end()) == directed.end();
   r.euler = r.vertices - r.edges + r.faces;
-  std::vector<std::int64_t> parent(s.num_vertices());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](std::int64_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  DisjointSets sets(static_cast<std::int64_t>(s.num_vertices()));
   for (std::size_t f = 0; f < s.num_triangles(); ++f)
-    for (int i = 1; i < 3; ++i) {
-      const std::int64_t a = find(s.triangles[3 * f]), b = find(s.triangles[3 * f + i]);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
-  for (std::size_t v = 0; v < s.num_vertices(); ++v) r.components += find(static_cast<std::int64_t>(v)) == static_cast<std::int64_t>(v);
+    for (int i = 1; i < 3; ++i) sets.unite(s.triangles[3 * f], s.triangles[3 * f + i]);
+  r.components = sets.count();
   return r;
 }
 

@@ -1,12 +1,12 @@
-#include "surface_writers.h"
+#include "io/surface_writers.h"
 
-#include <cstring>
 #include <ostream>
-#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
-#include "complex_io.h"
+#include "complex/atomic_file.h"
+#include "complex/vtk_xml.h"
 
 namespace hs {
 
@@ -84,37 +84,22 @@ void write_vtp(const Surface& s, const std::string& path) {
   std::vector<std::int64_t> offsets(F);
   for (std::size_t t = 0; t < F; ++t) offsets[t] = static_cast<std::int64_t>(3 * (t + 1));
   std::vector<std::int64_t> conn(s.triangles.begin(), s.triangles.end());
-  struct Block { const void* data; std::uint64_t bytes; };
-  std::vector<Block> blocks;
-  std::ostringstream xml;
-  std::uint64_t offset = 0;
-  auto array = [&](const char* type, const char* name, int comps, const void* data, std::uint64_t bytes) {
-    xml << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\"" << comps
-        << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
-    blocks.push_back({data, bytes});
-    offset += 8 + bytes;
-  };
-  xml << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n  <PolyData>\n    <Piece NumberOfPoints=\""
-      << V << "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << F
-      << "\">\n      <PointData Normals=\"Normals\">\n";
-  array("Float32", "Normals", 3, nrm.data(), 12 * V);
-  array("Float32", "angle", 1, angle.data(), 4 * V);
-  array("UInt8", "rgb", 3, rgb.data(), 3 * V);
-  xml << "      </PointData>\n      <Points>\n";
-  array("Float32", "Points", 3, xyz.data(), 12 * V);
-  xml << "      </Points>\n      <Polys>\n";
-  array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
-  array("Int64", "offsets", 1, offsets.data(), 8 * F);
-  xml << "      </Polys>\n    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _";
-  write_file_atomically(path, [&](std::ostream& f) {
-    f << xml.str();
-    for (const Block& b : blocks) {
-      put(f, b.bytes);
-      f.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));
-    }
-    f << "\n  </AppendedData>\n</VTKFile>\n";
-  });
+  VtkXmlWriter w("PolyData", "NumberOfPoints=\"" + std::to_string(V) +
+                                 "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+                                 std::to_string(F) + "\"");
+  w.open("PointData", "Normals=\"Normals\"");
+  w.array("Float32", "Normals", 3, nrm.data(), 12 * V);
+  w.array("Float32", "angle", 1, angle.data(), 4 * V);
+  w.array("UInt8", "rgb", 3, rgb.data(), 3 * V);
+  w.close("PointData");
+  w.open("Points");
+  w.array("Float32", "Points", 3, xyz.data(), 12 * V);
+  w.close("Points");
+  w.open("Polys");
+  w.array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
+  w.array("Int64", "offsets", 1, offsets.data(), 8 * F);
+  w.close("Polys");
+  w.write(path);
 }
 
 void check_surface_path(const std::string& path) {

@@ -1,4 +1,4 @@
-#include "image.h"
+#include "render/image.h"
 
 #include <png.h>
 
@@ -11,8 +11,8 @@
 #include <map>
 #include <sstream>
 
-#include "common/slice.h"
-#include "complex_io.h"
+#include "common/colour.h"
+#include "complex/atomic_file.h"
 
 namespace hs {
 

@@ -1,9 +1,6 @@
-#include "renderer.h"
-
-#include "engine/hyperplane.h"
+#include "render/renderer.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -34,15 +31,10 @@ void Camera::frame_projection(const TetComplex& c, const Hyperplane& h) {
   frame(lo, hi);
 }
 
-void Camera::parse(const std::string& text) {
-  const std::vector<double> v = parse_number_list(text, "--camera");
-  if (v.size() < 2 || v.size() > 3) throw std::invalid_argument("--camera '" + text + "': expected AZ,EL[,DIST]");
-  azimuth = static_cast<float>(v[0]);
-  elevation = static_cast<float>(v[1]);
-  if (v.size() == 3) {
-    if (!(v[2] > 0)) throw std::invalid_argument("--camera '" + text + "': the distance must be positive");
-    distance = static_cast<float>(v[2]);
-  }
+void Camera::set_view(const CameraView& view) {
+  azimuth = view.azimuth;
+  elevation = view.elevation;
+  if (view.distance > 0.0f) distance = view.distance;
 }
 
 namespace {

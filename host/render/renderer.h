@@ -9,13 +9,19 @@
 
 #include <glm/vec3.hpp>
 
-#include "egl_context.h"
-#include "complex.h"
+#include "render/egl_context.h"
+#include "complex/complex.h"
 #include "engine/hyperplane.h"
 #include "engine/surface.h"
-#include "image.h"
+#include "render/image.h"
 
 namespace hs {
+
+// A view given by the user: azimuth and elevation in degrees, a distance (0: keep the framed
+// one). The command line parses it from "AZ,EL[,DIST]".
+struct CameraView {
+  float azimuth = -35.0f, elevation = 30.0f, distance = 0.0f;
+};
 
 // Orbit camera around a target: azimuth and elevation in degrees, distance in scene units.
 struct Camera {
@@ -26,8 +32,8 @@ struct Camera {
   // Frames the complex's projection onto H's basis: every section by a parallel hyperplane
   // lies in it.
   void frame_projection(const TetComplex& c, const Hyperplane& h);
-  // Parses "AZ,EL[,DIST]"; throws std::invalid_argument naming the problem.
-  void parse(const std::string& text);
+  // Sets the angles (and the distance, when given: > 0), keeping the target.
+  void set_view(const CameraView& view);
 };
 
 // Draws a surface into the bound framebuffer of the current OpenGL 3.3 context (a headless

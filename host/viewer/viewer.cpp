@@ -1,4 +1,4 @@
-#include "viewer.h"
+#include "viewer/viewer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -20,7 +20,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "common/slice.h"
+#include "common/colour.h"
 #include "render/image.h"
 #include "render/renderer.h"
 
@@ -102,7 +102,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   offset_range(c, st);
   st.offset = o.offset_given ? o.offset : 0.5 * (st.lo + st.hi);
   st.camera.frame_projection(c, Hyperplane::make(st.normal, st.offset));
-  if (!o.camera.empty()) st.camera.parse(o.camera);
+  if (o.camera) st.camera.set_view(*o.camera);
   std::unique_ptr<Engine> engine = make_engine(c, {st.backend});
   {
     auto drawer = std::make_unique<SurfaceDrawer>();

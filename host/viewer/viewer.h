@@ -3,12 +3,14 @@
 // system), with a small Dear ImGui panel.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <glm/vec4.hpp>
 
-#include "complex.h"
+#include "complex/complex.h"
 #include "engine/engine.h"
+#include "render/renderer.h"
 
 namespace hs {
 
@@ -16,7 +18,7 @@ struct ViewerOptions {
   glm::dvec4 normal{0, 0, 0, 1};
   double offset = 0.0;
   bool offset_given = false;
-  std::string camera;      // "AZ,EL[,DIST]"; empty: framed
+  std::optional<CameraView> camera;  // unset: framed
   int width = 1280, height = 720;
   Backend backend = Backend::OpenCL;
   int frames = 0;          // > 0: render this many frames, then exit

@@ -1,4 +1,5 @@
-/* Cell-tuples and tnext (Laszlo 1990, Section 4, with DESIGN.md's correction).
+/* Cell-tuples and tnext (Laszlo 1990, Section 4, corrected: docs/DESIGN.md,
+ * "Cell-tuples and tnext").
  *
  * A cell-tuple a = (t, p0, p1, p2, p3) names vertex p0, edge p0p1, facet p0p1p2 and
  * tetrahedron t. Here the labels are one permutation code (perm.h): p_k = image of k.
@@ -17,7 +18,7 @@
 #ifndef HS_KERNELS_COMMON_CELL_TUPLE_H
 #define HS_KERNELS_COMMON_CELL_TUPLE_H
 
-#include "perm.h"
+#include "common/perm.h"
 
 typedef struct {
   hs_int tet;    /* tetrahedron id, -1 after stepping off a boundary facet */

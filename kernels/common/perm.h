@@ -1,6 +1,6 @@
 /* Permutations of the four local labels {0,1,2,3} of a tetrahedron, one byte each.
  *
- * Code layout (DESIGN.md): the image of label i sits in bits 2i..2i+1, so
+ * Code layout (docs/DESIGN.md, "Permutations"): the image of label i sits in bits 2i..2i+1, so
  *   code = s(0) | s(1) << 2 | s(2) << 4 | s(3) << 6.
  * Not every byte is a permutation; hs_perm_is_valid() tells. The 24 permutations also have a
  * dense index 0..23 (lexicographic order of the image sequence) used where 5 bits must do: the
@@ -10,7 +10,7 @@
 #ifndef HS_KERNELS_COMMON_PERM_H
 #define HS_KERNELS_COMMON_PERM_H
 
-#include "portable.h"
+#include "common/portable.h"
 
 /* Image of label i under the permutation with code p. */
 HS_INLINE hs_uint hs_perm_image(hs_uint p, hs_uint i) { return (p >> (2u * i)) & 3u; }

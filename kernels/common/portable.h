@@ -28,6 +28,7 @@ typedef uint4 hs_uint4;
 #define HS_FMAX(a, b) fmax((a), (b))
 #define HS_FABS(x) fabs(x)
 #define HS_AS_UINT(x) as_uint(x)
+#define HS_ALIGN16 /* float4 is 16-byte aligned in OpenCL C already */
 #else
 #include <cmath>
 #include <cstdint>
@@ -56,6 +57,9 @@ inline std::uint32_t hs_as_uint(float x) {
   return u;
 }
 #define HS_AS_UINT(x) hs_as_uint(x)
+/* glm::vec4 is 4-byte aligned; a struct shared with OpenCL C must align its float4 members as
+ * the device does (host/engine/kernel_abi.h checks the sizes). */
+#define HS_ALIGN16 alignas(16)
 #endif
 
 #endif

@@ -1,112 +1,35 @@
-/* One slice of a tet complex by the hyperplane n.x = d, step by step (DESIGN.md,
- * "Cross-sections"). Every step is a function over one virtual processor (a vertex, a
- * tetrahedron, an active tetrahedron or a block of tetrahedra); the OpenCL kernels and the
- * sequential path call the same functions, in the same order.
+/* One slice of a tet complex by the hyperplane n.x = d, step by step (docs/DESIGN.md,
+ * "Cross-sections" and "Virtual processors"). Every step is a function over one virtual
+ * processor (a vertex, a tetrahedron, an active tetrahedron or a block of tetrahedra); the
+ * OpenCL kernels (kernels/slice.cl) and the sequential path (host/engine/engine_serial.cpp)
+ * call the same functions, in the same order.
  *
  * Conventions:
- *  - s(v) = n.x(v) - d; a vertex is "above or on" (state 1) when s >= 0; the case index of a
- *    tetrahedron is sum(state_i << i) over its labels.
- *  - Local edge e joins labels HS_EDGE_END[e][0] < HS_EDGE_END[e][1]:
- *    0:01 1:02 2:03 3:12 4:13 5:23.
+ *  - s(v) = n.x(v) - d; a vertex is "above or on" (state 1) when s >= 0; case index and edge
+ *    numbering as in common/tables.h.
  *  - An edge point is x_a + (x_b - x_a) s_a / (s_a - s_b) with a, b ordered by global vertex
  *    id, so every tetrahedron around the edge computes the same bits.
- *  - Triangles follow the tetrahedron's orientation (HS_CASE_EDGES was generated on a positive
- *    tetrahedron with the normal pointing from the side above to the side below), so a
- *    consistently oriented complex gives a consistently oriented surface.
+ *  - Triangles follow the tetrahedron's orientation, so a consistently oriented complex gives
+ *    a consistently oriented surface.
  *  - Each edge has one owner: the first (tetrahedron, local edge) of its ring in tetrahedron
- *    order (owner_mask bit e of tetrahedron t). The owner of a crossed edge walks the ring with
- *    tnext, gathers polygon normals and tetrahedron 4-normals, names the surface vertex and
- *    tells every tetrahedron of the ring its id.
+ *    order (owner_mask bit e of tetrahedron t). The owner of a crossed edge walks the ring,
+ *    gathers polygon normals and tetrahedron 4-normals, names the surface vertex and tells
+ *    every tetrahedron of the ring its id.
  *
  * Valid in C++17 and OpenCL C. */
 #ifndef HS_KERNELS_COMMON_SLICE_H
 #define HS_KERNELS_COMMON_SLICE_H
 
-#include "cell_tuple.h"
+#include "common/colour.h"
+#include "common/plane.h"
+#include "common/ring.h"
+#include "common/shade.h"
+#include "common/tables.h"
+#include "common/vec4.h"
 
 /* Tetrahedra per block of the culling and of the enumeration scan: a compile-time power of two,
  * so that a work-item finds its block with a shift. */
 #define HS_SCAN_BLOCK 256u
-#define HS_MAX_RING 4096 /* a longer ring means a corrupt complex: the walk stops */
-#define HS_PI 3.14159265358979323846f
-
-HS_CONSTANT hs_uchar HS_EDGE_END[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-/* Cell-tuple labels (a, b, c, d) whose edge p0p1 is local edge e. */
-HS_CONSTANT hs_uchar HS_EDGE_TUPLE[6] = {0xE4, 0x78, 0x9C, 0xC9, 0x2D, 0x4E};
-/* Local edge of labels (a, b), a != b. */
-HS_CONSTANT hs_uchar HS_EDGE_OF[4][4] = {{255, 0, 1, 2}, {0, 255, 3, 4}, {1, 3, 255, 5}, {2, 4, 5, 255}};
-/* Per case: triangles, crossed-edge mask, and the triangles' local edges. */
-HS_CONSTANT hs_uchar HS_CASE_TRIANGLES[16] = {0, 1, 1, 2, 1, 2, 2, 1, 1, 2, 2, 1, 2, 1, 1, 0};
-HS_CONSTANT hs_uchar HS_CASE_CROSSED[16] = {0x00, 0x07, 0x19, 0x1E, 0x2A, 0x2D, 0x33, 0x34,
-                                            0x34, 0x33, 0x2D, 0x2A, 0x1E, 0x19, 0x07, 0x00};
-HS_CONSTANT hs_uchar HS_CASE_EDGES[16][6] = {
-    {255, 255, 255, 255, 255, 255}, {2, 0, 1, 255, 255, 255}, {3, 0, 4, 255, 255, 255},
-    {3, 1, 2, 3, 2, 4},             {5, 1, 3, 255, 255, 255}, {5, 2, 0, 5, 0, 3},
-    {5, 1, 0, 5, 0, 4},             {5, 2, 4, 255, 255, 255}, {4, 2, 5, 255, 255, 255},
-    {4, 0, 1, 4, 1, 5},             {3, 0, 2, 3, 2, 5},       {3, 1, 5, 255, 255, 255},
-    {4, 2, 1, 4, 1, 3},             {4, 0, 3, 255, 255, 255}, {1, 0, 2, 255, 255, 255},
-    {255, 255, 255, 255, 255, 255}};
-
-/* Hue modes. */
-#define HS_HUE_ROUTED 0u /* 4-normals of the ring's tetrahedra, gathered by the routed message */
-#define HS_HUE_VERTEX 1u /* the paper's: vertex 4-normals, angle interpolated along the edge */
-
-/* The slicing hyperplane: unit normal n, offset d, orthonormal basis e1, e2, e3 of n's
- * complement (the 3D coordinates of the output). flip is 1 when (e1, e2, e3, n) is
- * left-handed: the winding is then reversed, so that the surface of an oriented manifold
- * faces the same geometric way whatever the basis. */
-typedef struct {
-  hs_float4 n, e1, e2, e3;
-  float d;
-  hs_uint flip;
-} hs_plane;
-
-HS_INLINE float hs_dot4(hs_float4 a, hs_float4 b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
-}
-
-HS_INLINE hs_float4 hs_cross3(hs_float4 a, hs_float4 b) {
-  return HS_F4(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x, 0.0f);
-}
-
-HS_CONSTANT hs_uchar HS_POPCOUNT6[64] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 1, 2, 2, 3, 2, 3,
-                                         3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4,
-                                         3, 4, 4, 5, 2, 3, 3, 4, 3, 4, 4, 5, 3, 4, 4, 5, 4, 5, 5, 6};
-HS_INLINE hs_uint hs_popcount6(hs_uint m) { return HS_POPCOUNT6[m & 63u]; }
-
-/* The 4-normal of a tetrahedron: generalized cross product of its edge vectors, with
- * det(e1, e2, e3, N) > 0 (mesh/complex.h, tet_normal4). */
-HS_INLINE hs_float4 hs_tet_normal4(hs_float4 x0, hs_float4 x1, hs_float4 x2, hs_float4 x3) {
-  const hs_float4 a = x1 - x0, b = x2 - x0, c = x3 - x0;
-  const float m0 = a.y * (b.z * c.w - b.w * c.z) - a.z * (b.y * c.w - b.w * c.y) + a.w * (b.y * c.z - b.z * c.y);
-  const float m1 = a.x * (b.z * c.w - b.w * c.z) - a.z * (b.x * c.w - b.w * c.x) + a.w * (b.x * c.z - b.z * c.x);
-  const float m2 = a.x * (b.y * c.w - b.w * c.y) - a.y * (b.x * c.w - b.w * c.x) + a.w * (b.x * c.y - b.y * c.x);
-  const float m3 = a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) + a.z * (b.x * c.y - b.y * c.x);
-  return HS_F4(-m0, m1, -m2, m3);
-}
-
-/* Colour of an orientation angle theta in [0, pi], packed 0xAABBGGRR: linear hue
- * 120 + 240 (pi - theta) / pi degrees (blue at pi/2, red towards 0, green towards pi), full
- * saturation and value. */
-HS_INLINE hs_uint hs_angle_rgba(float theta) {
-  float hue = 120.0f + 240.0f * (HS_PI - theta) / HS_PI;
-  if (hue >= 360.0f) hue -= 360.0f;
-  const float h = hue / 60.0f;
-  const float sector = HS_FLOOR(h);
-  const float f = h - sector;
-  float r = 0.0f, g = 0.0f, b = 0.0f;
-  const int k = (int)sector;
-  if (k == 0) { r = 1.0f; g = f; }
-  else if (k == 1) { r = 1.0f - f; g = 1.0f; }
-  else if (k == 2) { g = 1.0f; b = f; }
-  else if (k == 3) { g = 1.0f - f; b = 1.0f; }
-  else if (k == 4) { r = f; b = 1.0f; }
-  else { r = 1.0f; b = 1.0f - f; }
-  const hs_uint R = (hs_uint)(r * 255.0f + 0.5f), G = (hs_uint)(g * 255.0f + 0.5f), B = (hs_uint)(b * 255.0f + 0.5f);
-  return R | (G << 8) | (B << 16) | (255u << 24);
-}
-
-HS_INLINE float hs_clamp_unit(float x) { return HS_FMAX(-1.0f, HS_FMIN(1.0f, x)); }
 
 /* ---- Step 1, one virtual processor per vertex: its signed value. Adding +0 turns a -0
  * into +0, so that the sign bit alone tells "above or on" (s >= 0) from "below". ---- */
@@ -192,22 +115,6 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base,
   }
 }
 
-/* The point where local edge e of a tetrahedron crosses H, in R^4 (global vertex order). */
-HS_INLINE hs_float4 hs_edge_point(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4* pos,
-                                  HS_GLOBAL const float* s) {
-  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
-  hs_int a = ids[HS_EDGE_END[e][0]], b = ids[HS_EDGE_END[e][1]];
-  if (b < a) { const hs_int t = a; a = b; b = t; }
-  const float sa = s[a], sb = s[b];
-  const hs_float4 xa = pos[a], xb = pos[b];
-  return xa + (xb - xa) * (sa / (sa - sb));
-}
-
-/* Its coordinates in H's basis (w = 0). */
-HS_INLINE hs_float4 hs_in_plane(hs_float4 p, hs_plane H) {
-  return HS_F4(hs_dot4(p, H.e1), hs_dot4(p, H.e2), hs_dot4(p, H.e3), 0.0f);
-}
-
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
  * coordinates) and the tetrahedron's 4-normal, side by side in normals[2 slot], [2 slot + 1]
  * so that the router reads one cache line per step. ---- */
@@ -230,10 +137,10 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets,
 }
 
 /* ---- Step 5, one per active tetrahedron: the router. For each crossed edge it owns, the
- * message walks the ring with tnext, summing the polygon normals and 4-normals of the
+ * message walks the ring (common/ring.h), summing the polygon normals and 4-normals of the
  * tetrahedra it passes and leaving the surface vertex id with each of them
- * (edge_vertex[6 slot + local edge]); back home it writes the surface vertex: position in
- * H's coordinates, unit normal with the orientation angle in w, colour. ---- */
+ * (edge_vertex[6 slot + local edge]); back home it writes the surface vertex (common/shade.h):
+ * position in H's coordinates, unit normal with the orientation angle in w, colour. ---- */
 HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_int* slot_of,
                         HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_uint* glue,
                         HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL const hs_uchar* cases,
@@ -250,34 +157,19 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
   for (hs_uint e = 0u; e < 6u; ++e) {
     if (!((owned >> e) & 1u)) continue;
     hs_float4 sum_n = HS_F4(0.0f, 0.0f, 0.0f, 0.0f), sum_n4 = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
-    hs_cell_tuple a;
-    a.tet = t;
-    a.perm = HS_EDGE_TUPLE[e];
+    hs_ring_walk w = hs_ring_begin(t, HS_EDGE_TUPLE[e]);
     for (int step = 0; step < HS_MAX_RING; ++step) {
-      const hs_int u = slot_of[a.tet];
+      const hs_int u = slot_of[w.at.tet];
       sum_n = sum_n + normals[2 * u];
       sum_n4 = sum_n4 + normals[2 * u + 1];
-      edge_vertex[6 * u + HS_EDGE_OF[hs_perm_image(a.perm, 0u)][hs_perm_image(a.perm, 1u)]] = (hs_int)vid;
-      a = hs_tnext_glued(a, glue);
-      if (a.tet < 0 || (a.tet == t && a.perm == HS_EDGE_TUPLE[e])) break;
+      edge_vertex[6 * u + hs_tuple_edge(w.at.perm)] = (hs_int)vid;
+      if (!hs_ring_step(&w, glue)) break;
     }
     const hs_int4 v = tets[t];
-    const hs_float4 p = hs_edge_point(v, e, pos, s);
-    float theta;
-    if (hue_mode == HS_HUE_VERTEX) {
-      const hs_int ids[4] = {v.x, v.y, v.z, v.w};
-      hs_int ia = ids[HS_EDGE_END[e][0]], ib = ids[HS_EDGE_END[e][1]];
-      if (ib < ia) { const hs_int tmp = ia; ia = ib; ib = tmp; }
-      const float ta = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[ia], H.n)));
-      const float tb = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[ib], H.n)));
-      theta = ta + (tb - ta) * (s[ia] / (s[ia] - s[ib]));
-    } else {
-      const float len2 = hs_dot4(sum_n4, sum_n4);
-      theta = len2 > 0.0f ? HS_ACOS(hs_clamp_unit(hs_dot4(sum_n4, H.n) * HS_RSQRT(len2))) : 0.5f * HS_PI;
-    }
-    const float n2 = hs_dot4(sum_n, sum_n);
-    const hs_float4 nrm = n2 > 0.0f ? sum_n * HS_RSQRT(n2) : HS_F4(0.0f, 0.0f, 1.0f, 0.0f);
-    out_pos[vid] = hs_in_plane(p, H);
+    const float theta = hue_mode == HS_HUE_VERTEX ? hs_vertex_angle(v, e, vertex_normal4, s, H.n)
+                                                  : hs_routed_angle(sum_n4, H.n);
+    const hs_float4 nrm = hs_shading_normal(sum_n);
+    out_pos[vid] = hs_in_plane(hs_edge_point(v, e, pos, s), H);
     out_normal[vid] = HS_F4(nrm.x, nrm.y, nrm.z, theta);
     out_rgba[vid] = hs_angle_rgba(theta);
     ++vid;

@@ -1,0 +1,230 @@
+#include "benchsuite/suite.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "complex/complex_file.h"
+#include "engine/resident.h"
+#include "meshing/mesher.h"
+#include "perf/memory.h"
+#include "perf/timing.h"
+
+namespace hs::bench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Record measure(Engine& e, const TetComplex& c, const MeshSpec& m, const PlaneSpec& p, int repeat, double bandwidth,
+               int threads) {
+  const Hyperplane h = Hyperplane::make(p.normal, p.offset);
+  Surface s;
+  e.slice(h, s);  // warm-up: PoCL compiles each kernel's work-group function on first use
+  const Timing t = time_repeated(repeat, [&] { e.slice(h, s); });
+  Record r;
+  r.sites = m.sites;
+  r.tets = c.num_tets();
+  r.vertices = c.num_vertices();
+  r.active = static_cast<std::int64_t>(s.active_tets.size());
+  r.triangles = static_cast<std::int64_t>(s.num_triangles());
+  r.plane = p.name;
+  r.backend = e.backend();
+  r.device = e.device();
+  r.threads = threads;
+  r.median_ms = t.median_ms;
+  r.min_ms = t.min_ms;
+  r.max_ms = t.max_ms;
+  r.bytes_per_tet = device_bytes_per_tet(c);
+  r.bandwidth_gb_s = bandwidth * 1e-9;
+  r.floor_ms = 1e3 * r.bytes_per_tet * double(r.tets) / bandwidth;
+  r.peak_mib = peak_rss_mib();
+  return r;
+}
+
+// Per-stage times: the minimum over five profiled slices (after a warm-up).
+std::vector<StageTime> stages_of(const TetComplex& c, Backend b, const PlaneSpec& p) {
+  EngineOptions o;
+  o.backend = b;
+  o.profile = true;
+  auto e = make_engine(c, o);
+  Surface s;
+  const Hyperplane h = Hyperplane::make(p.normal, p.offset);
+  e->slice(h, s);
+  std::vector<StageTime> best;
+  for (int r = 0; r < 5; ++r) {
+    e->slice(h, s);
+    const std::vector<StageTime> m = merge_stages(e->last_stages());
+    if (best.empty()) best = m;
+    else
+      for (std::size_t k = 0; k < best.size() && k < m.size(); ++k) best[k].ms = std::min(best[k].ms, m[k].ms);
+  }
+  return best;
+}
+
+// The OpenCL records of a child process with `threads` PoCL threads (PoCL reads
+// POCL_MAX_PTHREAD_COUNT once, at start-up), one JSON object per line.
+std::vector<Record> run_child(const SuiteOptions& o, int threads) {
+  const std::string cmd = "POCL_MAX_PTHREAD_COUNT=" + std::to_string(threads) + " '" + o.executable +
+                          "' bench --child-threads " + std::to_string(threads) + " --cache '" + o.cache +
+                          "' --repeat " + std::to_string(o.repeat) + (o.quick ? " --quick" : "");
+  std::FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) throw std::runtime_error("bench: cannot start the thread-scaling child");
+  std::string out;
+  char buf[8192];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  const int status = ::pclose(pipe);
+  if (status != 0) throw std::runtime_error("bench: the thread-scaling child with " + std::to_string(threads) +
+                                            " thread(s) failed (status " + std::to_string(status) + ")");
+  std::vector<Record> records;
+  std::size_t at = 0;
+  while (at < out.size()) {
+    const std::size_t end = std::min(out.find('\n', at), out.size());
+    const std::string line = out.substr(at, end - at);
+    at = end + 1;
+    if (line.empty()) continue;
+    try {
+      records.push_back(record_from_json(nlohmann::json::parse(line)));
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("bench: cannot read the thread-scaling child's record: " + std::string(e.what()));
+    }
+  }
+  return records;
+}
+
+}  // namespace
+
+nlohmann::ordered_json to_json(const Record& r) {
+  nlohmann::ordered_json j;
+  j["sites"] = r.sites;
+  j["tets"] = r.tets;
+  j["vertices"] = r.vertices;
+  j["plane"] = r.plane;
+  j["active_tets"] = r.active;
+  j["triangles"] = r.triangles;
+  j["backend"] = r.backend;
+  j["device"] = r.device;
+  j["threads"] = r.threads;
+  j["ms"] = r.median_ms;
+  j["ms_min"] = r.min_ms;
+  j["ms_max"] = r.max_ms;
+  j["mtets_per_s"] = double(r.tets) / (r.median_ms * 1e3);
+  j["triangles_per_s"] = double(r.triangles) / (r.median_ms * 1e-3);
+  j["bytes_per_tet"] = r.bytes_per_tet;
+  j["bandwidth_gb_s"] = r.bandwidth_gb_s;
+  j["floor_ms"] = r.floor_ms;
+  j["ratio_to_floor"] = r.median_ms / r.floor_ms;
+  j["peak_mib"] = r.peak_mib;
+  if (r.ratio_to_serial > 0) j["speedup_vs_serial"] = r.ratio_to_serial;
+  nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+  for (const auto& s : r.stages) stages[s.name] = s.ms;
+  j["stages_ms"] = stages;
+  return j;
+}
+
+Record record_from_json(const nlohmann::json& j) {
+  Record r;
+  r.sites = j.at("sites").get<std::int64_t>();
+  r.tets = j.at("tets").get<std::int64_t>();
+  r.vertices = j.at("vertices").get<std::int64_t>();
+  r.plane = j.at("plane").get<std::string>();
+  r.active = j.at("active_tets").get<std::int64_t>();
+  r.triangles = j.at("triangles").get<std::int64_t>();
+  r.backend = j.at("backend").get<std::string>();
+  r.device = j.at("device").get<std::string>();
+  r.threads = j.at("threads").get<int>();
+  r.median_ms = j.at("ms").get<double>();
+  r.min_ms = j.at("ms_min").get<double>();
+  r.max_ms = j.at("ms_max").get<double>();
+  r.bytes_per_tet = j.at("bytes_per_tet").get<double>();
+  r.bandwidth_gb_s = j.at("bandwidth_gb_s").get<double>();
+  r.floor_ms = j.at("floor_ms").get<double>();
+  r.peak_mib = j.at("peak_mib").get<double>();
+  if (j.contains("speedup_vs_serial")) r.ratio_to_serial = j.at("speedup_vs_serial").get<double>();
+  for (const auto& [name, ms] : j.at("stages_ms").items()) r.stages.push_back({name, ms.get<double>()});
+  return r;
+}
+
+TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,
+                       const std::function<void(const std::string&)>& progress) {
+  const std::string path = dir + "/torus3_" + std::to_string(m.sites) + "_seed" + std::to_string(m.seed) + ".hsc";
+  if (fs::exists(path)) {
+    try {
+      return load_complex(path);
+    } catch (const FileError&) {
+      // a stale or damaged cache entry: mesh again
+    }
+  }
+  if (progress) progress("meshing torus3 with " + std::to_string(m.sites) + " sites (cached in " + path + ")");
+  SiteOptions o;
+  o.sites = m.sites;
+  o.seed = m.seed;
+  TetComplex c = mesh_model(make_torus3(), o);
+  fs::create_directories(dir);
+  save_complex(c, path);
+  return c;
+}
+
+double read_bandwidth(bool quick, unsigned threads) {
+  const std::size_t n = (quick ? 64u : 256u) << 17;  // doubles
+  const unsigned k = std::max(1u, threads);
+  std::vector<double> a(n, 1.0);
+  double best = 0.0;
+  for (int pass = 0; pass < 3; ++pass) {
+    std::atomic<double> total{0.0};
+    Stopwatch w;
+    std::vector<std::thread> pool;
+    for (unsigned i = 0; i < k; ++i)
+      pool.emplace_back([&, i] {
+        double s = 0.0;
+        for (std::size_t j = i * n / k; j < (i + 1) * n / k; ++j) s += a[j];
+        double cur = total.load();
+        while (!total.compare_exchange_weak(cur, cur + s)) {
+        }
+      });
+    for (auto& t : pool) t.join();
+    const double sec = w.seconds();
+    if (total.load() != double(n)) throw std::logic_error("bandwidth probe miscounted");
+    best = std::max(best, double(n * sizeof(double)) / sec);
+  }
+  return best;
+}
+
+SuiteResult run_suite(const SuiteOptions& o) {
+  SuiteResult result;
+  result.bandwidth_threads = std::max(1u, std::thread::hardware_concurrency());
+  result.bandwidth = read_bandwidth(o.quick, result.bandwidth_threads);
+  const char* env_threads = std::getenv("POCL_MAX_PTHREAD_COUNT");
+  const int threads = env_threads ? std::atoi(env_threads) : static_cast<int>(std::thread::hardware_concurrency());
+  for (const auto& m : meshes(o.quick)) {
+    const TetComplex c = cached_mesh(o.cache, m, o.progress);
+    std::unique_ptr<Engine> serial = o.child_threads > 0 ? nullptr : make_engine(c, {Backend::Serial});
+    auto opencl = make_engine(c, {Backend::OpenCL});
+    for (const auto& p : planes()) {
+      if (o.progress) o.progress(std::to_string(m.sites) + " sites, " + p.name);
+      Record ro = measure(*opencl, c, m, p, o.repeat, result.bandwidth, threads);
+      ro.stages = stages_of(c, Backend::OpenCL, p);
+      if (serial) {
+        Record rs = measure(*serial, c, m, p, o.repeat, result.bandwidth, 1);
+        rs.stages = stages_of(c, Backend::Serial, p);
+        ro.ratio_to_serial = rs.median_ms / ro.median_ms;
+        result.records.push_back(rs);
+      }
+      result.records.push_back(ro);
+    }
+  }
+  if (o.child_threads == 0 && !o.executable.empty())
+    for (int t : {1, 2}) {
+      if (o.progress) o.progress("OpenCL path with " + std::to_string(t) + " PoCL thread(s)");
+      for (Record& r : run_child(o, t)) result.scaling.push_back(std::move(r));
+    }
+  return result;
+}
+
+}  // namespace hs::bench

@@ -1,0 +1,62 @@
+// The benchmark suite behind `hyperslice bench`: records per mesh, hyperplane and backend of
+// the spec (benchsuite/spec.h), with per-stage times, the bandwidth floor, and thread scaling
+// of the OpenCL path in child processes.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "benchsuite/spec.h"
+#include "complex/complex.h"
+#include "engine/engine.h"
+
+namespace hs::bench {
+
+struct Record {
+  std::int64_t sites = 0, tets = 0, vertices = 0, active = 0, triangles = 0;
+  std::string plane, backend, device;
+  int threads = 0;
+  double median_ms = 0, min_ms = 0, max_ms = 0, bytes_per_tet = 0, floor_ms = 0, peak_mib = 0;
+  double bandwidth_gb_s = 0;
+  double ratio_to_serial = 0;  // serial ms / this ms (same process); 0 when not measured
+  std::vector<StageTime> stages;
+};
+
+// One JSON object per record (the `bench --json` line), and back.
+nlohmann::ordered_json to_json(const Record& r);
+// Throws nlohmann::json::exception when a field is missing or of the wrong type.
+Record record_from_json(const nlohmann::json& j);
+
+struct SuiteOptions {
+  bool quick = false;
+  std::string cache;          // folder of the cached meshes
+  int repeat = 21;            // timed slices per record
+  int child_threads = 0;      // > 0: this process is a scaling child (OpenCL records only)
+  std::string executable;     // the hyperslice binary, run for the scaling children; empty: none
+  std::function<void(const std::string&)> progress;  // one line per step; may be empty
+};
+
+struct SuiteResult {
+  double bandwidth = 0.0;              // bytes per second
+  unsigned bandwidth_threads = 0;
+  std::vector<Record> records;         // this process: serial and OpenCL, per mesh and plane
+  std::vector<Record> scaling;         // the children's OpenCL records, threads 1 then 2
+};
+
+// The paper's 3-torus with m's sites and seed, loaded from `dir` or meshed and cached there.
+TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,
+                       const std::function<void(const std::string&)>& progress = {});
+
+// Read bandwidth of this machine: `threads` threads summing a 256 MiB buffer (64 MiB quick),
+// best of three passes, in bytes per second.
+double read_bandwidth(bool quick, unsigned threads);
+
+// Runs the suite. Throws std::runtime_error when a child's output cannot be read, and what
+// the engine and the mesher throw.
+SuiteResult run_suite(const SuiteOptions& o);
+
+}  // namespace hs::bench

@@ -1,0 +1,79 @@
+#include "cli/options.h"
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace hs::cli {
+
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(x))
+      throw std::invalid_argument(option + " '" + text + "': '" + item + "' is not a number");
+    v.push_back(x);
+  }
+  return v;
+}
+
+glm::dvec4 parse_normal(const std::string& text) {
+  const std::vector<double> v = parse_number_list(text, "--normal");
+  if (v.size() != 4) throw std::invalid_argument("--normal '" + text + "': expected four numbers n1,n2,n3,n4");
+  return {v[0], v[1], v[2], v[3]};
+}
+
+std::vector<double> parse_sweep(const std::string& spec) {
+  const auto a = spec.find(':'), b = a == std::string::npos ? a : spec.find(':', a + 1);
+  if (b == std::string::npos) throw std::invalid_argument("--sweep '" + spec + "': expected A:B:COUNT");
+  double lo = 0, hi = 0;
+  long count = 0;
+  try {
+    std::size_t u1 = 0, u2 = 0, u3 = 0;
+    lo = std::stod(spec.substr(0, a), &u1);
+    hi = std::stod(spec.substr(a + 1, b - a - 1), &u2);
+    count = std::stol(spec.substr(b + 1), &u3);
+    if (u1 != a || u2 != b - a - 1 || u3 != spec.size() - b - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--sweep '" + spec + "': A and B must be numbers and COUNT an integer");
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("--sweep '" + spec + "': A and B must be finite");
+  if (count < 1 || count > 100000) throw std::invalid_argument("--sweep '" + spec + "': COUNT must be 1..100000");
+  std::vector<double> out;
+  for (long k = 0; k < count; ++k) out.push_back(count == 1 ? lo : lo + (hi - lo) * double(k) / double(count - 1));
+  return out;
+}
+
+CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend) {
+  static const std::map<std::string, Backend> names{{"opencl", Backend::OpenCL}, {"serial", Backend::Serial}};
+  return cmd->add_option("--backend", backend, "opencl (PoCL on the CPU by default) or serial")
+      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->default_str("opencl");
+}
+
+CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue) {
+  static const std::map<std::string, HueMode> names{{"routed", HueMode::Routed}, {"vertex", HueMode::Vertex}};
+  return cmd->add_option("--hue", hue, "routed (4-normals gathered around the edge) or vertex (the paper's)")
+      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->default_str("routed");
+}
+
+void print_json(const nlohmann::ordered_json& j) {
+  std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+}
+
+void progress_line(const std::string& command, const std::string& text) {
+  std::cerr << "[" << command << "] " << text << std::endl;
+}
+
+}  // namespace hs::cli

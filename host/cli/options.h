@@ -1,0 +1,38 @@
+// The command line's parsers and shared options: every value several commands take is parsed
+// here, once, and checked for range and finiteness.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
+
+#include "engine/engine.h"
+
+namespace hs::cli {
+
+// "a,b,c" into numbers for the option `option` (for messages). Throws std::invalid_argument
+// naming the item that is not a finite number.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+
+// "n1,n2,n3,n4" for --normal. Throws std::invalid_argument naming the problem.
+glm::dvec4 parse_normal(const std::string& text);
+
+// "A:B:COUNT": COUNT offsets from A to B inclusive (COUNT 1: just A). Throws
+// std::invalid_argument naming the problem.
+std::vector<double> parse_sweep(const std::string& spec);
+
+// --backend opencl|serial, parsed into `backend` by a CLI11 transformer.
+CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend);
+// --hue routed|vertex.
+CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue);
+
+// Prints one JSON value on a line of stdout (invalid UTF-8 in strings replaced, not fatal).
+void print_json(const nlohmann::ordered_json& j);
+
+// A line of progress on stderr: "[command] text".
+void progress_line(const std::string& command, const std::string& text);
+
+}  // namespace hs::cli

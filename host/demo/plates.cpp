@@ -1,0 +1,100 @@
+#include "demo/plates.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "complex/atomic_file.h"
+#include "complex/complex_file.h"
+#include "meshing/mesher.h"
+#include "perf/timing.h"
+#include "render/section_picture.h"
+
+namespace hs {
+
+namespace {
+
+std::string fixed(double x, int digits = 2) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << x;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<double> plate_offsets() {
+  std::vector<double> w0s;
+  for (int k = 0; k < 8; ++k) w0s.push_back(0.1 + 6.5 * k / 7.0);
+  return w0s;
+}
+
+PlatesResult run_plates(const PlatesOptions& o) {
+  ensure_output_dir(o.output);
+  PlatesResult result;
+  result.folder = o.output.back() == '/' ? o.output : o.output + "/";
+  const std::string& dir = result.folder;
+  SiteOptions so;
+  so.sites = o.sites;
+  so.seed = o.seed;
+  MeshReport report;
+  Stopwatch mesh_clock;
+  const TetComplex c = mesh_model(make_torus3(), so, &report, o.progress);
+  save_complex(c, dir + "torus3.hsc");
+  const double mesh_s = mesh_clock.seconds();
+  auto engine = make_engine(c, {o.backend});
+  Renderer renderer(o.width, o.height);
+  const glm::dvec4 n(0, 0, 0, 1);
+  const std::vector<double> w0s = plate_offsets();
+  Camera cam = framed_camera(c, *engine, n, w0s);  // also warms up the kernels
+  if (o.camera) cam.set_view(*o.camera);
+  std::vector<Image> frames;
+  Surface s;
+  for (int k = 0; k < 8; ++k) {
+    const Hyperplane hp = Hyperplane::make(n, w0s[k]);
+    const Timing t = time_repeated(5, [&] { engine->slice(hp, s); });
+    const SurfaceTopology top = analyze(s);
+    result.rows.push_back({k + 1, w0s[k], t.median_ms, static_cast<std::int64_t>(s.active_tets.size()),
+                           static_cast<std::int64_t>(s.num_triangles()), top.euler, top.components});
+    Image img = section_picture(renderer, s, cam,
+                                section_caption(n, w0s[k], s, top, c.num_tets(), "PLATE " + std::to_string(k + 1)),
+                                true, false);
+    const std::string png = dir + "plate_" + std::to_string(k + 1) + ".png";
+    write_png(img, png);
+    if (o.progress) o.progress("plate " + std::to_string(k + 1) + ": w0 = " + fixed(w0s[k]) + " -> " + png);
+    frames.push_back(std::move(img));
+  }
+  write_png(contact_sheet(frames, 4, 2), dir + "plates.png");
+
+  // The table, beside the paper's figures (Section 6).
+  std::ostringstream md;
+  md << "# Plates 1-8: torus3 (a = 4, b = 2), " << o.sites << " sites, seed " << o.seed << "\n\n"
+     << c.num_tets() << " tetrahedra over " << o.sites << " sites (the paper: 39,890 over 6,500); meshed in "
+     << fixed(mesh_s) << " s; slices by " << engine->backend() << " on " << engine->device() << ", rendered by "
+     << renderer.gl_renderer() << ".\n\n"
+     << "| plate | w0 | tetrahedra cut | triangles | Euler characteristic | components | slice ms | the paper |\n"
+     << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  for (const PlateRow& r : result.rows) {
+    const char* paper = r.plate == 4 ? "7,075 cut, 18 cpu s (Personal IRIS)" : r.plate == 8 ? "438 cut, about 1 cpu s" : "";
+    md << "| " << r.plate << " | " << fixed(r.offset) << " | " << r.active << " | " << r.triangles << " | " << r.euler
+       << " | " << r.components << " | " << fixed(r.ms, 3) << " | " << paper << " |\n";
+  }
+  result.markdown = md.str();
+  nlohmann::ordered_json& j = result.json;
+  j["model"] = c.provenance;
+  j["tets"] = c.num_tets();
+  j["mesh_seconds"] = mesh_s;
+  j["backend"] = engine->backend();
+  j["device"] = engine->device();
+  j["renderer"] = renderer.gl_renderer();
+  j["paper"] = {{"tets", 39890}, {"sites", 6500}, {"plate4_cut", 7075},
+                {"plate4_cpu_s", 18.0}, {"plate8_cut", 438}, {"plate8_cpu_s", 1.0}};
+  j["plates"] = nlohmann::ordered_json::array();
+  for (const PlateRow& r : result.rows)
+    j["plates"].push_back({{"plate", r.plate}, {"offset", r.offset}, {"active_tets", r.active},
+                           {"triangles", r.triangles}, {"euler", r.euler}, {"components", r.components}, {"ms", r.ms}});
+  const std::string json = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  write_file_atomically(dir + "plates.md", [&](std::ostream& f) { f << result.markdown; });
+  write_file_atomically(dir + "plates.json", [&](std::ostream& f) { f << json << "\n"; });
+  return result;
+}
+
+}  // namespace hs

@@ -1,0 +1,25 @@
+// The types shared by the host and the kernels, tied to their OpenCL C sizes and layouts: a
+// buffer of hs_float4 on the host is a buffer of float4 on the device, and an hs_plane passed
+// by value has the device's 80-byte layout.
+#pragma once
+
+#include <cstddef>
+
+#include "cl/cl_config.h"
+#include "common/plane.h"
+#include "common/portable.h"
+
+namespace hs {
+
+static_assert(sizeof(hs_float4) == sizeof(cl_float4), "hs_float4 is OpenCL's float4");
+static_assert(sizeof(hs_int4) == sizeof(cl_int4), "hs_int4 is OpenCL's int4");
+static_assert(sizeof(hs_uint4) == sizeof(cl_uint4), "hs_uint4 is OpenCL's uint4");
+static_assert(sizeof(hs_uint) == sizeof(cl_uint) && sizeof(hs_int) == sizeof(cl_int), "32-bit integers");
+static_assert(sizeof(hs_uchar) == sizeof(cl_uchar) && sizeof(float) == sizeof(cl_float), "uchar and float");
+// OpenCL C: four float4 at 0, 16, 32, 48, then float d at 64 and uint flip at 68, rounded up
+// to the struct's 16-byte alignment.
+static_assert(sizeof(hs_plane) == 80 && alignof(hs_plane) == 16, "hs_plane as OpenCL lays it out");
+static_assert(offsetof(hs_plane, e1) == 16 && offsetof(hs_plane, e3) == 48, "hs_plane basis");
+static_assert(offsetof(hs_plane, d) == 64 && offsetof(hs_plane, flip) == 68, "hs_plane offset and flip");
+
+}  // namespace hs

@@ -1,0 +1,61 @@
+#include "render/render_sweep.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+
+#include "render/section_picture.h"
+
+namespace hs {
+
+namespace {
+
+bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+
+}  // namespace
+
+void render_sections(const TetComplex& c, const RenderJob& job) {
+  const bool sweep = job.offsets.size() > 1;
+  const std::string dir = job.output.empty() || job.output.back() == '/' ? job.output : job.output + "/";
+  auto engine = make_engine(c, {job.backend});
+  Renderer renderer(job.width, job.height);
+  Camera cam = framed_camera(c, *engine, job.normal, job.offsets);
+  if (job.camera) cam.set_view(*job.camera);
+  Surface s;
+  std::vector<Image> frames;
+  for (std::size_t k = 0; k < job.offsets.size(); ++k) {
+    engine->slice(Hyperplane::make(job.normal, job.offsets[k]), s);
+    const SurfaceTopology top = analyze(s);
+    Image img = section_picture(renderer, s, cam, section_caption(job.normal, job.offsets[k], s, top, c.num_tets()),
+                                job.colour_bar, job.wireframe);
+    std::string path = job.output;
+    if (job.to_folder || sweep) {
+      std::ostringstream name;
+      name << dir << "frame_" << std::setw(4) << std::setfill('0') << k << ".png";
+      path = name.str();
+    }
+    write_png(img, path);
+    if (job.progress)
+      job.progress(std::to_string(k + 1) + "/" + std::to_string(job.offsets.size()) + " offset " +
+                   std::to_string(job.offsets[k]) + " -> " + path);
+    if (sweep) frames.push_back(std::move(img));
+  }
+  if (!sweep) return;
+  write_png(contact_sheet(frames, std::min<int>(4, static_cast<int>(frames.size())), 2), dir + "sheet.png");
+  if (job.progress) job.progress("contact sheet -> " + dir + "sheet.png");
+  if (!have_ffmpeg()) {
+    if (job.progress) job.progress("ffmpeg not installed: no MP4 or GIF (apt-get install ffmpeg)");
+    return;
+  }
+  const std::string in = "'" + dir + "frame_%04d.png'";
+  const int r1 = std::system(("ffmpeg -y -loglevel error -framerate 12 -i " + in +
+                              " -pix_fmt yuv420p -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' '" + dir + "sweep.mp4'")
+                                 .c_str());
+  const int r2 =
+      std::system(("ffmpeg -y -loglevel error -framerate 12 -i " + in + " -vf 'scale=iw/2:-1' '" + dir + "sweep.gif'")
+                      .c_str());
+  if (job.progress) job.progress(std::string("video: ") + (r1 == 0 ? "sweep.mp4 " : "") + (r2 == 0 ? "sweep.gif" : ""));
+}
+
+}  // namespace hs

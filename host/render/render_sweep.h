@@ -1,0 +1,35 @@
+// The render command's work: pictures of one section or of a sweep (frames, contact sheet and,
+// where ffmpeg is installed, MP4 and GIF).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "complex/complex.h"
+#include "engine/engine.h"
+#include "render/renderer.h"
+
+namespace hs {
+
+struct RenderJob {
+  glm::dvec4 normal{0, 0, 0, 1};
+  std::vector<double> offsets;  // one: a single picture; more: a sweep
+  std::string output;           // OUT.png for one picture, a folder for a sweep
+  bool to_folder = false;       // frames into `output` even for one offset
+  int width = 960, height = 720;
+  std::optional<CameraView> camera;  // unset: framed on the whole sweep
+  Backend backend = Backend::OpenCL;
+  bool colour_bar = true, wireframe = false;
+  std::function<void(const std::string&)> progress;  // one line per picture; may be empty
+};
+
+// Slices and renders every offset; writes frame_NNNN.png, sheet.png and the videos into a
+// folder, or the one PNG. Throws FileError, std::invalid_argument and what the engine and the
+// renderer throw.
+void render_sections(const TetComplex& c, const RenderJob& job);
+
+}  // namespace hs

@@ -1,0 +1,35 @@
+// Pictures of sections as the render command, the demo and the viewer's screenshots make them:
+// one camera framing a whole sweep, a two-line caption, the colour bar.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "complex/complex.h"
+#include "engine/engine.h"
+#include "render/image.h"
+#include "render/renderer.h"
+
+namespace hs {
+
+// One camera for a whole sweep: it frames the union of the sections' bounding boxes (a first
+// pass of slices, which also warms the engine up), or the complex's projection onto H's basis
+// when every section is empty.
+Camera framed_camera(const TetComplex& c, Engine& engine, const glm::dvec4& normal, const std::vector<double>& offsets);
+
+// Two lines: the hyperplane (with an optional title before it), then what the section holds.
+std::vector<std::string> section_caption(const glm::dvec4& normal, double offset, const Surface& s,
+                                         const SurfaceTopology& top, std::int64_t tets, const std::string& title = "");
+
+// The render, the caption along the bottom, and the colour bar when `bar`.
+Image section_picture(Renderer& r, const Surface& s, const Camera& cam, const std::vector<std::string>& caption,
+                      bool bar, bool wireframe);
+
+// Creates `dir` (and its parents) when missing; throws FileError unless it is then a writable
+// folder.
+void ensure_output_dir(const std::string& dir);
+
+}  // namespace hs

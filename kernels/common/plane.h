@@ -1,0 +1,41 @@
+/* The slicing hyperplane as the kernels see it, and the point where an edge crosses it
+ * (docs/DESIGN.md, "Cross-sections").
+ *
+ * Valid in C++17 and OpenCL C. */
+#ifndef HS_KERNELS_COMMON_PLANE_H
+#define HS_KERNELS_COMMON_PLANE_H
+
+#include "common/tables.h"
+#include "common/vec4.h"
+
+/* The slicing hyperplane: unit normal n, offset d, orthonormal basis e1, e2, e3 of n's
+ * complement (the 3D coordinates of the output). flip is 1 when (e1, e2, e3, n) is
+ * left-handed: the winding is then reversed, so that the surface of an oriented manifold
+ * faces the same geometric way whatever the basis. Passed to kernels by value: 80 bytes on
+ * both sides (host/engine/kernel_abi.h). */
+typedef struct {
+  HS_ALIGN16 hs_float4 n;
+  HS_ALIGN16 hs_float4 e1;
+  HS_ALIGN16 hs_float4 e2;
+  HS_ALIGN16 hs_float4 e3;
+  float d;
+  hs_uint flip;
+} hs_plane;
+
+/* The point where local edge e of a tetrahedron crosses H, in R^4 (global vertex order). */
+HS_INLINE hs_float4 hs_edge_point(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4* pos,
+                                  HS_GLOBAL const float* s) {
+  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
+  hs_int a = ids[HS_EDGE_END[e][0]], b = ids[HS_EDGE_END[e][1]];
+  if (b < a) { const hs_int t = a; a = b; b = t; }
+  const float sa = s[a], sb = s[b];
+  const hs_float4 xa = pos[a], xb = pos[b];
+  return xa + (xb - xa) * (sa / (sa - sb));
+}
+
+/* Its coordinates in H's basis (w = 0). */
+HS_INLINE hs_float4 hs_in_plane(hs_float4 p, hs_plane H) {
+  return HS_F4(hs_dot4(p, H.e1), hs_dot4(p, H.e2), hs_dot4(p, H.e3), 0.0f);
+}
+
+#endif

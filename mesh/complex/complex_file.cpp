@@ -1,0 +1,115 @@
+#include "complex/complex_file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "complex/atomic_file.h"
+#include "complex/checksum.h"
+
+namespace hs {
+
+namespace {
+
+constexpr char kMagic[8] = {'H', 'S', 'L', 'C', 'P', 'L', 'X', '\0'};
+constexpr std::size_t kHeaderBytes = 48;
+constexpr std::uint32_t kFlagParam = 1, kFlagNormal4 = 2;
+
+struct Header {
+  char magic[8];
+  std::uint32_t version, flags;
+  std::uint64_t vertices, tets;
+  std::uint32_t provenance_bytes, reserved;
+  std::uint64_t checksum;
+};
+static_assert(sizeof(Header) == kHeaderBytes, "header layout");
+
+template <class T>
+void append(std::vector<char>& out, const std::vector<T>& v) {
+  const char* p = reinterpret_cast<const char*>(v.data());
+  out.insert(out.end(), p, p + v.size() * sizeof(T));
+}
+
+}  // namespace
+
+void save_complex(const TetComplex& c, const std::string& path) {
+  std::vector<char> body;
+  body.insert(body.end(), c.provenance.begin(), c.provenance.end());
+  append(body, c.position);
+  if (c.has_param()) append(body, c.param);
+  if (!c.normal4.empty()) append(body, c.normal4);
+  append(body, c.tet_vertices);
+  append(body, c.adj);
+  append(body, c.pmt);
+  Header h{};
+  std::memcpy(h.magic, kMagic, 8);
+  h.version = kComplexFileVersion;
+  h.flags = (c.has_param() ? kFlagParam : 0) | (c.normal4.empty() ? 0 : kFlagNormal4);
+  h.vertices = static_cast<std::uint64_t>(c.num_vertices());
+  h.tets = static_cast<std::uint64_t>(c.num_tets());
+  h.provenance_bytes = static_cast<std::uint32_t>(c.provenance.size());
+  h.checksum = checksum64(body.data(), body.size());
+  write_file_atomically(path, [&](std::ostream& f) {
+    f.write(reinterpret_cast<const char*>(&h), sizeof h);
+    f.write(body.data(), static_cast<std::streamsize>(body.size()));
+  });
+}
+
+TetComplex load_complex(const std::string& path) {
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  const std::uint64_t size = static_cast<std::uint64_t>(f.tellg());
+  f.seekg(0);
+  Header h{};
+  if (size < kHeaderBytes) throw FileError(path, "truncated: " + std::to_string(size) + " bytes, shorter than the header");
+  f.read(reinterpret_cast<char*>(&h), sizeof h);
+  if (std::memcmp(h.magic, kMagic, 8) != 0) throw FileError(path, "magic: not a hyperslice complex file");
+  if (h.version != kComplexFileVersion)
+    throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads version " +
+                              std::to_string(kComplexFileVersion));
+  if (h.flags & ~(kFlagParam | kFlagNormal4)) throw FileError(path, "flags: unknown bits set");
+  if (h.vertices > (1ull << 31) || h.tets > (1ull << 29))
+    throw FileError(path, "counts: " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.tets) +
+                              " tetrahedra, beyond what this format holds");
+  const std::uint64_t V = h.vertices, T = h.tets;
+  const std::uint64_t expected = kHeaderBytes + h.provenance_bytes + 16 * V +
+                                 ((h.flags & kFlagParam) ? 12 * V : 0) +
+                                 ((h.flags & kFlagNormal4) ? 16 * V : 0) + 16 * T + 16 * T + 4 * T;
+  if (size < expected)
+    throw FileError(path, "truncated: " + std::to_string(size) + " bytes, the header promises " + std::to_string(expected));
+  if (size > expected)
+    throw FileError(path, "size: " + std::to_string(size - expected) + " unexpected bytes after the data");
+  std::vector<char> body(size - kHeaderBytes);
+  f.read(body.data(), static_cast<std::streamsize>(body.size()));
+  if (!f) throw FileError(path, "read failed");
+  if (checksum64(body.data(), body.size()) != h.checksum)
+    throw FileError(path, "checksum: the data does not match its checksum (the file is damaged)");
+  TetComplex c;
+  std::size_t at = 0;
+  auto take = [&](auto& v, std::uint64_t n) {
+    v.resize(n);
+    std::memcpy(static_cast<void*>(v.data()), body.data() + at, n * sizeof(v[0]));
+    at += n * sizeof(v[0]);
+  };
+  c.provenance.assign(body.data(), h.provenance_bytes);
+  at = h.provenance_bytes;
+  take(c.position, V);
+  if (h.flags & kFlagParam) take(c.param, V);
+  if (h.flags & kFlagNormal4) take(c.normal4, V);
+  take(c.tet_vertices, 4 * T);
+  take(c.adj, 4 * T);
+  take(c.pmt, 4 * T);
+  for (std::uint64_t k = 0; k < 4 * T; ++k) {
+    const std::string where = " at tetrahedron " + std::to_string(k / 4) + ", label " + std::to_string(k % 4);
+    if (c.tet_vertices[k] < 0 || static_cast<std::uint64_t>(c.tet_vertices[k]) >= V)
+      throw FileError(path, "tet_vertices: id " + std::to_string(c.tet_vertices[k]) + " out of range" + where);
+    if (c.adj[k] < -1 || (c.adj[k] >= 0 && static_cast<std::uint64_t>(c.adj[k]) >= T))
+      throw FileError(path, "adj: id " + std::to_string(c.adj[k]) + " out of range" + where);
+    if (!Perm::is_valid_code(c.pmt[k].code()))
+      throw FileError(path, "pmt: byte " + std::to_string(c.pmt[k].code()) + " is not a permutation" + where);
+  }
+  return c;
+}
+
+}  // namespace hs

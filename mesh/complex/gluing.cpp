@@ -1,0 +1,150 @@
+#include "complex/gluing.h"
+
+#include <algorithm>
+#include <deque>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace hs {
+
+std::size_t FacetKeyHash::operator()(const FacetKey& k) const {
+  std::uint64_t h = static_cast<std::uint32_t>(k.a);
+  h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.b);
+  h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(k.c);
+  return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+FacetKey sorted_facet_key(std::int32_t a, std::int32_t b, std::int32_t c) {
+  if (a > b) std::swap(a, b);
+  if (b > c) std::swap(b, c);
+  if (a > b) std::swap(a, b);
+  return {a, b, c};
+}
+
+namespace {
+
+FacetKey facet_key(const std::int32_t* v, int i) {
+  std::int32_t f[3];
+  int n = 0;
+  for (int j = 0; j < 4; ++j)
+    if (j != i) f[n++] = v[j];
+  return sorted_facet_key(f[0], f[1], f[2]);
+}
+
+int label_of(const std::int32_t* v, std::int32_t id) {
+  for (int k = 0; k < 4; ++k)
+    if (v[k] == id) return k;
+  return -1;
+}
+
+}  // namespace
+
+std::vector<std::int32_t> neighbours_by_points(const std::vector<std::int32_t>& tet_points) {
+  const std::int64_t T = static_cast<std::int64_t>(tet_points.size() / 4);
+  std::vector<std::int32_t> nb(tet_points.size(), -1);
+  std::unordered_map<FacetKey, std::int64_t, FacetKeyHash> open;
+  open.reserve(static_cast<std::size_t>(2 * T + 16));
+  for (std::int64_t t = 0; t < T; ++t) {
+    const std::int32_t* v = &tet_points[4 * t];
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (v[i] == v[j])
+          throw std::runtime_error("tetrahedron " + std::to_string(t) + " repeats vertex " +
+                                   std::to_string(v[i]));
+    for (int i = 0; i < 4; ++i) {
+      FacetKey k = facet_key(v, i);
+      auto it = open.find(k);
+      if (it == open.end()) {
+        open.emplace(k, 4 * t + i);
+        continue;
+      }
+      std::int64_t other = it->second;
+      if (other < 0 || nb[other] >= 0)
+        throw std::runtime_error("facet " + std::to_string(i) + " of tetrahedron " +
+                                 std::to_string(t) + " is shared by more than two tetrahedra");
+      nb[other] = static_cast<std::int32_t>(t);
+      nb[4 * t + i] = static_cast<std::int32_t>(other / 4);
+      it->second = -1;  // closed: a third tetrahedron on it is an error
+    }
+  }
+  return nb;
+}
+
+void glue_by_points(TetComplex& c, const std::vector<std::int32_t>& tet_points,
+                    const std::vector<std::int32_t>& neighbours) {
+  const std::int64_t T = c.num_tets();
+  c.adj.assign(4 * T, -1);
+  c.pmt.assign(4 * T, Perm());
+  for (std::int64_t t = 0; t < T; ++t) {
+    const std::int32_t* v = &tet_points[4 * t];
+    for (int i = 0; i < 4; ++i) {
+      std::int32_t u = neighbours[4 * t + i];
+      if (u < 0) continue;
+      const std::int32_t* w = &tet_points[4 * static_cast<std::int64_t>(u)];
+      int img[4];
+      int used = 0;
+      for (int j = 0; j < 4; ++j) {
+        if (j == i) continue;
+        img[j] = label_of(w, v[j]);
+        if (img[j] < 0)
+          throw std::runtime_error("tetrahedron " + std::to_string(u) + " is given as the "
+                                   "neighbour across facet " + std::to_string(i) +
+                                   " of tetrahedron " + std::to_string(t) +
+                                   " but does not share that facet");
+        used |= 1 << img[j];
+      }
+      img[i] = 0;
+      while (used & (1 << img[i])) ++img[i];
+      c.adj[4 * t + i] = u;
+      c.pmt[4 * t + i] = Perm(img[0], img[1], img[2], img[3]);
+    }
+  }
+}
+
+void glue_facets(TetComplex& c, std::int32_t ta, int fa, std::int32_t tb, int fb, Perm s) {
+  if (s[fa] != fb) throw std::logic_error("glue_facets: s[fa] != fb");
+  if (c.adj[4 * ta + fa] >= 0 || c.adj[4 * tb + fb] >= 0)
+    throw std::runtime_error("facet " + std::to_string(fa) + " of tetrahedron " +
+                             std::to_string(ta) + " or facet " + std::to_string(fb) +
+                             " of tetrahedron " + std::to_string(tb) + " is glued twice");
+  c.adj[4 * ta + fa] = tb;
+  c.pmt[4 * ta + fa] = s;
+  c.adj[4 * tb + fb] = ta;
+  c.pmt[4 * tb + fb] = s.inverse();
+}
+
+void orient_by_search(TetComplex& c) {
+  const std::int64_t T = c.num_tets();
+  std::vector<std::int8_t> flip(T, -1);
+  std::deque<std::int64_t> queue;
+  for (std::int64_t root = 0; root < T; ++root) {
+    if (flip[root] >= 0) continue;
+    flip[root] = 0;
+    queue.push_back(root);
+    while (!queue.empty()) {
+      std::int64_t t = queue.front();
+      queue.pop_front();
+      for (int i = 0; i < 4; ++i) {
+        std::int32_t u = c.adj[4 * t + i];
+        if (u < 0) continue;
+        // Consistent when the gluing is odd after both flips.
+        std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (c.pmt[4 * t + i].sign() > 0 ? 1 : 0));
+        if (flip[u] < 0) {
+          flip[u] = want;
+          queue.push_back(u);
+        } else if (flip[u] != want) {
+          throw std::runtime_error("the complex is not orientable: the gluing across facet " +
+                                   std::to_string(i) + " of tetrahedron " + std::to_string(t) +
+                                   " reverses an orientation fixed around a loop");
+        }
+      }
+    }
+  }
+  for (std::int64_t t = 0; t < T; ++t)
+    if (flip[t]) std::swap(c.tet_vertices[4 * t + 2], c.tet_vertices[4 * t + 3]);
+  std::vector<std::int32_t> neighbours = neighbours_by_points(c.tet_vertices);
+  glue_by_points(c, c.tet_vertices, neighbours);
+}
+
+}  // namespace hs

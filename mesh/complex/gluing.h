@@ -1,0 +1,46 @@
+// Gluing tetrahedra along facets: adjacency from shared point ids, explicit facet pairings,
+// and orientation of a complex without P (docs/DESIGN.md, "The tet complex").
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "complex/complex.h"
+
+namespace hs {
+
+// Three point ids in increasing order: the name of a facet whatever its labels, and its hash.
+struct FacetKey {
+  std::int32_t a, b, c;
+  bool operator==(const FacetKey& o) const { return a == o.a && b == o.b && c == o.c; }
+};
+struct FacetKeyHash {
+  std::size_t operator()(const FacetKey& k) const;
+};
+FacetKey sorted_facet_key(std::int32_t a, std::int32_t b, std::int32_t c);
+
+// For each facet 4t+i, the tetrahedron sharing the same three ids of `tet_points` (-1 if none).
+// Throws std::runtime_error if three ids bound more than two tetrahedra or a tetrahedron
+// repeats an id.
+std::vector<std::int32_t> neighbours_by_points(const std::vector<std::int32_t>& tet_points);
+
+// Fills adj and pmt for facets whose neighbour is given (neighbours[4t+i] >= 0): the labels
+// are matched through `tet_points`, ids that are distinct within each tetrahedron and shared
+// by glued facets (TetGen's point ids, or vertex ids for a simplicial complex). Facets with a
+// negative neighbour become boundary facets (adj -1, pmt identity). Throws std::runtime_error
+// if a neighbour does not share the facet's three ids.
+void glue_by_points(TetComplex& c, const std::vector<std::int32_t>& tet_points,
+                    const std::vector<std::int32_t>& neighbours);
+
+// Glues facet fa of tetrahedron ta to facet fb of tetrahedron tb, label j of ta going to
+// label s[j] of tb (s[fa] == fb); sets both directions. Throws if either facet is glued.
+void glue_facets(TetComplex& c, std::int32_t ta, int fa, std::int32_t tb, int fb, Perm s);
+
+// Orients a complex without P by breadth-first search over the gluings: each tetrahedron is
+// kept or has labels 2 and 3 swapped so that every gluing permutation is odd, then the
+// gluings are rebuilt from the vertex ids (so the complex must be simplicial). Throws
+// std::runtime_error naming a tetrahedron when the complex is not orientable.
+void orient_by_search(TetComplex& c);
+
+}  // namespace hs

@@ -1,0 +1,236 @@
+#include "complex/validate.h"
+
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
+#include "complex/cell_tuple.h"
+#include "complex/union_find.h"
+
+namespace hs {
+
+namespace {
+
+std::string format_half(std::int64_t twice) {
+  return std::to_string(twice / 2) + (twice % 2 ? ".5" : "");
+}
+
+class Checker {
+ public:
+  explicit Checker(const TetComplex& c) : c_(c) {}
+
+  Validation run() {
+    Topology& top = result_.topology;
+    top.vertices = c_.num_vertices();
+    top.tets = c_.num_tets();
+    if (!sizes() || !facets() || !edges() || !links() || !orientation()) return result_;
+    top.euler = top.vertices - top.edges + top.facets - top.tets;
+    if (top.closed && top.euler != 0)
+      return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) +
+                              ", a closed 3-manifold has 0");
+    return result_;
+  }
+
+ private:
+  Validation fail(std::int64_t t, int f, const std::string& what) {
+    result_.ok = false;
+    result_.tet = t;
+    result_.facet = f;
+    std::ostringstream s;
+    if (t >= 0) s << "tetrahedron " << t;
+    if (f >= 0) s << ", facet " << f;
+    if (t >= 0) s << ": ";
+    s << what;
+    result_.error = s.str();
+    return result_;
+  }
+
+  bool sizes() {
+    const std::int64_t T = c_.num_tets(), V = c_.num_vertices();
+    if (c_.tet_vertices.size() % 4 != 0 || c_.adj.size() != c_.tet_vertices.size() ||
+        c_.pmt.size() != c_.tet_vertices.size())
+      return fail(-1, -1, "tetrahedron arrays have inconsistent sizes"), false;
+    if ((!c_.param.empty() && static_cast<std::int64_t>(c_.param.size()) != V) ||
+        (!c_.normal4.empty() && static_cast<std::int64_t>(c_.normal4.size()) != V))
+      return fail(-1, -1, "vertex arrays have inconsistent sizes"), false;
+    for (std::int64_t t = 0; t < T; ++t) {
+      for (int i = 0; i < 4; ++i) {
+        std::int32_t v = c_.vertex(t, i), u = c_.neighbour(t, i);
+        if (v < 0 || v >= V)
+          return fail(t, i, "vertex id " + std::to_string(v) + " out of range"), false;
+        if (u < -1 || u >= T)
+          return fail(t, i, "neighbour id " + std::to_string(u) + " out of range"), false;
+        if (!Perm::is_valid_code(c_.gluing(t, i).code()))
+          return fail(t, i, "gluing code " + std::to_string(c_.gluing(t, i).code()) +
+                                " is not a permutation"), false;
+        for (int j = 0; j < i; ++j)
+          if (c_.vertex(t, j) == v)
+            return fail(t, i, "repeats vertex " + std::to_string(v) + " (labels " +
+                                  std::to_string(j) + " and " + std::to_string(i) + ")"), false;
+      }
+    }
+    return true;
+  }
+
+  bool facets() {
+    Topology& top = result_.topology;
+    const std::int64_t T = c_.num_tets();
+    for (std::int64_t t = 0; t < T; ++t) {
+      for (int i = 0; i < 4; ++i) {
+        std::int32_t u = c_.neighbour(t, i);
+        if (u < 0) { ++top.boundary_facets; continue; }
+        Perm s = c_.gluing(t, i);
+        int back = s[i];
+        if (c_.neighbour(u, back) != t)
+          return fail(t, i, "adjacency is not reciprocal: facet " + std::to_string(back) +
+                                " of neighbour " + std::to_string(u) + " points to " +
+                                std::to_string(c_.neighbour(u, back))), false;
+        if (c_.gluing(u, back) != s.inverse())
+          return fail(t, i, "gluing " + s.str() + " and the neighbour's " +
+                                c_.gluing(u, back).str() + " are not inverse"), false;
+        for (int j = 0; j < 4; ++j)
+          if (j != i && c_.vertex(u, s[j]) != c_.vertex(t, j))
+            return fail(t, i, "label " + std::to_string(j) + " (vertex " +
+                                  std::to_string(c_.vertex(t, j)) + ") meets label " +
+                                  std::to_string(s[j]) + " of neighbour " + std::to_string(u) +
+                                  " (vertex " + std::to_string(c_.vertex(u, s[j])) + ")"), false;
+      }
+    }
+    top.closed = top.boundary_facets == 0;
+    top.facets = (4 * T + top.boundary_facets) / 2;
+    return true;
+  }
+
+  // Walks every edge class with tnext; counts edge ends per vertex for the link check.
+  bool edges() {
+    Topology& top = result_.topology;
+    const std::int64_t T = c_.num_tets();
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(T), 0);
+    ends_.assign(static_cast<std::size_t>(c_.num_vertices()), 0);
+    top.min_edge_degree = T > 0 ? 1 << 30 : 0;
+    auto edge_bit = [](const CellTuple& a) {
+      return static_cast<std::uint8_t>(1u << local_edge_index(a.labels[0], a.labels[1]));
+    };
+    for (std::int64_t t = 0; t < T; ++t) {
+      for (int e = 0; e < 6; ++e) {
+        if (seen[t] & (1u << e)) continue;
+        const CellTuple start{static_cast<std::int32_t>(t), edge_tuple_labels(e)};
+        const std::int32_t va = c_.vertex(t, start.labels[0]), vb = c_.vertex(t, start.labels[1]);
+        int degree = 0;
+        bool open = false;
+        for (int pass = 0; pass < 2 && (pass == 0 || open); ++pass) {
+          CellTuple a = start;
+          if (pass == 1) a = tnext(c_, CellTuple{start.tet, start.labels * Perm(0, 1, 3, 2)});
+          while (a.tet >= 0) {
+            if (seen[a.tet] & edge_bit(a)) {
+              if (pass == 0 && a == start && degree > 0) break;  // the ring closed
+              return fail(t, e, "the ring of tetrahedra around edge " + std::to_string(va) +
+                                    "-" + std::to_string(vb) + " does not close (tetrahedron " +
+                                    std::to_string(a.tet) + " is reached twice)"), false;
+            }
+            if (c_.vertex(a.tet, a.labels[0]) != va || c_.vertex(a.tet, a.labels[1]) != vb)
+              return fail(a.tet, -1, "tnext around edge " + std::to_string(va) + "-" +
+                                         std::to_string(vb) + " reached a tetrahedron without "
+                                         "that edge"), false;
+            seen[a.tet] |= edge_bit(a);
+            ++degree;
+            a = tnext(c_, a);
+          }
+          if (pass == 0 && a.tet < 0) open = true;
+        }
+        ++top.edges;
+        ++ends_[va];
+        ++ends_[vb];
+        top.edge_degree_sum += degree;
+        top.min_edge_degree = std::min(top.min_edge_degree, degree);
+        top.max_edge_degree = std::max(top.max_edge_degree, degree);
+      }
+    }
+    top.mean_edge_degree = top.edges > 0 ? double(top.edge_degree_sum) / double(top.edges) : 0.0;
+    return true;
+  }
+
+  // Link of vertex v: its corners (tetrahedron, label) joined across facets. It must be one
+  // component with Euler characteristic 2 (a sphere), or 1 with boundary (a disc).
+  bool links() {
+    const std::int64_t T = c_.num_tets(), V = c_.num_vertices();
+    DisjointSets corners(4 * T);
+    std::vector<std::int64_t> link_tris(V, 0), link_boundary_edges(V, 0);
+    for (std::int64_t t = 0; t < T; ++t)
+      for (int i = 0; i < 4; ++i) {
+        ++link_tris[c_.vertex(t, i)];
+        std::int32_t u = c_.neighbour(t, i);
+        for (int j = 0; j < 4; ++j) {
+          if (j == i) continue;
+          if (u < 0) ++link_boundary_edges[c_.vertex(t, j)];
+          else corners.unite(4 * t + j, 4 * static_cast<std::int64_t>(u) + c_.gluing(t, i)[j]);
+        }
+      }
+    std::vector<std::int64_t> root(V, -1);
+    for (std::int64_t t = 0; t < T; ++t)
+      for (int i = 0; i < 4; ++i) {
+        std::int32_t v = c_.vertex(t, i);
+        std::int64_t r = corners.find(4 * t + i);
+        if (root[v] < 0) root[v] = r;
+        else if (root[v] != r)
+          return fail(t, i, "the link of vertex " + std::to_string(v) +
+                                " is not connected"), false;
+      }
+    for (std::int64_t v = 0; v < V; ++v) {
+      if (root[v] < 0) return fail(-1, -1, "vertex " + std::to_string(v) + " is in no tetrahedron"), false;
+      // chi = V_link - E_link + F_link with E_link = (3 F_link + boundary edges) / 2.
+      std::int64_t twice_chi = 2 * ends_[v] - link_tris[v] - link_boundary_edges[v];
+      std::int64_t expected = link_boundary_edges[v] > 0 ? 2 : 4;
+      if (twice_chi != expected)
+        return fail(-1, -1, "the link of vertex " + std::to_string(v) + " has Euler characteristic " +
+                                format_half(twice_chi) + ", not that of a " +
+                                (expected == 4 ? "sphere" : "disc")), false;
+    }
+    result_.topology.manifold = true;
+    return true;
+  }
+
+  bool orientation() {
+    Topology& top = result_.topology;
+    const std::int64_t T = c_.num_tets();
+    // Orientable: a 2-colouring of tetrahedra (flip or not) that makes every gluing odd.
+    std::vector<std::int8_t> flip(T, -1);
+    std::vector<std::int64_t> stack;
+    top.orientable = true;
+    for (std::int64_t r = 0; r < T && top.orientable; ++r) {
+      if (flip[r] >= 0) continue;
+      flip[r] = 0;
+      stack.push_back(r);
+      while (!stack.empty() && top.orientable) {
+        std::int64_t t = stack.back();
+        stack.pop_back();
+        for (int i = 0; i < 4; ++i) {
+          std::int32_t u = c_.neighbour(t, i);
+          if (u < 0) continue;
+          std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (c_.gluing(t, i).sign() > 0));
+          if (flip[u] < 0) { flip[u] = want; stack.push_back(u); }
+          else if (flip[u] != want) top.orientable = false;
+        }
+      }
+    }
+    for (std::int64_t t = 0; t < T; ++t)
+      for (int i = 0; i < 4; ++i)
+        if (c_.neighbour(t, i) >= 0 && c_.gluing(t, i).sign() > 0) {
+          top.oriented = false;
+          return fail(t, i, "orientation is not consistent: gluing " + c_.gluing(t, i).str() +
+                                " is even"), false;
+        }
+    top.oriented = true;
+    return true;
+  }
+
+  const TetComplex& c_;
+  Validation result_;
+  std::vector<std::int64_t> ends_;
+};
+
+}  // namespace
+
+Validation validate(const TetComplex& c) { return Checker(c).run(); }
+
+}  // namespace hs

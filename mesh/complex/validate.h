@@ -1,0 +1,41 @@
+// Topology of a tet complex and the check of every invariant of docs/DESIGN.md, "The tet
+// complex".
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "complex/complex.h"
+
+namespace hs {
+
+struct Topology {
+  std::int64_t vertices = 0, edges = 0, facets = 0, tets = 0, boundary_facets = 0;
+  std::int64_t euler = 0;  // V - E + F - T
+  bool closed = false;      // no boundary facet
+  bool orientable = false;  // some choice of orientations makes every gluing odd
+  bool oriented = false;    // every gluing permutation is odd as stored
+  bool manifold = false;    // edge rings are cycles or paths, vertex links spheres or discs
+  int min_edge_degree = 0, max_edge_degree = 0;
+  double mean_edge_degree = 0.0;
+  std::int64_t edge_degree_sum = 0;  // 6T on a closed complex
+};
+
+struct Validation {
+  bool ok = true;
+  std::string error;           // the first broken invariant, naming tetrahedron and facet
+  std::int64_t tet = -1;       // offending tetrahedron, -1 if none or not applicable
+  int facet = -1;              // offending facet (or label), -1 if none or not applicable
+  Topology topology;           // filled as far as the checks got
+};
+
+// Checks, in this order, stopping at the first failure: array sizes and index ranges, valid
+// permutation codes, four distinct vertices per tetrahedron, reciprocal adjacency
+// (adj[adj[t][i]][pmt[t][i][i]] == t), inverse permutations, matching facet vertices, edge
+// rings that close (or, on the boundary, end at boundary facets), vertex links that are
+// connected 2-spheres (discs on the boundary), consistent orientation (every gluing odd), and
+// Euler characteristic 0 for a closed complex. Never throws on malformed input.
+Validation validate(const TetComplex& c);
+
+}  // namespace hs
+

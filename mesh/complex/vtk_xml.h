@@ -1,0 +1,40 @@
+// VTK XML files with raw appended binary data (UInt64 headers, little-endian): the one writer
+// behind the complex's .vtu export and the section's .vtp.
+#pragma once
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hs {
+
+class VtkXmlWriter {
+ public:
+  // type: "UnstructuredGrid" or "PolyData"; piece_attributes: the Piece element's attributes,
+  // e.g. NumberOfPoints="8" NumberOfCells="1".
+  VtkXmlWriter(const std::string& type, const std::string& piece_attributes);
+  // Opens and closes an element inside the piece ("PointData", "Points", ...), with optional
+  // attributes (Normals="Normals").
+  void open(const std::string& element, const std::string& attributes = "");
+  void close(const std::string& element);
+  // A data array of `components` values per tuple, `bytes` long, appended after the XML. The
+  // data must stay alive until write(). type: "Float32", "Int32", "Int64", "UInt8". An empty
+  // name writes no Name attribute.
+  void array(const char* type, const std::string& name, int components, const void* data, std::uint64_t bytes);
+  // Writes the whole file atomically. Throws FileError.
+  void write(const std::string& path) const;
+
+ private:
+  struct Block {
+    const void* data;
+    std::uint64_t bytes;
+  };
+  std::string type_;
+  std::ostringstream xml_;
+  std::vector<Block> blocks_;
+  std::uint64_t offset_ = 0;
+  int depth_ = 3;
+};
+
+}  // namespace hs

@@ -1,0 +1,14 @@
+// The complex as VTK XML UnstructuredGrid, for ParaView and VTK.
+#pragma once
+
+#include <string>
+
+#include "complex/complex.h"
+
+namespace hs {
+
+// Points are the first three coordinates in R^4; point data "R4" (all four), "normal4" and
+// "param" (where present); cell data "tet" (the tetrahedron id). Throws FileError.
+void write_vtu(const TetComplex& c, const std::string& path);
+
+}  // namespace hs

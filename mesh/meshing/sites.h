@@ -1,0 +1,60 @@
+// Sites by curvature (Laszlo 1990, Sections 3.1-3.2): where the mesher puts the vertices.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "meshing/curvature.h"
+#include "meshing/model.h"
+
+namespace hs {
+
+struct SiteOptions {
+  std::int64_t sites = 6500;  // sites in P, identified boundary copies counted separately
+  std::uint64_t seed = 1;
+  CurvatureMeasure measure = CurvatureMeasure::MaxPrincipal;
+  int lattice = 0;  // lattice nodes per axis; 0 chooses cbrt(sites / 2) within [8, 64]
+  // Density floor: a node's sample is raised to at least this fraction of the mean sample, so
+  // flat regions (zero curvature) still get about a quarter of the average site density.
+  double floor_fraction = 0.25;
+};
+
+// Curvature samples at the centres of a regular lattice of cells over P's bounding box, after
+// the floor; cells whose centre is outside P hold 0.
+struct CurvatureField {
+  glm::dvec3 lo{0.0}, cell{1.0};
+  int n = 0;  // cells per axis
+  std::vector<double> sample;
+  double at(const glm::dvec3& p) const;  // the sample of the cell containing p (clamped)
+  double integral() const;               // sum of sample * cell volume
+};
+
+CurvatureField sample_curvature(const Model& model, CurvatureMeasure measure, int n,
+                                double floor_fraction);
+
+struct SiteSet {
+  std::vector<glm::dvec3> points;  // every site of P; identified copies are separate points
+  std::vector<std::int32_t> point_class;  // identified points share a class (a vertex)
+  std::int32_t num_classes = 0;
+  // Boundary of P as triangles of point indices. Triangle partner[k] (or -1 on a facet that is
+  // not identified) is the image of triangle k under the facet identification, corner by
+  // corner, so identified facets carry congruent triangulations.
+  std::vector<std::array<std::int32_t, 3>> boundary_triangles;
+  std::vector<std::int32_t> partner;
+  std::int64_t corners = 0, on_edges = 0, on_facets = 0, interior = 0;  // points of each kind
+  CurvatureField field;
+};
+
+// Sites in P with density proportional to the (floored) curvature sample: interior sites by
+// the Monte Carlo method over the lattice's cumulative distribution; sites at every corner of
+// P; sites along its edges (density^(1/3) per length, jittered quantiles) and on its facets
+// (density^(2/3) per area, rejection sampling), matched across identifications by the same
+// convex-combination coefficients. Reproducible bit for bit for a seed. Throws
+// std::invalid_argument for fewer than 8 requested sites or a malformed model, and
+// std::runtime_error if a matched facet triangulation is not congruent.
+SiteSet generate_sites(const Model& model, const SiteOptions& options);
+
+}  // namespace hs

@@ -1,0 +1,41 @@
+// Stage bookkeeping shared by the meshing pipelines: timing into the report, a progress line
+// per stage, and the common last stages (vertex 4-normals, validation). Internal to
+// hyperslice_mesh.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "meshing/mesher.h"
+
+namespace hs::detail {
+
+class StageTimer {
+ public:
+  StageTimer(MeshReport* r, const ProgressFn& p) : report_(r), progress_(p) {}
+  void start(const std::string& name, const std::string& detail = "") {
+    stop();
+    name_ = name;
+    t0_ = std::chrono::steady_clock::now();
+    if (progress_) progress_(detail.empty() ? name : name + ": " + detail);
+  }
+  void stop() {
+    if (name_.empty()) return;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    if (report_) report_->stages.push_back({name_, s});
+    name_.clear();
+  }
+  ~StageTimer() { stop(); }
+
+ private:
+  MeshReport* report_;
+  ProgressFn progress_;
+  std::string name_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+// Vertex 4-normals, then the full validation; throws std::runtime_error when the complex is
+// invalid (a bug of the pipeline, not of the input).
+void finish_complex(TetComplex& c, StageTimer& timer, MeshReport* report);
+
+}  // namespace hs::detail
