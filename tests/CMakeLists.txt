@@ -1,10 +1,12 @@
 include(GoogleTest)
 
 set(HS_TEST_SOURCES
+  test_benchsuite.cpp
   test_cli.cpp
   test_complex.cpp
   test_curvature.cpp
   test_delaunay2d.cpp
+  test_design_doc.cpp
   test_engine.cpp
   test_writers.cpp
   test_io.cpp
@@ -14,7 +16,7 @@ set(HS_TEST_SOURCES
 )
 set(HS_TEST_LIBS hyperslice_io hyperslice_mesh hyperslice_benchsuite nlohmann_json::nlohmann_json)
 if(HS_WITH_GRAPHICS)
-  list(APPEND HS_TEST_SOURCES test_render.cpp test_demo.cpp)
+  list(APPEND HS_TEST_SOURCES test_cli_graphics.cpp test_demo.cpp test_render.cpp)
   list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)
 endif()
 

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds hyperslice without graphics (-DHS_WITH_GRAPHICS=OFF) into build-nographics/ and checks
+# that it meshes and slices, that its graphics commands say in one line that they are not in
+# this build, and that the binary links no EGL, OpenGL, GLFW or libpng library.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-nographics -DCMAKE_BUILD_TYPE=Release -DHS_WITH_GRAPHICS=OFF -DHS_BUILD_TESTS=OFF \
+  -DHS_BUILD_BENCH=OFF >/dev/null
+cmake --build build-nographics -j"$(nproc)" --target hyperslice >/dev/null
+bin=build-nographics/host/hyperslice
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build-nographics/pocl-cache}"
+"$bin" mesh --model sphere3 --level 2 -q -o "$tmp/s.hsc" >/dev/null
+"$bin" slice "$tmp/s.hsc" --offset 0.3 --json | grep -q '"watertight":true'
+if "$bin" render "$tmp/s.hsc" -o "$tmp/x.png" 2>"$tmp/err"; then
+  echo "check-nographics: render succeeded in a build without graphics" >&2
+  exit 1
+fi
+grep -q "this build has no graphics" "$tmp/err"
+if ldd "$bin" | grep -Eiq 'libEGL|libGL|libOpenGL|glfw|libpng'; then
+  echo "check-nographics: the binary links a graphics library:" >&2
+  ldd "$bin" | grep -Ei 'libEGL|libGL|libOpenGL|glfw|libpng' >&2
+  exit 1
+fi
+echo "check-nographics: the build without graphics meshes and slices, and links no graphics library"

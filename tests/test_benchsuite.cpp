@@ -1,0 +1,94 @@
+// The benchmark suite as a library (benchsuite/): the spec, the record's JSON form, the
+// bandwidth probe and the mesh cache (the whole suite runs in Cli.BenchQuick...).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <glm/geometric.hpp>
+
+#include "benchsuite/spec.h"
+#include "benchsuite/suite.h"
+#include "perf/timing.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hs;
+
+TEST(BenchSuite, SpecHasThePlatesAndAUnitObliqueNormal) {
+  const auto planes = bench::planes();
+  ASSERT_EQ(planes.size(), 3u);
+  EXPECT_EQ(planes[0].name, "w=2.9");
+  EXPECT_EQ(planes[1].name, "w=6.6");
+  EXPECT_NEAR(glm::length(planes[2].normal), 1.0, 1e-12);
+  EXPECT_EQ(bench::planes()[2].normal, planes[2].normal);  // seeded: the same every time
+  EXPECT_EQ(bench::meshes(true).size(), 1u);
+  EXPECT_EQ(bench::meshes(true)[0].sites, 6500);
+  EXPECT_EQ(bench::meshes(false).back().sites, 800000);
+}
+
+TEST(BenchSuite, RecordJsonRoundTrips) {
+  bench::Record r;
+  r.sites = 6500;
+  r.tets = 37175;
+  r.vertices = 6000;
+  r.active = 4073;
+  r.triangles = 5000;
+  r.plane = "w=2.9";
+  r.backend = "opencl";
+  r.device = "dev";
+  r.threads = 2;
+  r.median_ms = 0.5;
+  r.min_ms = 0.4;
+  r.max_ms = 0.9;
+  r.bytes_per_tet = 36.5;
+  r.bandwidth_gb_s = 50.0;
+  r.floor_ms = 0.03;
+  r.peak_mib = 100.0;
+  r.ratio_to_serial = 1.5;
+  r.stages = {{"classify", 0.1}, {"route", 0.2}};
+  const nlohmann::ordered_json j = bench::to_json(r);
+  EXPECT_EQ(j.begin().key(), "sites");  // insertion order: the columns of `bench --json`
+  EXPECT_DOUBLE_EQ(j["mtets_per_s"].get<double>(), 37175 / (0.5 * 1e3));
+  const bench::Record back = bench::record_from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(back.plane, r.plane);
+  EXPECT_EQ(back.threads, 2);
+  EXPECT_EQ(back.triangles, r.triangles);
+  EXPECT_DOUBLE_EQ(back.median_ms, r.median_ms);
+  EXPECT_DOUBLE_EQ(back.ratio_to_serial, 1.5);
+  ASSERT_EQ(back.stages.size(), 2u);
+  EXPECT_EQ(back.stages[1].name, "route");
+  nlohmann::json missing = nlohmann::json::parse(j.dump());
+  missing.erase("threads");
+  EXPECT_THROW(bench::record_from_json(missing), nlohmann::json::exception);
+}
+
+TEST(BenchSuite, BandwidthProbeMeasuresSomething) {
+  const double one = bench::read_bandwidth(true, 1);
+  EXPECT_GT(one, 1e8);   // more than 0.1 GB/s on any machine that runs this
+  EXPECT_LT(one, 1e13);  // and less than 10 TB/s
+}
+
+TEST(BenchSuite, CachedMeshIsMeshedOnceThenLoaded) {
+  const std::string dir = std::string(HS_TEST_TMP) + "/bench-cache";
+  fs::remove_all(dir);
+  const TetComplex a = bench::cached_mesh(dir, {600, 2});
+  const std::string path = dir + "/torus3_600_seed2.hsc";
+  ASSERT_TRUE(fs::exists(path));
+  const auto stamp = fs::last_write_time(path);
+  const TetComplex b = bench::cached_mesh(dir, {600, 2});
+  EXPECT_EQ(fs::last_write_time(path), stamp);
+  EXPECT_EQ(a.tet_vertices, b.tet_vertices);
+}
+
+TEST(Perf, TimeRepeatedOrdersItsFigures) {
+  int calls = 0;
+  const Timing t = time_repeated(5, [&] { ++calls; });
+  EXPECT_EQ(calls, 5);
+  EXPECT_EQ(t.repeat, 5);
+  EXPECT_LE(t.min_ms, t.median_ms);
+  EXPECT_LE(t.median_ms, t.max_ms);
+  EXPECT_EQ(time_repeated(0, [&] { ++calls; }).repeat, 1);  // at least once
+}
+
+}  // namespace

@@ -1,0 +1,143 @@
+// The graphics commands end to end: render, demo, view (built with HS_WITH_GRAPHICS).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_support.h"
+#include "render/image.h"
+
+namespace {
+
+using namespace hs::test;
+namespace fs = std::filesystem;
+
+TEST(Cli, RenderOneSectionAndASweep) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 2 -q -o " + file).rc, 0);
+  Result r = run("render " + file + " --offset 0.3 --size 64x48 -q -o " + dir() + "/one.png");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const hs::Image img = hs::read_png(dir() + "/one.png");
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.height, 48);
+  r = run("render " + file + " --sweep -0.5:0.5:3 --size 64x48 -o " + dir() + "/sweep/");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("[render] 3/3"), std::string::npos) << r.err;  // progress
+  for (const char* f : {"frame_0000.png", "frame_0001.png", "frame_0002.png", "sheet.png"})
+    EXPECT_TRUE(fs::exists(dir() + "/sweep/" + f)) << f;
+  if (std::system("command -v ffmpeg >/dev/null") == 0) {  // the video is made where ffmpeg is installed
+    EXPECT_GT(fs::file_size(dir() + "/sweep/sweep.mp4"), 0u);
+    EXPECT_GT(fs::file_size(dir() + "/sweep/sweep.gif"), 0u);
+  } else {
+    EXPECT_NE(r.err.find("ffmpeg not installed"), std::string::npos) << r.err;
+  }
+  // An offset that misses the manifold: an empty picture with its caption, not an error.
+  r = run("render " + file + " --offset 3 --size 160x120 -q -o " + dir() + "/empty.png");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const hs::Image empty = hs::read_png(dir() + "/empty.png");
+  int bright = 0;
+  for (int y = 0; y < empty.height; ++y)
+    for (int x = 0; x < empty.width; ++x) bright += empty.at(x, y)[0] > 200;
+  EXPECT_GT(bright, 50);  // the caption
+}
+
+TEST(Cli, RenderBadInput) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  struct { std::string args, says; } cases[] = {
+      {"--size 0x0 -o " + dir() + "/a.png", "--size"},
+      {"--size 12 -o " + dir() + "/a.png", "WIDTHxHEIGHT"},
+      {"-o /proc/hyperslice-nowhere/", "/proc/hyperslice-nowhere"},
+      {"-o " + dir() + "/a.jpg", ".png"},
+      {"--camera 1,2,x -o " + dir() + "/a.png", "--camera"},
+      {"--camera 10 -o " + dir() + "/a.png", "AZ,EL[,DIST]"},
+      {"--camera 10,20,-1 -o " + dir() + "/a.png", "distance must be positive"},
+  };
+  for (const auto& c : cases) {
+    const Result r = run("render " + file + " " + c.args);
+    EXPECT_NE(r.rc, 0) << c.args;
+    EXPECT_EQ(lines(r.err), 1) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir() + "/a.png"));
+  const std::string cmd = "__EGL_VENDOR_LIBRARY_DIRS=" + dir() + "/no-egl " + std::string(HS_BINARY) + " render " + file +
+                          " -q -o " + dir() + "/b.png 2>" + dir() + "/err >/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  const std::string err = slurp(dir() + "/err");
+  EXPECT_EQ(lines(err), 1) << err;
+  EXPECT_NE(err.find("EGL"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir() + "/b.png"));
+}
+
+// The main job end to end on a reduced mesh; its table agrees with `slice --json`.
+TEST(Cli, DemoMakesThePlatesAndItsTableAgreesWithSlice) {
+  const std::string out = dir() + "/plates";
+  Result r = run("demo --sites 1500 --size 160x120 -q -o " + out);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("| 4 |"), std::string::npos) << r.out;
+  for (int k = 1; k <= 8; ++k) EXPECT_TRUE(fs::exists(out + "/plate_" + std::to_string(k) + ".png")) << k;
+  for (const char* f : {"plates.png", "plates.md", "plates.json", "torus3.hsc"}) EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  const auto table = nlohmann::json::parse(slurp(out + "/plates.json"));
+  ASSERT_EQ(table["plates"].size(), 8u);
+  EXPECT_EQ(table["paper"]["plate4_cut"], 7075);
+  for (const auto& p : table["plates"]) {
+    std::ostringstream offset;
+    offset.precision(17);
+    offset << p["offset"].get<double>();
+    r = run("slice " + out + "/torus3.hsc --offset " + offset.str() + " --json");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["active_tets"], p["active_tets"]);
+    EXPECT_EQ(j["triangles"], p["triangles"]);
+    EXPECT_EQ(j["euler"], p["euler"]);
+    EXPECT_EQ(j["components"], p["components"]);
+  }
+}
+
+// The viewer under Xvfb: it starts, renders, takes a screenshot that shows the section, and
+// exits; its script flags move the offset and the screenshot changes.
+TEST(Cli, ViewerUnderXvfbShowsTheSectionAndFollowsTheOffset) {
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing: run scripts/setup.sh";
+  const std::string file = dir() + "/t.hsc";
+  ASSERT_EQ(run("mesh --sites 1500 -q -o " + file).rc, 0);
+  auto shot = [&](const std::string& offset, const std::string& png) {
+    const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(HS_BINARY) + " view " + file +
+                            " --offset " + offset + " --size 960x540 --frames 20 -q --screenshot " + png + " 2>" +
+                            dir() + "/view-err";
+    const int status = std::system(cmd.c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 0) << slurp(dir() + "/view-err");
+    return hs::read_png(png);
+  };
+  const hs::Image a = shot("1.0", dir() + "/a.png"), b = shot("6.0", dir() + "/b.png");
+  ASSERT_EQ(a.width, 960);
+  ASSERT_EQ(a.height, 540);
+  // The section is drawn right of the panel (which is about 300 pixels wide): count lit pixels.
+  auto lit = [](const hs::Image& img) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 320; x < img.width; ++x) n += img.at(x, y)[0] + img.at(x, y)[1] + img.at(x, y)[2] > 90;
+    return n;
+  };
+  EXPECT_GT(lit(a), 500);
+  EXPECT_GT(lit(b), 20);
+  EXPECT_NE(a.rgba, b.rgba);
+  EXPECT_GT(lit(a), 2 * lit(b));  // w = 1 cuts far more of the 3-torus than w = 6
+}
+
+TEST(Cli, ViewerWithoutADisplayPointsToRender) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(HS_BINARY) + " view " + file + " 2>" +
+                          dir() + "/err >/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  const std::string err = slurp(dir() + "/err");
+  EXPECT_EQ(lines(err), 1) << err;
+  EXPECT_NE(err.find("hyperslice render"), std::string::npos) << err;
+}
+
+}  // namespace
