@@ -1,6 +1,5 @@
 #include "demo/plates.h"
 
-#include <iomanip>
 #include <sstream>
 
 #include "complex/atomic_file.h"
@@ -10,16 +9,6 @@
 #include "render/section_picture.h"
 
 namespace hs {
-
-namespace {
-
-std::string fixed(double x, int digits = 2) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
-
-}  // namespace
 
 std::vector<double> plate_offsets() {
   std::vector<double> w0s;
@@ -59,7 +48,7 @@ PlatesResult run_plates(const PlatesOptions& o) {
                                 true, false);
     const std::string png = dir + "plate_" + std::to_string(k + 1) + ".png";
     write_png(img, png);
-    if (o.progress) o.progress("plate " + std::to_string(k + 1) + ": w0 = " + fixed(w0s[k]) + " -> " + png);
+    if (o.progress) o.progress("plate " + std::to_string(k + 1) + ": w0 = " + format_fixed(w0s[k]) + " -> " + png);
     frames.push_back(std::move(img));
   }
   write_png(contact_sheet(frames, 4, 2), dir + "plates.png");
@@ -68,14 +57,14 @@ PlatesResult run_plates(const PlatesOptions& o) {
   std::ostringstream md;
   md << "# Plates 1-8: torus3 (a = 4, b = 2), " << o.sites << " sites, seed " << o.seed << "\n\n"
      << c.num_tets() << " tetrahedra over " << o.sites << " sites (the paper: 39,890 over 6,500); meshed in "
-     << fixed(mesh_s) << " s; slices by " << engine->backend() << " on " << engine->device() << ", rendered by "
+     << format_fixed(mesh_s) << " s; slices by " << engine->backend() << " on " << engine->device() << ", rendered by "
      << renderer.gl_renderer() << ".\n\n"
      << "| plate | w0 | tetrahedra cut | triangles | Euler characteristic | components | slice ms | the paper |\n"
      << "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   for (const PlateRow& r : result.rows) {
     const char* paper = r.plate == 4 ? "7,075 cut, 18 cpu s (Personal IRIS)" : r.plate == 8 ? "438 cut, about 1 cpu s" : "";
-    md << "| " << r.plate << " | " << fixed(r.offset) << " | " << r.active << " | " << r.triangles << " | " << r.euler
-       << " | " << r.components << " | " << fixed(r.ms, 3) << " | " << paper << " |\n";
+    md << "| " << r.plate << " | " << format_fixed(r.offset) << " | " << r.active << " | " << r.triangles << " | " << r.euler
+       << " | " << r.components << " | " << format_fixed(r.ms, 3) << " | " << paper << " |\n";
   }
   result.markdown = md.str();
   nlohmann::ordered_json& j = result.json;

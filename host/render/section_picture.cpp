@@ -14,15 +14,11 @@
 
 namespace hs {
 
-namespace {
-
-std::string fixed(double x, int digits = 2) {
+std::string format_fixed(double x, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << x;
   return s.str();
 }
-
-}  // namespace
 
 Camera framed_camera(const TetComplex& c, Engine& engine, const glm::dvec4& n, const std::vector<double>& offsets) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
@@ -45,10 +41,10 @@ std::vector<std::string> section_caption(const glm::dvec4& n, double offset, con
   std::ostringstream l1, o;
   const bool w_axis = n.x == 0 && n.y == 0 && n.z == 0;
   l1 << title << (title.empty() ? "" : "   ");
-  if (w_axis) l1 << "W0 = " << fixed(offset);
+  if (w_axis) l1 << "W0 = " << format_fixed(offset);
   else
-    l1 << "N = (" << fixed(n.x) << "," << fixed(n.y) << "," << fixed(n.z) << "," << fixed(n.w)
-       << ")   D = " << fixed(offset);
+    l1 << "N = (" << format_fixed(n.x) << "," << format_fixed(n.y) << "," << format_fixed(n.z) << "," << format_fixed(n.w)
+       << ")   D = " << format_fixed(offset);
   o << s.active_tets.size() << " OF " << tets << " TETS CUT   " << s.num_triangles() << " TRIANGLES";
   if (s.num_triangles() > 0)
     o << "   EULER " << top.euler << "   " << top.components << (top.components == 1 ? " COMPONENT" : " COMPONENTS");

@@ -28,6 +28,9 @@ std::vector<std::string> section_caption(const glm::dvec4& normal, double offset
 Image section_picture(Renderer& r, const Surface& s, const Camera& cam, const std::vector<std::string>& caption,
                       bool bar, bool wireframe);
 
+// x with `digits` digits after the point, as captions and tables print numbers.
+std::string format_fixed(double x, int digits = 2);
+
 // Creates `dir` (and its parents) when missing; throws FileError unless it is then a writable
 // folder.
 void ensure_output_dir(const std::string& dir);
