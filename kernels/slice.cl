@@ -83,6 +83,7 @@ __kernel void route(const uint A, __global const int* active_tets, __global cons
                     __global const uchar* owner_mask, __global const uchar* cases,
                     __global const float4* pos, __global const float* s,
                     __global const float4* vertex_normal4, const hs_plane H, const uint hue_mode,
+                    const uint max_ring,
                     __global const uint* bases, __global const float4* normals,
                     __global int* edge_vertex,
                     __global float4* out_pos, __global float4* out_normal,
@@ -90,7 +91,7 @@ __kernel void route(const uint A, __global const int* active_tets, __global cons
   const uint i = get_global_id(0);
   if (i < A)
     hs_route(i, active_tets, slot_of, tets, glue, owner_mask, cases, pos, s, vertex_normal4, H,
-             hue_mode, bases, normals, edge_vertex, out_pos, out_normal, out_rgba);
+             hue_mode, max_ring, bases, normals, edge_vertex, out_pos, out_normal, out_rgba);
 }
 
 /* One work-item per active slot i < A. Reads active_tets, cases, bases, edge_vertex; writes

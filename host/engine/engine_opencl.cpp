@@ -27,6 +27,7 @@ class OpenClEngine final : public Engine {
   OpenClEngine(const TetComplex& c, const EngineOptions& o) : rt_(o.device, o.profile), hue_(o.hue), profile_(o.profile) {
     const ResidentComplex r = make_resident(c, kScanBlock);
     V_ = r.num_vertices();
+    max_ring_ = r.max_ring;
     T_ = r.num_tets();
     nblocks_ = scan_blocks(T_);
     const cl::Context& ctx = rt_.context();
@@ -102,8 +103,8 @@ class OpenClEngine final : public Engine {
     if (A > 0) {
       run(polygons_.bind(A, active_, tets_, pos_, s_, cases_, H, normals_), active, "polygons");
       const hs_uint hue = hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED;
-      run(route_.bind(A, active_, slot_of_, tets_, glue_, owner_, cases_, pos_, s_, vn4_, H, hue, bases_, normals_,
-                      edge_vertex_, out_pos_, out_normal_, out_rgba_),
+      run(route_.bind(A, active_, slot_of_, tets_, glue_, owner_, cases_, pos_, s_, vn4_, H, hue, max_ring_, bases_,
+                      normals_, edge_vertex_, out_pos_, out_normal_, out_rgba_),
           active, "route");
       run(triangles_.bind(A, H.flip, active_, cases_, bases_, edge_vertex_, out_tri_, out_tri_tet_), active,
           "triangles");
@@ -161,7 +162,7 @@ class OpenClEngine final : public Engine {
   HueMode hue_;
   bool profile_;
   std::vector<std::pair<std::string, cl::Event>> events_;
-  hs_uint V_ = 0, T_ = 0, nblocks_ = 0;
+  hs_uint V_ = 0, T_ = 0, nblocks_ = 0, max_ring_ = 0;
   cl::Program program_;
   VpKernel<kernels::slice::vertex_side> vertex_side_;
   VpKernel<kernels::slice::classify> classify_;

@@ -76,7 +76,7 @@ class SerialEngine final : public Engine {
     const hs_uint mode = hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED;
     for (hs_uint i = 0; i < A; ++i)
       hs_route(i, out.active_tets.data(), slot_of_.data(), r_.tets.data(), r_.glue.data(), r_.owner_mask.data(),
-               cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, bases_.data(),
+               cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, r_.max_ring, bases_.data(),
                normals_.data(), edge_vertex_.data(), out.position.data(),
                out.normal.data(), out.rgba.data());
     stage("route");

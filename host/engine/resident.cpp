@@ -8,10 +8,15 @@
 
 #include "common/cell_tuple.h"
 #include "common/ring.h"
+#include "complex/validate.h"
 
 namespace hs {
 
 ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
+  // The engine's own guard, whoever calls it: on a complex that passes it every walk stays on
+  // tetrahedra that hold its edge, so the kernels stay within their arrays.
+  const Validation v = check_structure(c);
+  if (!v.ok) throw std::invalid_argument("the engine refuses this complex: " + v.error);
   if (c.normal4.size() != c.position.size())
     throw std::invalid_argument("the complex has no vertex 4-normals");
   // The router walks each edge ring once from its owner, which needs closed rings.
@@ -28,17 +33,24 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
     r.tets[t] = hs_int4(c.vertex(t, 0), c.vertex(t, 1), c.vertex(t, 2), c.vertex(t, 3));
   r.glue = pack_gluings(c);
   r.owner_mask.assign(T, 0);
-  // Owners: the first (tetrahedron, local edge) of each ring in tetrahedron order.
+  // Owners: the first (tetrahedron, local edge) of each ring in tetrahedron order. The walk
+  // is tnext's orbit, a cycle since tnext permutes the flags of a complex that passed
+  // check_structure; its length is the edge's degree, and the longest gives the router its
+  // bound.
   std::vector<hs_uchar> seen(T, 0);
+  r.max_ring = 0;
   for (std::int64_t t = 0; t < T; ++t)
     for (hs_uint e = 0; e < 6; ++e) {
       if (seen[t] & (1u << e)) continue;
       r.owner_mask[t] |= static_cast<hs_uchar>(1u << e);
       hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), HS_EDGE_TUPLE[e]);
-      for (int step = 0; step < HS_MAX_RING; ++step) {
+      hs_uint degree = 0;
+      do {
         seen[w.at.tet] |= static_cast<hs_uchar>(1u << hs_tuple_edge(w.at.perm));
-        if (!hs_ring_step(&w, r.glue.data())) break;
-      }
+        if (++degree > 6 * static_cast<std::uint64_t>(T))
+          throw std::logic_error("an edge ring longer than 6T: tnext is not a permutation of the flags");
+      } while (hs_ring_step(&w, r.glue.data()));
+      r.max_ring = std::max(r.max_ring, degree);
     }
   const std::int64_t nblocks = (T + block - 1) / block;
   r.block_box.resize(2 * nblocks);

@@ -18,15 +18,18 @@ struct ResidentComplex {
   std::vector<hs_uint> glue;              // packed gluing words, four per tetrahedron
   std::vector<hs_uchar> owner_mask;       // bit e: this tetrahedron owns its local edge e
   std::vector<hs_float4> block_box;       // lo, hi of each scan block's vertices (culling)
+  hs_uint max_ring = 0;                   // the largest edge degree: the router's bound
 
   std::uint32_t num_vertices() const { return static_cast<std::uint32_t>(position.size()); }
   std::uint32_t num_tets() const { return static_cast<std::uint32_t>(tets.size()); }
 };
 
 // Flattens a complex for the engine. Edge owners are found by walking every edge ring with
-// tnext once: the owner is the ring's first (tetrahedron, local edge) in tetrahedron order.
-// Throws std::invalid_argument for a complex without vertex 4-normals or with boundary facets
-// (the router needs closed edge rings), std::length_error beyond 2^27 tetrahedra.
+// tnext once: the owner is the ring's first (tetrahedron, local edge) in tetrahedron order,
+// and the longest ring bounds the router's walks. Throws std::invalid_argument for a complex
+// that fails check_structure (complex/validate.h, naming the first problem), has no vertex
+// 4-normals or has boundary facets (the router needs closed edge rings), std::length_error
+// beyond 2^27 tetrahedra.
 // Blocks are `block` consecutive tetrahedra.
 ResidentComplex make_resident(const TetComplex& c, hs_uint block);
 

@@ -5,15 +5,16 @@
  *   hs_ring_walk w = hs_ring_begin(t, HS_EDGE_TUPLE[e]);
  *   do { visit(w.at); } while (hs_ring_step(&w, glue));
  *
+ * The walk is tnext's orbit on the flags of the edge; on a complex that passed the engine's
+ * structural check (every gluing reciprocal and consistent) it is a cycle whose length is the
+ * edge's degree, which the engine measures at upload to bound every walk.
+ *
  * Valid in C++17 and OpenCL C. */
 #ifndef HS_KERNELS_COMMON_RING_H
 #define HS_KERNELS_COMMON_RING_H
 
 #include "common/cell_tuple.h"
 #include "common/tables.h"
-
-/* A longer ring means a corrupt complex: walkers stop after this many steps. */
-#define HS_MAX_RING 4096
 
 typedef struct {
   hs_cell_tuple at;    /* the tetrahedron and labels the walk is at */

@@ -137,7 +137,8 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets,
 }
 
 /* ---- Step 5, one per active tetrahedron: the router. For each crossed edge it owns, the
- * message walks the ring (common/ring.h), summing the polygon normals and 4-normals of the
+ * message walks the ring (common/ring.h, at most max_ring steps: the largest edge degree of the
+ * complex, so no walk is ever cut short), summing the polygon normals and 4-normals of the
  * tetrahedra it passes and leaving the surface vertex id with each of them
  * (edge_vertex[6 slot + local edge]); back home it writes the surface vertex (common/shade.h):
  * position in H's coordinates, unit normal with the orientation angle in w, colour. ---- */
@@ -145,7 +146,7 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
                         HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_uint* glue,
                         HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL const hs_uchar* cases,
                         HS_GLOBAL const hs_float4* pos, HS_GLOBAL const float* s,
-                        HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode,
+                        HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode, hs_uint max_ring,
                         HS_GLOBAL const hs_uint* bases, HS_GLOBAL const hs_float4* normals,
                         HS_GLOBAL hs_int* edge_vertex,
                         HS_GLOBAL hs_float4* out_pos, HS_GLOBAL hs_float4* out_normal,
@@ -158,7 +159,7 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
     if (!((owned >> e) & 1u)) continue;
     hs_float4 sum_n = HS_F4(0.0f, 0.0f, 0.0f, 0.0f), sum_n4 = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
     hs_ring_walk w = hs_ring_begin(t, HS_EDGE_TUPLE[e]);
-    for (int step = 0; step < HS_MAX_RING; ++step) {
+    for (hs_uint step = 0u; step < max_ring; ++step) {
       const hs_int u = slot_of[w.at.tet];
       sum_n = sum_n + normals[2 * u];
       sum_n4 = sum_n4 + normals[2 * u + 1];

@@ -1,5 +1,7 @@
 #include "complex/complex_file.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -31,7 +33,48 @@ void append(std::vector<char>& out, const std::vector<T>& v) {
   out.insert(out.end(), p, p + v.size() * sizeof(T));
 }
 
+const char* file_kind(mode_t m) {
+  if (S_ISDIR(m)) return "a directory";
+  if (S_ISFIFO(m)) return "a FIFO";
+  if (S_ISCHR(m)) return "a character device";
+  if (S_ISBLK(m)) return "a block device";
+  if (S_ISSOCK(m)) return "a socket";
+  return "not a regular file";
+}
+
 }  // namespace
+
+std::string sanitized_utf8(const std::string& in) {
+  static const char kReplacement[] = "\xEF\xBF\xBD";  // U+FFFD
+  std::string out;
+  const auto* p = reinterpret_cast<const unsigned char*>(in.data());
+  const std::size_t n = in.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char b = p[i];
+    std::size_t len = b < 0x80 ? 1 : (b >> 5) == 6 ? 2 : (b >> 4) == 14 ? 3 : (b >> 3) == 30 ? 4 : 0;
+    bool ok = len > 0 && i + len <= n;
+    for (std::size_t k = 1; ok && k < len; ++k) ok = (p[i + k] >> 6) == 2;
+    if (ok && len > 1) {
+      // Shortest form only, no surrogates, nothing beyond U+10FFFF.
+      std::uint32_t cp = b & (0x7F >> len);
+      for (std::size_t k = 1; k < len; ++k) cp = (cp << 6) | (p[i + k] & 0x3F);
+      const std::uint32_t min[5] = {0, 0, 0x80, 0x800, 0x10000};
+      ok = cp >= min[len] && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
+    }
+    if (ok && len == 1 && (b < 0x20 || b == 0x7F)) ok = false;  // control characters
+    if (ok) out.append(in, i, len), i += len;
+    else out += kReplacement, i += 1;
+  }
+  return out;
+}
+
+TetComplex load_valid_complex(const std::string& path, Validation* validation) {
+  TetComplex c = load_complex(path);
+  const Validation v = validate(c);
+  if (validation) *validation = v;
+  if (!v.ok) throw FileError(path, "not a valid complex: " + v.error);
+  return c;
+}
 
 void save_complex(const TetComplex& c, const std::string& path) {
   std::vector<char> body;
@@ -57,6 +100,10 @@ void save_complex(const TetComplex& c, const std::string& path) {
 }
 
 TetComplex load_complex(const std::string& path) {
+  // A FIFO or a device would block or never end: only a regular file is read.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
   std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
   const std::uint64_t size = static_cast<std::uint64_t>(f.tellg());
@@ -69,6 +116,7 @@ TetComplex load_complex(const std::string& path) {
     throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads version " +
                               std::to_string(kComplexFileVersion));
   if (h.flags & ~(kFlagParam | kFlagNormal4)) throw FileError(path, "flags: unknown bits set");
+  if (h.reserved != 0) throw FileError(path, "reserved: " + std::to_string(h.reserved) + ", must be 0");
   if (h.vertices > (1ull << 31) || h.tets > (1ull << 29))
     throw FileError(path, "counts: " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.tets) +
                               " tetrahedra, beyond what this format holds");
@@ -92,7 +140,7 @@ TetComplex load_complex(const std::string& path) {
     std::memcpy(static_cast<void*>(v.data()), body.data() + at, n * sizeof(v[0]));
     at += n * sizeof(v[0]);
   };
-  c.provenance.assign(body.data(), h.provenance_bytes);
+  c.provenance = sanitized_utf8(std::string(body.data(), h.provenance_bytes));
   at = h.provenance_bytes;
   take(c.position, V);
   if (h.flags & kFlagParam) take(c.param, V);

@@ -14,6 +14,7 @@
 
 #include "complex/atomic_file.h"
 #include "complex/complex.h"
+#include "complex/validate.h"
 
 namespace hs {
 
@@ -22,9 +23,19 @@ constexpr std::uint32_t kComplexFileVersion = 1;
 // Throws FileError when the file cannot be written.
 void save_complex(const TetComplex& c, const std::string& path);
 
-// Checks magic, version, sizes against the file's length, the checksum, and index ranges
-// (vertex ids, neighbour ids, permutation codes); throws FileError naming the file and the
-// field on the first problem. Does not run validate().
+// Refuses anything but a regular file at once (a FIFO or a device would block); checks magic,
+// version, flags, the reserved field, sizes against the file's length, the checksum, and index
+// ranges (vertex ids, neighbour ids, permutation codes); throws FileError naming the file and
+// the field on the first problem. The provenance comes back as valid UTF-8 without control
+// characters (sanitized_utf8). Does not run validate(): see load_valid_complex.
 TetComplex load_complex(const std::string& path);
+
+// The trust boundary of every command that uses a complex: load_complex, then validate(); a
+// complex that breaks an invariant is refused with FileError "PATH: not a valid complex:
+// <the first broken invariant>". The validation is returned through `validation` when given.
+TetComplex load_valid_complex(const std::string& path, Validation* validation = nullptr);
+
+// `in` with every invalid UTF-8 sequence and every control character replaced by U+FFFD.
+std::string sanitized_utf8(const std::string& in);
 
 }  // namespace hs

@@ -1,6 +1,7 @@
 #include "complex/validate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -23,11 +24,18 @@ class Checker {
     Topology& top = result_.topology;
     top.vertices = c_.num_vertices();
     top.tets = c_.num_tets();
-    if (!sizes() || !facets() || !edges() || !links() || !orientation()) return result_;
+    if (!structure() || !edges() || !links() || !orientation()) return result_;
     top.euler = top.vertices - top.edges + top.facets - top.tets;
     if (top.closed && top.euler != 0)
       return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) +
                               ", a closed 3-manifold has 0");
+    return result_;
+  }
+
+  Validation structure_only() {
+    result_.topology.vertices = c_.num_vertices();
+    result_.topology.tets = c_.num_tets();
+    structure();
     return result_;
   }
 
@@ -45,8 +53,34 @@ class Checker {
     return result_;
   }
 
+  // What the engine relies on to stay within its arrays: sizes, ranges, codes, distinct
+  // vertices, finite geometry, and glued facets that agree from both sides.
+  bool structure() { return sizes() && geometry() && facets(); }
+
+  bool geometry() {
+    const std::int64_t V = c_.num_vertices();
+    auto finite = [](const glm::vec4& x) {
+      return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(x.w);
+    };
+    for (std::int64_t v = 0; v < V; ++v) {
+      if (!finite(c_.position[v]))
+        return fail(-1, -1, "vertex " + std::to_string(v) + ": position is not finite"), false;
+      if (!c_.param.empty() && !(std::isfinite(c_.param[v].x) && std::isfinite(c_.param[v].y) &&
+                                 std::isfinite(c_.param[v].z)))
+        return fail(-1, -1, "vertex " + std::to_string(v) + ": param is not finite"), false;
+      if (!c_.normal4.empty()) {
+        if (!finite(c_.normal4[v]))
+          return fail(-1, -1, "vertex " + std::to_string(v) + ": normal4 is not finite"), false;
+        const glm::vec4& n = c_.normal4[v];
+        if (n.x * n.x + n.y * n.y + n.z * n.z + n.w * n.w < 1e-12f) ++result_.topology.zero_normals;
+      }
+    }
+    return true;
+  }
+
   bool sizes() {
     const std::int64_t T = c_.num_tets(), V = c_.num_vertices();
+    if (T == 0) return fail(-1, -1, "the complex has no tetrahedra"), false;
     if (c_.tet_vertices.size() % 4 != 0 || c_.adj.size() != c_.tet_vertices.size() ||
         c_.pmt.size() != c_.tet_vertices.size())
       return fail(-1, -1, "tetrahedron arrays have inconsistent sizes"), false;
@@ -232,5 +266,7 @@ class Checker {
 }  // namespace
 
 Validation validate(const TetComplex& c) { return Checker(c).run(); }
+
+Validation check_structure(const TetComplex& c) { return Checker(c).structure_only(); }
 
 }  // namespace hs

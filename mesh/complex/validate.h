@@ -19,6 +19,7 @@ struct Topology {
   int min_edge_degree = 0, max_edge_degree = 0;
   double mean_edge_degree = 0.0;
   std::int64_t edge_degree_sum = 0;  // 6T on a closed complex
+  std::int64_t zero_normals = 0;     // vertices whose 4-normal has (almost) zero length
 };
 
 struct Validation {
@@ -29,13 +30,19 @@ struct Validation {
   Topology topology;           // filled as far as the checks got
 };
 
-// Checks, in this order, stopping at the first failure: array sizes and index ranges, valid
-// permutation codes, four distinct vertices per tetrahedron, reciprocal adjacency
+// Checks, in this order, stopping at the first failure: at least one tetrahedron, array sizes
+// and index ranges, valid permutation codes, four distinct vertices per tetrahedron, finite
+// positions, params and 4-normals (4-normals of zero length are counted, not refused), reciprocal adjacency
 // (adj[adj[t][i]][pmt[t][i][i]] == t), inverse permutations, matching facet vertices, edge
 // rings that close (or, on the boundary, end at boundary facets), vertex links that are
 // connected 2-spheres (discs on the boundary), consistent orientation (every gluing odd), and
 // Euler characteristic 0 for a closed complex. Never throws on malformed input.
 Validation validate(const TetComplex& c);
+
+// The first checks of validate() only, up to matching facet vertices: O(T), what the engine
+// needs to stay within its arrays on any input (every tnext step lands on a tetrahedron that
+// holds the edge). The engine runs it on every complex it is given. Never throws.
+Validation check_structure(const TetComplex& c);
 
 }  // namespace hs
 
