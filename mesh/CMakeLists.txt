@@ -22,6 +22,7 @@ target_link_libraries(hyperslice_complex PUBLIC hs_kernel_headers hs_glm PRIVATE
 add_library(hyperslice_mesh STATIC
   meshing/curvature.cpp
   meshing/delaunay2d.cpp
+  meshing/memory_estimate.cpp
   meshing/mesher.cpp
   meshing/model.cpp
   meshing/sites.cpp

@@ -3,11 +3,13 @@ include(GoogleTest)
 set(HS_TEST_SOURCES
   test_benchsuite.cpp
   test_cli.cpp
+  test_cli_safety.cpp
   test_complex.cpp
   test_curvature.cpp
   test_delaunay2d.cpp
   test_design_doc.cpp
   test_engine.cpp
+  test_hostile.cpp
   test_writers.cpp
   test_io.cpp
   test_perm.cpp

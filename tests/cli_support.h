@@ -33,9 +33,12 @@ inline std::string dir() {
   return d;
 }
 
-inline Result run(const std::string& args) {
+// Runs `hyperslice ARGS` (or, with binary false, the command ARGS as it is), after `prefix`
+// in the same shell (ulimit, say).
+inline Result run(const std::string& args, bool binary = true, const std::string& prefix = "") {
   const std::string out = dir() + "/stdout", err = dir() + "/stderr";
-  const std::string cmd = std::string(HS_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const std::string cmd = prefix + (binary ? std::string(HS_BINARY) + " " : std::string()) + args + " >" + out +
+                          " 2>" + err;
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }

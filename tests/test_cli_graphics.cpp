@@ -73,6 +73,34 @@ TEST(Cli, RenderBadInput) {
   EXPECT_FALSE(fs::exists(dir() + "/b.png"));
 }
 
+// The render command's outputs follow mesh's and slice's rules: no missing folders made, a
+// sweep wants a folder, and a failed sweep leaves no new folder.
+TEST(Cli, RenderOutputsFollowTheSameRules) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  Result r = run("render " + file + " -q -o " + dir() + "/missing/deeper/x.png");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir() + "/missing"));
+  r = run("render " + file + " --sweep 0:0.5:3 -q -o " + dir() + "/sw.png");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("give a folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir() + "/sw.png"));
+  r = run("render " + file + " --sweep 0:0.5:3 -q -o " + dir() + "/missing/deeper/");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_FALSE(fs::exists(dir() + "/missing"));
+  // One level is made, as mkdir does.
+  fs::remove_all(dir() + "/frames");
+  r = run("render " + file + " --sweep 0:0.5:2 --size 64x48 -q -o " + dir() + "/frames/");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir() + "/frames/frame_0001.png"));
+  // A bad camera is refused before the demo meshes anything.
+  fs::remove_all(dir() + "/plates");
+  r = run("demo --camera nan,0 -q -o " + dir() + "/plates");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_FALSE(fs::exists(dir() + "/plates"));
+}
+
 // The main job end to end on a reduced mesh; its table agrees with `slice --json`.
 TEST(Cli, DemoMakesThePlatesAndItsTableAgreesWithSlice) {
   const std::string out = dir() + "/plates";

@@ -110,16 +110,17 @@ TEST(ComplexFile, FailedWriteLeavesNoFile) {
   EXPECT_THROW(save_complex(test::torus3(300), dir + "/x.hsc"), FileError);
   EXPECT_FALSE(fs::exists(dir + "/x.hsc"));
   // A writer that fails half way leaves neither the target nor its temporary.
-  const std::string target = tmp("half.hsc");
-  fs::remove(target);
+  const std::string half_dir = tmp("half");
+  fs::remove_all(half_dir);
+  fs::create_directories(half_dir);
+  const std::string target = half_dir + "/half.hsc";
   EXPECT_THROW(write_file_atomically(target, [](std::ostream& f) {
                  f << "partial";
                  throw FileError("x", "simulated failure");
                }),
                FileError);
   EXPECT_FALSE(fs::exists(target));
-  for (const auto& e : fs::directory_iterator(HS_TEST_TMP))
-    EXPECT_EQ(e.path().filename().string().find("half.hsc.tmp"), std::string::npos);
+  EXPECT_TRUE(fs::is_empty(half_dir)) << "a temporary was left behind";
 }
 
 TEST(ComplexFile, VtuIsWellFormedUnstructuredGrid) {

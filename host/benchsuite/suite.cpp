@@ -156,7 +156,7 @@ TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,
   const std::string path = dir + "/torus3_" + std::to_string(m.sites) + "_seed" + std::to_string(m.seed) + ".hsc";
   if (fs::exists(path)) {
     try {
-      return load_complex(path);
+      return load_valid_complex(path);
     } catch (const FileError&) {
       // a stale or damaged cache entry: mesh again
     }

@@ -20,8 +20,23 @@ struct FileArgs {
   bool json = false;
 };
 
+// With --json a file that cannot be read still gives one object: valid false, the error.
+TetComplex load_or_report(const FileArgs& a) {
+  try {
+    return load_complex(a.file);
+  } catch (const FileError& e) {
+    if (!a.json) throw;
+    nlohmann::ordered_json j;
+    j["file"] = a.file;
+    j["valid"] = false;
+    j["error"] = e.what();
+    print_json(j);
+    throw ExitStatus{1};
+  }
+}
+
 void run_info(const FileArgs& a) {
-  const TetComplex c = load_complex(a.file);
+  const TetComplex c = load_or_report(a);
   const Validation v = validate(c);
   const Topology& t = v.topology;
   if (a.json) {
@@ -41,9 +56,11 @@ void run_info(const FileArgs& a) {
     j["edge_degree"] = {{"min", t.min_edge_degree}, {"mean", t.mean_edge_degree}, {"max", t.max_edge_degree}};
     j["bytes_per_tet"] = device_bytes_per_tet(c);
     j["has_param"] = c.has_param();
+    j["zero_normals"] = t.zero_normals;
     j["valid"] = v.ok;
     j["error"] = v.error;
     print_json(j);
+    if (!v.ok) throw ExitStatus{1};
     return;
   }
   std::cout << a.file << ": " << c.provenance << "\n"
@@ -57,10 +74,12 @@ void run_info(const FileArgs& a) {
             << t.mean_edge_degree << ", max " << t.max_edge_degree << "\n"
             << "  device-resident " << std::setprecision(1) << device_bytes_per_tet(c) << " bytes per tetrahedron\n"
             << "  " << (v.ok ? "valid: every invariant holds" : "INVALID: " + v.error) << "\n";
+  if (t.zero_normals > 0) std::cout << "  " << t.zero_normals << " vertices have a zero-length 4-normal\n";
+  if (!v.ok) throw ExitStatus{1};
 }
 
 void run_validate(const FileArgs& a) {
-  const TetComplex c = load_complex(a.file);
+  const TetComplex c = load_or_report(a);
   const Validation v = validate(c);
   if (a.json) {
     nlohmann::ordered_json j;
@@ -69,7 +88,9 @@ void run_validate(const FileArgs& a) {
     j["error"] = v.error;
     j["tet"] = v.tet;
     j["facet"] = v.facet;
+    j["zero_normals"] = v.topology.zero_normals;
     print_json(j);
+    if (!v.ok) throw ExitStatus{1};
   } else if (v.ok) {
     std::cout << a.file << ": valid (" << v.topology.tets << " tetrahedra, closed "
               << (v.topology.closed ? "yes" : "no") << ", Euler characteristic " << v.topology.euler << ")\n";
@@ -81,7 +102,7 @@ void run_validate(const FileArgs& a) {
 
 void add_info_command(CLI::App& app) {
   auto a = std::make_shared<FileArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Summarize a complex file (counts, topology, memory)");
+  CLI::App* cmd = app.add_subcommand("info", "Summarize a complex file (counts, topology, memory); exit 1 when it is not a valid complex");
   cmd->add_option("file", a->file, "complex file written by 'hyperslice mesh'")->required();
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->callback([a] { run_info(*a); });

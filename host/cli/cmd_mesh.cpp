@@ -11,6 +11,7 @@
 #include "cli/options.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
+#include "meshing/memory_estimate.h"
 #include "meshing/mesher.h"
 #include "meshing/sphere3.h"
 #include "perf/memory.h"
@@ -52,13 +53,27 @@ std::map<std::string, double> parse_params(const std::vector<std::string>& items
   return out;
 }
 
+// Refuses a request beyond what this machine can give, with the estimate.
+void check_memory(std::uint64_t needed, const std::string& what) {
+  const std::uint64_t available = available_memory_bytes();
+  if (available > 0 && needed > available)
+    throw std::invalid_argument(what + " needs about " + std::to_string(needed >> 20) + " MiB; this machine has " +
+                                std::to_string(available >> 20) + " MiB available");
+}
+
 void run_mesh(const MeshArgs& a) {
   MeshReport report;
   ProgressFn progress;
   if (!a.quiet) progress = [](const std::string& line) { progress_line("mesh", line); };
+  // Every output is checked before the work, so a typo in -o costs nothing.
+  check_output_path(a.output);
+  if (!a.vtu.empty()) check_output_path(a.vtu);
+  if (!a.vtu.empty() && a.vtu == a.output) throw std::invalid_argument("--vtu and -o name the same file");
   TetComplex c;
   if (a.model == "sphere3") {
     if (!a.params.empty()) throw std::invalid_argument("sphere3 takes no --param (use --level)");
+    if (a.level < 0 || a.level > 6) throw std::invalid_argument("--level must be 0..6, got " + std::to_string(a.level));
+    check_memory(estimate_sphere3_bytes(a.level), "sphere3 at --level " + std::to_string(a.level));
     c = make_sphere3(a.level, &report, progress);
   } else {
     Model m = make_model(a.model, parse_params(a.params));
@@ -69,12 +84,16 @@ void run_mesh(const MeshArgs& a) {
     if (a.curvature == "max") o.measure = CurvatureMeasure::MaxPrincipal;
     else if (a.curvature == "gauss") o.measure = CurvatureMeasure::GaussKronecker;
     else throw std::invalid_argument("--curvature must be max or gauss, got '" + a.curvature + "'");
+    check_memory(estimate_mesh_bytes(o), "meshing " + std::to_string(a.sites) + " sites (lattice " +
+                                             std::to_string(lattice_size(o)) + "^3)");
     c = mesh_model(m, o, &report, progress);
   }
   if (progress) progress("save: " + a.output);
   Stopwatch save_clock;
-  save_complex(c, a.output);
-  if (!a.vtu.empty()) write_vtu(c, a.vtu);
+  OutputSet outputs;  // the .hsc and the .vtu land together or not at all
+  save_complex(c, a.output, &outputs);
+  if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs);
+  outputs.commit();
   report.stages.push_back({"save", save_clock.seconds()});
   const Topology& top = report.topology;
   if (a.json) {
@@ -121,11 +140,24 @@ void add_mesh_command(CLI::App& app) {
   cmd->add_option("--level", a->level, "edge-midpoint subdivisions of the 16-cell (sphere3), 0..6")
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "random seed; the same seed gives the same file bit for bit")
+      ->check(CLI::Validator(
+          [](const std::string& v) { return v.find('-') == std::string::npos ? "" : "must not be negative"; }, "", ""))
       ->capture_default_str();
   cmd->add_option("--param", a->params, "model parameter NAME=VALUE (torus3: a=4, b=2; a - 1 > b > 1)");
   cmd->add_option("--curvature", a->curvature, "site density from max (largest principal curvature) or gauss")
       ->capture_default_str();
-  cmd->add_option("--lattice", a->lattice, "curvature lattice nodes per axis (0: automatic)")->capture_default_str();
+  cmd->add_option("--lattice", a->lattice, "curvature lattice nodes per axis (0: automatic, else 2..1024)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            int n = -1;
+            try {
+              n = std::stoi(v);
+            } catch (const std::exception&) {
+            }
+            return n == 0 || (n >= 2 && n <= 1024) ? "" : "must be 0 (automatic) or 2..1024, got " + v;
+          },
+          "", ""));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
   cmd->add_flag("--json", a->json, "print one JSON object instead of the summary");

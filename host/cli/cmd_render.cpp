@@ -14,7 +14,6 @@
 #include "complex/complex_file.h"
 #include "demo/plates.h"
 #include "render/render_sweep.h"
-#include "render/section_picture.h"
 
 namespace hs::cli {
 
@@ -38,16 +37,18 @@ void run_render(const RenderArgs& a) {
   Hyperplane::make(job.normal, job.offsets[0]);
   if (!a.camera.empty()) job.camera = parse_camera(a.camera);
   job.output = a.output;
+  const bool png = a.output.size() >= 4 && a.output.substr(a.output.size() - 4) == ".png";
   job.to_folder = job.offsets.size() > 1 || a.output.back() == '/' || fs::is_directory(a.output);
-  if (!job.to_folder && (a.output.size() < 4 || a.output.substr(a.output.size() - 4) != ".png"))
+  if (!job.to_folder && !png)
     throw std::invalid_argument("-o " + a.output + ": a single picture must end in .png (or give a folder, DIR/)");
-  if (job.to_folder) ensure_output_dir(a.output);
-  else ensure_output_dir(fs::path(a.output).parent_path().empty() ? "." : fs::path(a.output).parent_path().string());
+  if (job.offsets.size() > 1 && png && !fs::is_directory(a.output))
+    throw std::invalid_argument("-o " + a.output + ": a sweep writes a folder of frames; give a folder (DIR/)");
+  check_render_outputs(job);  // before the complex is loaded
   job.backend = a.backend;
   job.colour_bar = !a.no_bar;
   job.wireframe = a.wireframe;
   if (!a.quiet) job.progress = [](const std::string& line) { progress_line("render", line); };
-  render_sections(load_complex(a.file), job);
+  render_sections(load_valid_complex(a.file), job);
 }
 
 struct DemoArgs {

@@ -63,11 +63,19 @@ void run_slice(SliceArgs a) {
   if (a.file.empty()) throw std::invalid_argument("slice: a complex FILE is required");
   if (a.repeat < 1) throw std::invalid_argument("--repeat must be at least 1");
   if (!a.device.empty()) a.engine.device = parse_device(a.device);
-  if (!a.output.empty()) check_surface_path(a.output);
   const glm::dvec4 normal = parse_normal(a.normal);
   const std::vector<double> offsets = a.sweep.empty() ? std::vector<double>{a.offset} : parse_sweep(a.sweep);
-  Hyperplane::make(normal, offsets[0]);  // refuses a zero normal before any work
-  const TetComplex c = load_complex(a.file);
+  for (double d : offsets) Hyperplane::make(normal, d);  // refuses a bad hyperplane before any work
+  // Every output is checked before any work; a sweep's files land together at the end, or
+  // none of them.
+  std::vector<std::string> paths;
+  if (!a.output.empty())
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      paths.push_back(numbered(a.output, k, offsets.size()));
+      check_surface_path(paths.back());
+    }
+  OutputSet outputs;
+  const TetComplex c = load_valid_complex(a.file);
   std::unique_ptr<Engine> engine = make_engine(c, a.engine);
   Surface s;
   // One slice before timing: PoCL compiles each kernel's work-group function on first use.
@@ -76,7 +84,7 @@ void run_slice(SliceArgs a) {
     const Hyperplane h = Hyperplane::make(normal, offsets[k]);
     const Timing t = time_repeated(a.repeat, [&] { engine->slice(h, s); });
     const SurfaceTopology top = analyze(s);
-    if (!a.output.empty()) write_surface(s, numbered(a.output, k, offsets.size()));
+    if (!paths.empty()) write_surface(s, paths[k], &outputs);
     if (a.json) {
       nlohmann::ordered_json j;
       j["offset"] = offsets[k];
@@ -105,6 +113,7 @@ void run_slice(SliceArgs a) {
                 << t.median_ms << " ms (" << engine->backend() << ")\n" << std::defaultfloat;
     }
   }
+  outputs.commit();
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ void add_view_command(CLI::App& app) {
     if (!o.screenshot.empty() && o.frames <= 0) throw std::invalid_argument("--screenshot needs --frames N");
     o.quiet = a->quiet;
     o.samples = std::max(0, std::min(a->samples, 16));
-    const TetComplex c = load_complex(a->file);
+    const TetComplex c = load_valid_complex(a->file);
     run_viewer(c, o);
   });
 }

@@ -6,6 +6,12 @@
 
 namespace hs::cli {
 
+// Thrown by a command that has already printed its result (a JSON object with valid: false,
+// say) and only needs the process to exit with `code`.
+struct ExitStatus {
+  int code;
+};
+
 // Registers the subcommand on `app`; the callback runs it.
 void add_mesh_command(CLI::App& app);
 void add_info_command(CLI::App& app);

@@ -1,4 +1,5 @@
 // hyperslice: cut 3-manifolds in R^4 by hyperplanes (Laszlo 1990).
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -6,6 +7,9 @@
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
+  // A write past a file-size limit must fail with EFBIG (reported, temporary removed), not kill
+  // the process and leave the temporary behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"hyperslice: makes 3-manifolds in R^4 visible by cutting them with hyperplanes"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hyperslice 0.1");
@@ -25,6 +29,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const hs::cli::ExitStatus& e) {
+    return e.code;  // the command has said what it had to say
   } catch (const CLI::ParseError& e) {
     std::cerr << "hyperslice: " << e.what() << " (see hyperslice --help)\n";
     return 2;

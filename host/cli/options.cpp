@@ -10,6 +10,8 @@ namespace hs::cli {
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> v;
+  if (text.empty() || text.back() == ',')
+    throw std::invalid_argument(option + " '" + text + "': an empty item (a trailing comma?)");
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {

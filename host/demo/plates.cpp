@@ -1,5 +1,6 @@
 #include "demo/plates.h"
 
+#include <filesystem>
 #include <sstream>
 
 #include "complex/atomic_file.h"
@@ -17,17 +18,25 @@ std::vector<double> plate_offsets() {
 }
 
 PlatesResult run_plates(const PlatesOptions& o) {
-  ensure_output_dir(o.output);
+  // The folder and every file in it are checked before the meshing; everything lands together
+  // at the end, or nothing new is left.
+  OutputFolder folder(o.output);
   PlatesResult result;
-  result.folder = o.output.back() == '/' ? o.output : o.output + "/";
+  result.folder = folder.file("");
   const std::string& dir = result.folder;
+  std::vector<std::string> files{"torus3.hsc", "plates.png", "plates.md", "plates.json"};
+  for (int k = 1; k <= 8; ++k) files.push_back("plate_" + std::to_string(k) + ".png");
+  if (std::filesystem::is_directory(o.output))
+    for (const std::string& f : files) check_output_path(dir + f);
+  OutputSet outputs;
   SiteOptions so;
   so.sites = o.sites;
   so.seed = o.seed;
   MeshReport report;
   Stopwatch mesh_clock;
   const TetComplex c = mesh_model(make_torus3(), so, &report, o.progress);
-  save_complex(c, dir + "torus3.hsc");
+  folder.create();
+  save_complex(c, dir + "torus3.hsc", &outputs);
   const double mesh_s = mesh_clock.seconds();
   auto engine = make_engine(c, {o.backend});
   Renderer renderer(o.width, o.height);
@@ -47,11 +56,11 @@ PlatesResult run_plates(const PlatesOptions& o) {
                                 section_caption(n, w0s[k], s, top, c.num_tets(), "PLATE " + std::to_string(k + 1)),
                                 true, false);
     const std::string png = dir + "plate_" + std::to_string(k + 1) + ".png";
-    write_png(img, png);
+    write_png(img, png, &outputs);
     if (o.progress) o.progress("plate " + std::to_string(k + 1) + ": w0 = " + format_fixed(w0s[k]) + " -> " + png);
     frames.push_back(std::move(img));
   }
-  write_png(contact_sheet(frames, 4, 2), dir + "plates.png");
+  write_png(contact_sheet(frames, 4, 2), dir + "plates.png", &outputs);
 
   // The table, beside the paper's figures (Section 6).
   std::ostringstream md;
@@ -81,8 +90,10 @@ PlatesResult run_plates(const PlatesOptions& o) {
     j["plates"].push_back({{"plate", r.plate}, {"offset", r.offset}, {"active_tets", r.active},
                            {"triangles", r.triangles}, {"euler", r.euler}, {"components", r.components}, {"ms", r.ms}});
   const std::string json = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  write_file_atomically(dir + "plates.md", [&](std::ostream& f) { f << result.markdown; });
-  write_file_atomically(dir + "plates.json", [&](std::ostream& f) { f << json << "\n"; });
+  outputs.add(dir + "plates.md", [&](std::ostream& f) { f << result.markdown; });
+  outputs.add(dir + "plates.json", [&](std::ostream& f) { f << json << "\n"; });
+  outputs.commit();
+  folder.keep();
   return result;
 }
 

@@ -18,8 +18,9 @@ struct Hyperplane {
   // section faces the same geometric way whatever the basis.
   bool left_handed = false;
 
-  // Normalizes `normal`. Throws std::invalid_argument for a zero or non-finite normal or a
-  // non-finite offset.
+  // Normalizes `normal` (without overflow, whatever its scale). Throws std::invalid_argument
+  // for a zero or non-finite normal, or an offset that is not finite or beyond single
+  // precision (|d| > 1e30).
   static Hyperplane make(const glm::dvec4& normal, double offset);
 };
 

@@ -1,6 +1,8 @@
 #include "engine/surface.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "complex/union_find.h"
@@ -11,6 +13,10 @@ SurfaceTopology analyze(const Surface& s) {
   SurfaceTopology r;
   r.vertices = static_cast<std::int64_t>(s.num_vertices());
   r.faces = static_cast<std::int64_t>(s.num_triangles());
+  for (const std::uint32_t v : s.triangles)
+    if (v >= s.num_vertices())
+      throw std::logic_error("surface triangle names vertex " + std::to_string(v) + " of " +
+                             std::to_string(s.num_vertices()));
   // Directed edges, sorted: each undirected edge must appear once in each direction.
   std::vector<std::uint64_t> directed;
   directed.reserve(s.triangles.size());

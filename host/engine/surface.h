@@ -28,6 +28,9 @@ struct SurfaceTopology {
   bool oriented = false;        // and traversed once in each direction
 };
 
+// Counts, Euler characteristic, components, watertightness and orientation of a section.
+// Throws std::logic_error when a triangle names a vertex the surface does not have (an engine
+// bug, never an input's fault).
 SurfaceTopology analyze(const Surface& s);
 
 }  // namespace hs

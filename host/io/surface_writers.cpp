@@ -23,8 +23,8 @@ bool ends_with(const std::string& s, const std::string& tail) {
 
 }  // namespace
 
-void write_ply(const Surface& s, const std::string& path) {
-  write_file_atomically(path, [&](std::ostream& f) {
+void write_ply(const Surface& s, const std::string& path, OutputSet* set) {
+  write_output(path, [&](std::ostream& f) {
     f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice cross-section\n"
       << "element vertex " << s.num_vertices() << "\n"
       << "property float x\nproperty float y\nproperty float z\n"
@@ -49,11 +49,11 @@ void write_ply(const Surface& s, const std::string& path) {
       put(f, static_cast<unsigned char>(3));
       f.write(reinterpret_cast<const char*>(&s.triangles[3 * t]), 12);
     }
-  });
+  }, set);
 }
 
-void write_obj(const Surface& s, const std::string& path) {
-  write_file_atomically(path, [&](std::ostream& f) {
+void write_obj(const Surface& s, const std::string& path, OutputSet* set) {
+  write_output(path, [&](std::ostream& f) {
     f << "# hyperslice cross-section: " << s.num_vertices() << " vertices, " << s.num_triangles() << " triangles\n";
     f.precision(9);
     for (const auto& p : s.position) f << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
@@ -66,10 +66,10 @@ void write_obj(const Surface& s, const std::string& path) {
       }
       f << '\n';
     }
-  });
+  }, set);
 }
 
-void write_vtp(const Surface& s, const std::string& path) {
+void write_vtp(const Surface& s, const std::string& path, OutputSet* set) {
   const std::size_t V = s.num_vertices(), F = s.num_triangles();
   std::vector<float> xyz(3 * V), nrm(3 * V), angle(V);
   std::vector<std::uint8_t> rgb(3 * V);
@@ -99,18 +99,19 @@ void write_vtp(const Surface& s, const std::string& path) {
   w.array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
   w.array("Int64", "offsets", 1, offsets.data(), 8 * F);
   w.close("Polys");
-  w.write(path);
+  w.write(path, set);
 }
 
 void check_surface_path(const std::string& path) {
   if (!ends_with(path, ".ply") && !ends_with(path, ".obj") && !ends_with(path, ".vtp"))
     throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
+  check_output_path(path);
 }
 
-void write_surface(const Surface& s, const std::string& path) {
-  if (ends_with(path, ".ply")) return write_ply(s, path);
-  if (ends_with(path, ".obj")) return write_obj(s, path);
-  if (ends_with(path, ".vtp")) return write_vtp(s, path);
+void write_surface(const Surface& s, const std::string& path, OutputSet* set) {
+  if (ends_with(path, ".ply")) return write_ply(s, path, set);
+  if (ends_with(path, ".obj")) return write_obj(s, path, set);
+  if (ends_with(path, ".vtp")) return write_vtp(s, path, set);
   throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
 }
 

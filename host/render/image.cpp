@@ -93,8 +93,8 @@ Image::Image(int w, int h, std::uint32_t fill) : width(w), height(h), rgba(4 * s
     for (int k = 0; k < 4; ++k) rgba[i + k] = static_cast<std::uint8_t>((fill >> (8 * k)) & 0xFF);
 }
 
-void write_png(const Image& img, const std::string& path) {
-  write_file_atomically(path, [&](std::ostream& out) {
+void write_png(const Image& img, const std::string& path, OutputSet* set) {
+  write_output(path, [&](std::ostream& out) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!png || !info) throw FileError(path, "libpng could not start");
@@ -114,7 +114,7 @@ void write_png(const Image& img, const std::string& path) {
     for (int y = 0; y < img.height; ++y) png_write_row(png, const_cast<png_bytep>(img.at(0, y)));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-  });
+  }, set);
 }
 
 Image read_png(const std::string& path) {

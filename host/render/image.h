@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "complex/atomic_file.h"
+
 namespace hs {
 
 struct Image {
@@ -16,8 +18,9 @@ struct Image {
   const std::uint8_t* at(int x, int y) const { return &rgba[4 * (static_cast<std::size_t>(y) * width + x)]; }
 };
 
-// Writes a PNG (8-bit RGBA) to a temporary name and renames it into place. Throws FileError.
-void write_png(const Image& img, const std::string& path);
+// Writes a PNG (8-bit RGBA) by the rules of complex/atomic_file.h (into `set` when given).
+// Throws FileError.
+void write_png(const Image& img, const std::string& path, OutputSet* set = nullptr);
 // Reads a PNG into RGBA8. Throws FileError.
 Image read_png(const std::string& path);
 

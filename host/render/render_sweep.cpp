@@ -1,6 +1,9 @@
 #include "render/render_sweep.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <cstdlib>
 #include <iomanip>
 #include <sstream>
@@ -13,36 +16,59 @@ namespace {
 
 bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
 
+std::vector<std::string> frame_names(std::size_t count) {
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < count; ++k) {
+    std::ostringstream name;
+    name << "frame_" << std::setw(4) << std::setfill('0') << k << ".png";
+    names.push_back(name.str());
+  }
+  return names;
+}
+
 }  // namespace
 
+void check_render_outputs(const RenderJob& job) {
+  if (job.offsets.empty()) throw std::invalid_argument("render: no offset given");
+  if (!(job.to_folder || job.offsets.size() > 1)) return check_output_path(job.output);
+  OutputFolder folder(job.output);
+  if (!std::filesystem::is_directory(job.output)) return;  // a new folder: nothing in it to check
+  for (const std::string& name : frame_names(job.offsets.size())) check_output_path(folder.file(name));
+  if (job.offsets.size() > 1) check_output_path(folder.file("sheet.png"));
+}
+
 void render_sections(const TetComplex& c, const RenderJob& job) {
-  const bool sweep = job.offsets.size() > 1;
-  const std::string dir = job.output.empty() || job.output.back() == '/' ? job.output : job.output + "/";
+  check_render_outputs(job);
+  const bool sweep = job.offsets.size() > 1, to_folder = job.to_folder || sweep;
+  std::optional<OutputFolder> folder;
+  if (to_folder) folder.emplace(job.output);
+  const std::vector<std::string> names = frame_names(job.offsets.size());
   auto engine = make_engine(c, {job.backend});
   Renderer renderer(job.width, job.height);
   Camera cam = framed_camera(c, *engine, job.normal, job.offsets);
   if (job.camera) cam.set_view(*job.camera);
   Surface s;
   std::vector<Image> frames;
+  OutputSet outputs;  // the frames and the sheet land together, or none of them
+  if (folder) folder->create();
   for (std::size_t k = 0; k < job.offsets.size(); ++k) {
     engine->slice(Hyperplane::make(job.normal, job.offsets[k]), s);
     const SurfaceTopology top = analyze(s);
     Image img = section_picture(renderer, s, cam, section_caption(job.normal, job.offsets[k], s, top, c.num_tets()),
                                 job.colour_bar, job.wireframe);
-    std::string path = job.output;
-    if (job.to_folder || sweep) {
-      std::ostringstream name;
-      name << dir << "frame_" << std::setw(4) << std::setfill('0') << k << ".png";
-      path = name.str();
-    }
-    write_png(img, path);
+    const std::string path = folder ? folder->file(names[k]) : job.output;
+    write_png(img, path, &outputs);
     if (job.progress)
       job.progress(std::to_string(k + 1) + "/" + std::to_string(job.offsets.size()) + " offset " +
                    std::to_string(job.offsets[k]) + " -> " + path);
     if (sweep) frames.push_back(std::move(img));
   }
+  if (sweep) write_png(contact_sheet(frames, std::min<int>(4, static_cast<int>(frames.size())), 2),
+                      folder->file("sheet.png"), &outputs);
+  outputs.commit();
+  if (folder) folder->keep();
   if (!sweep) return;
-  write_png(contact_sheet(frames, std::min<int>(4, static_cast<int>(frames.size())), 2), dir + "sheet.png");
+  const std::string dir = folder->file("");
   if (job.progress) job.progress("contact sheet -> " + dir + "sheet.png");
   if (!have_ffmpeg()) {
     if (job.progress) job.progress("ffmpeg not installed: no MP4 or GIF (apt-get install ffmpeg)");

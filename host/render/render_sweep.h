@@ -27,9 +27,14 @@ struct RenderJob {
   std::function<void(const std::string&)> progress;  // one line per picture; may be empty
 };
 
-// Slices and renders every offset; writes frame_NNNN.png, sheet.png and the videos into a
-// folder, or the one PNG. Throws FileError, std::invalid_argument and what the engine and the
-// renderer throw.
+// Checks every output of the job without writing (the PNG's target, or the folder and the
+// frames and sheet already in it; complex/atomic_file.h's rules). Throws FileError.
+void check_render_outputs(const RenderJob& job);
+
+// Slices and renders every offset; writes frame_NNNN.png and sheet.png into a folder (made
+// one level deep when missing; the frames and the sheet land together, or none of them), or
+// the one PNG; then, where ffmpeg is installed, sweep.mp4 and sweep.gif. Throws FileError,
+// std::invalid_argument and what the engine and the renderer throw.
 void render_sections(const TetComplex& c, const RenderJob& job);
 
 }  // namespace hs

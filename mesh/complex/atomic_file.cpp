@@ -1,28 +1,162 @@
 #include "complex/atomic_file.h"
 
+#include <fcntl.h>
+#include <limits.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
 namespace hs {
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+namespace {
+
+enum class Kind { Replace, Stream };
+
+struct Target {
+  Kind kind = Kind::Replace;
+  std::string path;    // where the bytes go: the requested path with symbolic links followed
+  std::string folder;  // its folder (for the temporary)
+  bool exists = false;
+  struct stat st {};
+};
+
+std::string folder_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string base_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+std::string why(int err) { return std::strerror(err); }
+
+// Follows symbolic links (a dangling one names the file it will create), then applies the
+// rules of atomic_file.h.
+Target resolve(const std::string& requested) {
+  if (requested.empty()) throw FileError("(empty)", "no output path given");
+  Target t;
+  t.path = requested;
+  for (int hops = 0;; ++hops) {
+    struct stat lst {};
+    if (::lstat(t.path.c_str(), &lst) != 0) {
+      if (errno != ENOENT) throw FileError(requested, "cannot inspect: " + why(errno));
+      break;  // absent: a new file
+    }
+    if (!S_ISLNK(lst.st_mode)) break;
+    if (hops >= 32) throw FileError(requested, "too many levels of symbolic links");
+    char buf[PATH_MAX];
+    const ssize_t n = ::readlink(t.path.c_str(), buf, sizeof buf - 1);
+    if (n < 0) throw FileError(requested, "cannot read the symbolic link: " + why(errno));
+    buf[n] = 0;
+    const std::string link(buf);
+    t.path = link[0] == '/' ? link : folder_of(t.path) + "/" + link;
+  }
+  t.folder = folder_of(t.path);
+  const std::string name = base_of(t.path);
+  if (name.empty() || name == "." || name == "..") throw FileError(requested, "not a file name");
+  if (name.size() > NAME_MAX) throw FileError(requested, "the file name is longer than " + std::to_string(NAME_MAX) + " bytes");
+  struct stat dst {};
+  if (::stat(t.folder.c_str(), &dst) != 0) throw FileError(requested, "the folder " + t.folder + " does not exist");
+  if (!S_ISDIR(dst.st_mode)) throw FileError(requested, t.folder + " is not a folder");
+  t.exists = ::stat(t.path.c_str(), &t.st) == 0;
+  if (t.exists) {
+    const mode_t m = t.st.st_mode;
+    if (S_ISCHR(m) || S_ISFIFO(m)) {
+      t.kind = Kind::Stream;
+      return t;
+    }
+    if (S_ISDIR(m)) throw FileError(requested, "is a directory");
+    if (!S_ISREG(m)) throw FileError(requested, "is not a regular file (a block device or a socket): not replaced");
+    if ((m & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || ::access(t.path.c_str(), W_OK) != 0)
+      throw FileError(requested, "is read-only: not replaced");
+  }
+  if (::access(t.folder.c_str(), W_OK) != 0) throw FileError(requested, "the folder " + t.folder + " is not writable: " + why(errno));
+  return t;
+}
+
+// Runs the writer into an open stream and reports the first failure, naming `shown`.
+void run_writer(std::ofstream& f, const FileWriter& write, const std::string& shown) {
+  errno = 0;
+  write(f);
+  f.flush();
+  if (!f) throw FileError(shown, "write failed: " + (errno ? why(errno) : std::string("stream error")));
+  f.close();
+  if (!f) throw FileError(shown, "write failed on close: " + (errno ? why(errno) : std::string("stream error")));
+}
+
+mode_t default_mode() {
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return 0666 & ~mask;
+}
+
+// Writes a temporary beside the target with the target's permissions; returns its name.
+std::string write_temporary(const Target& t, const FileWriter& write, const std::string& shown) {
+  std::string name = t.folder + "/.hs-XXXXXX";
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) throw FileError(shown, "cannot create a temporary file in " + t.folder + ": " + why(errno));
+  const mode_t mode = t.exists ? (t.st.st_mode & 07777) : default_mode();
+  bool ok = ::fchmod(fd, mode) == 0;
+  if (t.exists && ::geteuid() == 0 && ::fchown(fd, t.st.st_uid, t.st.st_gid) != 0) ok = false;
+  const int err = errno;
+  ::close(fd);
   try {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw FileError(path, std::string("cannot open for writing: ") + std::strerror(errno));
-    write(f);
-    f.flush();
-    if (!f) throw FileError(path, "write failed (disk full?)");
-    f.close();
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw FileError(path, std::string("cannot rename the temporary file into place: ") + std::strerror(errno));
+    if (!ok) throw FileError(shown, "cannot set the permissions of the temporary file: " + why(err));
+    std::ofstream f(name, std::ios::binary | std::ios::trunc);
+    if (!f) throw FileError(shown, "cannot open the temporary file for writing: " + why(errno));
+    run_writer(f, write, shown);
   } catch (...) {
-    std::remove(tmp.c_str());
+    std::remove(name.c_str());
     throw;
+  }
+  return name;
+}
+
+void write_through(const Target& t, const FileWriter& write, const std::string& shown) {
+  std::ofstream f(t.path, std::ios::binary);
+  if (!f) throw FileError(shown, "cannot open for writing: " + why(errno));
+  run_writer(f, write, shown);
+}
+
+}  // namespace
+
+void check_output_path(const std::string& path) { resolve(path); }
+
+void write_file_atomically(const std::string& path, const FileWriter& write) {
+  OutputSet set;
+  set.add(path, write);
+  set.commit();
+}
+
+OutputSet::~OutputSet() {
+  for (const Staged& s : staged_) std::remove(s.temporary.c_str());
+}
+
+void OutputSet::add(const std::string& path, const FileWriter& write) {
+  const Target t = resolve(path);
+  if (t.kind == Kind::Stream) return write_through(t, write, path);
+  staged_.push_back({write_temporary(t, write, path), t.path, path});
+}
+
+void write_output(const std::string& path, const FileWriter& write, OutputSet* set) {
+  if (set) set->add(path, write);
+  else write_file_atomically(path, write);
+}
+
+void OutputSet::commit() {
+  while (!staged_.empty()) {
+    const Staged& s = staged_.front();
+    if (std::rename(s.temporary.c_str(), s.target.c_str()) != 0)
+      throw FileError(s.shown, "cannot rename the temporary file into place: " + why(errno));
+    staged_.erase(staged_.begin());
   }
 }
 

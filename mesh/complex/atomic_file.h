@@ -1,10 +1,26 @@
-// Errors about files, and writing a file so that a failure never leaves half of it behind.
+// Errors about files, and writing outputs safely: a failure never leaves half a file or a
+// temporary behind, and nothing that is not a regular file is ever replaced.
+//
+// The rules, for a target PATH (symbolic links followed, so a link stays a link and its target
+// is what gets written):
+//  - absent, or a regular file we may write: written to a temporary in the same folder, then
+//    renamed over PATH; an existing file keeps its permissions (and owner, where we may set
+//    it), a new one gets 0666 less the umask;
+//  - a regular file without any write permission bit: refused ("read-only");
+//  - a character device or a FIFO (/dev/null, a pipe): written through, never replaced;
+//  - a directory, a block device or a socket: refused;
+//  - a folder that does not exist or cannot be written: refused (folders are never created
+//    here).
+// A write error (disk full, file-size limit) is reported as FileError and the temporary is
+// removed. The temporary's name is short (".hs-XXXXXX" beside the target), so it never makes
+// a valid name too long.
 #pragma once
 
 #include <functional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hs {
 
@@ -15,8 +31,39 @@ class FileError : public std::runtime_error {
       : std::runtime_error(path + ": " + problem) {}
 };
 
-// Writes through `write` to a temporary name beside `path`, then renames it into place, so a
-// failure leaves no half-written file. Throws FileError.
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+using FileWriter = std::function<void(std::ostream&)>;
+
+// Checks that PATH may be written by the rules above, without writing. Throws FileError
+// naming PATH and the reason.
+void check_output_path(const std::string& path);
+
+// Writes one file by the rules above. Throws FileError.
+void write_file_atomically(const std::string& path, const FileWriter& write);
+
+// Several outputs that land together or not at all: each add() checks its target and writes
+// a temporary beside it; commit() renames them all into place. Destroyed without commit()
+// (an error on the way), it removes every temporary, so none of the new files appear. A
+// character device or FIFO target is written through at add() (it cannot be taken back).
+class OutputSet {
+ public:
+  OutputSet() = default;
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  ~OutputSet();
+
+  // Throws FileError (the target breaks a rule, or the write fails).
+  void add(const std::string& path, const FileWriter& write);
+  // Throws FileError when a rename fails; the files renamed before it stay.
+  void commit();
+
+ private:
+  struct Staged {
+    std::string temporary, target, shown;
+  };
+  std::vector<Staged> staged_;
+};
+
+// Into `set` when one is given (lands at its commit), else on its own.
+void write_output(const std::string& path, const FileWriter& write, OutputSet* set);
 
 }  // namespace hs

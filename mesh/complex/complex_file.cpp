@@ -76,7 +76,7 @@ TetComplex load_valid_complex(const std::string& path, Validation* validation) {
   return c;
 }
 
-void save_complex(const TetComplex& c, const std::string& path) {
+void save_complex(const TetComplex& c, const std::string& path, OutputSet* set) {
   std::vector<char> body;
   body.insert(body.end(), c.provenance.begin(), c.provenance.end());
   append(body, c.position);
@@ -93,10 +93,10 @@ void save_complex(const TetComplex& c, const std::string& path) {
   h.tets = static_cast<std::uint64_t>(c.num_tets());
   h.provenance_bytes = static_cast<std::uint32_t>(c.provenance.size());
   h.checksum = checksum64(body.data(), body.size());
-  write_file_atomically(path, [&](std::ostream& f) {
+  write_output(path, [&](std::ostream& f) {
     f.write(reinterpret_cast<const char*>(&h), sizeof h);
     f.write(body.data(), static_cast<std::streamsize>(body.size()));
-  });
+  }, set);
 }
 
 TetComplex load_complex(const std::string& path) {
@@ -148,14 +148,16 @@ TetComplex load_complex(const std::string& path) {
   take(c.tet_vertices, 4 * T);
   take(c.adj, 4 * T);
   take(c.pmt, 4 * T);
+  auto where = [](std::uint64_t k) {
+    return " at tetrahedron " + std::to_string(k / 4) + ", label " + std::to_string(k % 4);
+  };
   for (std::uint64_t k = 0; k < 4 * T; ++k) {
-    const std::string where = " at tetrahedron " + std::to_string(k / 4) + ", label " + std::to_string(k % 4);
     if (c.tet_vertices[k] < 0 || static_cast<std::uint64_t>(c.tet_vertices[k]) >= V)
-      throw FileError(path, "tet_vertices: id " + std::to_string(c.tet_vertices[k]) + " out of range" + where);
+      throw FileError(path, "tet_vertices: id " + std::to_string(c.tet_vertices[k]) + " out of range" + where(k));
     if (c.adj[k] < -1 || (c.adj[k] >= 0 && static_cast<std::uint64_t>(c.adj[k]) >= T))
-      throw FileError(path, "adj: id " + std::to_string(c.adj[k]) + " out of range" + where);
+      throw FileError(path, "adj: id " + std::to_string(c.adj[k]) + " out of range" + where(k));
     if (!Perm::is_valid_code(c.pmt[k].code()))
-      throw FileError(path, "pmt: byte " + std::to_string(c.pmt[k].code()) + " is not a permutation" + where);
+      throw FileError(path, "pmt: byte " + std::to_string(c.pmt[k].code()) + " is not a permutation" + where(k));
   }
   return c;
 }

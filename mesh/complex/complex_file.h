@@ -20,8 +20,9 @@ namespace hs {
 
 constexpr std::uint32_t kComplexFileVersion = 1;
 
-// Throws FileError when the file cannot be written.
-void save_complex(const TetComplex& c, const std::string& path);
+// Writes the file by the rules of complex/atomic_file.h (into `set` when given). Throws
+// FileError when it cannot be written.
+void save_complex(const TetComplex& c, const std::string& path, OutputSet* set = nullptr);
 
 // Refuses anything but a regular file at once (a FIFO or a device would block); checks magic,
 // version, flags, the reserved field, sizes against the file's length, the checksum, and index

@@ -9,10 +9,13 @@
 
 namespace hs {
 
-class DisjointSets {
+// Index is the element type: std::int32_t halves the memory (and the first-touch cost of it)
+// where n < 2^31.
+template <class Index = std::int64_t>
+class BasicDisjointSets {
  public:
-  explicit DisjointSets(std::int64_t n) : parent_(static_cast<std::size_t>(n)) {
-    std::iota(parent_.begin(), parent_.end(), 0);
+  explicit BasicDisjointSets(std::int64_t n) : parent_(static_cast<std::size_t>(n)) {
+    std::iota(parent_.begin(), parent_.end(), Index(0));
   }
   std::int64_t find(std::int64_t x) {
     while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
@@ -21,7 +24,7 @@ class DisjointSets {
   void unite(std::int64_t a, std::int64_t b) {
     a = find(a);
     b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+    if (a != b) parent_[std::max(a, b)] = static_cast<Index>(std::min(a, b));
   }
   // Number of sets (elements that are their own representative).
   std::int64_t count() {
@@ -31,7 +34,9 @@ class DisjointSets {
   }
 
  private:
-  std::vector<std::int64_t> parent_;
+  std::vector<Index> parent_;
 };
+
+using DisjointSets = BasicDisjointSets<std::int64_t>;
 
 }  // namespace hs

@@ -81,6 +81,7 @@ class Checker {
   bool sizes() {
     const std::int64_t T = c_.num_tets(), V = c_.num_vertices();
     if (T == 0) return fail(-1, -1, "the complex has no tetrahedra"), false;
+    if (T > (std::int64_t(1) << 29)) return fail(-1, -1, "more than 2^29 tetrahedra"), false;
     if (c_.tet_vertices.size() % 4 != 0 || c_.adj.size() != c_.tet_vertices.size() ||
         c_.pmt.size() != c_.tet_vertices.size())
       return fail(-1, -1, "tetrahedron arrays have inconsistent sizes"), false;
@@ -188,7 +189,8 @@ class Checker {
   // component with Euler characteristic 2 (a sphere), or 1 with boundary (a disc).
   bool links() {
     const std::int64_t T = c_.num_tets(), V = c_.num_vertices();
-    DisjointSets corners(4 * T);
+    // 4T corners; ids fit 32 bits since the file format holds at most 2^29 tetrahedra.
+    BasicDisjointSets<std::int32_t> corners(4 * T);
     std::vector<std::int64_t> link_tris(V, 0), link_boundary_edges(V, 0);
     for (std::int64_t t = 0; t < T; ++t)
       for (int i = 0; i < 4; ++i) {

@@ -29,15 +29,15 @@ void VtkXmlWriter::array(const char* type, const std::string& name, int componen
   offset_ += 8 + bytes;
 }
 
-void VtkXmlWriter::write(const std::string& path) const {
-  write_file_atomically(path, [&](std::ostream& f) {
+void VtkXmlWriter::write(const std::string& path, OutputSet* set) const {
+  write_output(path, [&](std::ostream& f) {
     f << xml_.str() << "    </Piece>\n  </" << type_ << ">\n  <AppendedData encoding=\"raw\">\n   _";
     for (const Block& b : blocks_) {
       f.write(reinterpret_cast<const char*>(&b.bytes), 8);
       f.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));
     }
     f << "\n  </AppendedData>\n</VTKFile>\n";
-  });
+  }, set);
 }
 
 }  // namespace hs

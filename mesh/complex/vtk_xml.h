@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "complex/atomic_file.h"
+
 namespace hs {
 
 class VtkXmlWriter {
@@ -22,8 +24,9 @@ class VtkXmlWriter {
   // data must stay alive until write(). type: "Float32", "Int32", "Int64", "UInt8". An empty
   // name writes no Name attribute.
   void array(const char* type, const std::string& name, int components, const void* data, std::uint64_t bytes);
-  // Writes the whole file atomically. Throws FileError.
-  void write(const std::string& path) const;
+  // Writes the whole file by the rules of complex/atomic_file.h (into `set` when given).
+  // Throws FileError.
+  void write(const std::string& path, OutputSet* set = nullptr) const;
 
  private:
   struct Block {

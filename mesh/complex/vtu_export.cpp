@@ -7,7 +7,7 @@
 
 namespace hs {
 
-void write_vtu(const TetComplex& c, const std::string& path) {
+void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set) {
   const std::uint64_t V = static_cast<std::uint64_t>(c.num_vertices()), T = static_cast<std::uint64_t>(c.num_tets());
   std::vector<float> xyz(3 * V);
   for (std::uint64_t v = 0; v < V; ++v)
@@ -36,7 +36,7 @@ void write_vtu(const TetComplex& c, const std::string& path) {
   w.array("Int64", "offsets", 1, offsets.data(), 8 * T);
   w.array("UInt8", "types", 1, types.data(), T);
   w.close("Cells");
-  w.write(path);
+  w.write(path, set);
 }
 
 }  // namespace hs

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "meshing/delaunay2d.h"
+#include "meshing/memory_estimate.h"
 #include "meshing/rng.h"
 
 namespace hs {
@@ -99,8 +100,7 @@ class SiteBuilder {
   SiteSet build() {
     P_.check();
     if (opt_.sites < 8) throw std::invalid_argument("at least 8 sites are needed, got " + std::to_string(opt_.sites));
-    const int n = opt_.lattice > 0 ? opt_.lattice
-                                   : std::clamp(static_cast<int>(std::lround(std::cbrt(opt_.sites / 2.0))), 8, 64);
+    const int n = lattice_size(opt_);
     out_.field = sample_curvature(model_, opt_.measure, n, opt_.floor_fraction);
     // Sites per unit volume at p: opt.sites * sample(p) / integral(sample).
     density_scale_ = double(opt_.sites) / out_.field.integral();
