@@ -1,35 +1,46 @@
-include(GoogleTest)
+if(HS_BUILD_TESTS)
+  include(GoogleTest)
 
-set(HS_TEST_SOURCES
-  test_benchsuite.cpp
-  test_cli.cpp
-  test_cli_safety.cpp
-  test_complex.cpp
-  test_curvature.cpp
-  test_delaunay2d.cpp
-  test_design_doc.cpp
-  test_engine.cpp
-  test_hostile.cpp
-  test_writers.cpp
-  test_io.cpp
-  test_perm.cpp
-  test_sites.cpp
-  test_validate.cpp
-)
-set(HS_TEST_LIBS hyperslice_io hyperslice_mesh hyperslice_benchsuite nlohmann_json::nlohmann_json)
-if(HS_WITH_GRAPHICS)
-  list(APPEND HS_TEST_SOURCES test_cli_graphics.cpp test_demo.cpp test_render.cpp)
-  list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)
+  set(HS_TEST_SOURCES
+    test_benchsuite.cpp
+    test_cli.cpp
+    test_cli_safety.cpp
+    test_complex.cpp
+    test_curvature.cpp
+    test_delaunay2d.cpp
+    test_design_doc.cpp
+    test_engine.cpp
+    test_hostile.cpp
+    test_writers.cpp
+    test_io.cpp
+    test_perm.cpp
+    test_sites.cpp
+    test_validate.cpp
+  )
+  set(HS_TEST_LIBS hyperslice_io hyperslice_mesh hyperslice_benchsuite nlohmann_json::nlohmann_json)
+  if(HS_WITH_GRAPHICS)
+    list(APPEND HS_TEST_SOURCES test_cli_graphics.cpp test_demo.cpp test_render.cpp)
+    list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)
+  endif()
+
+  add_executable(hs_tests ${HS_TEST_SOURCES})
+  target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hs_tests PRIVATE ${HS_TEST_LIBS} GTest::gtest_main hs_warnings)
+  target_compile_definitions(hs_tests PRIVATE
+    HS_BINARY="$<TARGET_FILE:hyperslice>"
+    HS_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    HS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HS_WITH_GRAPHICS=$<BOOL:${HS_WITH_GRAPHICS}>)
+  add_dependencies(hs_tests hyperslice)
+  gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")
+
 endif()
 
-add_executable(hs_tests ${HS_TEST_SOURCES})
-target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hs_tests PRIVATE ${HS_TEST_LIBS} GTest::gtest_main hs_warnings)
-target_compile_definitions(hs_tests PRIVATE
-  HS_BINARY="$<TARGET_FILE:hyperslice>"
-  HS_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-  HS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  HS_WITH_GRAPHICS=$<BOOL:${HS_WITH_GRAPHICS}>)
-add_dependencies(hs_tests hyperslice)
-gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")
+# The fuzz target (scripts/fuzz.sh): configure with clang, -DHS_FUZZ=ON and
+# -fsanitize=fuzzer-no-link in CMAKE_CXX_FLAGS.
+if(HS_FUZZ)
+  add_executable(hs_fuzz_complex fuzz/fuzz_complex.cpp)
+  target_link_libraries(hs_fuzz_complex PRIVATE hyperslice_engine)
+  target_link_options(hs_fuzz_complex PRIVATE -fsanitize=fuzzer)
+endif()

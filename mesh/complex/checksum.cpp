@@ -15,7 +15,7 @@ std::uint64_t checksum64(const void* data, std::size_t bytes, std::uint64_t seed
     h ^= h >> 29;
   }
   std::uint64_t tail = 0;
-  std::memcpy(&tail, p + i, bytes - i);
+  if (bytes > i) std::memcpy(&tail, p + i, bytes - i);
   h = (h ^ tail) * 0xBF58476D1CE4E5B9ull;
   return h ^ (h >> 31);
 }

@@ -104,13 +104,20 @@ TetComplex load_complex(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
-  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  std::ifstream f(path, std::ios::binary);
   if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  const std::uint64_t size = static_cast<std::uint64_t>(f.tellg());
-  f.seekg(0);
+  std::vector<char> bytes(static_cast<std::size_t>(st.st_size));
+  f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (static_cast<std::size_t>(f.gcount()) != bytes.size() || f.peek() != std::char_traits<char>::eof())
+    throw FileError(path, "read failed (the file changed while it was read)");
+  return parse_complex(path, bytes.data(), bytes.size());
+}
+
+TetComplex parse_complex(const std::string& path, const char* data, std::size_t bytes) {
+  const std::uint64_t size = bytes;
   Header h{};
   if (size < kHeaderBytes) throw FileError(path, "truncated: " + std::to_string(size) + " bytes, shorter than the header");
-  f.read(reinterpret_cast<char*>(&h), sizeof h);
+  std::memcpy(&h, data, sizeof h);
   if (std::memcmp(h.magic, kMagic, 8) != 0) throw FileError(path, "magic: not a hyperslice complex file");
   if (h.version != kComplexFileVersion)
     throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads version " +
@@ -128,19 +135,17 @@ TetComplex load_complex(const std::string& path) {
     throw FileError(path, "truncated: " + std::to_string(size) + " bytes, the header promises " + std::to_string(expected));
   if (size > expected)
     throw FileError(path, "size: " + std::to_string(size - expected) + " unexpected bytes after the data");
-  std::vector<char> body(size - kHeaderBytes);
-  f.read(body.data(), static_cast<std::streamsize>(body.size()));
-  if (!f) throw FileError(path, "read failed");
-  if (checksum64(body.data(), body.size()) != h.checksum)
+  const char* body = data + kHeaderBytes;
+  if (checksum64(body, size - kHeaderBytes) != h.checksum)
     throw FileError(path, "checksum: the data does not match its checksum (the file is damaged)");
   TetComplex c;
   std::size_t at = 0;
   auto take = [&](auto& v, std::uint64_t n) {
     v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), body.data() + at, n * sizeof(v[0]));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), body + at, n * sizeof(v[0]));
     at += n * sizeof(v[0]);
   };
-  c.provenance = sanitized_utf8(std::string(body.data(), h.provenance_bytes));
+  c.provenance = sanitized_utf8(std::string(body, h.provenance_bytes));
   at = h.provenance_bytes;
   take(c.position, V);
   if (h.flags & kFlagParam) take(c.param, V);

@@ -9,6 +9,7 @@
 //   tet_vertices i32[4T], adj i32[4T], pmt u8[4T].
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -30,6 +31,10 @@ void save_complex(const TetComplex& c, const std::string& path, OutputSet* set =
 // the field on the first problem. The provenance comes back as valid UTF-8 without control
 // characters (sanitized_utf8). Does not run validate(): see load_valid_complex.
 TetComplex load_complex(const std::string& path);
+
+// load_complex's checks on the bytes of a file already in memory (`path` names it in errors):
+// the seam the fuzz target drives.
+TetComplex parse_complex(const std::string& path, const char* data, std::size_t bytes);
 
 // The trust boundary of every command that uses a complex: load_complex, then validate(); a
 // complex that breaks an invariant is refused with FileError "PATH: not a valid complex:

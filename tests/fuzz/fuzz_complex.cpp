@@ -1,0 +1,49 @@
+// libFuzzer target: the complex file's loader, then validation, then one slice by the
+// sequential path (which runs the kernels' per-processor functions), on arbitrary bytes.
+//
+// The input's checksum is recomputed before parsing, so mutations reach the structural checks
+// instead of stopping at the checksum (tested on its own in test_io.cpp). Oracles: no crash,
+// no sanitizer report, and a complex that validate() accepts as closed slices watertight.
+//
+//   scripts/fuzz.sh [SECONDS]     builds build-fuzz/ with clang and runs this on a seed corpus
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "complex/checksum.h"
+#include "complex/complex_file.h"
+#include "complex/validate.h"
+#include "engine/engine.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  constexpr std::size_t kHeader = 48, kChecksumAt = 40;
+  std::vector<char> bytes(data, data + size);
+  if (size >= kHeader) {
+    const std::uint64_t sum = hs::checksum64(bytes.data() + kHeader, size - kHeader);
+    std::memcpy(bytes.data() + kChecksumAt, &sum, sizeof sum);
+  }
+  hs::TetComplex c;
+  try {
+    c = hs::parse_complex("fuzz-input", bytes.data(), bytes.size());
+  } catch (const hs::FileError&) {
+    return 0;
+  }
+  const hs::Validation v = hs::validate(c);
+  // The engine on everything that loads, validated or not: it guards itself.
+  try {
+    auto engine = hs::make_engine(c, {hs::Backend::Serial});
+    hs::Surface s;
+    for (double d : {-0.3, 0.1, 0.6}) {
+      engine->slice(hs::Hyperplane::make({0.2, -0.3, 0.4, 0.85}, d), s);
+      const hs::SurfaceTopology top = hs::analyze(s);
+      if (v.ok && v.topology.closed && !top.watertight) __builtin_trap();
+    }
+  } catch (const std::invalid_argument&) {
+    // refused by the engine's structural check
+  } catch (const std::length_error&) {
+    // beyond what the packed gluings hold
+  }
+  return 0;
+}
