@@ -285,7 +285,7 @@ TEST(Engine, StructuredHyperplanes) {
 }
 
 TEST(Engine, RefusesComplexesWithBoundary) {
-  TetComplex c = test::torus3(300);
+  TetComplex c = test::torus3(600);
   const std::int32_t u = c.adj[0];
   const int back = c.pmt[0][0];
   c.adj[0] = -1;

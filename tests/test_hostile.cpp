@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "complex/checksum.h"
 #include "complex/complex_file.h"
 #include "complex/gluing.h"
 #include "complex/normals.h"
@@ -126,7 +128,7 @@ std::vector<Hostile> hostile_classes() {
 
 TEST(Hostile, EveryClassIsRefusedAtTheBoundaryAndTheEngineStaysSafe) {
   const std::vector<const TetComplex*> bases{&test::torus3(2000), &test::sphere3(2)};
-  int variants = 0, refused = 0;
+  int variants = 0, refused = 0, sliced_safely = 0;
   for (const Hostile& h : hostile_classes()) {
     Rng rng(test::seed() * 7919 + 17);
     for (std::size_t b = 0; b < bases.size(); ++b)
@@ -145,11 +147,13 @@ TEST(Hostile, EveryClassIsRefusedAtTheBoundaryAndTheEngineStaysSafe) {
           EXPECT_NE(std::string(e.what()).find(h.says), std::string::npos) << name << ": " << e.what();
           EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << name << ": " << e.what();
         }
-        engine_is_safe(load_complex(path), name);
+        sliced_safely += engine_is_safe(load_complex(path), name) ? 1 : 0;
       }
   }
   EXPECT_EQ(refused, variants);
   RecordProperty("variants", variants);
+  RecordProperty("engine_refused", variants - sliced_safely);
+  RecordProperty("engine_sliced_safely", sliced_safely);
 }
 
 // Seeded random damage to the arrays, the checksum recomputed: whatever the engine accepts it
@@ -226,6 +230,50 @@ TEST(Hostile, AnEdgeOfDegreeFiveThousandSlicesWatertightOnBothPaths) {
     EXPECT_EQ(top.euler, 2) << d;  // a section of the 3-sphere by a hyperplane through it
     EXPECT_EQ(top.components, 1) << d;
   }
+}
+
+// Inputs the fuzzer found (tests/fuzz/regressions), run as the fuzz target runs them: the
+// checksum fixed up, parsed, validated, sliced by both paths; a complex validate() accepts as
+// closed must slice watertight.
+TEST(Hostile, FuzzFindingsStayFixed) {
+  int inputs = 0;
+  for (const auto& entry : fs::directory_iterator(std::string(HS_SOURCE_DIR) + "/tests/fuzz/regressions")) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
+    ++inputs;
+    if (bytes.size() >= 48) {
+      const std::uint64_t sum = checksum64(bytes.data() + 48, bytes.size() - 48);
+      std::memcpy(bytes.data() + 40, &sum, sizeof sum);
+    }
+    TetComplex c;
+    try {
+      c = parse_complex(entry.path().string(), bytes.data(), bytes.size());
+    } catch (const FileError&) {
+      continue;
+    }
+    const Validation v = validate(c);
+    engine_is_safe(c, entry.path().filename().string());
+    if (!v.ok) continue;
+    auto e = make_engine(c, {Backend::Serial});
+    Surface s;
+    for (double d : {-0.3, 0.1, 0.6}) {
+      e->slice(Hyperplane::make({0.2, -0.3, 0.4, 0.85}, d), s);
+      EXPECT_TRUE(!v.topology.closed || analyze(s).watertight) << entry.path() << " at " << d;
+    }
+  }
+  EXPECT_GE(inputs, 1);
+}
+
+TEST(Hostile, TwoFacetsWithTheSameVerticesAreRefused) {
+  std::ifstream in(std::string(HS_SOURCE_DIR) + "/tests/fuzz/regressions/facets-with-the-same-vertices.bin",
+                   std::ios::binary);
+  std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_GT(bytes.size(), 48u);
+  const std::uint64_t sum = checksum64(bytes.data() + 48, bytes.size() - 48);
+  std::memcpy(bytes.data() + 40, &sum, sizeof sum);
+  const Validation v = validate(parse_complex("finding", bytes.data(), bytes.size()));
+  EXPECT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("simplicial"), std::string::npos) << v.error;
 }
 
 TEST(Hostile, ZeroLengthNormalsAreReportedNotRefused) {

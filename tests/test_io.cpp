@@ -62,7 +62,7 @@ TEST(ComplexFile, RoundTripIsBitForBit) {
 
 TEST(ComplexFile, TruncatedCorruptedAndWrongVersionAreRefused) {
   const std::string good = tmp("good.hsc"), bad = tmp("bad.hsc");
-  save_complex(test::torus3(300), good);
+  save_complex(test::torus3(600), good);
   const std::vector<char> bytes = read_bytes(good);
 
   write_bytes(bad, std::vector<char>(bytes.begin(), bytes.end() - 10));
@@ -94,12 +94,12 @@ TEST(ComplexFile, TruncatedCorruptedAndWrongVersionAreRefused) {
 }
 
 TEST(ComplexFile, IndexOutOfRangeIsRefusedEvenWithAValidChecksum) {
-  TetComplex c = test::torus3(300);
+  TetComplex c = test::torus3(600);
   c.adj[17] = static_cast<std::int32_t>(c.num_tets() + 5);
   const std::string path = tmp("range.hsc");
   save_complex(c, path);
   expect_refused(path, "adj");
-  c = test::torus3(300);
+  c = test::torus3(600);
   c.tet_vertices[3] = -4;
   save_complex(c, path);
   expect_refused(path, "tet_vertices");
@@ -107,7 +107,7 @@ TEST(ComplexFile, IndexOutOfRangeIsRefusedEvenWithAValidChecksum) {
 
 TEST(ComplexFile, FailedWriteLeavesNoFile) {
   const std::string dir = tmp("no-such-dir/deeper");
-  EXPECT_THROW(save_complex(test::torus3(300), dir + "/x.hsc"), FileError);
+  EXPECT_THROW(save_complex(test::torus3(600), dir + "/x.hsc"), FileError);
   EXPECT_FALSE(fs::exists(dir + "/x.hsc"));
   // A writer that fails half way leaves neither the target nor its temporary.
   const std::string half_dir = tmp("half");
@@ -124,7 +124,7 @@ TEST(ComplexFile, FailedWriteLeavesNoFile) {
 }
 
 TEST(ComplexFile, VtuIsWellFormedUnstructuredGrid) {
-  const TetComplex& c = test::torus3(300);
+  const TetComplex& c = test::torus3(600);
   const std::string path = tmp("t.vtu");
   write_vtu(c, path);
   const std::vector<char> b = read_bytes(path);

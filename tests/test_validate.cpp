@@ -10,7 +10,7 @@
 namespace hs {
 namespace {
 
-TetComplex fresh() { return test::torus3(300); }
+TetComplex fresh() { return test::torus3(600); }
 
 void expect_error(const TetComplex& c, const std::string& fragment, std::int64_t tet = -2) {
   const Validation v = validate(c);
@@ -93,22 +93,52 @@ TEST(Validate, FacetVerticesDoNotMatch) {
 }
 
 TEST(Validate, VertexLinkNotASphere) {
-  // Pinch two vertices that share no tetrahedron: the one vertex then has a link of two
-  // spheres.
+  // Pinch two vertices three edges apart (so that no edge or facet doubles): the one vertex
+  // then has a link of two spheres.
   TetComplex c = fresh();
   const std::int32_t v = c.vertex(0, 0);
   std::vector<char> near(c.num_vertices(), 0);
-  for (std::int64_t t = 0; t < c.num_tets(); ++t) {
-    bool touches = false;
-    for (int i = 0; i < 4; ++i) touches |= c.vertex(t, i) == v;
-    if (touches)
-      for (int i = 0; i < 4; ++i) near[c.vertex(t, i)] = 1;
+  near[v] = 1;
+  for (int ring = 0; ring < 2; ++ring) {
+    std::vector<char> next = near;
+    for (std::int64_t t = 0; t < c.num_tets(); ++t) {
+      bool touches = false;
+      for (int i = 0; i < 4; ++i) touches |= near[c.vertex(t, i)] != 0;
+      if (touches)
+        for (int i = 0; i < 4; ++i) next[c.vertex(t, i)] = 1;
+    }
+    near = next;
   }
   std::int32_t w = 0;
   while (near[w]) ++w;
   for (auto& x : c.tet_vertices)
     if (x == w) x = v;
   expect_error(c, "link of vertex " + std::to_string(v) + " is not connected");
+}
+
+TEST(Validate, NonSimplicialComplexesAreRefused) {
+  // Pinch two vertices two edges apart: edges to their common neighbours double.
+  TetComplex c = fresh();
+  const std::int32_t v = c.vertex(0, 0);
+  std::vector<char> star(c.num_vertices(), 0), second(c.num_vertices(), 0);
+  star[v] = 1;
+  for (std::int64_t t = 0; t < c.num_tets(); ++t) {
+    bool touches = false;
+    for (int i = 0; i < 4; ++i) touches |= c.vertex(t, i) == v;
+    if (touches)
+      for (int i = 0; i < 4; ++i) star[c.vertex(t, i)] = 1;
+  }
+  for (std::int64_t t = 0; t < c.num_tets(); ++t) {
+    bool touches = false;
+    for (int i = 0; i < 4; ++i) touches |= star[c.vertex(t, i)] && c.vertex(t, i) != v;
+    if (touches)
+      for (int i = 0; i < 4; ++i) second[c.vertex(t, i)] = 1;
+  }
+  std::int32_t w = 0;
+  while (star[w] || !second[w]) ++w;
+  for (auto& x : c.tet_vertices)
+    if (x == w) x = v;
+  expect_error(c, "the engine slices simplicial complexes");
 }
 
 TEST(Validate, InconsistentOrientation) {

@@ -24,7 +24,7 @@ class Checker {
     Topology& top = result_.topology;
     top.vertices = c_.num_vertices();
     top.tets = c_.num_tets();
-    if (!structure() || !edges() || !links() || !orientation()) return result_;
+    if (!structure() || !edges() || !simplicial() || !links() || !orientation()) return result_;
     top.euler = top.vertices - top.edges + top.facets - top.tets;
     if (top.closed && top.euler != 0)
       return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) +
@@ -142,6 +142,7 @@ class Checker {
     const std::int64_t T = c_.num_tets();
     std::vector<std::uint8_t> seen(static_cast<std::size_t>(T), 0);
     ends_.assign(static_cast<std::size_t>(c_.num_vertices()), 0);
+    edge_ends_.reserve(static_cast<std::size_t>(T + T / 4 + 16));  // about 1.15 T edges in a 3-manifold
     top.min_edge_degree = T > 0 ? 1 << 30 : 0;
     auto edge_bit = [](const CellTuple& a) {
       return static_cast<std::uint8_t>(1u << local_edge_index(a.labels[0], a.labels[1]));
@@ -153,6 +154,7 @@ class Checker {
         const std::int32_t va = c_.vertex(t, start.labels[0]), vb = c_.vertex(t, start.labels[1]);
         int degree = 0;
         bool open = false;
+        around_.clear();
         for (int pass = 0; pass < 2 && (pass == 0 || open); ++pass) {
           CellTuple a = start;
           if (pass == 1) a = tnext(c_, CellTuple{start.tet, start.labels * Perm(0, 1, 3, 2)});
@@ -168,20 +170,80 @@ class Checker {
                                          std::to_string(vb) + " reached a tetrahedron without "
                                          "that edge"), false;
             seen[a.tet] |= edge_bit(a);
+            around_.push_back(c_.vertex(a.tet, a.labels[2]));
+            around_.push_back(c_.vertex(a.tet, a.labels[3]));
             ++degree;
             a = tnext(c_, a);
           }
           if (pass == 0 && a.tet < 0) open = true;
         }
+        // The facets around the edge are (va, vb, x) for the vertices x of its tetrahedra other
+        // than va, vb; each x is in two of them (one at an end of an open ring), so an x seen
+        // more often means two different facets with the same three vertices.
+        std::sort(around_.begin(), around_.end());
+        for (std::size_t k = 2; k < around_.size(); ++k)
+          if (around_[k] == around_[k - 2])
+            return fail(t, e, "two different facets have vertices " + std::to_string(va) + ", " + std::to_string(vb) +
+                                  ", " + std::to_string(around_[k]) + " (the engine slices simplicial complexes)"), false;
         ++top.edges;
         ++ends_[va];
         ++ends_[vb];
+        edge_ends_.push_back({std::min(va, vb), static_cast<std::uint32_t>(std::max(va, vb)), t});
         top.edge_degree_sum += degree;
         top.min_edge_degree = std::min(top.min_edge_degree, degree);
         top.max_edge_degree = std::max(top.max_edge_degree, degree);
       }
     }
     top.mean_edge_degree = top.edges > 0 ? double(top.edge_degree_sum) / double(top.edges) : 0.0;
+    return true;
+  }
+
+  // No two edges with the same two vertices (two facets with the same three are found around
+  // their edges, in edges()): the section is welded by edge, so such a complex would give one
+  // surface edge to four triangles. Keys (the other vertex) are bucketed by their smallest
+  // vertex with a counting sort, in two passes over the same generator, so the check is O(T)
+  // in time and holds only the keys; buckets hold a few keys each and are sorted in place.
+  // each(emit) calls emit(lo, rest, tet) for every key. Returns the tetrahedron of a repeated
+  // key (the second generated) and the key, or tet -1.
+  template <class Each>
+  std::int64_t repeated_key(const Each& each, std::int32_t& lo_out, std::uint64_t& rest_out) {
+    const std::int64_t V = c_.num_vertices();
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(V) + 1, 0);
+    each([&](std::int32_t lo, std::uint64_t, std::int64_t) { ++start[lo + 1]; });
+    for (std::int64_t v = 0; v < V; ++v) start[v + 1] += start[v];
+    std::vector<std::uint64_t> rest(start[V]);
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      each([&](std::int32_t lo, std::uint64_t r, std::int64_t) { rest[fill[lo]++] = r; });
+    }
+    for (std::int64_t v = 0; v < V; ++v) {
+      const auto first = rest.begin() + start[v], last = rest.begin() + start[v + 1];
+      std::sort(first, last);
+      const auto it = std::adjacent_find(first, last);
+      if (it == last) continue;
+      lo_out = static_cast<std::int32_t>(v);
+      rest_out = *it;
+      std::int64_t tet = -1, seen = 0;
+      each([&](std::int32_t lo, std::uint64_t r, std::int64_t t) {
+        if (lo == lo_out && r == rest_out && seen++ == 1) tet = t;
+      });
+      return tet;
+    }
+    return -1;
+  }
+
+  bool simplicial() {
+    std::int32_t lo = 0;
+    std::uint64_t rest = 0;
+    const auto edges = [&](const auto& emit) {
+      for (const EdgeEnds& e : edge_ends_) emit(e.lo, e.hi, e.tet);
+    };
+    std::int64_t t = repeated_key(edges, lo, rest);
+    if (t >= 0)
+      return fail(t, -1, "two different edges join vertices " + std::to_string(lo) + " and " + std::to_string(rest) +
+                             " (the engine slices simplicial complexes)"), false;
+    edge_ends_.clear();
+    edge_ends_.shrink_to_fit();
     return true;
   }
 
@@ -263,6 +325,13 @@ class Checker {
   const TetComplex& c_;
   Validation result_;
   std::vector<std::int64_t> ends_;
+  struct EdgeEnds {
+    std::int32_t lo;
+    std::uint32_t hi;
+    std::int64_t tet;
+  };
+  std::vector<EdgeEnds> edge_ends_;  // one per edge ring: its vertices and a tetrahedron on it
+  std::vector<std::int32_t> around_;  // the other vertices of the tetrahedra around one edge
 };
 
 }  // namespace

@@ -34,7 +34,8 @@ struct Validation {
 // and index ranges, valid permutation codes, four distinct vertices per tetrahedron, finite
 // positions, params and 4-normals (4-normals of zero length are counted, not refused), reciprocal adjacency
 // (adj[adj[t][i]][pmt[t][i][i]] == t), inverse permutations, matching facet vertices, edge
-// rings that close (or, on the boundary, end at boundary facets), vertex links that are
+// rings that close (or, on the boundary, end at boundary facets), a simplicial complex (no two
+// edges with the same two vertices, no two facets with the same three), vertex links that are
 // connected 2-spheres (discs on the boundary), consistent orientation (every gluing odd), and
 // Euler characteristic 0 for a closed complex. Never throws on malformed input.
 Validation validate(const TetComplex& c);

@@ -231,7 +231,14 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
 
   timer.start("glue");
   glue_identified_facets(c, sites, tet_points, neighbours);
-  detail::finish_complex(c, timer, report);
+  try {
+    detail::finish_complex(c, timer, report);
+  } catch (const std::runtime_error& e) {
+    // At a few hundred sites the identifications can make two facets of one vertex triple.
+    if (std::string(e.what()).find("simplicial") == std::string::npos) throw;
+    throw std::runtime_error(model.name + " with " + std::to_string(options.sites) + " sites is too coarse: " +
+                             std::string(e.what()).substr(std::string(e.what()).find(": ") + 2) + "; use more --sites");
+  }
   return c;
 }
 
