@@ -20,6 +20,6 @@ corpus=build-fuzz/corpus
 mkdir -p "$corpus" build-fuzz/findings
 export ASAN_OPTIONS="detect_leaks=0"
 for level in 0 1; do build-fuzz/host/hyperslice mesh --model sphere3 --level "$level" -q -o "$corpus/sphere3_$level.hsc" >/dev/null; done
-build-fuzz/host/hyperslice mesh --sites 300 -q -o "$corpus/torus3_300.hsc" >/dev/null
+build-fuzz/host/hyperslice mesh --sites 600 -q -o "$corpus/torus3_600.hsc" >/dev/null
 build-fuzz/tests/hs_fuzz_complex "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=10 \
   -artifact_prefix=build-fuzz/findings/ -print_final_stats=1
