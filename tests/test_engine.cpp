@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "complex/normals.h"
+#include "complex/validate.h"
 #include "engine/engine.h"
 #include "meshing/rng.h"
 #include "test_support.h"
@@ -284,18 +285,75 @@ TEST(Engine, StructuredHyperplanes) {
   EXPECT_EQ(none.vertices, 0);
 }
 
-TEST(Engine, RefusesComplexesWithBoundary) {
-  TetComplex c = test::torus3(600);
-  const std::int32_t u = c.adj[0];
-  const int back = c.pmt[0][0];
-  c.adj[0] = -1;
-  c.adj[4 * u + back] = -1;
-  for (Backend b : {Backend::Serial, Backend::OpenCL}) {
-    try {
-      make_engine(c, {b});
-      FAIL() << "a complex with boundary was accepted";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("2 boundary facets"), std::string::npos) << e.what();
+// A manifold with boundary: the graph of x^2 + y^2 + z^2 over [-1, 1]^3 (a ball). Its
+// sections w = w0 are the spheres of radius sqrt(w0) clipped by the box, with the topology
+// that predicts: a sphere inside the box, a sphere less six discs once it meets the six faces,
+// eight corner discs beyond sqrt(2), nothing beyond sqrt(3). Both paths agree; the section's
+// boundary is the section of the manifold's boundary: its boundary edges are exactly the
+// crossed boundary facets, and they lie on the box.
+TEST(Graph3, SectionsAreTheClippedSpheresWithTheirBoundaryOnTheBox) {
+  SiteOptions o;
+  o.sites = 5000;
+  o.seed = test::seed();
+  const TetComplex c = mesh_model(make_graph3(), o);
+  const Validation v = validate(c);
+  ASSERT_TRUE(v.ok) << v.error;
+  EXPECT_EQ(v.topology.euler, 1);
+  EXPECT_EQ(v.topology.boundary_euler, 2);
+  auto serial = make_engine(c, {Backend::Serial});
+  auto opencl = make_engine(c, {Backend::OpenCL});
+  double longest2 = 0.0;  // the longest edge, squared: bounds the chord error of |p|^2
+  for (std::int64_t t = 0; t < c.num_tets(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const glm::vec4 d = c.position[c.vertex(t, i)] - c.position[c.vertex(t, j)];
+        longest2 = std::max(longest2, double(glm::dot(glm::vec3(d), glm::vec3(d))));
+      }
+  struct Expect { double w0; std::int64_t euler, components, curves; };
+  for (const Expect& e : {Expect{0.5, 2, 1, 0}, Expect{1.2, -4, 1, 6}, Expect{1.8, -4, 1, 6}, Expect{2.5, 8, 8, 8},
+                          Expect{3.2, 0, 0, 0}}) {
+    const Hyperplane h = Hyperplane::make({0, 0, 0, 1}, e.w0);
+    Surface a, b;
+    serial->slice(h, a);
+    opencl->slice(h, b);
+    ASSERT_EQ(a.triangles, b.triangles) << e.w0;
+    for (std::size_t k = 0; k < a.position.size(); ++k)
+      ASSERT_NEAR(glm::length(a.position[k] - b.position[k]), 0.0f, kPositionTol) << e.w0;
+    const SurfaceTopology top = analyze(b);
+    EXPECT_EQ(top.euler, e.euler) << e.w0;
+    EXPECT_EQ(top.components, e.components) << e.w0;
+    EXPECT_EQ(top.boundary_curves, e.curves) << e.w0;
+    EXPECT_EQ(top.watertight, e.curves == 0) << e.w0;
+    EXPECT_TRUE(top.manifold && top.oriented) << e.w0;
+    // On the sphere within the chord error, inside the box.
+    for (const glm::vec4& p : b.position) {
+      const double r2 = glm::dot(glm::vec3(p), glm::vec3(p));
+      EXPECT_LE(r2, e.w0 + 1e-5) << e.w0;
+      EXPECT_GE(r2, e.w0 - longest2 / 4 - 1e-5) << e.w0;
+    }
+    // Boundary edges: one per crossed boundary facet, on a face of the box.
+    std::int64_t crossed = 0;
+    for (std::int64_t t = 0; t < c.num_tets(); ++t)
+      for (int i = 0; i < 4; ++i) {
+        if (c.neighbour(t, i) >= 0) continue;
+        int above = 0;
+        for (int j = 0; j < 4; ++j)
+          if (j != i) above += c.position[c.vertex(t, j)].w - float(e.w0) >= 0.0f;
+        crossed += above == 1 || above == 2;
+      }
+    EXPECT_EQ(top.boundary_edges, crossed) << e.w0;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (std::size_t f = 0; f < b.num_triangles(); ++f)
+      for (int i = 0; i < 3; ++i) {
+        std::uint32_t x = b.triangles[3 * f + i], y = b.triangles[3 * f + (i + 1) % 3];
+        ++uses[{std::min(x, y), std::max(x, y)}];
+      }
+    for (const auto& [edge, n] : uses) {
+      if (n != 1) continue;
+      for (std::uint32_t q : {edge.first, edge.second}) {
+        const glm::vec4& p = b.position[q];
+        EXPECT_NEAR(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}), 1.0f, 1e-5f) << e.w0;
+      }
     }
   }
 }

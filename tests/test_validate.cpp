@@ -141,6 +141,22 @@ TEST(Validate, NonSimplicialComplexesAreRefused) {
   expect_error(c, "the engine slices simplicial complexes");
 }
 
+TEST(Validate, ACutOpenFacetIsRefusedAsNotSimplicial) {
+  // Cutting one facet of the 3-torus open leaves a cavity bounded by the facet's two sides:
+  // the 3-torus less a ball, but its boundary is two triangles on the same three vertices, and
+  // a section through it would weld its slit shut. Refused, naming the facet's vertices.
+  TetComplex c = fresh();
+  const std::int32_t u = c.adj[0];
+  const int back = c.pmt[0][0];
+  c.adj[0] = -1;
+  c.adj[4 * u + back] = -1;
+  c.pmt[0] = Perm();
+  c.pmt[4 * u + back] = Perm();
+  const Validation v = validate(c);
+  ASSERT_FALSE(v.ok);
+  EXPECT_NE(v.error.find("two different facets have vertices"), std::string::npos) << v.error;
+}
+
 TEST(Validate, InconsistentOrientation) {
   TetComplex c = fresh();
   test::relabel(c, 17, Perm::transposition(2, 3));
@@ -186,20 +202,6 @@ TEST(Validate, TheOrientingSearchRefusesConflictingParities) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not orientable"), std::string::npos) << e.what();
   }
-}
-
-TEST(Validate, CuttingOneGluingLeavesAManifoldWithBoundary) {
-  TetComplex c = fresh();
-  const std::int32_t u = c.adj[4 * 50 + 2];
-  const int back = c.pmt[4 * 50 + 2][2];
-  c.adj[4 * 50 + 2] = -1;
-  c.adj[4 * u + back] = -1;
-  const Validation v = validate(c);
-  ASSERT_TRUE(v.ok) << v.error;
-  EXPECT_FALSE(v.topology.closed);
-  EXPECT_EQ(v.topology.boundary_facets, 2);
-  EXPECT_EQ(v.topology.euler, 1);
-  EXPECT_TRUE(v.topology.manifold);
 }
 
 }  // namespace

@@ -53,6 +53,7 @@ void run_info(const FileArgs& a) {
     j["oriented"] = t.oriented;
     j["manifold"] = t.manifold;
     j["boundary_facets"] = t.boundary_facets;
+    j["boundary_euler"] = t.boundary_euler;
     j["edge_degree"] = {{"min", t.min_edge_degree}, {"mean", t.mean_edge_degree}, {"max", t.max_edge_degree}};
     j["bytes_per_tet"] = device_bytes_per_tet(c);
     j["has_param"] = c.has_param();
@@ -67,7 +68,9 @@ void run_info(const FileArgs& a) {
             << "  vertices " << t.vertices << ", edges " << t.edges << ", facets " << t.facets
             << ", tetrahedra " << t.tets << "\n"
             << "  Euler characteristic " << t.euler << "; " << (t.closed ? "closed" : "with boundary")
-            << " (" << t.boundary_facets << " boundary facets); " << (t.orientable ? "orientable" : "non-orientable")
+            << " (" << t.boundary_facets << " boundary facets"
+            << (t.closed ? std::string() : ", boundary Euler characteristic " + std::to_string(t.boundary_euler))
+            << "); " << (t.orientable ? "orientable" : "non-orientable")
             << ", " << (t.oriented ? "consistently oriented" : "not consistently oriented") << "; "
             << (t.manifold ? "a 3-manifold" : "not a 3-manifold") << "\n"
             << "  edge degree min " << t.min_edge_degree << ", mean " << std::fixed << std::setprecision(3)

@@ -134,7 +134,7 @@ void run_mesh(const MeshArgs& a) {
 void add_mesh_command(CLI::App& app) {
   auto a = std::make_shared<MeshArgs>();
   CLI::App* cmd = app.add_subcommand("mesh", "Triangulate a model into a closed tet complex and save it");
-  cmd->add_option("--model", a->model, "torus3 (the paper's 3-torus) or sphere3 (the unit 3-sphere)")
+  cmd->add_option("--model", a->model, "torus3 (the paper's 3-torus), graph3 (the graph of x^2+y^2+z^2 over [-1,1]^3: a ball with boundary) or sphere3 (the unit 3-sphere)")
       ->capture_default_str();
   cmd->add_option("--sites", a->sites, "sites in P (torus3)")->capture_default_str()->check(CLI::Range(8, 100000000));
   cmd->add_option("--level", a->level, "edge-midpoint subdivisions of the 16-cell (sphere3), 0..6")

@@ -96,6 +96,8 @@ void run_slice(SliceArgs a) {
       j["euler"] = top.euler;
       j["components"] = top.components;
       j["watertight"] = top.watertight;
+      j["boundary_edges"] = top.boundary_edges;
+      j["boundary_curves"] = top.boundary_curves;
       j["oriented"] = top.oriented;
       j["backend"] = engine->backend();
       j["device"] = engine->device();
@@ -108,7 +110,9 @@ void run_slice(SliceArgs a) {
       std::cout << "offset " << offsets[k] << ": " << s.active_tets.size() << " of " << c.num_tets()
                 << " tetrahedra cut, " << s.num_triangles() << " triangles, " << s.num_vertices()
                 << " vertices; Euler characteristic " << top.euler << ", " << top.components << " components, "
-                << (top.watertight ? "watertight" : "not watertight") << ", "
+                << (top.watertight ? "watertight"
+                    : top.manifold ? "with " + std::to_string(top.boundary_curves) + " boundary curves"
+                                   : "not watertight") << ", "
                 << (top.oriented ? "oriented" : "not oriented") << "; " << std::fixed << std::setprecision(3)
                 << t.median_ms << " ms (" << engine->backend() << ")\n" << std::defaultfloat;
     }

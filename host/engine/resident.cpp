@@ -19,11 +19,6 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
   if (!v.ok) throw std::invalid_argument("the engine refuses this complex: " + v.error);
   if (c.normal4.size() != c.position.size())
     throw std::invalid_argument("the complex has no vertex 4-normals");
-  // The router walks each edge ring once from its owner, which needs closed rings.
-  const auto boundary = std::count(c.adj.begin(), c.adj.end(), -1);
-  if (boundary > 0)
-    throw std::invalid_argument("the engine slices closed complexes; this one has " + std::to_string(boundary) +
-                                " boundary facets");
   ResidentComplex r;
   r.position.assign(c.position.begin(), c.position.end());
   r.vertex_normal4.assign(c.normal4.begin(), c.normal4.end());

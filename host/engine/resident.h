@@ -27,9 +27,9 @@ struct ResidentComplex {
 // Flattens a complex for the engine. Edge owners are found by walking every edge ring with
 // tnext once: the owner is the ring's first (tetrahedron, local edge) in tetrahedron order,
 // and the longest ring bounds the router's walks. Throws std::invalid_argument for a complex
-// that fails check_structure (complex/validate.h, naming the first problem), has no vertex
-// 4-normals or has boundary facets (the router needs closed edge rings), std::length_error
-// beyond 2^27 tetrahedra.
+// that fails check_structure (complex/validate.h, naming the first problem) or has no vertex
+// 4-normals, std::length_error beyond 2^27 tetrahedra. Complexes with boundary are fine: the
+// rings of boundary edges are paths, walked end to end (kernels/common/ring.h).
 // Blocks are `block` consecutive tetrahedra.
 ResidentComplex make_resident(const TetComplex& c, hs_uint block);
 

@@ -33,14 +33,30 @@ SurfaceTopology analyze(const Surface& s) {
   std::sort(directed.begin(), directed.end());
   std::sort(undirected.begin(), undirected.end());
   r.watertight = true;
+  r.manifold = true;
+  std::vector<std::uint64_t> boundary;
   for (std::size_t i = 0; i < undirected.size();) {
     std::size_t j = i;
     while (j < undirected.size() && undirected[j] == undirected[i]) ++j;
     if (j - i != 2) r.watertight = false;
+    if (j - i > 2) r.manifold = false;
+    if (j - i == 1) boundary.push_back(undirected[i]);
     ++r.edges;
     i = j;
   }
-  r.oriented = r.watertight && std::adjacent_find(directed.begin(), directed.end()) == directed.end();
+  r.oriented = r.manifold && std::adjacent_find(directed.begin(), directed.end()) == directed.end();
+  r.boundary_edges = static_cast<std::int64_t>(boundary.size());
+  if (!boundary.empty()) {
+    DisjointSets curves(static_cast<std::int64_t>(s.num_vertices()));
+    std::vector<char> on(s.num_vertices(), 0);
+    for (const std::uint64_t e : boundary) {
+      const std::int64_t a = static_cast<std::int64_t>(e >> 32), b = static_cast<std::int64_t>(e & 0xFFFFFFFFu);
+      curves.unite(a, b);
+      on[a] = on[b] = 1;
+    }
+    for (std::size_t v = 0; v < on.size(); ++v)
+      r.boundary_curves += on[v] && curves.find(static_cast<std::int64_t>(v)) == static_cast<std::int64_t>(v);
+  }
   r.euler = r.vertices - r.edges + r.faces;
   DisjointSets sets(static_cast<std::int64_t>(s.num_vertices()));
   for (std::size_t f = 0; f < s.num_triangles(); ++f)

@@ -24,8 +24,11 @@ struct SurfaceTopology {
   std::int64_t vertices = 0, edges = 0, faces = 0;
   std::int64_t euler = 0;       // V - E + F
   std::int64_t components = 0;  // connected by shared vertices
-  bool watertight = false;      // every edge in exactly two triangles
-  bool oriented = false;        // and traversed once in each direction
+  std::int64_t boundary_edges = 0;   // edges in exactly one triangle
+  std::int64_t boundary_curves = 0;  // connected curves of boundary edges
+  bool watertight = false;  // every edge in exactly two triangles (so false on any boundary)
+  bool manifold = false;    // every edge in one or two triangles
+  bool oriented = false;    // manifold, and no edge traversed twice in the same direction
 };
 
 // Counts, Euler characteristic, components, watertightness and orientation of a section.

@@ -1,6 +1,10 @@
 /* The walk around an edge: from a cell-tuple whose edge p0p1 is the edge, tnext until the walk
- * is back at its start (a closed ring) or steps off a boundary facet. One helper for every
- * walker: the router's messages and the host's search for edge owners.
+ * is back at its start (a closed ring). On a boundary edge the ring is a path: when the walk
+ * steps off a boundary facet it goes back to its start and walks the other way (labels p2
+ * and p3 of the start swapped, so tnext crosses the start's other facet on the edge) to the
+ * path's other end; every tetrahedron of the path is visited once (docs/DESIGN.md,
+ * "Cell-tuples and tnext"). One helper for every walker: the router's messages and the
+ * host's search for edge owners.
  *
  *   hs_ring_walk w = hs_ring_begin(t, HS_EDGE_TUPLE[e]);
  *   do { visit(w.at); } while (hs_ring_step(&w, glue));
@@ -19,6 +23,7 @@
 typedef struct {
   hs_cell_tuple at;    /* the tetrahedron and labels the walk is at */
   hs_cell_tuple from;  /* where it started */
+  hs_uint backward;    /* 1 once an open ring's walk has turned back at a boundary facet */
 } hs_ring_walk;
 
 HS_INLINE hs_ring_walk hs_ring_begin(hs_int tet, hs_uint labels) {
@@ -26,14 +31,35 @@ HS_INLINE hs_ring_walk hs_ring_begin(hs_int tet, hs_uint labels) {
   w.at.tet = tet;
   w.at.perm = labels;
   w.from = w.at;
+  w.backward = 0u;
   return w;
 }
 
+/* Labels with p2 and p3 swapped: the same edge, walked the other way. */
+HS_INLINE hs_uint hs_swap_p2_p3(hs_uint labels) {
+  return hs_perm_make(hs_perm_image(labels, 0u), hs_perm_image(labels, 1u), hs_perm_image(labels, 3u),
+                      hs_perm_image(labels, 2u));
+}
+
 /* Moves to the next tetrahedron around the edge (device form of the gluings). Returns 1 when
- * w->at is a new tetrahedron of the ring, 0 when the walk is over. */
+ * w->at is a new tetrahedron of the ring, 0 when the walk is over: back at the start of a
+ * closed ring, or at the second end of an open one. */
 HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
-  w->at = hs_tnext_glued(w->at, glue);
-  return (w->at.tet < 0 || (w->at.tet == w->from.tet && w->at.perm == w->from.perm)) ? 0u : 1u;
+  hs_cell_tuple next = hs_tnext_glued(w->at, glue);
+  if (next.tet >= 0) {
+    if (!w->backward && next.tet == w->from.tet && next.perm == w->from.perm) return 0u;
+    w->at = next;
+    return 1u;
+  }
+  if (w->backward) return 0u;
+  /* The first end of an open ring: turn back, and step across the start's other facet. */
+  w->backward = 1u;
+  w->at.tet = w->from.tet;
+  w->at.perm = hs_swap_p2_p3(w->from.perm);
+  next = hs_tnext_glued(w->at, glue);
+  if (next.tet < 0) return 0u; /* the start is the whole path */
+  w->at = next;
+  return 1u;
 }
 
 /* The local edge p0p1 of a cell-tuple's labels. */

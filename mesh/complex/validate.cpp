@@ -29,6 +29,20 @@ class Checker {
     if (top.closed && top.euler != 0)
       return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) +
                               ", a closed 3-manifold has 0");
+    if (!top.closed) {
+      // The boundary is a closed surface of the boundary facets: chi = V - 3F/2 + F.
+      std::vector<char> on(static_cast<std::size_t>(c_.num_vertices()), 0);
+      for (std::int64_t t = 0; t < c_.num_tets(); ++t)
+        for (int i = 0; i < 4; ++i)
+          if (c_.neighbour(t, i) < 0)
+            for (int j = 0; j < 4; ++j)
+              if (j != i) on[c_.vertex(t, j)] = 1;
+      top.boundary_vertices = std::count(on.begin(), on.end(), 1);
+      top.boundary_euler = top.boundary_vertices - 3 * top.boundary_facets / 2 + top.boundary_facets;
+      if (2 * top.euler != top.boundary_euler)
+        return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) + ", a 3-manifold with " +
+                                "boundary has half its boundary's (" + std::to_string(top.boundary_euler) + ")");
+    }
     return result_;
   }
 
@@ -155,9 +169,13 @@ class Checker {
         int degree = 0;
         bool open = false;
         around_.clear();
+        std::int32_t ends[2] = {-1, -1};  // the third vertices of the boundary facets at an open ring's ends
         for (int pass = 0; pass < 2 && (pass == 0 || open); ++pass) {
-          CellTuple a = start;
-          if (pass == 1) a = tnext(c_, CellTuple{start.tet, start.labels * Perm(0, 1, 3, 2)});
+          CellTuple a = start, last = start;
+          if (pass == 1) {  // the other way from the start: its labels p2, p3 swapped
+            last = CellTuple{start.tet, start.labels * Perm(0, 1, 3, 2)};
+            a = tnext(c_, last);
+          }
           while (a.tet >= 0) {
             if (seen[a.tet] & edge_bit(a)) {
               if (pass == 0 && a == start && degree > 0) break;  // the ring closed
@@ -173,18 +191,27 @@ class Checker {
             around_.push_back(c_.vertex(a.tet, a.labels[2]));
             around_.push_back(c_.vertex(a.tet, a.labels[3]));
             ++degree;
+            last = a;
             a = tnext(c_, a);
           }
+          if (a.tet < 0) ends[pass] = c_.vertex(last.tet, last.labels[2]);
           if (pass == 0 && a.tet < 0) open = true;
         }
         // The facets around the edge are (va, vb, x) for the vertices x of its tetrahedra other
         // than va, vb; each x is in two of them (one at an end of an open ring), so an x seen
         // more often means two different facets with the same three vertices.
+        // At an open ring's ends, the boundary facets' third vertices appear once each.
         std::sort(around_.begin(), around_.end());
+        std::int32_t twice = -1;
         for (std::size_t k = 2; k < around_.size(); ++k)
-          if (around_[k] == around_[k - 2])
-            return fail(t, e, "two different facets have vertices " + std::to_string(va) + ", " + std::to_string(vb) +
-                                  ", " + std::to_string(around_[k]) + " (the engine slices simplicial complexes)"), false;
+          if (around_[k] == around_[k - 2]) twice = around_[k];
+        for (const std::int32_t x : ends)
+          if (x >= 0 && std::upper_bound(around_.begin(), around_.end(), x) -
+                                std::lower_bound(around_.begin(), around_.end(), x) != 1)
+            twice = x;
+        if (twice >= 0)
+          return fail(t, e, "two different facets have vertices " + std::to_string(va) + ", " + std::to_string(vb) +
+                                ", " + std::to_string(twice) + " (the engine slices simplicial complexes)"), false;
         ++top.edges;
         ++ends_[va];
         ++ends_[vb];

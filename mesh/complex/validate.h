@@ -12,6 +12,7 @@ namespace hs {
 struct Topology {
   std::int64_t vertices = 0, edges = 0, facets = 0, tets = 0, boundary_facets = 0;
   std::int64_t euler = 0;  // V - E + F - T
+  std::int64_t boundary_vertices = 0, boundary_euler = 0;  // of the boundary surface (0 when closed)
   bool closed = false;      // no boundary facet
   bool orientable = false;  // some choice of orientations makes every gluing odd
   bool oriented = false;    // every gluing permutation is odd as stored
@@ -37,7 +38,8 @@ struct Validation {
 // rings that close (or, on the boundary, end at boundary facets), a simplicial complex (no two
 // edges with the same two vertices, no two facets with the same three), vertex links that are
 // connected 2-spheres (discs on the boundary), consistent orientation (every gluing odd), and
-// Euler characteristic 0 for a closed complex. Never throws on malformed input.
+// Euler characteristic 0 for a closed complex, half its boundary's for one with boundary.
+// Never throws on malformed input.
 Validation validate(const TetComplex& c);
 
 // The first checks of validate() only, up to matching facet vertices: O(T), what the engine

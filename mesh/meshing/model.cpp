@@ -158,7 +158,29 @@ class Torus3Immersion final : public Immersion {
   double a_, b_;
 };
 
+// The graph of f = x^2 + y^2 + z^2: phi(p) = (x, y, z, f(p)).
+class Graph3Immersion final : public Immersion {
+ public:
+  glm::dvec4 eval(const glm::dvec3& p) const override { return {p.x, p.y, p.z, glm::dot(p, p)}; }
+  void derivatives(const glm::dvec3& p, glm::dvec4 d1[3], glm::dvec4 d2[3][3]) const override {
+    for (int i = 0; i < 3; ++i) {
+      d1[i] = glm::dvec4(0.0);
+      d1[i][i] = 1.0;
+      d1[i].w = 2.0 * p[i];
+      for (int j = 0; j < 3; ++j) d2[i][j] = glm::dvec4(0.0, 0.0, 0.0, i == j ? 2.0 : 0.0);
+    }
+  }
+};
+
 }  // namespace
+
+Model make_graph3() {
+  Model m;
+  m.name = "graph3";
+  m.domain = plain_cube(-1.0, 1.0);
+  m.phi = std::make_unique<Graph3Immersion>();
+  return m;
+}
 
 PolyhedralModel periodic_cube(double lo, double hi) { return cube(lo, hi, true); }
 PolyhedralModel plain_cube(double lo, double hi) { return cube(lo, hi, false); }
@@ -192,7 +214,11 @@ Model make_model(const std::string& name, const std::map<std::string, double>& p
     };
     return make_torus3(get("a", 4.0), get("b", 2.0));
   }
-  throw std::invalid_argument("unknown model '" + name + "' (known: torus3, sphere3)");
+  if (name == "graph3") {
+    if (!params.empty()) throw std::invalid_argument("graph3 has no parameters");
+    return make_graph3();
+  }
+  throw std::invalid_argument("unknown model '" + name + "' (known: torus3, graph3, sphere3)");
 }
 
 }  // namespace hs

@@ -62,6 +62,12 @@ struct Model {
 // a - 1 > b > 1, saying why.
 Model make_torus3(double a = 4.0, double b = 2.0);
 
+// The graph of f(x, y, z) = x^2 + y^2 + z^2 over the box P = [-1, 1]^3, no faces identified:
+// a 3-ball with boundary (the box's six faces) in R^4, phi(p) = (x, y, z, f(p)). Its sections
+// w = w0 are the isosurfaces f = w0 (the paper's Section 2.2): spheres of radius sqrt(w0),
+// clipped by the box beyond w0 = 1.
+Model make_graph3();
+
 // The models `hyperslice mesh --model` knows, built from name=value parameters (unset ones
 // take their defaults). Throws std::invalid_argument for an unknown model or parameter.
 Model make_model(const std::string& name, const std::map<std::string, double>& params);
