@@ -285,6 +285,59 @@ TEST(Engine, StructuredHyperplanes) {
   EXPECT_EQ(none.vertices, 0);
 }
 
+// A non-orientable manifold: the Klein bottle times a circle, as the spun figure-8 Klein
+// bottle. validate() accepts it as non-orientable and names a loop of tetrahedra around which
+// orientation reverses; a hyperplane w = w0 with small w0 cuts the spun Klein bottle in two
+// Klein bottles (two components, Euler characteristic 0, not orientable), and near the top
+// in a sphere. Both paths agree to the parity tolerances, the router aligning the normals it
+// gathers across orientation-reversing gluings.
+TEST(Klein3, IsNonOrientableAndItsLowSectionsAreTwoKleinBottles) {
+  SiteOptions o;
+  o.sites = 6500;
+  o.seed = test::seed();
+  const TetComplex c = mesh_model(make_klein3(), o);
+  const Validation v = validate(c);
+  ASSERT_TRUE(v.ok) << v.error;
+  EXPECT_FALSE(v.topology.orientable);
+  EXPECT_FALSE(v.topology.oriented);
+  EXPECT_TRUE(v.topology.closed);
+  EXPECT_EQ(v.topology.euler, 0);
+  // The loop: consecutive tetrahedra glued (the last to the first), an odd number of the
+  // gluings on it even.
+  const std::vector<std::int64_t>& loop = v.topology.orientation_loop;
+  ASSERT_GE(loop.size(), 2u);
+  int even = 0;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const std::int64_t t = loop[k], u = loop[(k + 1) % loop.size()];
+    int facet = -1;
+    for (int i = 0; i < 4; ++i)
+      if (c.neighbour(t, i) == u) facet = i;
+    ASSERT_GE(facet, 0) << "tetrahedra " << t << " and " << u << " of the loop are not glued";
+    even += c.gluing(t, facet).sign() > 0;
+  }
+  EXPECT_EQ(even % 2, 1);
+  auto serial = make_engine(c, {Backend::Serial});
+  auto opencl = make_engine(c, {Backend::OpenCL});
+  struct Expect { double w0; std::int64_t components, euler; bool orientable; };
+  for (const Expect& e : {Expect{0.5, 2, 0, false}, Expect{2.0, 2, 0, false}, Expect{8.0, 1, 2, true}}) {
+    const Hyperplane h = Hyperplane::make({0, 0, 0, 1}, e.w0);
+    Surface a, b;
+    serial->slice(h, a);
+    opencl->slice(h, b);
+    ASSERT_EQ(a.triangles, b.triangles) << e.w0;
+    for (std::size_t k = 0; k < a.position.size(); ++k) {
+      ASSERT_NEAR(glm::length(a.position[k] - b.position[k]), 0.0f, kPositionTol) << e.w0;
+      ASSERT_NEAR(glm::length(glm::vec3(a.normal[k]) - glm::vec3(b.normal[k])), 0.0f, kNormalTol) << e.w0;
+      ASSERT_NEAR(a.normal[k].w, b.normal[k].w, kAngleTol) << e.w0;
+    }
+    const SurfaceTopology top = analyze(b);
+    EXPECT_TRUE(top.watertight) << e.w0;
+    EXPECT_EQ(top.components, e.components) << e.w0;
+    EXPECT_EQ(top.euler, e.euler) << e.w0;
+    EXPECT_EQ(top.orientable, e.orientable) << e.w0;
+  }
+}
+
 // A manifold with boundary: the graph of x^2 + y^2 + z^2 over [-1, 1]^3 (a ball). Its
 // sections w = w0 are the spheres of radius sqrt(w0) clipped by the box, with the topology
 // that predicts: a sphere inside the box, a sphere less six discs once it meets the six faces,

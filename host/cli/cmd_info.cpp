@@ -1,4 +1,5 @@
 // hyperslice info / validate: what a complex file holds, and whether it is a valid complex.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -50,6 +51,13 @@ void run_info(const FileArgs& a) {
     j["euler"] = t.euler;
     j["closed"] = t.closed;
     j["orientable"] = t.orientable;
+    if (!t.orientable) {
+      // A loop of tetrahedra, each glued to the next (and the last to the first), around which
+      // orientation reverses; at most 64 of them listed.
+      j["orientation_loop_length"] = t.orientation_loop.size();
+      j["orientation_loop"] = std::vector<std::int64_t>(
+          t.orientation_loop.begin(), t.orientation_loop.begin() + std::min<std::size_t>(64, t.orientation_loop.size()));
+    }
     j["oriented"] = t.oriented;
     j["manifold"] = t.manifold;
     j["boundary_facets"] = t.boundary_facets;
@@ -77,6 +85,12 @@ void run_info(const FileArgs& a) {
             << t.mean_edge_degree << ", max " << t.max_edge_degree << "\n"
             << "  device-resident " << std::setprecision(1) << device_bytes_per_tet(c) << " bytes per tetrahedron\n"
             << "  " << (v.ok ? "valid: every invariant holds" : "INVALID: " + v.error) << "\n";
+  if (!t.orientable) {
+    std::cout << "  orientation reverses around a loop of " << t.orientation_loop.size() << " tetrahedra:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(12, t.orientation_loop.size()); ++k)
+      std::cout << " " << t.orientation_loop[k];
+    std::cout << (t.orientation_loop.size() > 12 ? " ...\n" : "\n");
+  }
   if (t.zero_normals > 0) std::cout << "  " << t.zero_normals << " vertices have a zero-length 4-normal\n";
   if (!v.ok) throw ExitStatus{1};
 }

@@ -99,6 +99,7 @@ void run_slice(SliceArgs a) {
       j["boundary_edges"] = top.boundary_edges;
       j["boundary_curves"] = top.boundary_curves;
       j["oriented"] = top.oriented;
+      j["orientable"] = top.orientable;
       j["backend"] = engine->backend();
       j["device"] = engine->device();
       j["ms"] = t.median_ms;
@@ -113,7 +114,7 @@ void run_slice(SliceArgs a) {
                 << (top.watertight ? "watertight"
                     : top.manifold ? "with " + std::to_string(top.boundary_curves) + " boundary curves"
                                    : "not watertight") << ", "
-                << (top.oriented ? "oriented" : "not oriented") << "; " << std::fixed << std::setprecision(3)
+                << (top.oriented ? "oriented" : top.orientable ? "orientable" : "non-orientable") << "; " << std::fixed << std::setprecision(3)
                 << t.median_ms << " ms (" << engine->backend() << ")\n" << std::defaultfloat;
     }
   }

@@ -29,6 +29,8 @@ struct SurfaceTopology {
   bool watertight = false;  // every edge in exactly two triangles (so false on any boundary)
   bool manifold = false;    // every edge in one or two triangles
   bool oriented = false;    // manifold, and no edge traversed twice in the same direction
+  bool orientable = false;  // manifold, and its triangles can be rewound to be oriented (a Klein
+                            // bottle cannot); a section of a non-orientable manifold may be either
 };
 
 // Counts, Euler characteristic, components, watertightness and orientation of a section.

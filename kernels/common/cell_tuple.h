@@ -37,6 +37,13 @@ HS_INLINE hs_int hs_glue_tet(hs_uint glue) {
 }
 HS_INLINE hs_uint hs_glue_perm(hs_uint glue) { return HS_PERM_BY_INDEX[glue & 31u]; }
 
+/* Bit k set when the permutation of dense index k is even (a gluing that reverses the
+ * orientation chosen on its two sides: only non-orientable complexes have them). */
+#define HS_PERM_EVEN_MASK 0x999999u
+HS_INLINE hs_uint hs_glue_is_even(hs_uint glue) {
+  return glue == HS_GLUE_BOUNDARY ? 0u : (HS_PERM_EVEN_MASK >> (glue & 31u)) & 1u;
+}
+
 /* Labels p0..p3 of the next tuple, given the gluing permutation s across facet p3. */
 HS_INLINE hs_uint hs_tnext_labels(hs_uint labels, hs_uint s) {
   return hs_perm_make(hs_perm_image(s, hs_perm_image(labels, 0u)),

@@ -24,6 +24,8 @@ typedef struct {
   hs_cell_tuple at;    /* the tetrahedron and labels the walk is at */
   hs_cell_tuple from;  /* where it started */
   hs_uint backward;    /* 1 once an open ring's walk has turned back at a boundary facet */
+  float sign;          /* +1 where `at` is oriented like the start, -1 across an odd number of
+                          even gluings (non-orientable complexes only) */
 } hs_ring_walk;
 
 HS_INLINE hs_ring_walk hs_ring_begin(hs_int tet, hs_uint labels) {
@@ -32,6 +34,7 @@ HS_INLINE hs_ring_walk hs_ring_begin(hs_int tet, hs_uint labels) {
   w.at.perm = labels;
   w.from = w.at;
   w.backward = 0u;
+  w.sign = 1.0f;
   return w;
 }
 
@@ -45,9 +48,11 @@ HS_INLINE hs_uint hs_swap_p2_p3(hs_uint labels) {
  * w->at is a new tetrahedron of the ring, 0 when the walk is over: back at the start of a
  * closed ring, or at the second end of an open one. */
 HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
+  hs_uint word = glue[4u * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
   hs_cell_tuple next = hs_tnext_glued(w->at, glue);
   if (next.tet >= 0) {
     if (!w->backward && next.tet == w->from.tet && next.perm == w->from.perm) return 0u;
+    if (hs_glue_is_even(word)) w->sign = -w->sign;
     w->at = next;
     return 1u;
   }
@@ -56,8 +61,11 @@ HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
   w->backward = 1u;
   w->at.tet = w->from.tet;
   w->at.perm = hs_swap_p2_p3(w->from.perm);
+  w->sign = 1.0f;
+  word = glue[4u * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
   next = hs_tnext_glued(w->at, glue);
   if (next.tet < 0) return 0u; /* the start is the whole path */
+  if (hs_glue_is_even(word)) w->sign = -w->sign;
   w->at = next;
   return 1u;
 }

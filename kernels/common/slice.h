@@ -161,8 +161,10 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
     hs_ring_walk w = hs_ring_begin(t, HS_EDGE_TUPLE[e]);
     for (hs_uint step = 0u; step < max_ring; ++step) {
       const hs_int u = slot_of[w.at.tet];
-      sum_n = sum_n + normals[2 * u];
-      sum_n4 = sum_n4 + normals[2 * u + 1];
+      /* Aligned with the owner's orientation before summing (w.sign is -1 only past an odd
+       * number of orientation-reversing gluings, which orientable complexes do not have). */
+      sum_n = sum_n + normals[2 * u] * w.sign;
+      sum_n4 = sum_n4 + normals[2 * u + 1] * w.sign;
       edge_vertex[6 * u + hs_tuple_edge(w.at.perm)] = (hs_int)vid;
       if (!hs_ring_step(&w, glue)) break;
     }

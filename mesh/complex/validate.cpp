@@ -315,38 +315,62 @@ class Checker {
     return true;
   }
 
+  // Orientable: a 2-colouring of tetrahedra (flip or not) that makes every gluing odd. An
+  // orientable complex must be oriented as stored (every gluing odd: the section's triangles
+  // follow each tetrahedron's own orientation); a non-orientable one is accepted, with a loop
+  // of tetrahedra around which orientation reverses as the witness.
   bool orientation() {
     Topology& top = result_.topology;
     const std::int64_t T = c_.num_tets();
-    // Orientable: a 2-colouring of tetrahedra (flip or not) that makes every gluing odd.
     std::vector<std::int8_t> flip(T, -1);
-    std::vector<std::int64_t> stack;
+    std::vector<std::int64_t> parent(T, -1), queue;
     top.orientable = true;
     for (std::int64_t r = 0; r < T && top.orientable; ++r) {
       if (flip[r] >= 0) continue;
       flip[r] = 0;
-      stack.push_back(r);
-      while (!stack.empty() && top.orientable) {
-        std::int64_t t = stack.back();
-        stack.pop_back();
-        for (int i = 0; i < 4; ++i) {
-          std::int32_t u = c_.neighbour(t, i);
+      queue.assign(1, r);
+      for (std::size_t head = 0; head < queue.size() && top.orientable; ++head) {
+        const std::int64_t t = queue[head];
+        for (int i = 0; i < 4 && top.orientable; ++i) {
+          const std::int32_t u = c_.neighbour(t, i);
           if (u < 0) continue;
-          std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (c_.gluing(t, i).sign() > 0));
-          if (flip[u] < 0) { flip[u] = want; stack.push_back(u); }
-          else if (flip[u] != want) top.orientable = false;
+          const std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (c_.gluing(t, i).sign() > 0));
+          if (flip[u] < 0) {
+            flip[u] = want;
+            parent[u] = t;
+            queue.push_back(u);
+          } else if (flip[u] != want) {
+            top.orientable = false;
+            top.orientation_loop = loop_through(parent, t, u);
+          }
         }
       }
     }
+    std::int64_t even = 0, first_t = -1;
+    int first_i = -1;
     for (std::int64_t t = 0; t < T; ++t)
       for (int i = 0; i < 4; ++i)
-        if (c_.neighbour(t, i) >= 0 && c_.gluing(t, i).sign() > 0) {
-          top.oriented = false;
-          return fail(t, i, "orientation is not consistent: gluing " + c_.gluing(t, i).str() +
-                                " is even"), false;
-        }
-    top.oriented = true;
+        if (c_.neighbour(t, i) >= 0 && c_.gluing(t, i).sign() > 0 && even++ == 0) first_t = t, first_i = i;
+    top.oriented = even == 0;
+    if (top.orientable && !top.oriented)
+      return fail(first_t, first_i, "orientation is not consistent: gluing " + c_.gluing(first_t, first_i).str() +
+                                        " is even"), false;
     return true;
+  }
+
+  // The loop root .. t, u .. root of the search tree, through the gluing t-u that closed it.
+  static std::vector<std::int64_t> loop_through(const std::vector<std::int64_t>& parent, std::int64_t t, std::int64_t u) {
+    std::vector<std::int64_t> up_t, up_u;
+    for (std::int64_t x = t; x >= 0; x = parent[x]) up_t.push_back(x);
+    for (std::int64_t x = u; x >= 0; x = parent[x]) up_u.push_back(x);
+    // Drop the common ancestors but the last.
+    while (up_t.size() > 1 && up_u.size() > 1 && up_t[up_t.size() - 2] == up_u[up_u.size() - 2]) {
+      up_t.pop_back();
+      up_u.pop_back();
+    }
+    std::vector<std::int64_t> loop(up_t.rbegin(), up_t.rend());  // ancestor .. t
+    for (std::size_t k = 0; k + 1 < up_u.size(); ++k) loop.push_back(up_u[k]);  // u .. below the ancestor
+    return loop;
   }
 
   const TetComplex& c_;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "complex/complex.h"
 
@@ -15,6 +16,7 @@ struct Topology {
   std::int64_t boundary_vertices = 0, boundary_euler = 0;  // of the boundary surface (0 when closed)
   bool closed = false;      // no boundary facet
   bool orientable = false;  // some choice of orientations makes every gluing odd
+  std::vector<std::int64_t> orientation_loop;  // non-orientable: tetrahedra of a loop that reverses orientation
   bool oriented = false;    // every gluing permutation is odd as stored
   bool manifold = false;    // edge rings are cycles or paths, vertex links spheres or discs
   int min_edge_degree = 0, max_edge_degree = 0;
@@ -37,7 +39,8 @@ struct Validation {
 // (adj[adj[t][i]][pmt[t][i][i]] == t), inverse permutations, matching facet vertices, edge
 // rings that close (or, on the boundary, end at boundary facets), a simplicial complex (no two
 // edges with the same two vertices, no two facets with the same three), vertex links that are
-// connected 2-spheres (discs on the boundary), consistent orientation (every gluing odd), and
+// connected 2-spheres (discs on the boundary), consistent orientation (every gluing odd) when
+// the complex is orientable (a non-orientable one is accepted, with orientation_loop), and
 // Euler characteristic 0 for a closed complex, half its boundary's for one with boundary.
 // Never throws on malformed input.
 Validation validate(const TetComplex& c);

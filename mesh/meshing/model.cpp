@@ -172,7 +172,39 @@ class Graph3Immersion final : public Immersion {
   }
 };
 
+// The figure-8 Klein bottle (u, v), its figure-8 cross-section turning half a turn as u goes
+// round (so (u + 2pi, v) ~ (u, -v)), spun about the plane x = 0 by s after a shift by a in x.
+class Klein3Immersion final : public Immersion {
+ public:
+  Klein3Immersion(double r, double a) : r_(r), a_(a) {}
+  glm::dvec4 eval(const glm::dvec3& p) const override {
+    const double u = p.x, v = p.y, s = p.z;
+    const double q = r_ + std::cos(u / 2) * std::sin(v) - std::sin(u / 2) * std::sin(2 * v);
+    const double x = a_ + q * std::cos(u), y = q * std::sin(u);
+    const double z = std::sin(u / 2) * std::sin(v) + std::cos(u / 2) * std::sin(2 * v);
+    return {x * std::cos(s), y, z, x * std::sin(s)};
+  }
+
+ private:
+  double r_, a_;
+};
+
 }  // namespace
+
+Model make_klein3(double r, double a) {
+  if (!(std::isfinite(r) && std::isfinite(a) && r > 2.0 && a > r + 2.0))
+    throw std::invalid_argument("klein3: needs r > 2 (the figure 8 must not reach its axis) and a > r + 2 (the "
+                                "Klein bottle must lie in x > 0 to be spun)");
+  Model m;
+  m.name = "klein3";
+  m.params = {{"r", r}, {"a", a}};
+  m.domain = periodic_cube(0.0, 2.0 * M_PI);
+  // The u faces: translation composed with the reflection v -> 2pi - v (facet 0 is u = 0 with
+  // corners in (v, s) order (0,0), (1,0), (1,1), (0,1); facet 1 is u = 2pi).
+  m.domain.pairings[0].corner_map = {1, 0, 3, 2};
+  m.phi = std::make_unique<Klein3Immersion>(r, a);
+  return m;
+}
 
 Model make_graph3() {
   Model m;
@@ -214,11 +246,20 @@ Model make_model(const std::string& name, const std::map<std::string, double>& p
     };
     return make_torus3(get("a", 4.0), get("b", 2.0));
   }
+  if (name == "klein3") {
+    for (const auto& [k, v] : params)
+      if (k != "r" && k != "a") throw std::invalid_argument("klein3 has parameters r and a, not '" + k + "'");
+    auto get = [&](const char* k, double d) {
+      auto it = params.find(k);
+      return it == params.end() ? d : it->second;
+    };
+    return make_klein3(get("r", 2.5), get("a", 6.0));
+  }
   if (name == "graph3") {
     if (!params.empty()) throw std::invalid_argument("graph3 has no parameters");
     return make_graph3();
   }
-  throw std::invalid_argument("unknown model '" + name + "' (known: torus3, graph3, sphere3)");
+  throw std::invalid_argument("unknown model '" + name + "' (known: torus3, graph3, klein3, sphere3)");
 }
 
 }  // namespace hs

@@ -68,6 +68,13 @@ Model make_torus3(double a = 4.0, double b = 2.0);
 // clipped by the box beyond w0 = 1.
 Model make_graph3();
 
+// The Klein bottle times a circle, flat and non-orientable: P = [0, 2pi]^3 in (u, v, s), the
+// u faces identified by translation composed with v -> 2pi - v, the others by translation;
+// immersed in R^4 as the figure-8 Klein bottle (tube radius r) shifted by a and spun about the
+// plane x = 0 by s. An immersion, not an embedding: the figure 8 crosses itself. Throws
+// std::invalid_argument unless r > 2 and a > r + 2.
+Model make_klein3(double r = 2.5, double a = 6.0);
+
 // The models `hyperslice mesh --model` knows, built from name=value parameters (unset ones
 // take their defaults). Throws std::invalid_argument for an unknown model or parameter.
 Model make_model(const std::string& name, const std::map<std::string, double>& params);
