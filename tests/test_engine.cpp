@@ -318,6 +318,8 @@ TEST(Klein3, IsNonOrientableAndItsLowSectionsAreTwoKleinBottles) {
   EXPECT_EQ(even % 2, 1);
   auto serial = make_engine(c, {Backend::Serial});
   auto opencl = make_engine(c, {Backend::OpenCL});
+  EXPECT_TRUE(serial->folded_hue() && opencl->folded_hue());
+  EXPECT_FALSE(make_engine(test::torus3(1000), {Backend::Serial})->folded_hue());
   struct Expect { double w0; std::int64_t components, euler; bool orientable; };
   for (const Expect& e : {Expect{0.5, 2, 0, false}, Expect{2.0, 2, 0, false}, Expect{8.0, 1, 2, true}}) {
     const Hyperplane h = Hyperplane::make({0, 0, 0, 1}, e.w0);
@@ -331,6 +333,8 @@ TEST(Klein3, IsNonOrientableAndItsLowSectionsAreTwoKleinBottles) {
       ASSERT_NEAR(a.normal[k].w, b.normal[k].w, kAngleTol) << e.w0;
     }
     const SurfaceTopology top = analyze(b);
+    // The hue is the folded angle: defined up to theta <-> pi - theta on this manifold.
+    for (const glm::vec4& n : b.normal) ASSERT_LE(n.w, 0.5f * float(M_PI) + 1e-6f) << e.w0;
     EXPECT_TRUE(top.watertight) << e.w0;
     EXPECT_EQ(top.components, e.components) << e.w0;
     EXPECT_EQ(top.euler, e.euler) << e.w0;

@@ -121,6 +121,31 @@ TEST(Render, PngRoundTripTextAndContactSheet) {
   EXPECT_EQ(sheet.height, 30);
 }
 
+// The colour bar runs from theta = 0 (red, bottom) to pi (green, top); folded, for a
+// non-orientable manifold, from 0 to pi/2 (blue at the top).
+TEST(Render, ColourBarFoldsForNonOrientableManifolds) {
+  for (bool folded : {false, true}) {
+    Image img(400, 300, 0xFF000000u);
+    draw_colour_bar(img, folded);
+    // The bar's column: the first lit pixel of the middle row from the left.
+    int x = 0;
+    while (x < img.width && img.at(x, img.height / 2)[3] == 255 && img.at(x, img.height / 2)[0] == 0 &&
+           img.at(x, img.height / 2)[1] == 0 && img.at(x, img.height / 2)[2] == 0)
+      ++x;
+    ASSERT_LT(x, img.width);
+    int top = 0;
+    while (top < img.height && img.at(x + 1, top)[0] + img.at(x + 1, top)[1] + img.at(x + 1, top)[2] == 0) ++top;
+    const std::uint8_t* p = img.at(x + 1, top + 1);
+    if (folded) {
+      EXPECT_GT(p[2], 200) << "blue at pi/2";
+      EXPECT_LT(p[1], 60);
+    } else {
+      EXPECT_GT(p[1], 200) << "green at pi";
+      EXPECT_LT(p[2], 60);
+    }
+  }
+}
+
 TEST(Render, BadSizeAndCamera) {
   EXPECT_THROW(Renderer(0, 10), std::runtime_error);
   // The camera's text form is the command line's (Cli.RenderBadInput); the view it gives keeps

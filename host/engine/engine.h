@@ -41,12 +41,16 @@ class Engine {
   // hyperplane misses the manifold) is not an error.
   virtual void slice(const Hyperplane& h, Surface& out) = 0;
   virtual std::string backend() const = 0;
+  // True when the complex is non-orientable: orientation angles are then shown folded,
+  // min(theta, pi - theta), in [0, pi/2] (docs/DESIGN.md, "Colours").
+  bool folded_hue() const { return folded_hue_; }
   virtual std::string device() const = 0;
   // Per-stage times of the last slice (profile mode), else empty.
   virtual std::vector<StageTime> last_stages() const { return stages_; }
 
  protected:
   std::vector<StageTime> stages_;
+  bool folded_hue_ = false;
 };
 
 // Uploads the complex. Throws std::runtime_error when OpenCL has no platform or device (the

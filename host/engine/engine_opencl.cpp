@@ -28,6 +28,7 @@ class OpenClEngine final : public Engine {
     const ResidentComplex r = make_resident(c, kScanBlock);
     V_ = r.num_vertices();
     max_ring_ = r.max_ring;
+    folded_hue_ = r.non_orientable;
     T_ = r.num_tets();
     nblocks_ = scan_blocks(T_);
     const cl::Context& ctx = rt_.context();
@@ -102,7 +103,7 @@ class OpenClEngine final : public Engine {
     const VpSet active{A};
     if (A > 0) {
       run(polygons_.bind(A, active_, tets_, pos_, s_, cases_, H, normals_), active, "polygons");
-      const hs_uint hue = hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED;
+      const hs_uint hue = (hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (folded_hue_ ? HS_HUE_FOLD : 0u);
       run(route_.bind(A, active_, slot_of_, tets_, glue_, owner_, cases_, pos_, s_, vn4_, H, hue, max_ring_, bases_,
                       normals_, edge_vertex_, out_pos_, out_normal_, out_rgba_),
           active, "route");

@@ -22,6 +22,7 @@ class SerialEngine final : public Engine {
     sums_.resize(scan_blocks(r_.num_tets()) + 1);
     live_.resize(scan_blocks(r_.num_tets()));
     live_list_.resize(scan_blocks(r_.num_tets()) + 1);
+    folded_hue_ = r_.non_orientable;
   }
 
   void slice(const Hyperplane& h, Surface& out) override {
@@ -73,7 +74,7 @@ class SerialEngine final : public Engine {
       hs_polygon(i, t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, normals_.data());
     }
     stage("polygons");
-    const hs_uint mode = hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED;
+    const hs_uint mode = (hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (folded_hue_ ? HS_HUE_FOLD : 0u);
     for (hs_uint i = 0; i < A; ++i)
       hs_route(i, out.active_tets.data(), slot_of_.data(), r_.tets.data(), r_.glue.data(), r_.owner_mask.data(),
                cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, r_.max_ring, bases_.data(),

@@ -27,6 +27,7 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
   for (std::int64_t t = 0; t < T; ++t)
     r.tets[t] = hs_int4(c.vertex(t, 0), c.vertex(t, 1), c.vertex(t, 2), c.vertex(t, 3));
   r.glue = pack_gluings(c);
+  for (const hs_uint g : r.glue) r.non_orientable = r.non_orientable || hs_glue_is_even(g);
   r.owner_mask.assign(T, 0);
   // Owners: the first (tetrahedron, local edge) of each ring in tetrahedron order. The walk
   // is tnext's orbit, a cycle since tnext permutes the flags of a complex that passed

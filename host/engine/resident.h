@@ -19,6 +19,7 @@ struct ResidentComplex {
   std::vector<hs_uchar> owner_mask;       // bit e: this tetrahedron owns its local edge e
   std::vector<hs_float4> block_box;       // lo, hi of each scan block's vertices (culling)
   hs_uint max_ring = 0;                   // the largest edge degree: the router's bound
+  bool non_orientable = false;            // some gluing is even (validate: then not orientable)
 
   std::uint32_t num_vertices() const { return static_cast<std::uint32_t>(position.size()); }
   std::uint32_t num_tets() const { return static_cast<std::uint32_t>(tets.size()); }

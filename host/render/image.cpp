@@ -155,19 +155,19 @@ void draw_text(Image& img, int x, int y, const std::string& text, std::uint32_t 
   }
 }
 
-void draw_colour_bar(Image& img) {
+void draw_colour_bar(Image& img, bool folded) {
   const int scale = std::max(1, img.height / 360);
   const int w = std::max(8, img.width / 60), h = img.height / 2;
   const int x0 = img.width - w - 8 * scale - 6 * 3 * scale * 2, y0 = (img.height - h) / 2;
   for (int y = 0; y < h; ++y) {
-    const float theta = HS_PI * float(h - 1 - y) / float(h - 1);
+    const float theta = (folded ? 0.5f : 1.0f) * HS_PI * float(h - 1 - y) / float(h - 1);
     const std::uint32_t c = hs_angle_rgba(theta);
     for (int x = 0; x < w; ++x) put_pixel(img, x0 + x, y0 + y, c);
   }
   const std::uint32_t white = 0xFFE0E0E0u;
   const int tx = x0 + w + 4 * scale;
-  draw_text(img, tx, y0 - 3 * scale, "PI", white, scale);
-  draw_text(img, tx, y0 + h / 2 - 3 * scale, "PI/2", white, scale);
+  draw_text(img, tx, y0 - 3 * scale, folded ? "PI/2" : "PI", white, scale);
+  draw_text(img, tx, y0 + h / 2 - 3 * scale, folded ? "PI/4" : "PI/2", white, scale);
   draw_text(img, tx, y0 + h - 4 * scale, "0", white, scale);
 }
 

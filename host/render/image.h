@@ -28,8 +28,8 @@ Image read_png(const std::string& path);
 // Characters without a glyph are drawn as blanks.
 void draw_text(Image& img, int x, int y, const std::string& text, std::uint32_t rgba, int scale = 2);
 // A vertical colour bar of the orientation angle, theta = 0 at the bottom to pi at the top,
-// with labels, at the image's right edge.
-void draw_colour_bar(Image& img);
+// with labels, at the image's right edge; folded: min(theta, pi - theta), 0 to pi/2.
+void draw_colour_bar(Image& img, bool folded = false);
 // Frames tiled `columns` wide, each reduced by `shrink` (box filter).
 Image contact_sheet(const std::vector<Image>& frames, int columns, int shrink);
 

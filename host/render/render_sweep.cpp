@@ -54,8 +54,9 @@ void render_sections(const TetComplex& c, const RenderJob& job) {
   for (std::size_t k = 0; k < job.offsets.size(); ++k) {
     engine->slice(Hyperplane::make(job.normal, job.offsets[k]), s);
     const SurfaceTopology top = analyze(s);
-    Image img = section_picture(renderer, s, cam, section_caption(job.normal, job.offsets[k], s, top, c.num_tets()),
-                                job.colour_bar, job.wireframe);
+    std::vector<std::string> caption = section_caption(job.normal, job.offsets[k], s, top, c.num_tets());
+    if (engine->folded_hue()) caption.insert(caption.begin(), kFoldedCaption);
+    Image img = section_picture(renderer, s, cam, caption, job.colour_bar, job.wireframe, engine->folded_hue());
     const std::string path = folder ? folder->file(names[k]) : job.output;
     write_png(img, path, &outputs);
     if (job.progress)

@@ -58,12 +58,12 @@ std::vector<std::string> section_caption(const glm::dvec4& n, double offset, con
 }
 
 Image section_picture(Renderer& r, const Surface& s, const Camera& cam, const std::vector<std::string>& text, bool bar,
-                      bool wire) {
+                      bool wire, bool folded) {
   Image img = r.render(s, cam, wire);
   const int scale = std::max(1, img.height / 360);
   for (std::size_t i = 0; i < text.size(); ++i)
     draw_text(img, 10 * scale, img.height - int(text.size() - i) * 11 * scale - 2 * scale, text[i], 0xFFE8E8E8u, scale);
-  if (bar) draw_colour_bar(img);
+  if (bar) draw_colour_bar(img, folded);
   return img;
 }
 

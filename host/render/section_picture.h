@@ -24,9 +24,13 @@ Camera framed_camera(const TetComplex& c, Engine& engine, const glm::dvec4& norm
 std::vector<std::string> section_caption(const glm::dvec4& normal, double offset, const Surface& s,
                                          const SurfaceTopology& top, std::int64_t tets, const std::string& title = "");
 
-// The render, the caption along the bottom, and the colour bar when `bar`.
+// The render, the caption along the bottom, and the colour bar when `bar` (of the folded angle
+// when `folded`: a non-orientable manifold, Engine::folded_hue).
 Image section_picture(Renderer& r, const Surface& s, const Camera& cam, const std::vector<std::string>& caption,
-                      bool bar, bool wireframe);
+                      bool bar, bool wireframe, bool folded = false);
+
+// The caption line that says the hue is the folded angle.
+inline const char* kFoldedCaption = "NON-ORIENTABLE: HUE IS THE FOLDED ANGLE MIN(THETA, PI - THETA)";
 
 // x with `digits` digits after the point, as captions and tables print numbers.
 std::string format_fixed(double x, int digits = 2);

@@ -196,15 +196,17 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
                   s.num_triangles());
       ImGui::Text("Euler %lld, %lld components", static_cast<long long>(top.euler), static_cast<long long>(top.components));
       ImGui::Text("slice %.2f ms (%s), frame %.2f ms", slice_ms, engine->backend().c_str(), frame_ms);
-      // The colour bar: orientation angle 0 (left) to pi (right).
+      // The colour bar: orientation angle 0 (left) to pi (right), or the folded angle 0 to pi/2
+      // on a non-orientable manifold.
+      const bool folded = engine->folded_hue();
       ImDrawList* dl = ImGui::GetWindowDrawList();
       const ImVec2 p = ImGui::GetCursorScreenPos();
       for (int i = 0; i < 64; ++i) {
-        const std::uint32_t col = hs_angle_rgba(HS_PI * float(i) / 63.0f);
+        const std::uint32_t col = hs_angle_rgba((folded ? 0.5f : 1.0f) * HS_PI * float(i) / 63.0f);
         dl->AddRectFilled(ImVec2(p.x + 3.0f * float(i), p.y), ImVec2(p.x + 3.0f * float(i + 1), p.y + 12), col);
       }
       ImGui::Dummy(ImVec2(192, 14));
-      ImGui::Text("angle 0 ... pi/2 ... pi");
+      ImGui::Text(folded ? "folded angle min(t, pi - t): 0 ... pi/4 ... pi/2" : "angle 0 ... pi/2 ... pi");
       ImGui::End();
       ImGui::Render();
 

@@ -12,6 +12,16 @@
 /* Hue modes. */
 #define HS_HUE_ROUTED 0u /* 4-normals of the ring's tetrahedra, gathered by the routed message */
 #define HS_HUE_VERTEX 1u /* the paper's: vertex 4-normals, angle interpolated along the edge */
+/* A flag with either mode: show the folded angle min(theta, pi - theta). On a non-orientable
+ * manifold the 4-normal, so theta, is defined only up to theta <-> pi - theta; the folded
+ * angle is what is well defined (docs/DESIGN.md, "Colours"). */
+#define HS_HUE_FOLD 2u
+#define HS_HUE_MODE_MASK 1u
+
+/* The angle as shown: theta, or folded into [0, pi/2]. */
+HS_INLINE float hs_shown_angle(float theta, hs_uint hue_mode) {
+  return (hue_mode & HS_HUE_FOLD) ? HS_FMIN(theta, HS_PI - theta) : theta;
+}
 
 /* Routed mode: the angle between the summed 4-normals of the ring and n (pi/2 when the sum
  * vanishes). */

@@ -169,8 +169,10 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
       if (!hs_ring_step(&w, glue)) break;
     }
     const hs_int4 v = tets[t];
-    const float theta = hue_mode == HS_HUE_VERTEX ? hs_vertex_angle(v, e, vertex_normal4, s, H.n)
-                                                  : hs_routed_angle(sum_n4, H.n);
+    const float theta = hs_shown_angle((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_VERTEX
+                                           ? hs_vertex_angle(v, e, vertex_normal4, s, H.n)
+                                           : hs_routed_angle(sum_n4, H.n),
+                                       hue_mode);
     const hs_float4 nrm = hs_shading_normal(sum_n);
     out_pos[vid] = hs_in_plane(hs_edge_point(v, e, pos, s), H);
     out_normal[vid] = HS_F4(nrm.x, nrm.y, nrm.z, theta);
