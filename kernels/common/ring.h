@@ -48,11 +48,14 @@ HS_INLINE hs_uint hs_swap_p2_p3(hs_uint labels) {
  * w->at is a new tetrahedron of the ring, 0 when the walk is over: back at the start of a
  * closed ring, or at the second end of an open one. */
 HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
+  /* One read of the gluing word of facet p3 (tnext on the device form, spelled out). */
   hs_uint word = glue[4u * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
-  hs_cell_tuple next = hs_tnext_glued(w->at, glue);
-  if (next.tet >= 0) {
+  if (word != HS_GLUE_BOUNDARY) {
+    hs_cell_tuple next;
+    next.tet = (hs_int)(word >> 5);
+    next.perm = hs_tnext_labels(w->at.perm, HS_PERM_BY_INDEX[word & 31u]);
     if (!w->backward && next.tet == w->from.tet && next.perm == w->from.perm) return 0u;
-    if (hs_glue_is_even(word)) w->sign = -w->sign;
+    w->sign = ((HS_PERM_EVEN_MASK >> (word & 31u)) & 1u) ? -w->sign : w->sign;
     w->at = next;
     return 1u;
   }
@@ -63,10 +66,10 @@ HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
   w->at.perm = hs_swap_p2_p3(w->from.perm);
   w->sign = 1.0f;
   word = glue[4u * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
-  next = hs_tnext_glued(w->at, glue);
-  if (next.tet < 0) return 0u; /* the start is the whole path */
-  if (hs_glue_is_even(word)) w->sign = -w->sign;
-  w->at = next;
+  if (word == HS_GLUE_BOUNDARY) return 0u; /* the start is the whole path */
+  w->at.tet = (hs_int)(word >> 5);
+  w->at.perm = hs_tnext_labels(w->at.perm, HS_PERM_BY_INDEX[word & 31u]);
+  w->sign = ((HS_PERM_EVEN_MASK >> (word & 31u)) & 1u) ? -1.0f : 1.0f;
   return 1u;
 }
 
