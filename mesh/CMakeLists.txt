@@ -22,6 +22,7 @@ target_link_libraries(hyperslice_complex PUBLIC hs_kernel_headers hs_glm PRIVATE
 add_library(hyperslice_mesh STATIC
   meshing/curvature.cpp
   meshing/delaunay2d.cpp
+  meshing/description.cpp
   meshing/memory_estimate.cpp
   meshing/mesher.cpp
   meshing/model.cpp
@@ -31,4 +32,6 @@ add_library(hyperslice_mesh STATIC
   meshing/stage_timer.cpp
 )
 target_include_directories(hyperslice_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex PRIVATE TetGen::tet hs_warnings)
+target_compile_definitions(hyperslice_mesh PRIVATE HS_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex
+                      PRIVATE TetGen::tet tomlplusplus::tomlplusplus muparser::muparser hs_warnings)

@@ -8,6 +8,7 @@ if(HS_BUILD_TESTS)
     test_complex.cpp
     test_curvature.cpp
     test_delaunay2d.cpp
+    test_description.cpp
     test_design_doc.cpp
     test_engine.cpp
     test_hostile.cpp

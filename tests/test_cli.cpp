@@ -58,6 +58,27 @@ TEST(Cli, Sphere3AndMeshJson) {
   EXPECT_TRUE(j.contains("stages"));
 }
 
+// `models` lists the built-in models and the shipped descriptions; each description meshes
+// into a valid complex through `mesh --model FILE.toml`, and a bad --param is one line.
+TEST(Cli, ModelsListsTheExamplesAndEachMeshes) {
+  Result r = run("models --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["builtin"].size(), 4u);
+  ASSERT_GE(j["files"].size(), 3u);
+  for (const auto& f : j["files"]) {
+    const std::string file = f["file"].get<std::string>();
+    EXPECT_EQ(f["name"].get<std::string>().find("does not load"), std::string::npos) << file;
+    r = run("mesh --model " + file + " --sites 2000 -q -o " + dir() + "/m.hsc");
+    ASSERT_EQ(r.rc, 0) << file << ": " << r.err;
+    EXPECT_EQ(run("validate " + dir() + "/m.hsc").rc, 0) << file;
+  }
+  r = run("mesh --model " + std::string(HS_SOURCE_DIR) + "/mesh/models/torus3.toml --param a=2.5 -q -o " + dir() + "/x.hsc");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("the 2-tori would cross the alpha-axis"), std::string::npos) << r.err;
+}
+
 TEST(Cli, EveryCommandHasHelp) {
   for (const char* c : {"", "mesh ", "info ", "validate "}) {
     const Result r = run(std::string(c) + "--help");

@@ -11,6 +11,7 @@
 #include "cli/options.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
+#include "meshing/description.h"
 #include "meshing/memory_estimate.h"
 #include "meshing/mesher.h"
 #include "meshing/sphere3.h"
@@ -76,7 +77,8 @@ void run_mesh(const MeshArgs& a) {
     check_memory(estimate_sphere3_bytes(a.level), "sphere3 at --level " + std::to_string(a.level));
     c = make_sphere3(a.level, &report, progress);
   } else {
-    Model m = make_model(a.model, parse_params(a.params));
+    const bool described = a.model.size() > 5 && a.model.substr(a.model.size() - 5) == ".toml";
+    Model m = described ? load_model_description(a.model, parse_params(a.params)) : make_model(a.model, parse_params(a.params));
     SiteOptions o;
     o.sites = a.sites;
     o.seed = a.seed;
@@ -131,10 +133,37 @@ void run_mesh(const MeshArgs& a) {
 
 }  // namespace
 
+void add_models_command(CLI::App& app) {
+  auto folder = std::make_shared<std::string>(shipped_models_folder());
+  auto json = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand("models", "List the built-in models and the shipped description files");
+  cmd->add_option("--folder", *folder, "folder of description files")->capture_default_str();
+  cmd->add_flag("--json", *json, "one JSON object");
+  cmd->callback([folder, json] {
+    const std::vector<std::pair<std::string, std::string>> builtin{
+        {"torus3", "the paper's 3-torus (parameters a, b)"},
+        {"graph3", "the graph of x^2 + y^2 + z^2 over [-1, 1]^3: a ball with boundary"},
+        {"klein3", "the Klein bottle x circle, spun: non-orientable (parameters r, a)"},
+        {"sphere3", "the unit 3-sphere, the 16-cell subdivided (--level)"}};
+    const std::vector<DescribedModel> files = list_model_descriptions(*folder);
+    if (*json) {
+      nlohmann::ordered_json j;
+      j["builtin"] = nlohmann::ordered_json::array();
+      for (const auto& [n, d] : builtin) j["builtin"].push_back({{"model", n}, {"about", d}});
+      j["files"] = nlohmann::ordered_json::array();
+      for (const auto& f : files) j["files"].push_back({{"file", f.file}, {"name", f.name}});
+      print_json(j);
+      return;
+    }
+    for (const auto& [n, d] : builtin) std::cout << "  --model " << n << "  " << d << "\n";
+    for (const auto& f : files) std::cout << "  --model " << f.file << "  " << f.name << "\n";
+  });
+}
+
 void add_mesh_command(CLI::App& app) {
   auto a = std::make_shared<MeshArgs>();
   CLI::App* cmd = app.add_subcommand("mesh", "Triangulate a model into a closed tet complex and save it");
-  cmd->add_option("--model", a->model, "torus3 (the paper's 3-torus), graph3 (the graph of x^2+y^2+z^2 over [-1,1]^3: a ball with boundary) or sphere3 (the unit 3-sphere)")
+  cmd->add_option("--model", a->model, "torus3 (the paper's 3-torus), graph3 (the graph of x^2+y^2+z^2 over [-1,1]^3: a ball with boundary), klein3 (the Klein bottle x circle, non-orientable), sphere3 (the unit 3-sphere), or a description file FILE.toml (mesh/models/)")
       ->capture_default_str();
   cmd->add_option("--sites", a->sites, "sites in P (torus3)")->capture_default_str()->check(CLI::Range(8, 100000000));
   cmd->add_option("--level", a->level, "edge-midpoint subdivisions of the 16-cell (sphere3), 0..6")

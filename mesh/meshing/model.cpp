@@ -214,6 +214,26 @@ Model make_graph3() {
   return m;
 }
 
+PolyhedralModel box_domain(const glm::dvec3& lo, const glm::dvec3& hi, const FaceRule rules[3]) {
+  for (int a = 0; a < 3; ++a) {
+    if (!(lo[a] < hi[a])) throw std::invalid_argument("axis " + std::to_string(a) + ": the range is empty");
+    if (rules[a].kind == FaceRule::Flip && (rules[a].flip_axis < 0 || rules[a].flip_axis > 2 || rules[a].flip_axis == a))
+      throw std::invalid_argument("axis " + std::to_string(a) + ": a flip must reflect another axis");
+  }
+  PolyhedralModel m = cube(0.0, 1.0, false);
+  for (auto& c : m.corners) c = lo + c * (hi - lo);
+  for (int a = 0; a < 3; ++a) {
+    if (rules[a].kind == FaceRule::Free) continue;
+    std::vector<int> map{0, 1, 2, 3};
+    if (rules[a].kind == FaceRule::Flip) {
+      // Facet corners run (u, v) = (0,0), (1,0), (1,1), (0,1) with u = a+1, v = a+2 (mod 3).
+      map = rules[a].flip_axis == (a + 1) % 3 ? std::vector<int>{1, 0, 3, 2} : std::vector<int>{3, 2, 1, 0};
+    }
+    m.pairings.push_back({2 * a, 2 * a + 1, map});
+  }
+  return m;
+}
+
 PolyhedralModel periodic_cube(double lo, double hi) { return cube(lo, hi, true); }
 PolyhedralModel plain_cube(double lo, double hi) { return cube(lo, hi, false); }
 

@@ -79,6 +79,17 @@ Model make_klein3(double r = 2.5, double a = 6.0);
 // take their defaults). Throws std::invalid_argument for an unknown model or parameter.
 Model make_model(const std::string& name, const std::map<std::string, double>& params);
 
+// How the two faces of one axis of a box are identified.
+struct FaceRule {
+  enum Kind { Periodic, Free, Flip } kind = Periodic;
+  int flip_axis = -1;  // Flip: the other axis reflected about the middle of its range
+};
+
+// The box [lo, hi] (per axis) with each axis's faces identified by its rule: translation,
+// none (boundary), or translation composed with a reflection of another axis. Throws
+// std::invalid_argument for an empty range or a flip of the axis itself.
+PolyhedralModel box_domain(const glm::dvec3& lo, const glm::dvec3& hi, const FaceRule rules[3]);
+
 // The cube [lo, hi]^3 with opposite faces identified by translation (a 3-torus domain).
 PolyhedralModel periodic_cube(double lo, double hi);
 // The cube [lo, hi]^3 with no identifications (a manifold with boundary).

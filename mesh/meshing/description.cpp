@@ -1,0 +1,247 @@
+#include "meshing/description.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <muParser.h>
+#include <toml++/toml.h>
+
+#include "complex/atomic_file.h"
+
+namespace hs {
+
+namespace {
+
+// One formula over named variables. Variables live in a map whose addresses are stable.
+class Formula {
+ public:
+  Formula(const std::string& path, const std::string& key, const std::string& text,
+          std::map<std::string, double>& variables)
+      : path_(path), key_(key), text_(text) {
+    try {
+      for (auto& [name, value] : variables) parser_.DefineVar(name, &value);
+      parser_.SetExpr(text);
+      parser_.Eval();  // parses now, so that every error is reported at load
+    } catch (const mu::Parser::exception_type& e) {
+      const std::string msg = e.GetMsg();
+      throw FileError(path, key + ": '" + text + "': " + msg +
+                                (msg.find("position") == std::string::npos ? " (at position " + std::to_string(e.GetPos()) + ")" : ""));
+    }
+  }
+  double eval() const {
+    try {
+      return parser_.Eval();
+    } catch (const mu::Parser::exception_type& e) {
+      throw FileError(path_, key_ + ": '" + text_ + "': " + e.GetMsg());
+    }
+  }
+
+ private:
+  std::string path_, key_, text_;
+  mu::Parser parser_;
+};
+
+// phi from four formulas over the axis names and the parameters.
+class DescribedImmersion final : public Immersion {
+ public:
+  DescribedImmersion(const std::string& path, const std::map<std::string, double>& params,
+                     const std::vector<std::string>& axes, const std::vector<std::pair<std::string, std::string>>& comps)
+      : variables_(params) {
+    for (const std::string& a : axes) variables_[a] = 0.0;
+    for (const std::string& a : axes) axis_.push_back(&variables_.at(a));
+    for (const auto& [key, text] : comps) comp_.push_back(std::make_unique<Formula>(path, key, text, variables_));
+  }
+  glm::dvec4 eval(const glm::dvec3& p) const override {
+    for (int k = 0; k < 3; ++k) *axis_[k] = p[k];
+    return {comp_[0]->eval(), comp_[1]->eval(), comp_[2]->eval(), comp_[3]->eval()};
+  }
+
+ private:
+  mutable std::map<std::string, double> variables_;
+  std::vector<double*> axis_;
+  std::vector<std::unique_ptr<Formula>> comp_;
+};
+
+std::string where(const toml::source_region& r) {
+  return "line " + std::to_string(r.begin.line) + ", column " + std::to_string(r.begin.column);
+}
+
+void only_keys(const std::string& path, const std::string& table, const toml::table& t, const std::set<std::string>& known) {
+  for (const auto& [k, v] : t)
+    if (!known.count(std::string(k.str())))
+      throw FileError(path, (table.empty() ? "" : table + ".") + std::string(k.str()) + ": unknown key (" +
+                                where(v.source()) + ")");
+}
+
+std::string required_string(const std::string& path, const std::string& key, const toml::node* n) {
+  if (!n) throw FileError(path, key + ": missing");
+  if (!n->is_string()) throw FileError(path, key + ": must be a string (" + where(n->source()) + ")");
+  return std::string(**n->as_string());
+}
+
+// A number, or a formula of the parameters.
+double number_or_formula(const std::string& path, const std::string& key, const toml::node& n,
+                         std::map<std::string, double>& params) {
+  if (n.is_integer()) return double(**n.as_integer());
+  if (n.is_floating_point()) return **n.as_floating_point();
+  if (n.is_string()) return Formula(path, key, std::string(**n.as_string()), params).eval();
+  throw FileError(path, key + ": must be a number or a formula (" + where(n.source()) + ")");
+}
+
+}  // namespace
+
+Model load_model_description(const std::string& path, const std::map<std::string, double>& overrides) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw FileError(path, std::string(e.description()) + " (" + where(e.source()) + ")");
+  }
+  only_keys(path, "", doc, {"name", "parameters", "axis", "immersion", "require"});
+  Model m;
+  m.name = required_string(path, "name", doc.get("name"));
+
+  // Parameters, then the overrides (only of declared ones).
+  std::map<std::string, double> params;
+  if (const toml::node* n = doc.get("parameters")) {
+    if (!n->is_table()) throw FileError(path, "parameters: must be a table");
+    for (const auto& [k, v] : *n->as_table()) {
+      const std::string key = "parameters." + std::string(k.str());
+      if (!v.is_number()) throw FileError(path, key + ": must be a number (" + where(v.source()) + ")");
+      params[std::string(k.str())] = v.is_integer() ? double(**v.as_integer()) : **v.as_floating_point();
+    }
+  }
+  for (const auto& [k, v] : overrides) {
+    if (!params.count(k)) throw FileError(path, "--param " + k + ": the file declares no parameter '" + k + "'");
+    if (!std::isfinite(v)) throw FileError(path, "--param " + k + ": must be finite");
+    params[k] = v;
+  }
+  m.params = params;
+
+  // Constraints, with the parameters as variables.
+  if (const toml::node* n = doc.get("require")) {
+    if (!n->is_table()) throw FileError(path, "require: must be a table of \"condition\" = \"message\"");
+    for (const auto& [k, v] : *n->as_table()) {
+      const std::string cond(k.str()), key = "require.\"" + cond + "\"";
+      if (!v.is_string()) throw FileError(path, key + ": the message must be a string");
+      if (Formula(path, key, cond, params).eval() == 0.0)
+        throw FileError(path, key + ": " + std::string(**v.as_string()));
+    }
+  }
+
+  // Axes: names, ranges, face rules.
+  const toml::node* axes_node = doc.get("axis");
+  if (!axes_node || !axes_node->is_array_of_tables() || axes_node->as_array()->size() != 3)
+    throw FileError(path, "axis: exactly three [[axis]] tables are needed, the coordinates of P in order");
+  std::vector<std::string> names;
+  std::vector<std::string> faces;
+  glm::dvec3 lo, hi;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const toml::table& t = *axes_node->as_array()->at(a).as_table();
+    const std::string key = "axis[" + std::to_string(a) + "]";
+    only_keys(path, key, t, {"name", "range", "faces"});
+    names.push_back(required_string(path, key + ".name", t.get("name")));
+    const toml::node* range = t.get("range");
+    if (!range || !range->is_array() || range->as_array()->size() != 2)
+      throw FileError(path, key + ".range: must be [low, high] (numbers or formulas)");
+    lo[static_cast<int>(a)] = number_or_formula(path, key + ".range[0]", *range->as_array()->get(0), params);
+    hi[static_cast<int>(a)] = number_or_formula(path, key + ".range[1]", *range->as_array()->get(1), params);
+    if (!(std::isfinite(lo[a]) && std::isfinite(hi[a]) && lo[a] < hi[a]))
+      throw FileError(path, key + ".range: empty or not finite (" + std::to_string(lo[a]) + " .. " +
+                                std::to_string(hi[a]) + ")");
+    faces.push_back(t.get("faces") ? required_string(path, key + ".faces", t.get("faces")) : "periodic");
+  }
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (names[a] == names[b]) throw FileError(path, "axis[" + std::to_string(a) + "].name: '" + names[a] + "' twice");
+  FaceRule rules[3];
+  for (int a = 0; a < 3; ++a) {
+    const std::string key = "axis[" + std::to_string(a) + "].faces";
+    if (faces[a] == "periodic") rules[a].kind = FaceRule::Periodic;
+    else if (faces[a] == "free") rules[a].kind = FaceRule::Free;
+    else if (faces[a].rfind("flip ", 0) == 0) {
+      rules[a].kind = FaceRule::Flip;
+      const std::string other = faces[a].substr(5);
+      for (int b = 0; b < 3; ++b)
+        if (names[b] == other) rules[a].flip_axis = b;
+      if (rules[a].flip_axis < 0 || rules[a].flip_axis == a)
+        throw FileError(path, key + ": '" + faces[a] + "': flip needs another axis's name");
+    } else {
+      throw FileError(path, key + ": '" + faces[a] + "': expected \"periodic\", \"free\" or \"flip <other axis>\"");
+    }
+  }
+  m.domain = box_domain(lo, hi, rules);
+
+  // The immersion.
+  const toml::node* imm = doc.get("immersion");
+  if (!imm || !imm->is_table()) throw FileError(path, "immersion: missing (x, y, z, w formulas)");
+  only_keys(path, "immersion", *imm->as_table(), {"x", "y", "z", "w"});
+  std::vector<std::pair<std::string, std::string>> comps;
+  for (const char* c : {"x", "y", "z", "w"})
+    comps.push_back({std::string("immersion.") + c,
+                     required_string(path, std::string("immersion.") + c, imm->as_table()->get(c))});
+  for (const auto& [k, v] : params)
+    for (const std::string& n : names)
+      if (k == n) throw FileError(path, "parameters." + k + ": is also the name of an axis");
+  auto phi = std::make_unique<DescribedImmersion>(path, params, names, comps);
+
+  // phi must agree on identified points: sample every identified pair.
+  for (int a = 0; a < 3; ++a) {
+    if (rules[a].kind == FaceRule::Free) continue;
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    for (int i = 0; i <= 6; ++i)
+      for (int j = 0; j <= 6; ++j) {
+        glm::dvec3 p;
+        p[a] = lo[a];
+        p[u] = lo[u] + (hi[u] - lo[u]) * i / 6.0;
+        p[v] = lo[v] + (hi[v] - lo[v]) * j / 6.0;
+        glm::dvec3 q = p;
+        q[a] = hi[a];
+        if (rules[a].kind == FaceRule::Flip) q[rules[a].flip_axis] = lo[rules[a].flip_axis] + hi[rules[a].flip_axis] - p[rules[a].flip_axis];
+        const glm::dvec4 x = phi->eval(p), y = phi->eval(q);
+        for (int k = 0; k < 4; ++k)
+          if (!std::isfinite(x[k]) || !std::isfinite(y[k]))
+            throw FileError(path, "immersion: not finite at a point of the " + names[a] + " faces");
+        const double gap = std::sqrt((x - y).x * (x - y).x + (x - y).y * (x - y).y + (x - y).z * (x - y).z +
+                                     (x - y).w * (x - y).w);
+        const double size = std::sqrt(x.x * x.x + x.y * x.y + x.z * x.z + x.w * x.w);
+        if (gap > 1e-6 * (1.0 + size)) {
+          std::ostringstream s;
+          s << "immersion: phi differs on the identified " << names[a] << " faces (" << faces[a] << "): at ("
+            << p.x << ", " << p.y << ", " << p.z << ") and its image (" << q.x << ", " << q.y << ", " << q.z
+            << ") by " << gap;
+          throw FileError(path, s.str());
+        }
+      }
+  }
+  m.phi = std::move(phi);
+  return m;
+}
+
+std::vector<DescribedModel> list_model_descriptions(const std::string& folder) {
+  std::error_code ec;
+  std::vector<DescribedModel> out;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
+    if (e.path().extension() != ".toml") continue;
+    DescribedModel d{e.path().string(), ""};
+    try {
+      d.name = load_model_description(d.file).name;
+    } catch (const std::exception& x) {
+      d.name = std::string("(does not load: ") + x.what() + ")";
+    }
+    out.push_back(d);
+  }
+  if (ec) throw FileError(folder, "cannot list the folder: " + ec.message());
+  std::sort(out.begin(), out.end(), [](const DescribedModel& a, const DescribedModel& b) { return a.file < b.file; });
+  return out;
+}
+
+std::string shipped_models_folder() { return HS_MODELS_DIR; }
+
+}  // namespace hs
