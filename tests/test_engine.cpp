@@ -145,14 +145,17 @@ TEST_P(EngineOn, OutputLiesOnTheHyperplaneAndOnCrossedEdges) {
 
 // The shading normal the router gathers around an edge equals the brute-force average of the
 // polygon normals of the tetrahedra whose polygon has that vertex; the routed hue likewise.
+// The router's gathering itself: routed hue and polygon-normal shading (the normals of a
+// complex without exact 4-normals), against sums made here from the triangles.
 TEST_P(EngineOn, RoutedNormalsAndAnglesMatchBruteForce) {
-  const TetComplex& c = GetParam().get();
-  Pair& e = engines(c);
+  TetComplex c = GetParam().get();
+  c.exact_normals = false;
+  auto serial = make_engine(c, {Backend::Serial, -1, HueMode::Routed});
   Rng rng(test::seed() + 300);
   Surface s;
   for (int k = 0; k < 4; ++k) {
     const Hyperplane h = random_plane(rng, c);
-    e.serial->slice(h, s);
+    serial->slice(h, s);
     std::map<std::int32_t, glm::dvec3> poly;  // tetrahedron -> polygon normal
     std::map<std::int32_t, std::set<std::uint32_t>> corners;
     for (std::size_t f = 0; f < s.num_triangles(); ++f) {
@@ -283,6 +286,55 @@ TEST(Engine, StructuredHyperplanes) {
   const SurfaceTopology none = check(Hyperplane::make({0, 0, 0, 1}, 1.5), "missing");
   EXPECT_EQ(a.num_triangles(), 0u);
   EXPECT_EQ(none.vertices, 0);
+}
+
+// Colours and shading true to the manifold: at the paper's size, on the Plate 4 section, every
+// section vertex is mapped to the analytic 3-torus (its angles recovered from its point in
+// R^4) and compared with the exact 4-normal there: the orientation angle (hue) and the
+// section's normal in H (shading). The default modes, with the exact vertex 4-normals the
+// mesher takes from phi, meet the targets: hue error mean <= 1.5 degrees, shading <= 5.
+TEST(Torus3, DefaultColoursAndShadingAreTrueToTheManifold) {
+  const TetComplex& c = test::torus3(6500);
+  ASSERT_TRUE(c.exact_normals);
+  const double a = 4.0, b = 2.0, w0 = 2.9;
+  const Model m = make_torus3(a, b);
+  struct Error { double hue = 0, shading = 0; };
+  auto measure = [&](const TetComplex& complex, HueMode mode) {
+    auto e = make_engine(complex, {Backend::OpenCL, -1, mode});
+    Surface s;
+    e->slice(Hyperplane::make({0, 0, 0, 1}, w0), s);
+    Error err;
+    for (std::size_t k = 0; k < s.num_vertices(); ++k) {
+      const glm::dvec4 x(s.position[k].x, s.position[k].y, s.position[k].z, w0);
+      const double al = std::atan2(x.w, x.x), R = std::hypot(x.x, x.w), ps = std::atan2(x.y, R - a),
+                   r = std::hypot(R - a, x.y), th = std::atan2(x.z, r - b);
+      glm::dvec4 d1[3], d2[3][3];
+      m.phi->derivatives({th, ps, al}, d1, d2);
+      glm::dvec4 n = tet_normal4(glm::dvec4(0.0), d1[0], d1[1], d1[2]);
+      n /= glm::length(n);
+      err.hue += std::abs(double(s.normal[k].w) - std::acos(std::clamp(n.w, -1.0, 1.0))) * 180.0 / M_PI;
+      const glm::dvec3 want = glm::normalize(glm::dvec3(n)), got = glm::normalize(glm::dvec3(s.normal[k]));
+      err.shading += std::acos(std::clamp(std::abs(glm::dot(want, got)), 0.0, 1.0)) * 180.0 / M_PI;
+    }
+    err.hue /= double(s.num_vertices());
+    err.shading /= double(s.num_vertices());
+    return err;
+  };
+  const Error best = measure(c, HueMode::Auto);
+  EXPECT_LE(best.hue, 1.5);
+  EXPECT_LE(best.shading, 5.0);
+  TetComplex averaged = c;  // what a complex without phi gets
+  compute_vertex_normals(averaged);
+  averaged.exact_normals = false;
+  const Error routed = measure(averaged, HueMode::Routed), vertex = measure(averaged, HueMode::Vertex);
+  EXPECT_LT(best.hue, routed.hue);
+  EXPECT_LT(best.hue, vertex.hue);
+  EXPECT_LT(best.shading, routed.shading);
+  RecordProperty("hue_auto_exact", std::to_string(best.hue));
+  RecordProperty("shading_exact", std::to_string(best.shading));
+  RecordProperty("hue_routed_averaged", std::to_string(routed.hue));
+  RecordProperty("hue_vertex_averaged", std::to_string(vertex.hue));
+  RecordProperty("shading_polygons", std::to_string(routed.shading));
 }
 
 // A non-orientable manifold: the Klein bottle times a circle, as the spun figure-8 Klein

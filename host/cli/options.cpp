@@ -64,10 +64,13 @@ CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend) {
 }
 
 CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue) {
-  static const std::map<std::string, HueMode> names{{"routed", HueMode::Routed}, {"vertex", HueMode::Vertex}};
-  return cmd->add_option("--hue", hue, "routed (4-normals gathered around the edge) or vertex (the paper's)")
+  static const std::map<std::string, HueMode> names{
+      {"auto", HueMode::Auto}, {"routed", HueMode::Routed}, {"vertex", HueMode::Vertex}};
+  return cmd->add_option("--hue", hue,
+                         "auto (vertex where the complex has the immersion's exact 4-normals, else routed), routed "
+                         "(4-normals gathered around the edge) or vertex (the paper's: vertex 4-normals interpolated)")
       ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
-      ->default_str("routed");
+      ->default_str("auto");
 }
 
 void print_json(const nlohmann::ordered_json& j) {

@@ -19,12 +19,16 @@
 namespace hs {
 
 enum class Backend { OpenCL, Serial };
-enum class HueMode { Routed, Vertex };  // routed 4-normals (default), or the paper's variant
+// Routed: the 4-normals of the tetrahedra around the edge; Vertex: the paper's (vertex
+// 4-normals, angle interpolated); Auto (default): Vertex where the vertex 4-normals are the
+// immersion's exact ones (the most accurate, measured against the analytic 3-torus), else
+// Routed.
+enum class HueMode { Auto, Routed, Vertex };
 
 struct EngineOptions {
   Backend backend = Backend::OpenCL;
   int device = -1;  // index into list_opencl_devices(); -1: PoCL's CPU device, else the first
-  HueMode hue = HueMode::Routed;
+  HueMode hue = HueMode::Auto;
   bool profile = false;  // record per-stage times (OpenCL events; adds a little overhead)
 };
 

@@ -25,6 +25,14 @@ inline hs_plane to_plane(const Hyperplane& h) {
   return p;
 }
 
+// The router's mode bits (kernels/common/shade.h): the hue mode (Auto resolved: Vertex where
+// the vertex 4-normals are exact), folding on non-orientable complexes, exact shading.
+inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) {
+  if (mode == HueMode::Auto) mode = c.exact_normals ? HueMode::Vertex : HueMode::Routed;
+  return (mode == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (non_orientable ? HS_HUE_FOLD : 0u) |
+         (c.exact_normals ? HS_SHADE_EXACT : 0u);
+}
+
 std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o);
 std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o);
 

@@ -24,11 +24,12 @@ namespace {
 
 class OpenClEngine final : public Engine {
  public:
-  OpenClEngine(const TetComplex& c, const EngineOptions& o) : rt_(o.device, o.profile), hue_(o.hue), profile_(o.profile) {
+  OpenClEngine(const TetComplex& c, const EngineOptions& o) : rt_(o.device, o.profile), profile_(o.profile) {
     const ResidentComplex r = make_resident(c, kScanBlock);
     V_ = r.num_vertices();
     max_ring_ = r.max_ring;
     folded_hue_ = r.non_orientable;
+    hue_bits_ = hue_bits(c, o.hue, r.non_orientable);
     T_ = r.num_tets();
     nblocks_ = scan_blocks(T_);
     const cl::Context& ctx = rt_.context();
@@ -103,7 +104,7 @@ class OpenClEngine final : public Engine {
     const VpSet active{A};
     if (A > 0) {
       run(polygons_.bind(A, active_, tets_, pos_, s_, cases_, H, normals_), active, "polygons");
-      const hs_uint hue = (hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (folded_hue_ ? HS_HUE_FOLD : 0u);
+      const hs_uint hue = hue_bits_;
       run(route_.bind(A, active_, slot_of_, tets_, glue_, owner_, cases_, pos_, s_, vn4_, H, hue, max_ring_, bases_,
                       normals_, edge_vertex_, out_pos_, out_normal_, out_rgba_),
           active, "route");
@@ -160,7 +161,7 @@ class OpenClEngine final : public Engine {
   }
 
   ClRuntime rt_;
-  HueMode hue_;
+  hs_uint hue_bits_ = 0;
   bool profile_;
   std::vector<std::pair<std::string, cl::Event>> events_;
   hs_uint V_ = 0, T_ = 0, nblocks_ = 0, max_ring_ = 0;

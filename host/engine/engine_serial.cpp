@@ -15,7 +15,7 @@ namespace {
 
 class SerialEngine final : public Engine {
  public:
-  SerialEngine(const TetComplex& c, const EngineOptions& o) : r_(make_resident(c, kScanBlock)), hue_(o.hue), profile_(o.profile) {
+  SerialEngine(const TetComplex& c, const EngineOptions& o) : r_(make_resident(c, kScanBlock)), profile_(o.profile) {
     s_.resize(r_.num_vertices());
     cases_.resize(r_.num_tets());
     slot_of_.resize(r_.num_tets());
@@ -23,6 +23,7 @@ class SerialEngine final : public Engine {
     live_.resize(scan_blocks(r_.num_tets()));
     live_list_.resize(scan_blocks(r_.num_tets()) + 1);
     folded_hue_ = r_.non_orientable;
+    hue_bits_ = hue_bits(c, o.hue, r_.non_orientable);
   }
 
   void slice(const Hyperplane& h, Surface& out) override {
@@ -74,7 +75,7 @@ class SerialEngine final : public Engine {
       hs_polygon(i, t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, normals_.data());
     }
     stage("polygons");
-    const hs_uint mode = (hue_ == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (folded_hue_ ? HS_HUE_FOLD : 0u);
+    const hs_uint mode = hue_bits_;
     for (hs_uint i = 0; i < A; ++i)
       hs_route(i, out.active_tets.data(), slot_of_.data(), r_.tets.data(), r_.glue.data(), r_.owner_mask.data(),
                cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, r_.max_ring, bases_.data(),
@@ -92,7 +93,7 @@ class SerialEngine final : public Engine {
 
  private:
   ResidentComplex r_;
-  HueMode hue_;
+  hs_uint hue_bits_ = 0;
   bool profile_;
   std::chrono::steady_clock::time_point mark_;
   void stage(const char* name) {

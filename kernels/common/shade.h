@@ -17,6 +17,9 @@
  * angle is what is well defined (docs/DESIGN.md, "Colours"). */
 #define HS_HUE_FOLD 2u
 #define HS_HUE_MODE_MASK 1u
+/* A flag: the vertex 4-normals are the immersion's exact normals, so the shading normal uses
+ * them (hs_exact_shading_normal). */
+#define HS_SHADE_EXACT 4u
 
 /* The angle as shown: theta, or folded into [0, pi/2]. */
 HS_INLINE float hs_shown_angle(float theta, hs_uint hue_mode) {
@@ -40,6 +43,31 @@ HS_INLINE float hs_vertex_angle(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4*
   const float ta = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[ia], n)));
   const float tb = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[ib], n)));
   return ta + (tb - ta) * (s[ia] / (s[ia] - s[ib]));
+}
+
+/* With exact vertex 4-normals: the 4-normal interpolated to the edge point and projected into
+ * H is the section's normal there (the section's tangent space is the manifold's within H).
+ * Its length is sin(theta): where the manifold is nearly tangent to H (theta near 0 or pi)
+ * the projection says little, so it is blended with the ring's polygon normal, fully trusted
+ * from sin(theta) = 0.5, and turned to the polygon normal's side (which carries the winding). */
+HS_INLINE hs_float4 hs_exact_shading_normal(hs_float4 polygon_normal, hs_int4 v, hs_uint e,
+                                            HS_GLOBAL const hs_float4* vertex_normal4, HS_GLOBAL const float* s,
+                                            hs_float4 e1, hs_float4 e2, hs_float4 e3) {
+  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
+  hs_int ia = ids[HS_EDGE_END[e][0]], ib = ids[HS_EDGE_END[e][1]];
+  if (ib < ia) { const hs_int tmp = ia; ia = ib; ib = tmp; }
+  const float t = s[ia] / (s[ia] - s[ib]);
+  const hs_float4 n4 = vertex_normal4[ia] + (vertex_normal4[ib] - vertex_normal4[ia]) * t;
+  const hs_float4 proj = HS_F4(hs_dot4(n4, e1), hs_dot4(n4, e2), hs_dot4(n4, e3), 0.0f);
+  const float len2 = hs_dot4(proj, proj), n42 = hs_dot4(n4, n4);
+  if (!(len2 > 0.0f) || !(n42 > 0.0f)) return polygon_normal;
+  const float sin_theta = HS_SQRT(len2 / n42);
+  hs_float4 exact = proj * HS_RSQRT(len2);
+  if (hs_dot4(exact, polygon_normal) < 0.0f) exact = exact * -1.0f;
+  const float w = HS_FMIN(1.0f, HS_FMAX(0.0f, (sin_theta - 0.15f) / 0.35f));
+  const hs_float4 blend = exact * w + polygon_normal * (1.0f - w);
+  const float b2 = hs_dot4(blend, blend);
+  return b2 > 0.0f ? blend * HS_RSQRT(b2) : polygon_normal;
 }
 
 /* The unit shading normal from the summed polygon normals ((0, 0, 1) when they cancel). */

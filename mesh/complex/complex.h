@@ -26,6 +26,7 @@ struct TetComplex {
   std::vector<glm::vec4> position;  // the point in R^4
   std::vector<glm::vec3> param;     // its point in P; empty when the complex has no P
   std::vector<glm::vec4> normal4;   // unit vertex 4-normal (complex/normals.h)
+  bool exact_normals = false;       // normal4 are the immersion's exact normals, not averages
 
   // Tetrahedron arrays, four entries per tetrahedron.
   std::vector<std::int32_t> tet_vertices;

@@ -16,7 +16,7 @@ namespace {
 
 constexpr char kMagic[8] = {'H', 'S', 'L', 'C', 'P', 'L', 'X', '\0'};
 constexpr std::size_t kHeaderBytes = 48;
-constexpr std::uint32_t kFlagParam = 1, kFlagNormal4 = 2;
+constexpr std::uint32_t kFlagParam = 1, kFlagNormal4 = 2, kFlagExactNormals = 4;
 
 struct Header {
   char magic[8];
@@ -88,7 +88,8 @@ void save_complex(const TetComplex& c, const std::string& path, OutputSet* set) 
   Header h{};
   std::memcpy(h.magic, kMagic, 8);
   h.version = kComplexFileVersion;
-  h.flags = (c.has_param() ? kFlagParam : 0) | (c.normal4.empty() ? 0 : kFlagNormal4);
+  h.flags = (c.has_param() ? kFlagParam : 0) | (c.normal4.empty() ? 0 : kFlagNormal4) |
+            (c.exact_normals && !c.normal4.empty() ? kFlagExactNormals : 0);
   h.vertices = static_cast<std::uint64_t>(c.num_vertices());
   h.tets = static_cast<std::uint64_t>(c.num_tets());
   h.provenance_bytes = static_cast<std::uint32_t>(c.provenance.size());
@@ -122,7 +123,9 @@ TetComplex parse_complex(const std::string& path, const char* data, std::size_t 
   if (h.version != kComplexFileVersion)
     throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads version " +
                               std::to_string(kComplexFileVersion));
-  if (h.flags & ~(kFlagParam | kFlagNormal4)) throw FileError(path, "flags: unknown bits set");
+  if (h.flags & ~(kFlagParam | kFlagNormal4 | kFlagExactNormals)) throw FileError(path, "flags: unknown bits set");
+  if ((h.flags & kFlagExactNormals) && !(h.flags & kFlagNormal4))
+    throw FileError(path, "flags: exact normals without normals");
   if (h.reserved != 0) throw FileError(path, "reserved: " + std::to_string(h.reserved) + ", must be 0");
   if (h.vertices > (1ull << 31) || h.tets > (1ull << 29))
     throw FileError(path, "counts: " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.tets) +
@@ -150,6 +153,7 @@ TetComplex parse_complex(const std::string& path, const char* data, std::size_t 
   take(c.position, V);
   if (h.flags & kFlagParam) take(c.param, V);
   if (h.flags & kFlagNormal4) take(c.normal4, V);
+  c.exact_normals = (h.flags & kFlagExactNormals) != 0;
   take(c.tet_vertices, 4 * T);
   take(c.adj, 4 * T);
   take(c.pmt, 4 * T);

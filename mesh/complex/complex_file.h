@@ -2,7 +2,8 @@
 // (docs/DESIGN.md, "The complex file").
 //
 // Layout (little-endian), version 1:
-//   header, 48 bytes: magic "HSLCPLX\0", u32 version, u32 flags (1 = param, 2 = normal4),
+//   header, 48 bytes: magic "HSLCPLX\0", u32 version, u32 flags (1 = param, 2 = normal4,
+//     4 = the normal4 are the immersion's exact normals),
 //     u64 vertices, u64 tetrahedra, u32 provenance bytes, u32 reserved (0), u64 checksum of
 //     everything after the header;
 //   provenance (UTF-8), position f32[4V], param f32[3V] (flag 1), normal4 f32[4V] (flag 2),
