@@ -73,6 +73,37 @@ TEST(Cli, RenderBadInput) {
   EXPECT_FALSE(fs::exists(dir() + "/b.png"));
 }
 
+// Every shipped description meshes, and a section of each renders to a picture that shows
+// something; the non-orientable one is viewed under Xvfb too.
+TEST(Cli, EveryShippedExampleRendersAndTheKleinBottleViews) {
+  Result r = run("models --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto models = nlohmann::json::parse(r.out)["files"];
+  ASSERT_GE(models.size(), 4u);
+  int k = 0;
+  for (const auto& m : models) {
+    const std::string file = m["file"].get<std::string>(), hsc = dir() + "/m" + std::to_string(k) + ".hsc",
+                      png = dir() + "/m" + std::to_string(k) + ".png";
+    ++k;
+    ASSERT_EQ(run("mesh --model " + file + " --sites 2500 -q -o " + hsc).rc, 0) << file;
+    ASSERT_EQ(run("info " + hsc).rc, 0) << file << " is not a valid complex";
+    r = run("render " + hsc + " --offset 0.25 --size 160x120 -q -o " + png);
+    ASSERT_EQ(r.rc, 0) << file << ": " << r.err;
+    const hs::Image img = hs::read_png(png);
+    int lit = 0;
+    for (int y = 0; y < img.height - 20; ++y)
+      for (int x = 0; x < img.width - 30; ++x) lit += img.at(x, y)[0] + img.at(x, y)[1] + img.at(x, y)[2] > 90;
+    EXPECT_GT(lit, 50) << file << " shows nothing at w = 0.25";
+    if (file.find("klein3") == std::string::npos) continue;
+    ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing: run scripts/setup.sh";
+    const std::string shot = dir() + "/klein-view.png";
+    const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(HS_BINARY) + " view " + hsc +
+                            " --offset 0.5 --size 640x480 --frames 5 -q --screenshot " + shot + " 2>" + dir() + "/view-err";
+    EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << slurp(dir() + "/view-err");
+    EXPECT_EQ(hs::read_png(shot).width, 640);
+  }
+}
+
 // The render command's outputs follow mesh's and slice's rules: no missing folders made, a
 // sweep wants a folder, and a failed sweep leaves no new folder.
 TEST(Cli, RenderOutputsFollowTheSameRules) {

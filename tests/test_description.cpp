@@ -55,6 +55,31 @@ TEST(Description, TheShippedExamplesMeshWithTheirTopology) {
   EXPECT_EQ(g.topology.boundary_euler, 2);
 }
 
+// The thickened Clifford torus T^2 x [-1, 1] (boundary: two tori): w = 0 cuts it in two
+// annuli (psi = 0 and pi, each a circle times an interval), w = 1 in one annulus, w = 1.5
+// misses it; both paths give the same triangles.
+TEST(Description, TheThickenedTorusHasAnnuliForSections) {
+  const TetComplex c = mesh_file(models("thick_torus.toml"), 5000);
+  const Validation v = validate(c);
+  ASSERT_TRUE(v.ok) << v.error;
+  EXPECT_EQ(v.topology.euler, 0);
+  EXPECT_EQ(v.topology.boundary_euler, 0);  // two tori
+  auto serial = make_engine(c, {Backend::Serial});
+  auto opencl = make_engine(c, {Backend::OpenCL});
+  struct Expect { double w0; std::int64_t components, curves; };
+  for (const Expect& e : {Expect{0.0, 2, 4}, Expect{0.3, 2, 4}, Expect{1.0, 1, 2}, Expect{1.5, 0, 0}}) {
+    Surface a, b;
+    serial->slice(Hyperplane::make({0, 0, 0, 1}, e.w0), a);
+    opencl->slice(Hyperplane::make({0, 0, 0, 1}, e.w0), b);
+    EXPECT_EQ(a.triangles, b.triangles) << e.w0;
+    const SurfaceTopology top = analyze(b);
+    EXPECT_EQ(top.components, e.components) << e.w0;
+    EXPECT_EQ(top.boundary_curves, e.curves) << e.w0;
+    EXPECT_EQ(top.euler, 0) << e.w0;
+    EXPECT_TRUE(top.orientable) << e.w0;
+  }
+}
+
 // Writes a description with one line replaced (or added), for the error cases.
 std::string variant(const std::string& name, const std::string& from, const std::string& to) {
   std::ifstream in(models("torus3.toml"));
