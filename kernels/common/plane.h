@@ -22,15 +22,36 @@ typedef struct {
   hs_uint flip;
 } hs_plane;
 
-/* The point where local edge e of a tetrahedron crosses H, in R^4 (global vertex order). */
+/* A crossed edge: its vertices in global id order (a < b) and where H cuts it,
+ * x = x_a + (x_b - x_a) t, t = s_a / (s_a - s_b). Every tetrahedron around the edge computes
+ * the same bits. The edge point, the paper's interpolated angle and the exact shading normal
+ * all use it, so the router finds it once per surface vertex. */
+typedef struct {
+  hs_int a, b;
+  float t;
+} hs_edge_cut;
+
+HS_INLINE hs_edge_cut hs_crossed_edge(hs_int4 v, hs_uint e, HS_GLOBAL const float* s) {
+  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
+  hs_edge_cut x;
+  x.a = ids[HS_EDGE_END[e][0]];
+  x.b = ids[HS_EDGE_END[e][1]];
+  if (x.b < x.a) { const hs_int tmp = x.a; x.a = x.b; x.b = tmp; }
+  const float sa = s[x.a], sb = s[x.b];
+  x.t = sa / (sa - sb);
+  return x;
+}
+
+/* The edge point in R^4. */
+HS_INLINE hs_float4 hs_cut_point(hs_edge_cut x, HS_GLOBAL const hs_float4* pos) {
+  const hs_float4 xa = pos[x.a], xb = pos[x.b];
+  return xa + (xb - xa) * x.t;
+}
+
+/* The point where local edge e of a tetrahedron crosses H, in R^4. */
 HS_INLINE hs_float4 hs_edge_point(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4* pos,
                                   HS_GLOBAL const float* s) {
-  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
-  hs_int a = ids[HS_EDGE_END[e][0]], b = ids[HS_EDGE_END[e][1]];
-  if (b < a) { const hs_int t = a; a = b; b = t; }
-  const float sa = s[a], sb = s[b];
-  const hs_float4 xa = pos[a], xb = pos[b];
-  return xa + (xb - xa) * (sa / (sa - sb));
+  return hs_cut_point(hs_crossed_edge(v, e, s), pos);
 }
 
 /* Its coordinates in H's basis (w = 0). */

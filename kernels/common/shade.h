@@ -6,6 +6,7 @@
 #ifndef HS_KERNELS_COMMON_SHADE_H
 #define HS_KERNELS_COMMON_SHADE_H
 
+#include "common/plane.h"
 #include "common/tables.h"
 #include "common/vec4.h"
 
@@ -35,14 +36,10 @@ HS_INLINE float hs_routed_angle(hs_float4 sum_n4, hs_float4 n) {
 
 /* The paper's mode: the angles of the edge's two vertex 4-normals with n, interpolated to the
  * edge point (global vertex order, as the edge point itself). */
-HS_INLINE float hs_vertex_angle(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4* vertex_normal4,
-                                HS_GLOBAL const float* s, hs_float4 n) {
-  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
-  hs_int ia = ids[HS_EDGE_END[e][0]], ib = ids[HS_EDGE_END[e][1]];
-  if (ib < ia) { const hs_int tmp = ia; ia = ib; ib = tmp; }
-  const float ta = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[ia], n)));
-  const float tb = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[ib], n)));
-  return ta + (tb - ta) * (s[ia] / (s[ia] - s[ib]));
+HS_INLINE float hs_vertex_angle(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 n) {
+  const float ta = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[x.a], n)));
+  const float tb = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[x.b], n)));
+  return ta + (tb - ta) * x.t;
 }
 
 /* With exact vertex 4-normals: the 4-normal interpolated to the edge point and projected into
@@ -50,14 +47,10 @@ HS_INLINE float hs_vertex_angle(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4*
  * Its length is sin(theta): where the manifold is nearly tangent to H (theta near 0 or pi)
  * the projection says little, so it is blended with the ring's polygon normal, fully trusted
  * from sin(theta) = 0.5, and turned to the polygon normal's side (which carries the winding). */
-HS_INLINE hs_float4 hs_exact_shading_normal(hs_float4 polygon_normal, hs_int4 v, hs_uint e,
-                                            HS_GLOBAL const hs_float4* vertex_normal4, HS_GLOBAL const float* s,
-                                            hs_float4 e1, hs_float4 e2, hs_float4 e3) {
-  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
-  hs_int ia = ids[HS_EDGE_END[e][0]], ib = ids[HS_EDGE_END[e][1]];
-  if (ib < ia) { const hs_int tmp = ia; ia = ib; ib = tmp; }
-  const float t = s[ia] / (s[ia] - s[ib]);
-  const hs_float4 n4 = vertex_normal4[ia] + (vertex_normal4[ib] - vertex_normal4[ia]) * t;
+HS_INLINE hs_float4 hs_exact_shading_normal(hs_float4 polygon_normal, hs_edge_cut x,
+                                            HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 e1, hs_float4 e2,
+                                            hs_float4 e3) {
+  const hs_float4 n4 = vertex_normal4[x.a] + (vertex_normal4[x.b] - vertex_normal4[x.a]) * x.t;
   const hs_float4 proj = HS_F4(hs_dot4(n4, e1), hs_dot4(n4, e2), hs_dot4(n4, e3), 0.0f);
   const float len2 = hs_dot4(proj, proj), n42 = hs_dot4(n4, n4);
   if (!(len2 > 0.0f) || !(n42 > 0.0f)) return polygon_normal;

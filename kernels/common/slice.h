@@ -168,16 +168,16 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
       edge_vertex[6 * u + hs_tuple_edge(w.at.perm)] = (hs_int)vid;
       if (!hs_ring_step(&w, glue)) break;
     }
-    const hs_int4 v = tets[t];
+    const hs_edge_cut cut = hs_crossed_edge(tets[t], e, s);
     const float theta = hs_shown_angle((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_VERTEX
-                                           ? hs_vertex_angle(v, e, vertex_normal4, s, H.n)
+                                           ? hs_vertex_angle(cut, vertex_normal4, H.n)
                                            : hs_routed_angle(sum_n4, H.n),
                                        hue_mode);
     const hs_float4 polygon_normal = hs_shading_normal(sum_n);
     const hs_float4 nrm = (hue_mode & HS_SHADE_EXACT)
-                              ? hs_exact_shading_normal(polygon_normal, v, e, vertex_normal4, s, H.e1, H.e2, H.e3)
+                              ? hs_exact_shading_normal(polygon_normal, cut, vertex_normal4, H.e1, H.e2, H.e3)
                               : polygon_normal;
-    out_pos[vid] = hs_in_plane(hs_edge_point(v, e, pos, s), H);
+    out_pos[vid] = hs_in_plane(hs_cut_point(cut, pos), H);
     out_normal[vid] = HS_F4(nrm.x, nrm.y, nrm.z, theta);
     out_rgba[vid] = hs_angle_rgba(theta);
     ++vid;

@@ -16,7 +16,6 @@
 
 #include "complex/gluing.h"
 #include "complex/normals.h"
-#include "complex/validate.h"
 #include "meshing/spatial_order.h"
 #include "meshing/stage_timer.h"
 
@@ -194,6 +193,21 @@ void glue_identified_facets(TetComplex& c, const SiteSet& sites, const std::vect
   }
 }
 
+// Where the manifold is orientable (its tetrahedra all positive in P), phi's derivatives give
+// every vertex its exact 4-normal, oriented like the tetrahedra: better than the averages on a
+// coarse, anisotropic mesh (docs/DESIGN.md, "Colours").
+void set_exact_normals(const Model& model, TetComplex& c) {
+  for (std::size_t v = 0; v < c.position.size(); ++v) {
+    glm::dvec4 d1[3], d2[3][3];
+    model.phi->derivatives(glm::dvec3(c.param[v]), d1, d2);
+    const glm::dvec4 n = tet_normal4(glm::dvec4(0.0), d1[0], d1[1], d1[2]);
+    const double len = glm::length(n);
+    if (!(len > 0.0) || !std::isfinite(len)) throw std::runtime_error("phi is singular at a vertex: no 4-normal");
+    c.normal4[v] = glm::vec4(n / len);
+  }
+  c.exact_normals = true;
+}
+
 }  // namespace
 
 TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport* report,
@@ -233,28 +247,16 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
 
   timer.start("glue");
   glue_identified_facets(c, sites, tet_points, neighbours);
+  Topology topology;
   try {
-    detail::finish_complex(c, timer, report);
-    // Where the manifold is orientable (its tetrahedra all positive in P), phi's derivatives
-    // give every vertex its exact 4-normal, oriented like the tetrahedra: better than the
-    // averages on a coarse, anisotropic mesh (docs/DESIGN.md, "Colours").
-    if (report ? report->topology.orientable : validate(c).topology.orientable) {
-      for (std::size_t v = 0; v < c.position.size(); ++v) {
-        glm::dvec4 d1[3], d2[3][3];
-        model.phi->derivatives(glm::dvec3(c.param[v]), d1, d2);
-        const glm::dvec4 n = tet_normal4(glm::dvec4(0.0), d1[0], d1[1], d1[2]);
-        const double len = glm::length(n);
-        if (!(len > 0.0) || !std::isfinite(len)) throw std::runtime_error("phi is singular at a vertex: no 4-normal");
-        c.normal4[v] = glm::vec4(n / len);
-      }
-      c.exact_normals = true;
-    }
+    topology = detail::finish_complex(c, timer, report);
   } catch (const std::runtime_error& e) {
     // At a few hundred sites the identifications can make two facets of one vertex triple.
     if (std::string(e.what()).find("simplicial") == std::string::npos) throw;
     throw std::runtime_error(model.name + " with " + std::to_string(options.sites) + " sites is too coarse: " +
                              std::string(e.what()).substr(std::string(e.what()).find(": ") + 2) + "; use more --sites");
   }
+  if (topology.orientable) set_exact_normals(model, c);
   return c;
 }
 

@@ -7,7 +7,7 @@
 
 namespace hs::detail {
 
-void finish_complex(TetComplex& c, StageTimer& timer, MeshReport* report) {
+Topology finish_complex(TetComplex& c, StageTimer& timer, MeshReport* report) {
   timer.start("normals");
   compute_vertex_normals(c);
   timer.start("validate", std::to_string(c.num_tets()) + " tetrahedra");
@@ -15,6 +15,7 @@ void finish_complex(TetComplex& c, StageTimer& timer, MeshReport* report) {
   if (!v.ok) throw std::runtime_error("the meshed complex is invalid: " + v.error);
   if (report) report->topology = v.topology;
   timer.stop();
+  return v.topology;
 }
 
 }  // namespace hs::detail

@@ -34,8 +34,9 @@ class StageTimer {
   std::chrono::steady_clock::time_point t0_;
 };
 
-// Vertex 4-normals, then the full validation; throws std::runtime_error when the complex is
-// invalid (a bug of the pipeline, not of the input).
-void finish_complex(TetComplex& c, StageTimer& timer, MeshReport* report);
+// Vertex 4-normals, then the full validation; returns the topology (also into the report).
+// Throws std::runtime_error when the complex is invalid (a bug of the pipeline, or too coarse
+// a mesh).
+Topology finish_complex(TetComplex& c, StageTimer& timer, MeshReport* report);
 
 }  // namespace hs::detail
