@@ -227,48 +227,29 @@ class Checker {
 
   // No two edges with the same two vertices (two facets with the same three are found around
   // their edges, in edges()): the section is welded by edge, so such a complex would give one
-  // surface edge to four triangles. Keys (the other vertex) are bucketed by their smallest
-  // vertex with a counting sort, in two passes over the same generator, so the check is O(T)
-  // in time and holds only the keys; buckets hold a few keys each and are sorted in place.
-  // each(emit) calls emit(lo, rest, tet) for every key. Returns the tetrahedron of a repeated
-  // key (the second generated) and the key, or tet -1.
-  template <class Each>
-  std::int64_t repeated_key(const Each& each, std::int32_t& lo_out, std::uint64_t& rest_out) {
+  // surface edge to four triangles. The edges are bucketed by their lower vertex (a counting
+  // sort: O(T)), and each bucket, a few edges, is sorted by the higher one.
+  bool simplicial() {
     const std::int64_t V = c_.num_vertices();
     std::vector<std::uint32_t> start(static_cast<std::size_t>(V) + 1, 0);
-    each([&](std::int32_t lo, std::uint64_t, std::int64_t) { ++start[lo + 1]; });
+    for (const EdgeEnds& e : edge_ends_) ++start[e.lo + 1];
     for (std::int64_t v = 0; v < V; ++v) start[v + 1] += start[v];
-    std::vector<std::uint64_t> rest(start[V]);
+    std::vector<std::uint32_t> order(edge_ends_.size());
     {
       std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      each([&](std::int32_t lo, std::uint64_t r, std::int64_t) { rest[fill[lo]++] = r; });
+      for (std::uint32_t k = 0; k < order.size(); ++k) order[fill[edge_ends_[k].lo]++] = k;
     }
+    const auto by_hi = [&](std::uint32_t x, std::uint32_t y) { return edge_ends_[x].hi < edge_ends_[y].hi; };
+    const auto same_hi = [&](std::uint32_t x, std::uint32_t y) { return edge_ends_[x].hi == edge_ends_[y].hi; };
     for (std::int64_t v = 0; v < V; ++v) {
-      const auto first = rest.begin() + start[v], last = rest.begin() + start[v + 1];
-      std::sort(first, last);
-      const auto it = std::adjacent_find(first, last);
+      const auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
+      std::sort(first, last, by_hi);
+      const auto it = std::adjacent_find(first, last, same_hi);
       if (it == last) continue;
-      lo_out = static_cast<std::int32_t>(v);
-      rest_out = *it;
-      std::int64_t tet = -1, seen = 0;
-      each([&](std::int32_t lo, std::uint64_t r, std::int64_t t) {
-        if (lo == lo_out && r == rest_out && seen++ == 1) tet = t;
-      });
-      return tet;
+      const EdgeEnds& e = edge_ends_[*(it + 1)];
+      return fail(e.tet, -1, "two different edges join vertices " + std::to_string(e.lo) + " and " +
+                                 std::to_string(e.hi) + " (the engine slices simplicial complexes)"), false;
     }
-    return -1;
-  }
-
-  bool simplicial() {
-    std::int32_t lo = 0;
-    std::uint64_t rest = 0;
-    const auto edges = [&](const auto& emit) {
-      for (const EdgeEnds& e : edge_ends_) emit(e.lo, e.hi, e.tet);
-    };
-    std::int64_t t = repeated_key(edges, lo, rest);
-    if (t >= 0)
-      return fail(t, -1, "two different edges join vertices " + std::to_string(lo) + " and " + std::to_string(rest) +
-                             " (the engine slices simplicial complexes)"), false;
     edge_ends_.clear();
     edge_ends_.shrink_to_fit();
     return true;
