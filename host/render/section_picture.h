@@ -35,27 +35,5 @@ inline const char* kFoldedCaption = "NON-ORIENTABLE: HUE IS THE FOLDED ANGLE MIN
 // x with `digits` digits after the point, as captions and tables print numbers.
 std::string format_fixed(double x, int digits = 2);
 
-// The folder of a multi-file output (a sweep's frames, the demo's plates): an existing
-// writable folder, or a new one whose parent exists (folders are made one level deep, as
-// mkdir does, never a whole missing path). The constructor checks; create() makes it when
-// needed; destroyed before keep(), a folder it made is removed again if it is empty, so a
-// failed run leaves nothing new behind.
-class OutputFolder {
- public:
-  // Throws FileError naming the folder and the problem.
-  explicit OutputFolder(const std::string& dir);
-  ~OutputFolder();
-  OutputFolder(const OutputFolder&) = delete;
-  OutputFolder& operator=(const OutputFolder&) = delete;
-  // Throws FileError when the folder cannot be made.
-  void create();
-  void keep() { keep_ = true; }
-  // "DIR/" + name.
-  std::string file(const std::string& name) const { return prefix_ + name; }
-
- private:
-  std::string dir_, prefix_;
-  bool exists_ = false, created_ = false, keep_ = false;
-};
 
 }  // namespace hs

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 namespace hs {
@@ -158,6 +159,34 @@ void OutputSet::commit() {
       throw FileError(s.shown, "cannot rename the temporary file into place: " + why(errno));
     staged_.erase(staged_.begin());
   }
+}
+
+OutputFolder::OutputFolder(const std::string& dir)
+    : dir_(dir.size() > 1 && dir.back() == '/' ? dir.substr(0, dir.size() - 1) : dir), prefix_(dir_ + "/") {
+  if (dir_.empty()) throw FileError("(empty)", "no output folder given");
+  struct stat st {};
+  if (::stat(dir_.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) throw FileError(dir, "exists and is not a folder");
+    if (::access(dir_.c_str(), W_OK) != 0) throw FileError(dir, "the output folder is not writable");
+    exists_ = true;
+    return;
+  }
+  const std::string parent = std::filesystem::path(dir_).parent_path().string();
+  const std::string p = parent.empty() ? "." : parent;
+  if (::stat(p.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw FileError(dir, "the folder " + p + " does not exist (output folders are made one level deep)");
+  if (::access(p.c_str(), W_OK) != 0) throw FileError(dir, "cannot make the output folder: " + p + " is not writable");
+}
+
+OutputFolder::~OutputFolder() {
+  if (created_ && !keep_) ::rmdir(dir_.c_str());  // only if empty: never removes anyone's files
+}
+
+void OutputFolder::create() {
+  if (exists_) return;
+  if (::mkdir(dir_.c_str(), 0777) != 0 && errno != EEXIST)
+    throw FileError(dir_, std::string("cannot make the output folder: ") + std::strerror(errno));
+  exists_ = created_ = true;
 }
 
 }  // namespace hs

@@ -10,7 +10,7 @@
 //  - a character device or a FIFO (/dev/null, a pipe): written through, never replaced;
 //  - a directory, a block device or a socket: refused;
 //  - a folder that does not exist or cannot be written: refused (folders are never created
-//    here).
+//    here; OutputFolder makes the one folder of a multi-file output).
 // A write error (disk full, file-size limit) is reported as FileError and the temporary is
 // removed. The temporary's name is short (".hs-XXXXXX" beside the target), so it never makes
 // a valid name too long.
@@ -61,6 +61,29 @@ class OutputSet {
     std::string temporary, target, shown;
   };
   std::vector<Staged> staged_;
+};
+
+// The folder of a multi-file output (a sweep's frames, the demo's plates): an existing
+// writable folder, or a new one whose parent exists (folders are made one level deep, as
+// mkdir does, never a whole missing path). The constructor checks; create() makes it when
+// needed; destroyed before keep(), a folder it made is removed again if it is empty, so a
+// failed run leaves nothing new behind.
+class OutputFolder {
+ public:
+  // Throws FileError naming the folder and the problem.
+  explicit OutputFolder(const std::string& dir);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+  // Throws FileError when the folder cannot be made.
+  void create();
+  void keep() { keep_ = true; }
+  // "DIR/" + name.
+  std::string file(const std::string& name) const { return prefix_ + name; }
+
+ private:
+  std::string dir_, prefix_;
+  bool exists_ = false, created_ = false, keep_ = false;
 };
 
 // Into `set` when one is given (lands at its commit), else on its own.
