@@ -9,10 +9,8 @@ add_executable(hs_bench_slice bench_slice.cpp)
 target_link_libraries(hs_bench_slice PRIVATE hyperslice_benchsuite benchmark::benchmark hs_warnings)
 target_compile_definitions(hs_bench_slice PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
 
-# The VTK peer: configure with -DHS_WITH_VTK=ON where VTK (libvtk9-dev) is installed.
-option(HS_WITH_VTK "Build build/bench/hs_bench_vtk, the VTK peer" OFF)
+# The VTK peer side by side with both paths (built where VTK is, -DHS_WITH_VTK=ON).
 if(HS_WITH_VTK)
-  find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms FiltersCore)
   add_executable(hs_bench_vtk bench_vtk.cpp)
   target_link_libraries(hs_bench_vtk PRIVATE hyperslice_benchsuite ${VTK_LIBRARIES})
   target_compile_definitions(hs_bench_vtk PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")

@@ -46,11 +46,12 @@ set(HS_CLI_SOURCES
   cli/main.cpp
   cli/options.cpp
   cli/cmd_bench.cpp
+  cli/cmd_import.cpp
   cli/cmd_info.cpp
   cli/cmd_mesh.cpp
   cli/cmd_slice.cpp
 )
-set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_io hyperslice_mesh hs_cli11 nlohmann_json::nlohmann_json)
+set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_import hyperslice_io hyperslice_mesh hs_cli11 nlohmann_json::nlohmann_json)
 
 if(HS_WITH_GRAPHICS)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

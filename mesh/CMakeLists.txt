@@ -35,3 +35,26 @@ target_include_directories(hyperslice_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(hyperslice_mesh PRIVATE HS_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex
                       PRIVATE TetGen::tet tomlplusplus::tomlplusplus muparser::muparser hs_warnings)
+
+# mesh/import: tetrahedral meshes with point fields from VTK (.vtu, .vtk) and Gmsh (.msh) files,
+# read by those libraries, into complexes (a field's graph, or an immersion). Included as
+# "import/...".
+add_library(hyperslice_import STATIC
+  import/gmsh_library.cpp
+  import/gmsh_reader.cpp
+  import/import.cpp
+  import/tet_mesh.cpp
+  import/vtk_reader.cpp
+)
+target_include_directories(hyperslice_import PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_import PUBLIC hyperslice_mesh PRIVATE hs_warnings)
+if(HS_WITH_VTK)
+  target_compile_definitions(hyperslice_import PRIVATE HS_WITH_VTK)
+  target_link_libraries(hyperslice_import PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+endif()
+if(HS_WITH_GMSH)
+  target_compile_definitions(hyperslice_import PRIVATE HS_WITH_GMSH)
+  # Only gmshc.h: the library is loaded at run time (import/gmsh_library.h says why).
+  target_include_directories(hyperslice_import SYSTEM PRIVATE "${GMSH_INCLUDE_DIR}")
+  target_link_libraries(hyperslice_import PRIVATE ${CMAKE_DL_LIBS})
+endif()

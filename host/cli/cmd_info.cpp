@@ -65,6 +65,7 @@ void run_info(const FileArgs& a) {
     j["edge_degree"] = {{"min", t.min_edge_degree}, {"mean", t.mean_edge_degree}, {"max", t.max_edge_degree}};
     j["bytes_per_tet"] = device_bytes_per_tet(c);
     j["has_param"] = c.has_param();
+    if (c.is_graph()) j["field"] = {{"name", c.field_name}, {"scale", c.field_scale}};
     j["zero_normals"] = t.zero_normals;
     j["valid"] = v.ok;
     j["error"] = v.error;
@@ -91,6 +92,9 @@ void run_info(const FileArgs& a) {
       std::cout << " " << t.orientation_loop[k];
     std::cout << (t.orientation_loop.size() > 12 ? " ...\n" : "\n");
   }
+  if (c.is_graph())
+    std::cout << "  the graph of the field '" << c.field_name << "' scaled by " << std::defaultfloat << c.field_scale
+              << ": the isosurface " << c.field_name << " = f is the section w = " << c.field_scale << " f\n";
   if (t.zero_normals > 0) std::cout << "  " << t.zero_normals << " vertices have a zero-length 4-normal\n";
   if (!v.ok) throw ExitStatus{1};
 }

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "hyperslice 0.1");
   hs::cli::add_mesh_command(app);
+  hs::cli::add_import_command(app);
   hs::cli::add_models_command(app);
   hs::cli::add_info_command(app);
   hs::cli::add_validate_command(app);

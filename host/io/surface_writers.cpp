@@ -1,6 +1,7 @@
 #include "io/surface_writers.h"
 
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,11 +22,33 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+std::string one_line(const std::string& s) {
+  std::string out = s;
+  for (char& ch : out)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F) ch = '?';
+  return out;
+}
+
+// "name value" lines for the text formats' comments.
+std::vector<std::string> label_lines(const SectionLabels& labels) {
+  std::vector<std::string> lines;
+  for (const auto& [name, value] : labels.texts) lines.push_back(one_line(name) + " " + one_line(value));
+  for (const auto& [name, value] : labels.numbers) {
+    std::ostringstream v;
+    v.precision(9);
+    v << value;
+    lines.push_back(one_line(name) + " " + v.str());
+  }
+  return lines;
+}
+
 }  // namespace
 
-void write_ply(const Surface& s, const std::string& path, OutputSet* set) {
+void write_ply(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
   write_output(path, [&](std::ostream& f) {
-    f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice cross-section\n"
+    f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice cross-section\n";
+    for (const auto& line : label_lines(labels)) f << "comment " << line << "\n";
+    f
       << "element vertex " << s.num_vertices() << "\n"
       << "property float x\nproperty float y\nproperty float z\n"
       << "property float nx\nproperty float ny\nproperty float nz\n"
@@ -52,9 +75,10 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set) {
   }, set);
 }
 
-void write_obj(const Surface& s, const std::string& path, OutputSet* set) {
+void write_obj(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
   write_output(path, [&](std::ostream& f) {
     f << "# hyperslice cross-section: " << s.num_vertices() << " vertices, " << s.num_triangles() << " triangles\n";
+    for (const auto& line : label_lines(labels)) f << "# " << line << "\n";
     f.precision(9);
     for (const auto& p : s.position) f << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
     for (const auto& n : s.normal) f << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
@@ -69,7 +93,7 @@ void write_obj(const Surface& s, const std::string& path, OutputSet* set) {
   }, set);
 }
 
-void write_vtp(const Surface& s, const std::string& path, OutputSet* set) {
+void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
   const std::size_t V = s.num_vertices(), F = s.num_triangles();
   std::vector<float> xyz(3 * V), nrm(3 * V), angle(V);
   std::vector<std::uint8_t> rgb(3 * V);
@@ -87,6 +111,8 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set) {
   VtkXmlWriter w("PolyData", "NumberOfPoints=\"" + std::to_string(V) +
                                  "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
                                  std::to_string(F) + "\"");
+  for (const auto& [name, value] : labels.texts) w.field_string(name, value);
+  for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
   w.open("PointData", "Normals=\"Normals\"");
   w.array("Float32", "Normals", 3, nrm.data(), 12 * V);
   w.array("Float32", "angle", 1, angle.data(), 4 * V);
@@ -108,10 +134,10 @@ void check_surface_path(const std::string& path) {
   check_output_path(path);
 }
 
-void write_surface(const Surface& s, const std::string& path, OutputSet* set) {
-  if (ends_with(path, ".ply")) return write_ply(s, path, set);
-  if (ends_with(path, ".obj")) return write_obj(s, path, set);
-  if (ends_with(path, ".vtp")) return write_vtp(s, path, set);
+void write_surface(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
+  if (ends_with(path, ".ply")) return write_ply(s, path, set, labels);
+  if (ends_with(path, ".obj")) return write_obj(s, path, set, labels);
+  if (ends_with(path, ".vtp")) return write_vtp(s, path, set, labels);
   throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
 }
 

@@ -4,21 +4,32 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "complex/atomic_file.h"
 #include "engine/surface.h"
 
 namespace hs {
 
+// What a section is a section of, written with it: VTP field data (ParaView's "Field Data"), a
+// PLY comment and an OBJ comment per entry. Texts and names are written on one line (control
+// characters replaced).
+struct SectionLabels {
+  std::vector<std::pair<std::string, double>> numbers;     // e.g. {"isovalue", 0.5}
+  std::vector<std::pair<std::string, std::string>> texts;  // e.g. {"field", "temperature"}
+};
+
 // PLY, binary little-endian: vertex x y z nx ny nz (float) red green blue (uchar) angle
 // (float); face vertex_indices (uchar count, uint indices).
-void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullptr);
+void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
 // Wavefront OBJ with vertex normals (v, vn, f a//a b//b c//c).
-void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr);
+void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
 // VTK XML PolyData: point arrays Normals (3), angle (1), rgb (3 x UInt8); triangles as Polys.
-void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr);
+void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
 // By extension: .ply, .obj or .vtp; throws std::invalid_argument for anything else.
-void write_surface(const Surface& s, const std::string& path, OutputSet* set = nullptr);
+void write_surface(const Surface& s, const std::string& path, OutputSet* set = nullptr,
+                   const SectionLabels& labels = {});
 // The checks write_surface makes of the extension and of the target (check_output_path),
 // without writing. Throws std::invalid_argument or FileError.
 void check_surface_path(const std::string& path);

@@ -36,9 +36,16 @@ struct TetComplex {
   // Where the complex came from, e.g. "torus3 a=4 b=2 sites=6500 seed=1".
   std::string provenance;
 
+  // A graph complex (x, y, z, K F) of a point field F over a mesh of R^3 (`hyperslice import
+  // --field`): F's name and K, so that the isosurface F = f is the section by w = K f
+  // (docs/DESIGN.md, "Imported meshes and isosurfaces"). An empty name: not a graph complex.
+  std::string field_name;
+  double field_scale = 1.0;
+
   std::int64_t num_vertices() const { return static_cast<std::int64_t>(position.size()); }
   std::int64_t num_tets() const { return static_cast<std::int64_t>(tet_vertices.size() / 4); }
   bool has_param() const { return !param.empty(); }
+  bool is_graph() const { return !field_name.empty(); }
 
   std::int32_t vertex(std::int64_t t, int i) const { return tet_vertices[4 * t + i]; }
   std::int32_t neighbour(std::int64_t t, int i) const { return adj[4 * t + i]; }

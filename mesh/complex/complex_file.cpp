@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <vector>
@@ -16,13 +17,14 @@ namespace {
 
 constexpr char kMagic[8] = {'H', 'S', 'L', 'C', 'P', 'L', 'X', '\0'};
 constexpr std::size_t kHeaderBytes = 48;
-constexpr std::uint32_t kFlagParam = 1, kFlagNormal4 = 2, kFlagExactNormals = 4;
+constexpr std::uint32_t kFlagParam = 1, kFlagNormal4 = 2, kFlagExactNormals = 4, kFlagField = 8;
+constexpr std::uint32_t kKnownFlags = kFlagParam | kFlagNormal4 | kFlagExactNormals | kFlagField;
 
 struct Header {
   char magic[8];
   std::uint32_t version, flags;
   std::uint64_t vertices, tets;
-  std::uint32_t provenance_bytes, reserved;
+  std::uint32_t provenance_bytes, field_name_bytes;
   std::uint64_t checksum;
 };
 static_assert(sizeof(Header) == kHeaderBytes, "header layout");
@@ -79,6 +81,10 @@ TetComplex load_valid_complex(const std::string& path, Validation* validation) {
 void save_complex(const TetComplex& c, const std::string& path, OutputSet* set) {
   std::vector<char> body;
   body.insert(body.end(), c.provenance.begin(), c.provenance.end());
+  if (c.is_graph()) {
+    body.insert(body.end(), c.field_name.begin(), c.field_name.end());
+    append(body, std::vector<double>{c.field_scale});
+  }
   append(body, c.position);
   if (c.has_param()) append(body, c.param);
   if (!c.normal4.empty()) append(body, c.normal4);
@@ -89,10 +95,11 @@ void save_complex(const TetComplex& c, const std::string& path, OutputSet* set) 
   std::memcpy(h.magic, kMagic, 8);
   h.version = kComplexFileVersion;
   h.flags = (c.has_param() ? kFlagParam : 0) | (c.normal4.empty() ? 0 : kFlagNormal4) |
-            (c.exact_normals && !c.normal4.empty() ? kFlagExactNormals : 0);
+            (c.exact_normals && !c.normal4.empty() ? kFlagExactNormals : 0) | (c.is_graph() ? kFlagField : 0);
   h.vertices = static_cast<std::uint64_t>(c.num_vertices());
   h.tets = static_cast<std::uint64_t>(c.num_tets());
   h.provenance_bytes = static_cast<std::uint32_t>(c.provenance.size());
+  h.field_name_bytes = static_cast<std::uint32_t>(c.field_name.size());
   h.checksum = checksum64(body.data(), body.size());
   write_output(path, [&](std::ostream& f) {
     f.write(reinterpret_cast<const char*>(&h), sizeof h);
@@ -123,15 +130,19 @@ TetComplex parse_complex(const std::string& path, const char* data, std::size_t 
   if (h.version != kComplexFileVersion)
     throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads version " +
                               std::to_string(kComplexFileVersion));
-  if (h.flags & ~(kFlagParam | kFlagNormal4 | kFlagExactNormals)) throw FileError(path, "flags: unknown bits set");
+  if (h.flags & ~kKnownFlags) throw FileError(path, "flags: unknown bits set");
   if ((h.flags & kFlagExactNormals) && !(h.flags & kFlagNormal4))
     throw FileError(path, "flags: exact normals without normals");
-  if (h.reserved != 0) throw FileError(path, "reserved: " + std::to_string(h.reserved) + ", must be 0");
+  if (!(h.flags & kFlagField) && h.field_name_bytes != 0)
+    throw FileError(path, "reserved: " + std::to_string(h.field_name_bytes) + ", must be 0 without a field (flag 8)");
+  if ((h.flags & kFlagField) && (h.field_name_bytes == 0 || h.field_name_bytes > 4096))
+    throw FileError(path, "field name: " + std::to_string(h.field_name_bytes) + " bytes, must be 1..4096");
   if (h.vertices > (1ull << 31) || h.tets > (1ull << 29))
     throw FileError(path, "counts: " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.tets) +
                               " tetrahedra, beyond what this format holds");
   const std::uint64_t V = h.vertices, T = h.tets;
-  const std::uint64_t expected = kHeaderBytes + h.provenance_bytes + 16 * V +
+  const std::uint64_t field_bytes = (h.flags & kFlagField) ? h.field_name_bytes + 8ull : 0;
+  const std::uint64_t expected = kHeaderBytes + h.provenance_bytes + field_bytes + 16 * V +
                                  ((h.flags & kFlagParam) ? 12 * V : 0) +
                                  ((h.flags & kFlagNormal4) ? 16 * V : 0) + 16 * T + 16 * T + 4 * T;
   if (size < expected)
@@ -150,6 +161,14 @@ TetComplex parse_complex(const std::string& path, const char* data, std::size_t 
   };
   c.provenance = sanitized_utf8(std::string(body, h.provenance_bytes));
   at = h.provenance_bytes;
+  if (h.flags & kFlagField) {
+    c.field_name = sanitized_utf8(std::string(body + at, h.field_name_bytes));
+    at += h.field_name_bytes;
+    std::memcpy(&c.field_scale, body + at, 8);
+    at += 8;
+    if (!std::isfinite(c.field_scale) || c.field_scale == 0.0)
+      throw FileError(path, "field scale: " + std::to_string(c.field_scale) + ", must be finite and nonzero");
+  }
   take(c.position, V);
   if (h.flags & kFlagParam) take(c.param, V);
   if (h.flags & kFlagNormal4) take(c.normal4, V);

@@ -4,7 +4,6 @@
 #include <deque>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 namespace hs {
 
@@ -42,30 +41,52 @@ int label_of(const std::int32_t* v, std::int32_t id) {
 
 std::vector<std::int32_t> neighbours_by_points(const std::vector<std::int32_t>& tet_points) {
   const std::int64_t T = static_cast<std::int64_t>(tet_points.size() / 4);
-  std::vector<std::int32_t> nb(tet_points.size(), -1);
-  std::unordered_map<FacetKey, std::int64_t, FacetKeyHash> open;
-  open.reserve(static_cast<std::size_t>(2 * T + 16));
+  std::int64_t V = 0;
   for (std::int64_t t = 0; t < T; ++t) {
     const std::int32_t* v = &tet_points[4 * t];
-    for (int i = 0; i < 4; ++i)
+    for (int i = 0; i < 4; ++i) {
+      if (v[i] < 0) throw GluingError(GluingError::NegativeId, "tetrahedron " + std::to_string(t) + " has a negative vertex id", t);
+      V = std::max<std::int64_t>(V, v[i] + 1);
       for (int j = i + 1; j < 4; ++j)
         if (v[i] == v[j])
-          throw std::runtime_error("tetrahedron " + std::to_string(t) + " repeats vertex " +
-                                   std::to_string(v[i]));
-    for (int i = 0; i < 4; ++i) {
-      FacetKey k = facet_key(v, i);
-      auto it = open.find(k);
-      if (it == open.end()) {
-        open.emplace(k, 4 * t + i);
-        continue;
+          throw GluingError(GluingError::RepeatedVertex, "tetrahedron " + std::to_string(t) + " repeats vertex " + std::to_string(v[i]), t);
+    }
+  }
+  // Facets bucketed by their smallest id (counting sort); facet 4t+i fits in 32 bits since a
+  // complex holds at most 2^29 tetrahedra.
+  std::vector<std::uint32_t> start(static_cast<std::size_t>(V) + 1, 0);
+  std::vector<FacetKey> keys(static_cast<std::size_t>(4 * T));
+  for (std::int64_t f = 0; f < 4 * T; ++f) {
+    keys[f] = facet_key(&tet_points[4 * (f / 4)], static_cast<int>(f % 4));
+    ++start[keys[f].a + 1];
+  }
+  for (std::int64_t v = 0; v < V; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> order(static_cast<std::size_t>(4 * T));
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::int64_t f = 0; f < 4 * T; ++f) order[fill[keys[f].a]++] = static_cast<std::uint32_t>(f);
+  }
+  std::vector<std::int32_t> nb(tet_points.size(), -1);
+  for (std::int64_t v = 0; v < V; ++v) {
+    const auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
+    // Within a bucket by (b, c), then by facet so that the order is deterministic.
+    std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
+      const FacetKey &kx = keys[x], &ky = keys[y];
+      return kx.b != ky.b ? kx.b < ky.b : kx.c != ky.c ? kx.c < ky.c : x < y;
+    });
+    for (auto it = first; it != last;) {
+      auto run = it + 1;
+      while (run != last && keys[*run] == keys[*it]) ++run;
+      if (run - it > 2)
+        throw GluingError(GluingError::NonManifoldFacet, "facet " + std::to_string(it[2] % 4) + " of tetrahedron " + std::to_string(it[2] / 4) +
+                              " is shared by more than two tetrahedra (vertices " + std::to_string(keys[*it].a) +
+                              ", " + std::to_string(keys[*it].b) + ", " + std::to_string(keys[*it].c) + ")",
+                          it[2] / 4);
+      if (run - it == 2) {
+        nb[it[0]] = static_cast<std::int32_t>(it[1] / 4);
+        nb[it[1]] = static_cast<std::int32_t>(it[0] / 4);
       }
-      std::int64_t other = it->second;
-      if (other < 0 || nb[other] >= 0)
-        throw std::runtime_error("facet " + std::to_string(i) + " of tetrahedron " +
-                                 std::to_string(t) + " is shared by more than two tetrahedra");
-      nb[other] = static_cast<std::int32_t>(t);
-      nb[4 * t + i] = static_cast<std::int32_t>(other / 4);
-      it->second = -1;  // closed: a third tetrahedron on it is an error
+      it = run;
     }
   }
   return nb;

@@ -4,6 +4,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "complex/complex.h"
@@ -20,9 +22,18 @@ struct FacetKeyHash {
 };
 FacetKey sorted_facet_key(std::int32_t a, std::int32_t b, std::int32_t c);
 
+// A gluing that cannot be made: `tet` is the tetrahedron (index into tet_points / 4) at fault.
+struct GluingError : std::runtime_error {
+  enum Kind { NegativeId, RepeatedVertex, NonManifoldFacet };
+  GluingError(Kind k, const std::string& what, std::int64_t t) : std::runtime_error(what), kind(k), tet(t) {}
+  Kind kind;
+  std::int64_t tet;
+};
+
 // For each facet 4t+i, the tetrahedron sharing the same three ids of `tet_points` (-1 if none).
-// Throws std::runtime_error if three ids bound more than two tetrahedra or a tetrahedron
-// repeats an id.
+// A counting sort of the facets by their smallest id, then a sort of each (small) bucket: no
+// hashing, O(T) memory, deterministic. Throws GluingError if an id is negative, a tetrahedron
+// repeats an id, or three ids bound more than two tetrahedra (a non-manifold facet).
 std::vector<std::int32_t> neighbours_by_points(const std::vector<std::int32_t>& tet_points);
 
 // Fills adj and pmt for facets whose neighbour is given (neighbours[4t+i] >= 0): the labels

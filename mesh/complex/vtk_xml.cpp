@@ -4,10 +4,41 @@
 
 namespace hs {
 
-VtkXmlWriter::VtkXmlWriter(const std::string& type, const std::string& piece_attributes) : type_(type) {
-  xml_ << "<?xml version=\"1.0\"?>\n<VTKFile type=\"" << type << "\" version=\"1.0\" "
-       << "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <" << type << ">\n    <Piece "
-       << piece_attributes << ">\n";
+namespace {
+
+std::string xml_attribute(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+VtkXmlWriter::VtkXmlWriter(const std::string& type, const std::string& piece_attributes)
+    : type_(type), piece_attributes_(piece_attributes) {}
+
+void VtkXmlWriter::field_number(const std::string& name, double value) {
+  std::ostringstream v;
+  v.precision(17);
+  v << value;
+  field_data_ << "      <DataArray type=\"Float64\" Name=\"" << xml_attribute(name)
+              << "\" NumberOfTuples=\"1\" format=\"ascii\">" << v.str() << "</DataArray>\n";
+}
+
+void VtkXmlWriter::field_string(const std::string& name, const std::string& value) {
+  // VTK's ASCII string arrays: each byte as a decimal code, each string ended by 0.
+  field_data_ << "      <DataArray type=\"String\" Name=\"" << xml_attribute(name)
+              << "\" NumberOfTuples=\"1\" format=\"ascii\">";
+  for (unsigned char ch : value) field_data_ << static_cast<int>(ch) << ' ';
+  field_data_ << "0</DataArray>\n";
 }
 
 void VtkXmlWriter::open(const std::string& element, const std::string& attributes) {
@@ -31,7 +62,10 @@ void VtkXmlWriter::array(const char* type, const std::string& name, int componen
 
 void VtkXmlWriter::write(const std::string& path, OutputSet* set) const {
   write_output(path, [&](std::ostream& f) {
-    f << xml_.str() << "    </Piece>\n  </" << type_ << ">\n  <AppendedData encoding=\"raw\">\n   _";
+    f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"" << type_ << "\" version=\"1.0\" "
+      << "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <" << type_ << ">\n";
+    if (!field_data_.str().empty()) f << "    <FieldData>\n" << field_data_.str() << "    </FieldData>\n";
+    f << "    <Piece " << piece_attributes_ << ">\n" << xml_.str() << "    </Piece>\n  </" << type_ << ">\n  <AppendedData encoding=\"raw\">\n   _";
     for (const Block& b : blocks_) {
       f.write(reinterpret_cast<const char*>(&b.bytes), 8);
       f.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));

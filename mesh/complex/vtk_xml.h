@@ -20,6 +20,10 @@ class VtkXmlWriter {
   // attributes (Normals="Normals").
   void open(const std::string& element, const std::string& attributes = "");
   void close(const std::string& element);
+  // Field data of the whole dataset (what ParaView shows as the dataset's "Field Data"): one
+  // number, or one string, under a name.
+  void field_number(const std::string& name, double value);
+  void field_string(const std::string& name, const std::string& value);
   // A data array of `components` values per tuple, `bytes` long, appended after the XML. The
   // data must stay alive until write(). type: "Float32", "Int32", "Int64", "UInt8". An empty
   // name writes no Name attribute.
@@ -33,8 +37,8 @@ class VtkXmlWriter {
     const void* data;
     std::uint64_t bytes;
   };
-  std::string type_;
-  std::ostringstream xml_;
+  std::string type_, piece_attributes_;
+  std::ostringstream field_data_, xml_;
   std::vector<Block> blocks_;
   std::uint64_t offset_ = 0;
   int depth_ = 3;

@@ -1,0 +1,273 @@
+#include "import/import.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+#include <glm/geometric.hpp>
+
+#include "complex/atomic_file.h"
+#include "complex/gluing.h"
+#include "complex/normals.h"
+#include "meshing/spatial_order.h"
+
+namespace hs {
+
+namespace {
+
+class Stages {
+ public:
+  Stages(ImportReport* r, const ImportProgress& p) : report_(r), progress_(p) {}
+  void start(const std::string& name, const std::string& detail = "") {
+    stop();
+    name_ = name;
+    t0_ = std::chrono::steady_clock::now();
+    if (progress_) progress_(detail.empty() ? name : name + ": " + detail);
+  }
+  void stop() {
+    if (name_.empty()) return;
+    if (report_)
+      report_->stages.emplace_back(name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count());
+    name_.clear();
+  }
+  ~Stages() { stop(); }
+
+ private:
+  ImportReport* report_;
+  ImportProgress progress_;
+  std::string name_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(9);
+  s << x;
+  return s.str();
+}
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// "cells 3, 17, 20 and 5 more"
+std::string listed(const std::string& what, const std::vector<std::int64_t>& ids, std::int64_t total) {
+  std::string s = what + " ";
+  for (std::size_t k = 0; k < ids.size(); ++k) s += (k ? ", " : "") + std::to_string(ids[k]);
+  if (total > static_cast<std::int64_t>(ids.size())) s += " and " + std::to_string(total - static_cast<std::int64_t>(ids.size())) + " more";
+  return s;
+}
+
+// Single precision holds every coordinate the engine uses.
+constexpr double kMaxCoordinate = 1e30;
+
+}  // namespace
+
+TetComplex complex_from_mesh(const TetMesh& mesh, const ImportOptions& o, ImportReport* report,
+                             const ImportProgress& progress) {
+  const std::string& file = mesh.file;
+  const bool graph = !o.field.empty();
+  if (graph == !o.position4.empty())
+    throw std::invalid_argument("import: give either --field NAME (an isosurface graph) or --position4 (an immersion)");
+  if (graph && (!std::isfinite(o.field_scale) || o.field_scale == 0.0 || std::fabs(o.field_scale) > kMaxCoordinate))
+    throw std::invalid_argument("--field-scale must be finite and nonzero, got " + number(o.field_scale));
+  if (!graph && o.position4.size() != 1 && o.position4.size() != 4)
+    throw std::invalid_argument("--position4 takes one 4-component array or four 1-component arrays, got " +
+                                std::to_string(o.position4.size()) + " names");
+  if (graph && o.field.size() > 4096) throw std::invalid_argument("--field: a name of more than 4096 bytes");
+  Stages stages(report, progress);
+  stages.start("check", std::to_string(mesh.num_tets()) + " tetrahedra, " + std::to_string(mesh.points.size()) + " points");
+  const std::int64_t P = static_cast<std::int64_t>(mesh.points.size()), T = mesh.num_tets();
+  if (T > (std::int64_t(1) << 29) || P > std::numeric_limits<std::int32_t>::max())
+    throw FileError(file, std::to_string(T) + " tetrahedra and " + std::to_string(P) + " points: beyond what a complex holds");
+  auto cell = [&](std::int64_t t) { return mesh.cell_ids.empty() ? t : mesh.cell_ids[t]; };
+
+  // Point ids in range and distinct within each cell; the points that are used.
+  std::vector<std::int32_t> new_id(P, -1);
+  for (std::int64_t t = 0; t < T; ++t) {
+    const std::int64_t* v = &mesh.tets[4 * t];
+    for (int i = 0; i < 4; ++i) {
+      if (v[i] < 0 || v[i] >= P)
+        throw FileError(file, "cell " + std::to_string(cell(t)) + ": point id " + std::to_string(v[i]) +
+                                  " out of range (" + std::to_string(P) + " points)");
+      for (int j = 0; j < i; ++j)
+        if (v[i] == v[j])
+          throw FileError(file, "cell " + std::to_string(cell(t)) + ": point " + std::to_string(v[i]) +
+                                    " appears twice (a degenerate tetrahedron)");
+      new_id[v[i]] = 0;
+    }
+  }
+  std::vector<std::int64_t> used;  // old ids of the kept points, in file order
+  for (std::int64_t p = 0; p < P; ++p)
+    if (new_id[p] == 0) {
+      new_id[p] = static_cast<std::int32_t>(used.size());
+      used.push_back(p);
+    }
+
+  // The arrays, checked on the used points.
+  auto need = [&](const std::string& name, int components, const std::string& option) -> const PointArray& {
+    const PointArray* a = mesh.array(name);
+    if (!a) throw FileError(file, "no point array '" + name + "' for " + option + " (point arrays: " + mesh.array_names() + ")");
+    if (a->components != components)
+      throw FileError(file, "point array '" + name + "' has " + std::to_string(a->components) + " components; " + option +
+                                " needs " + std::to_string(components));
+    if (static_cast<std::int64_t>(a->values.size()) != P * components)
+      throw FileError(file, "point array '" + name + "' has " + std::to_string(a->values.size() / components) +
+                                " values for " + std::to_string(P) + " points");
+    return *a;
+  };
+  std::vector<glm::dvec4> pos(used.size());
+  auto check_value = [&](double x, const std::string& what, std::int64_t p) {
+    if (!std::isfinite(x) || std::fabs(x) > kMaxCoordinate)
+      throw FileError(file, what + " at point " + std::to_string(p) + " is " + number(x) +
+                                (std::isfinite(x) ? ", beyond single precision" : " (missing or not a finite number)"));
+  };
+  if (graph) {
+    const PointArray& f = need(o.field, 1, "--field");
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const std::int64_t p = used[k];
+      const glm::dvec3& x = mesh.points[p];
+      for (int a = 0; a < 3; ++a) check_value(x[a], "the coordinates", p);
+      check_value(f.values[p], "point array '" + o.field + "'", p);
+      check_value(o.field_scale * f.values[p], "point array '" + o.field + "' times --field-scale", p);
+      pos[k] = glm::dvec4(x, o.field_scale * f.values[p]);
+    }
+  } else {
+    std::vector<const PointArray*> arrays;
+    for (const auto& name : o.position4) arrays.push_back(&need(name, o.position4.size() == 1 ? 4 : 1, "--position4"));
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const std::int64_t p = used[k];
+      for (int a = 0; a < 4; ++a) {
+        const double x = arrays.size() == 1 ? arrays[0]->values[4 * p + a] : arrays[a]->values[p];
+        check_value(x, "point array '" + (arrays.size() == 1 ? o.position4[0] : o.position4[a]) + "'", p);
+        pos[k][a] = x;
+      }
+    }
+  }
+
+  // Distinct points at one place: the mesh is not conforming there (the graph's place is the
+  // mesh's point in R^3; the immersion's its point in R^4). Reported, never merged.
+  std::int64_t coincident = 0;
+  {
+    std::vector<std::int32_t> by_place(used.size());
+    std::iota(by_place.begin(), by_place.end(), 0);
+    auto place = [&](std::int32_t k) { return graph ? glm::dvec4(mesh.points[used[k]], 0.0) : pos[k]; };
+    auto less = [&](std::int32_t a, std::int32_t b) {
+      const glm::dvec4 x = place(a), y = place(b);
+      for (int i = 0; i < 4; ++i)
+        if (x[i] != y[i]) return x[i] < y[i];
+      return false;
+    };
+    std::sort(by_place.begin(), by_place.end(), less);
+    for (std::size_t k = 1; k < by_place.size(); ++k)
+      if (!less(by_place[k - 1], by_place[k])) ++coincident;
+  }
+
+  // Tetrahedra: a graph's by their 3-volume (zero refused, negative reoriented).
+  TetComplex c;
+  c.tet_vertices.resize(4 * T);
+  for (std::int64_t k = 0; k < 4 * T; ++k) c.tet_vertices[k] = new_id[mesh.tets[k]];
+  std::int64_t reoriented = 0;
+  if (graph) {
+    std::vector<std::int64_t> degenerate;
+    std::int64_t degenerate_count = 0;
+    for (std::int64_t t = 0; t < T; ++t) {
+      std::int32_t* v = &c.tet_vertices[4 * t];
+      const glm::dvec3 x0 = mesh.points[used[v[0]]];
+      const glm::dvec3 e1 = mesh.points[used[v[1]]] - x0, e2 = mesh.points[used[v[2]]] - x0, e3 = mesh.points[used[v[3]]] - x0;
+      const double det = glm::dot(e1, glm::cross(e2, e3));
+      // Zero volume relative to the tetrahedron's own size: below 1e-12 of a cube on its
+      // longest edge there is no orientation double precision can trust.
+      const double l = std::max({glm::length(e1), glm::length(e2), glm::length(e3), glm::length(e2 - e1),
+                                 glm::length(e3 - e1), glm::length(e3 - e2)});
+      if (!(std::fabs(det) > 1e-12 * l * l * l)) {
+        if (degenerate.size() < 5) degenerate.push_back(cell(t));
+        ++degenerate_count;
+      } else if (det < 0) {
+        std::swap(v[2], v[3]);
+        ++reoriented;
+      }
+    }
+    if (degenerate_count > 0)
+      throw FileError(file, std::to_string(degenerate_count) + " degenerate tetrahedra (zero volume): " +
+                                listed(degenerate_count == 1 ? "cell" : "cells", degenerate, degenerate_count));
+  }
+  c.position.assign(pos.begin(), pos.end());
+  pos.clear();
+  pos.shrink_to_fit();
+
+  stages.start("renumber");
+  std::vector<std::int64_t> order;  // order[new] = old tetrahedron
+  renumber_for_locality(c, {}, &order);
+  auto file_cell = [&](std::int64_t t) { return cell(order[t]); };
+
+  stages.start("glue");
+  try {
+    glue_by_points(c, c.tet_vertices, neighbours_by_points(c.tet_vertices));
+  } catch (const GluingError& e) {
+    if (e.kind == GluingError::NonManifoldFacet)
+      throw FileError(file, "cell " + std::to_string(file_cell(e.tet)) +
+                                ": a face shared by three or more tetrahedra (the mesh is not a manifold there)");
+    throw FileError(file, "cell " + std::to_string(file_cell(e.tet)) + ": " + e.what());
+  }
+  bool orientable = true;
+  if (!graph) {
+    stages.start("orient");
+    const std::vector<std::int32_t> before = c.tet_vertices;
+    try {
+      orient_by_search(c);
+      for (std::int64_t t = 0; t < T; ++t) reoriented += c.tet_vertices[4 * t + 2] != before[4 * t + 2];
+    } catch (const std::runtime_error&) {
+      orientable = false;  // the file's labels stay; validation finds the orientation-reversing loop
+    }
+  }
+
+  stages.start("normals");
+  compute_vertex_normals(c);
+  c.provenance = "import " + base_name(file) +
+                 (graph ? " field=" + o.field + " scale=" + number(o.field_scale)
+                        : " position4=" + [&] {
+                            std::string s;
+                            for (const auto& n : o.position4) s += (s.empty() ? "" : ",") + n;
+                            return s;
+                          }());
+  if (graph) {
+    c.field_name = o.field;
+    c.field_scale = o.field_scale;
+  }
+  stages.start("validate", std::to_string(T) + " tetrahedra");
+  const Validation v = validate(c);
+  if (!v.ok)
+    throw FileError(file, "not a valid complex: " + v.error +
+                              (v.tet >= 0 && v.tet < T ? " (cell " + std::to_string(file_cell(v.tet)) + " of the file)" : ""));
+  stages.stop();
+  if (report) {
+    report->format = mesh.format;
+    report->file_points = P;
+    report->file_tets = T;
+    report->skipped_solids = mesh.skipped_solids;
+    report->ignored_lower_dim = mesh.ignored_lower_dim;
+    report->unused_points = P - static_cast<std::int64_t>(used.size());
+    report->coincident_points = coincident;
+    report->reoriented = reoriented;
+    report->orientable = orientable && v.topology.orientable;
+    report->topology = v.topology;
+  }
+  return c;
+}
+
+TetComplex import_complex(const std::string& path, const ImportOptions& options, ImportReport* report,
+                          const ImportProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (progress) progress("read: " + path);
+  const TetMesh mesh = read_tet_mesh(path);
+  if (report) report->stages.emplace_back("read", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return complex_from_mesh(mesh, options, report, progress);
+}
+
+}  // namespace hs

@@ -1,0 +1,156 @@
+// VTK's readers for .vtu and legacy .vtk unstructured grids (built with -DHS_WITH_VTK=ON).
+#include "import/tet_mesh.h"
+
+#include "complex/atomic_file.h"
+
+#ifndef HS_WITH_VTK
+
+namespace hs {
+bool built_with_vtk() { return false; }
+TetMesh read_vtk_mesh(const std::string& path) {
+  throw FileError(path, "this hyperslice was built without VTK: rebuild with -DHS_WITH_VTK=ON (Debian libvtk9-dev) to read .vtu and .vtk");
+}
+}  // namespace hs
+
+#else
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellType.h>
+#include <vtkCellTypes.h>
+#include <vtkDataArray.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringOutputWindow.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+namespace hs {
+
+namespace {
+
+// Collects the reader's first error instead of letting VTK print it; a string output window
+// catches what other VTK objects print on the way.
+struct ErrorLog {
+  std::string first;
+  static void on_error(vtkObject*, unsigned long, void* self, void* text) {
+    auto* log = static_cast<ErrorLog*>(self);
+    if (log->first.empty() && text) log->first = static_cast<const char*>(text);
+  }
+};
+
+std::string one_line(std::string s) {
+  // VTK's messages carry a file:line prefix and newlines; keep the last non-empty line.
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  const auto nl = s.find_last_of('\n');
+  if (nl != std::string::npos) s = s.substr(nl + 1);
+  return s.empty() ? "unreadable" : s;
+}
+
+class QuietVtk {
+ public:
+  QuietVtk() : previous_(vtkOutputWindow::GetInstance()) {
+    previous_->Register(nullptr);
+    vtkOutputWindow::SetInstance(window_);
+  }
+  ~QuietVtk() {
+    vtkOutputWindow::SetInstance(previous_);
+    previous_->UnRegister(nullptr);
+  }
+  std::string text() const { return window_->GetOutput(); }
+
+ private:
+  vtkOutputWindow* previous_;
+  vtkNew<vtkStringOutputWindow> window_;
+};
+
+}  // namespace
+
+bool built_with_vtk() { return true; }
+
+TetMesh read_vtk_mesh(const std::string& path) {
+  const bool xml = path.size() >= 4 && path.compare(path.size() - 4, 4, ".vtu") == 0;
+  QuietVtk quiet;
+  ErrorLog log;
+  vtkNew<vtkCallbackCommand> on_error;
+  on_error->SetCallback(&ErrorLog::on_error);
+  on_error->SetClientData(&log);
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  TetMesh m;
+  m.file = path;
+  if (xml) {
+    vtkNew<vtkXMLUnstructuredGridReader> r;
+    if (!r->CanReadFile(path.c_str())) throw FileError(path, "not a VTK XML UnstructuredGrid file");
+    r->AddObserver(vtkCommand::ErrorEvent, on_error);
+    r->SetFileName(path.c_str());
+    r->Update();
+    if (!log.first.empty() || r->GetErrorCode() != 0 || !r->GetOutput())
+      throw FileError(path, "VTK: " + one_line(log.first.empty() ? quiet.text() : log.first));
+    grid = r->GetOutput();
+    m.format = "VTK XML UnstructuredGrid";
+  } else {
+    vtkNew<vtkUnstructuredGridReader> r;
+    r->AddObserver(vtkCommand::ErrorEvent, on_error);
+    r->SetFileName(path.c_str());
+    if (!r->IsFileUnstructuredGrid()) throw FileError(path, "not a VTK legacy UNSTRUCTURED_GRID file");
+    r->Update();
+    if (!log.first.empty() || r->GetErrorCode() != 0 || !r->GetOutput())
+      throw FileError(path, "VTK: " + one_line(log.first.empty() ? quiet.text() : log.first));
+    grid = r->GetOutput();
+    m.format = "VTK legacy UNSTRUCTURED_GRID";
+  }
+  const vtkIdType P = grid->GetNumberOfPoints(), C = grid->GetNumberOfCells();
+  m.points.resize(static_cast<std::size_t>(P));
+  for (vtkIdType p = 0; p < P; ++p) grid->GetPoint(p, &m.points[static_cast<std::size_t>(p)].x);
+  m.tets.reserve(static_cast<std::size_t>(4 * C));
+  vtkCellArray* cells = grid->GetCells();
+  std::map<int, int> dimension_of;  // cell type -> dimension, for the cells that are skipped
+  for (vtkIdType k = 0; k < C; ++k) {
+    const int type = grid->GetCellType(k);
+    if (type == VTK_TETRA) {
+      vtkIdType n = 0;
+      const vtkIdType* ids = nullptr;
+      cells->GetCellAtId(k, n, ids);
+      if (n != 4) throw FileError(path, "cell " + std::to_string(k) + ": a tetrahedron with " + std::to_string(n) + " points");
+      m.tets.insert(m.tets.end(), ids, ids + 4);
+      m.cell_ids.push_back(k);
+      continue;
+    }
+    const char* name = vtkCellTypes::GetClassNameFromTypeId(type);
+    std::string label = name ? name : "type " + std::to_string(type);
+    if (label.rfind("vtk", 0) == 0) label = label.substr(3);
+    auto known = dimension_of.find(type);
+    if (known == dimension_of.end()) {
+      vtkNew<vtkGenericCell> probe;
+      probe->SetCellType(type);
+      known = dimension_of.emplace(type, probe->GetCellDimension()).first;
+    }
+    const int dim = known->second;
+    (dim == 3 ? m.skipped_solids : m.ignored_lower_dim)[label] += 1;
+  }
+  vtkPointData* pd = grid->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i) {
+    vtkDataArray* a = pd->GetArray(i);
+    if (!a) continue;  // a string or other non-numeric array
+    PointArray out;
+    out.name = a->GetName() ? a->GetName() : "array" + std::to_string(i);
+    out.components = a->GetNumberOfComponents();
+    if (a->GetNumberOfTuples() != P)
+      throw FileError(path, "point array '" + out.name + "': " + std::to_string(a->GetNumberOfTuples()) +
+                                " tuples for " + std::to_string(P) + " points");
+    out.values.resize(static_cast<std::size_t>(P) * out.components);
+    for (vtkIdType p = 0; p < P; ++p)
+      for (int k = 0; k < out.components; ++k) out.values[static_cast<std::size_t>(p) * out.components + k] = a->GetComponent(p, k);
+    m.arrays.push_back(std::move(out));
+  }
+  return m;
+}
+
+}  // namespace hs
+
+#endif
