@@ -5,6 +5,7 @@
 #   engine      hyperslice_engine      resident complex, virtual-processor layer, both slicing paths
 #   io          hyperslice_io          section writers (PLY, OBJ, VTP)
 #   perf        hyperslice_perf        stopwatch, median-of-repeats, peak memory
+#   vtkpeer     hyperslice_vtkpeer     VTK's contour filter: the tests' oracle, bench's peer  (VTK)
 #   benchsuite  hyperslice_benchsuite  the benchmark spec and suite (`hyperslice bench`, bench/)
 #   render      hyperslice_render      headless OpenGL pictures              (graphics)
 #   demo        hyperslice_demo        the paper's Plates                    (graphics)
@@ -36,6 +37,13 @@ target_link_libraries(hyperslice_io PUBLIC hyperslice_engine PRIVATE hs_warnings
 add_library(hyperslice_perf STATIC perf/memory.cpp)
 target_include_directories(hyperslice_perf PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_perf PRIVATE hs_warnings)
+
+if(HS_WITH_VTK)
+  add_library(hyperslice_vtkpeer STATIC vtkpeer/contour.cpp)
+  target_include_directories(hyperslice_vtkpeer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice_vtkpeer PUBLIC hs_glm PRIVATE VTK::CommonCore VTK::CommonDataModel
+                        VTK::FiltersCore hs_warnings)
+endif()
 
 add_library(hyperslice_benchsuite STATIC benchsuite/suite.cpp)
 target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

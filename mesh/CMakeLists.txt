@@ -41,6 +41,7 @@ target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex
 # "import/...".
 add_library(hyperslice_import STATIC
   import/gmsh_library.cpp
+  import/gmsh_part.cpp
   import/gmsh_reader.cpp
   import/import.cpp
   import/tet_mesh.cpp

@@ -10,6 +10,7 @@
 #include "cli/options.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
+#include "import/gmsh_part.h"
 #include "import/import.h"
 #include "perf/memory.h"
 #include "perf/timing.h"
@@ -130,6 +131,27 @@ void run_import(const ImportArgs& a) {
 }
 
 }  // namespace
+
+void add_gmsh_part_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  auto o = std::make_shared<GmshPartOptions>();
+  auto quiet = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "gmsh-part", "Make the worked example's data: a CAD part meshed by Gmsh with a 'temperature' point field (.msh)");
+  cmd->add_option("-o,--output", *path, "output mesh (.msh)")->required();
+  cmd->add_option("--size", o->size, "target tetrahedron edge length (0.005..1)")->capture_default_str();
+  cmd->add_option("--msh-version", o->msh_version, "2 (MSH 2.2) or 4 (MSH 4.1)")->capture_default_str();
+  cmd->add_flag("--binary", o->binary, "binary .msh instead of ASCII");
+  cmd->add_flag("-q,--quiet", *quiet, "no progress on stderr");
+  cmd->callback([path, o, quiet] {
+    if (!*quiet) progress_line("gmsh-part", "meshing the part with Gmsh, size " + std::to_string(o->size));
+    Stopwatch clock;
+    make_gmsh_part(*path, *o);
+    std::cout << "wrote " << *path << ": a box less a cylinder, meshed by Gmsh (size " << o->size
+              << "), point field 'temperature'; " << std::fixed << std::setprecision(2) << clock.seconds() << " s\n"
+              << std::defaultfloat;
+  });
+}
 
 void add_import_command(CLI::App& app) {
   auto a = std::make_shared<ImportArgs>();

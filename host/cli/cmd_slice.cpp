@@ -19,7 +19,7 @@ namespace hs::cli {
 namespace {
 
 struct SliceArgs {
-  std::string file, output, sweep, normal = "0,0,0,1", device;
+  std::string file, output, sweep, isovalues, normal = "0,0,0,1", device;
   double offset = 0.0;
   EngineOptions engine;
   bool json = false;
@@ -64,7 +64,19 @@ void run_slice(SliceArgs a) {
   if (a.repeat < 1) throw std::invalid_argument("--repeat must be at least 1");
   if (!a.device.empty()) a.engine.device = parse_device(a.device);
   const glm::dvec4 normal = parse_normal(a.normal);
-  const std::vector<double> offsets = a.sweep.empty() ? std::vector<double>{a.offset} : parse_sweep(a.sweep);
+  const bool graph_normal = normal == glm::dvec4(0, 0, 0, 1);
+  if (!a.isovalues.empty() && !graph_normal)
+    throw std::invalid_argument("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1, not " + a.normal);
+  // Isovalues f become offsets K f once the complex (and so K) is known.
+  std::vector<double> offsets = !a.sweep.empty()       ? parse_sweep(a.sweep)
+                                : !a.isovalues.empty() ? parse_sweep(a.isovalues)
+                                                       : std::vector<double>{a.offset};
+  const TetComplex c = load_valid_complex(a.file);
+  if (!a.isovalues.empty()) {
+    if (!c.is_graph())
+      throw std::invalid_argument("--isovalues: " + a.file + " is not the graph of a field (made by 'hyperslice import --field'); use --sweep");
+    for (double& d : offsets) d *= c.field_scale;
+  }
   for (double d : offsets) Hyperplane::make(normal, d);  // refuses a bad hyperplane before any work
   // Every output is checked before any work; a sweep's files land together at the end, or
   // none of them.
@@ -75,7 +87,6 @@ void run_slice(SliceArgs a) {
       check_surface_path(paths.back());
     }
   OutputSet outputs;
-  const TetComplex c = load_valid_complex(a.file);
   std::unique_ptr<Engine> engine = make_engine(c, a.engine);
   Surface s;
   // One slice before timing: PoCL compiles each kernel's work-group function on first use.
@@ -84,11 +95,27 @@ void run_slice(SliceArgs a) {
     const Hyperplane h = Hyperplane::make(normal, offsets[k]);
     const Timing t = time_repeated(a.repeat, [&] { engine->slice(h, s); });
     const SurfaceTopology top = analyze(s);
-    if (!paths.empty()) write_surface(s, paths[k], &outputs);
+    const bool isosurface = c.is_graph() && graph_normal;
+    const double isovalue = offsets[k] / c.field_scale;
+    if (!paths.empty()) {
+      SectionLabels labels;
+      labels.texts.push_back({"complex", c.provenance});
+      labels.texts.push_back({"normal", a.normal});
+      labels.numbers.push_back({"offset", offsets[k]});
+      if (isosurface) {
+        labels.texts.push_back({"field", c.field_name});
+        labels.numbers.push_back({"isovalue", isovalue});
+      }
+      write_surface(s, paths[k], &outputs, labels);
+    }
     if (a.json) {
       nlohmann::ordered_json j;
       j["offset"] = offsets[k];
       j["normal"] = a.normal;
+      if (isosurface) {
+        j["field"] = c.field_name;
+        j["isovalue"] = isovalue;
+      }
       j["tets"] = c.num_tets();
       j["active_tets"] = s.active_tets.size();
       j["triangles"] = s.num_triangles();
@@ -108,7 +135,11 @@ void run_slice(SliceArgs a) {
       if (a.engine.profile) j["stages_ms"] = stages_json(engine->last_stages());
       print_json(j);
     } else {
-      std::cout << "offset " << offsets[k] << ": " << s.active_tets.size() << " of " << c.num_tets()
+      std::cout << (isosurface ? c.field_name + " = " + [&] {
+        std::ostringstream v;
+        v << isovalue;
+        return v.str();
+      }() + " (offset " : "offset ") << offsets[k] << (isosurface ? ")" : "") << ": " << s.active_tets.size() << " of " << c.num_tets()
                 << " tetrahedra cut, " << s.num_triangles() << " triangles, " << s.num_vertices()
                 << " vertices; Euler characteristic " << top.euler << ", " << top.components << " components, "
                 << (top.watertight ? "watertight"
@@ -130,6 +161,10 @@ void add_slice_command(CLI::App& app) {
   auto* off = cmd->add_option("--offset", a->offset, "offset d of the hyperplane n.x = d")->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "A:B:COUNT: COUNT offsets from A to B (inclusive); JSON Lines with --json")
       ->excludes(off);
+  cmd->add_option("--isovalues", a->isovalues,
+                  "A:B:COUNT on a field's graph (hyperslice import --field): the isosurfaces F = A .. B, offsets K A .. K B")
+      ->excludes(off)
+      ->excludes("--sweep");
   cmd->add_option("--normal", a->normal, "normal n1,n2,n3,n4 (normalized)")->capture_default_str();
   add_backend_option(cmd, a->engine.backend);
   cmd->add_option("--device", a->device, "OpenCL device index, or 'list' to list them");

@@ -15,6 +15,7 @@ struct ExitStatus {
 // Registers the subcommand on `app`; the callback runs it.
 void add_mesh_command(CLI::App& app);
 void add_import_command(CLI::App& app);
+void add_gmsh_part_command(CLI::App& app);
 void add_models_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_validate_command(CLI::App& app);

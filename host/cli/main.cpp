@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hyperslice 0.1");
   hs::cli::add_mesh_command(app);
   hs::cli::add_import_command(app);
+  hs::cli::add_gmsh_part_command(app);
   hs::cli::add_models_command(app);
   hs::cli::add_info_command(app);
   hs::cli::add_validate_command(app);

@@ -1,3 +1,5 @@
+// Built only with -DHS_WITH_GMSH=ON.
+#ifdef HS_WITH_GMSH
 #include "import/gmsh_library.h"
 
 #include <dlfcn.h>
@@ -99,3 +101,5 @@ GmshSession::~GmshSession() {
 }
 
 }  // namespace hs::detail
+
+#endif  // HS_WITH_GMSH
