@@ -40,22 +40,27 @@ target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex
 # read by those libraries, into complexes (a field's graph, or an immersion). Included as
 # "import/...".
 add_library(hyperslice_import STATIC
-  import/gmsh_library.cpp
   import/gmsh_part.cpp
+  import/gmsh_process.cpp
   import/gmsh_reader.cpp
   import/import.cpp
   import/tet_mesh.cpp
+  import/tetgen_box.cpp
   import/vtk_reader.cpp
 )
 target_include_directories(hyperslice_import PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_import PUBLIC hyperslice_mesh PRIVATE hs_warnings)
+target_link_libraries(hyperslice_import PUBLIC hyperslice_mesh PRIVATE TetGen::tet hs_warnings)
 if(HS_WITH_VTK)
   target_compile_definitions(hyperslice_import PRIVATE HS_WITH_VTK)
   target_link_libraries(hyperslice_import PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
 endif()
 if(HS_WITH_GMSH)
-  target_compile_definitions(hyperslice_import PRIVATE HS_WITH_GMSH)
-  # Only gmshc.h: the library is loaded at run time (import/gmsh_library.h says why).
-  target_include_directories(hyperslice_import SYSTEM PRIVATE "${GMSH_INCLUDE_DIR}")
-  target_link_libraries(hyperslice_import PRIVATE ${CMAKE_DL_LIBS})
+  # Gmsh's SDK runs in a process of its own, hyperslice-gmsh (import/gmsh_helper.cpp says why),
+  # built beside the hyperslice program.
+  add_executable(hyperslice-gmsh import/gmsh_helper.cpp)
+  target_include_directories(hyperslice-gmsh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice-gmsh PRIVATE Gmsh::gmsh hs_warnings)
+  set_target_properties(hyperslice-gmsh PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/host")
+  target_compile_definitions(hyperslice_import PRIVATE HS_WITH_GMSH HS_GMSH_HELPER="$<TARGET_FILE:hyperslice-gmsh>")
+  add_dependencies(hyperslice_import hyperslice-gmsh)
 endif()

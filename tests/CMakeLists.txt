@@ -24,6 +24,11 @@ if(HS_BUILD_TESTS)
     list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)
   endif()
 
+  if(HS_WITH_VTK)
+    list(APPEND HS_TEST_SOURCES test_import.cpp)
+    list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+  endif()
+
   add_executable(hs_tests ${HS_TEST_SOURCES})
   target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(hs_tests PRIVATE ${HS_TEST_LIBS} GTest::gtest_main hs_warnings)
@@ -31,7 +36,8 @@ if(HS_BUILD_TESTS)
     HS_BINARY="$<TARGET_FILE:hyperslice>"
     HS_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     HS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HS_WITH_GRAPHICS=$<BOOL:${HS_WITH_GRAPHICS}>)
+    HS_WITH_GRAPHICS=$<BOOL:${HS_WITH_GRAPHICS}>
+    HS_WITH_GMSH=$<BOOL:${HS_WITH_GMSH}>)
   add_dependencies(hs_tests hyperslice)
   gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")

@@ -10,6 +10,7 @@
 // at low T, and discs, annuli and others between, where they meet the hole and the faces.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 namespace hs {
@@ -21,11 +22,14 @@ struct GmshPartOptions {
 };
 
 // The temperature above.
-double gmsh_part_temperature(double x, double y, double z);
+inline double gmsh_part_temperature(double x, double y, double z) {
+  return 20.0 + 60.0 * std::exp(-((x + 0.45) * (x + 0.45) + y * y + z * z) / 0.1) + 10.0 * z;
+}
 
 // Meshes the part with Gmsh and writes it to PATH (.msh) with the field as $NodeData, by the
 // output rules of complex/atomic_file.h. Throws std::invalid_argument (options), FileError
-// (the output), std::runtime_error (Gmsh missing or failing, in one line).
+// (the output), std::runtime_error (Gmsh missing or failing, in one line). Gmsh runs in a
+// process of its own (import/gmsh_helper.cpp says why).
 void make_gmsh_part(const std::string& path, const GmshPartOptions& options = {});
 
 }  // namespace hs

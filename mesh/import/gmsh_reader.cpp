@@ -1,118 +1,101 @@
-// Gmsh's SDK for .msh files, versions 2 and 4, ASCII and binary (built with -DHS_WITH_GMSH=ON;
-// the library is loaded at run time, import/gmsh_library.h says why).
-#include "import/tet_mesh.h"
+// Gmsh's .msh, versions 2 and 4, ASCII and binary, read by Gmsh's SDK in hyperslice-gmsh
+// (import/gmsh_helper.cpp: the process, its reasons and the layout of its answer).
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 
 #include "complex/atomic_file.h"
-
-#ifndef HS_WITH_GMSH
+#include "import/gmsh_process.h"
+#include "import/tet_mesh.h"
 
 namespace hs {
-bool built_with_gmsh() { return false; }
-TetMesh read_gmsh_mesh(const std::string& path) {
-  throw FileError(path, "this hyperslice was built without Gmsh: rebuild with -DHS_WITH_GMSH=ON (Debian libgmsh-dev) to read .msh");
-}
-}  // namespace hs
 
+bool built_with_gmsh() {
+#ifdef HS_WITH_GMSH
+  return true;
 #else
-
-#include <limits>
-#include <stdexcept>
-#include <unordered_map>
-
-#include "import/gmsh_array.h"
-#include "import/gmsh_library.h"
-
-namespace hs {
+  return false;
+#endif
+}
 
 namespace {
 
-constexpr int kGmshTet4 = 4;
+// Reads the helper's answer; every count is checked against the bytes left.
+class Answer {
+ public:
+  explicit Answer(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    bytes_.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  template <class T>
+  T get() {
+    T v{};
+    take(&v, sizeof v);
+    return v;
+  }
+  template <class T>
+  void get(std::vector<T>& v, std::uint64_t n) {
+    if (n > (bytes_.size() - at_) / sizeof(T)) throw std::runtime_error("Gmsh's answer is truncated");
+    v.resize(n);
+    take(v.data(), n * sizeof(T));
+  }
+  std::string get_string() {
+    std::vector<char> s;
+    get(s, get<std::uint32_t>());
+    return {s.begin(), s.end()};
+  }
+  bool done() const { return at_ == bytes_.size(); }
+  bool starts_with_magic() const { return bytes_.size() >= 8 && std::memcmp(bytes_.data(), "HSGMSH1", 8) == 0; }
+  void skip(std::size_t n) { at_ += n; }
+
+ private:
+  void take(void* out, std::size_t n) {
+    if (n > bytes_.size() - at_) throw std::runtime_error("Gmsh's answer is truncated");
+    std::memcpy(out, bytes_.data() + at_, n);
+    at_ += n;
+  }
+  std::vector<char> bytes_;
+  std::size_t at_ = 0;
+};
 
 }  // namespace
 
-bool built_with_gmsh() { return true; }
-
 TetMesh read_gmsh_mesh(const std::string& path) {
+  if (!built_with_gmsh())
+    throw FileError(path, "this hyperslice was built without Gmsh: rebuild with -DHS_WITH_GMSH=ON (Debian libgmsh-dev) to read .msh");
   TetMesh m;
   m.file = path;
   m.format = "Gmsh .msh";
   try {
-    detail::GmshSession session;
-    detail::GmshLibrary& g = session.gmsh;
-    g.call(g.gmshOpen, path.c_str());
-    detail::GmshArray<std::size_t> node_tags(g);
-    detail::GmshArray<double> coord(g), parametric(g);
-    g.call(g.gmshModelMeshGetNodes, &node_tags.data, &node_tags.size, &coord.data, &coord.size, &parametric.data,
-           &parametric.size, -1, -1, 0, 0);
-    // Node tags need not be contiguous: a dense map where they nearly are, a hash otherwise.
-    std::size_t max_tag = 0;
-    for (std::size_t t : node_tags) max_tag = std::max(max_tag, t);
-    const bool dense = max_tag <= 4 * node_tags.size + 1024;
-    std::vector<std::int64_t> dense_index(dense ? max_tag + 1 : 0, -1);
-    std::unordered_map<std::size_t, std::int64_t> sparse_index;
-    m.points.resize(node_tags.size);
-    for (std::size_t i = 0; i < node_tags.size; ++i) {
-      m.points[i] = {coord[3 * i], coord[3 * i + 1], coord[3 * i + 2]};
-      if (dense) dense_index[node_tags[i]] = static_cast<std::int64_t>(i);
-      else sparse_index[node_tags[i]] = static_cast<std::int64_t>(i);
+    detail::ScratchFolder scratch;
+    const std::string answer_path = scratch.file("mesh.bin");
+    detail::run_gmsh_helper({"read", path, answer_path});
+    Answer a(answer_path);
+    if (!a.starts_with_magic()) throw std::runtime_error("Gmsh's answer is not in the expected layout");
+    a.skip(8);
+    const std::uint64_t P = a.get<std::uint64_t>();
+    std::vector<double> xyz;
+    a.get(xyz, 3 * P);
+    m.points.resize(P);
+    for (std::uint64_t p = 0; p < P; ++p) m.points[p] = {xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]};
+    const std::uint64_t T = a.get<std::uint64_t>();
+    a.get(m.tets, 4 * T);
+    a.get(m.cell_ids, T);
+    for (std::uint64_t k = a.get<std::uint64_t>(); k > 0; --k) {
+      const bool solid = a.get<std::uint8_t>() != 0;
+      const std::string name = a.get_string();
+      (solid ? m.skipped_solids : m.ignored_lower_dim)[name] += a.get<std::int64_t>();
     }
-    auto index_of = [&](std::size_t tag) -> std::int64_t {
-      if (dense) return tag < dense_index.size() ? dense_index[tag] : -1;
-      const auto it = sparse_index.find(tag);
-      return it == sparse_index.end() ? -1 : it->second;
-    };
-    detail::GmshArray<int> types(g);
-    g.call(g.gmshModelMeshGetElementTypes, &types.data, &types.size, -1, -1);
-    for (int type : types) {
-      detail::GmshArray<std::size_t> element_tags(g), element_nodes(g);
-      g.call(g.gmshModelMeshGetElementsByType, type, &element_tags.data, &element_tags.size, &element_nodes.data,
-             &element_nodes.size, -1, std::size_t(0), std::size_t(1));
-      if (type == kGmshTet4) {
-        m.tets.reserve(m.tets.size() + element_nodes.size);
-        for (std::size_t k = 0; k < element_nodes.size; ++k) {
-          const std::int64_t i = index_of(element_nodes[k]);
-          if (i < 0)
-            throw FileError(path, "element " + std::to_string(element_tags[k / 4]) + ": node " +
-                                      std::to_string(element_nodes[k]) + " does not exist");
-          m.tets.push_back(i);
-        }
-        for (std::size_t e : element_tags) m.cell_ids.push_back(static_cast<std::int64_t>(e));
-        continue;
-      }
-      char* name = nullptr;
-      int dim = 0, order = 0, nodes = 0, primary = 0;
-      detail::GmshArray<double> local(g);
-      g.call(g.gmshModelMeshGetElementProperties, type, &name, &dim, &order, &nodes, &local.data, &local.size, &primary);
-      (dim == 3 ? m.skipped_solids : m.ignored_lower_dim)[g.take(name)] += static_cast<std::int64_t>(element_tags.size);
+    for (std::uint64_t k = a.get<std::uint64_t>(); k > 0; --k) {
+      PointArray arr;
+      arr.name = a.get_string();
+      arr.components = a.get<std::int32_t>();
+      if (arr.components < 1 || arr.components > 64) throw std::runtime_error("Gmsh's answer is not in the expected layout");
+      a.get(arr.values, P * static_cast<std::uint64_t>(arr.components));
+      m.arrays.push_back(std::move(arr));
     }
-    // $NodeData blocks become views; the first step of each is a point array.
-    detail::GmshArray<int> views(g);
-    g.call(g.gmshViewGetTags, &views.data, &views.size);
-    for (int tag : views) {
-      const int index = g.call(g.gmshViewGetIndex, tag);
-      char* name = nullptr;
-      g.call(g.gmshOptionGetString, ("View[" + std::to_string(index) + "].Name").c_str(), &name);
-      PointArray a;
-      a.name = g.take(name);
-      char* data_type = nullptr;
-      detail::GmshArray<std::size_t> tags(g);
-      detail::GmshArray<double> data(g);
-      double time = 0;
-      int components = 0;
-      g.call(g.gmshViewGetHomogeneousModelData, tag, 0, &data_type, &tags.data, &tags.size, &data.data, &data.size,
-             &time, &components);
-      if (g.take(data_type) != "NodeData" || components < 1) continue;
-      a.components = components;
-      a.values.assign(m.points.size() * components, std::numeric_limits<double>::quiet_NaN());
-      for (std::size_t k = 0; k < tags.size; ++k) {
-        const std::int64_t i = index_of(tags[k]);
-        if (i < 0) throw FileError(path, "$NodeData '" + a.name + "': node " + std::to_string(tags[k]) + " does not exist");
-        for (int c = 0; c < components; ++c) a.values[i * components + c] = data[k * components + c];
-      }
-      m.arrays.push_back(std::move(a));
-    }
-  } catch (const FileError&) {
-    throw;
+    if (!a.done()) throw std::runtime_error("Gmsh's answer is not in the expected layout");
   } catch (const std::runtime_error& e) {
     throw FileError(path, e.what());
   }
@@ -120,5 +103,3 @@ TetMesh read_gmsh_mesh(const std::string& path) {
 }
 
 }  // namespace hs
-
-#endif
