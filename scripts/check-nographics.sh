@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Builds hyperslice without graphics (-DHS_WITH_GRAPHICS=OFF) into build-nographics/ and checks
-# that it meshes and slices, that its graphics commands say in one line that they are not in
-# this build, and that the binary links no EGL, OpenGL, GLFW or libpng library.
+# Builds the smallest hyperslice (-DHS_WITH_GRAPHICS=OFF -DHS_WITH_VTK=OFF -DHS_WITH_GMSH=OFF)
+# into build-nographics/ and checks that it meshes and slices, that its graphics commands and
+# the VTK and Gmsh formats say in one line that they are not in this build, and that the binary
+# links no EGL, OpenGL, GLFW, libpng, VTK or Gmsh library.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build-nographics -DCMAKE_BUILD_TYPE=Release -DHS_WITH_GRAPHICS=OFF -DHS_BUILD_TESTS=OFF \
+cmake -S . -B build-nographics -DCMAKE_BUILD_TYPE=Release -DHS_WITH_GRAPHICS=OFF -DHS_WITH_VTK=OFF \
+  -DHS_WITH_GMSH=OFF -DHS_BUILD_TESTS=OFF \
   -DHS_BUILD_BENCH=OFF >/dev/null
 cmake --build build-nographics -j"$(nproc)" --target hyperslice >/dev/null
 bin=build-nographics/host/hyperslice
@@ -18,9 +20,18 @@ if "$bin" render "$tmp/s.hsc" -o "$tmp/x.png" 2>"$tmp/err"; then
   exit 1
 fi
 grep -q "this build has no graphics" "$tmp/err"
-if ldd "$bin" | grep -Eiq 'libEGL|libGL|libOpenGL|glfw|libpng'; then
-  echo "check-nographics: the binary links a graphics library:" >&2
-  ldd "$bin" | grep -Ei 'libEGL|libGL|libOpenGL|glfw|libpng' >&2
+for ext in vtu msh; do
+  : >"$tmp/m.$ext"
+  if "$bin" import "$tmp/m.$ext" --field F -q -o "$tmp/m.hsc" 2>"$tmp/err"; then
+    echo "check-nographics: import of .$ext succeeded in a build without its library" >&2
+    exit 1
+  fi
+  grep -Eq "built without (VTK|Gmsh): rebuild with -DHS_WITH_(VTK|GMSH)=ON" "$tmp/err"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ]  # one line
+done
+if ldd "$bin" | grep -Eiq 'libEGL|libGL|libOpenGL|glfw|libpng|libvtk|libgmsh'; then
+  echo "check-nographics: the binary links a graphics, VTK or Gmsh library:" >&2
+  ldd "$bin" | grep -Ei 'libEGL|libGL|libOpenGL|glfw|libpng|libvtk|libgmsh' >&2
   exit 1
 fi
-echo "check-nographics: the build without graphics meshes and slices, and links no graphics library"
+echo "check-nographics: the build without graphics, VTK and Gmsh meshes and slices, refuses their formats in one line, and links none of their libraries"

@@ -15,6 +15,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev  # headless OpenGL through EGL (glvnd)
   libegl-mesa0 libglx-mesa0 libgl1-mesa-dri  # Mesa's EGL and GLX, llvmpipe
   libpng-dev
+  libvtk9-dev libgmsh-dev             # VTK (.vtu, .vtk, the contour oracle) and Gmsh (.msh)
   libglfw3-dev libimgui-dev           # the interactive viewer
   xvfb xauth                          # its tests run under a virtual X server
 )
@@ -39,4 +40,15 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
-$sudo apt-get install -y --no-install-recommends "${missing[@]}" >/dev/null
+# Never remove a package to make room: Debian 12's python3-paraview conflicts with
+# libvtk9-dev, and a plain install would remove it without asking.
+if ! $sudo apt-get install -y --no-install-recommends --no-remove "${missing[@]}" >"${TMPDIR:-/tmp}/hyperslice-setup.log" 2>&1; then
+  conflicts=$(grep -Eo "(Conflicts|Breaks): [^ ]+" "${TMPDIR:-/tmp}/hyperslice-setup.log" | sort -u | tr '\n' ' ' || true)
+  echo "setup: apt-get refused to install without removing packages. ${conflicts:+Conflicting: $conflicts}" >&2
+  if dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "install ok installed"; then
+    echo "setup: python3-paraview is installed and conflicts with libvtk9-dev; keep it and build without VTK:" >&2
+    echo "setup:   cmake -S . -B build -DHS_WITH_VTK=OFF   (.vtu and .vtk are then refused with one line)" >&2
+  fi
+  echo "setup: apt-get's log: ${TMPDIR:-/tmp}/hyperslice-setup.log" >&2
+  exit 1
+fi

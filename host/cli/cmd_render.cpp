@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArgs {
-  std::string file, output, sweep, normal = "0,0,0,1", size = "960x720", camera;
+  std::string file, output, sweep, isovalues, normal = "0,0,0,1", size = "960x720", camera;
   double offset = 0.0;
   Backend backend = Backend::OpenCL;
   bool no_bar = false, wireframe = false, quiet = false;
@@ -33,7 +33,10 @@ void run_render(const RenderArgs& a) {
   parse_size(a.size, job.width, job.height);
   if (a.output.empty()) throw std::invalid_argument("render: -o OUT.png or -o DIR/ is required");
   job.normal = parse_normal(a.normal);
-  job.offsets = a.sweep.empty() ? std::vector<double>{a.offset} : parse_sweep(a.sweep);
+  job.offsets = !a.sweep.empty() ? parse_sweep(a.sweep) : !a.isovalues.empty() ? parse_sweep(a.isovalues)
+                                                                            : std::vector<double>{a.offset};
+  if (!a.isovalues.empty() && job.normal != glm::dvec4(0, 0, 0, 1))
+    throw std::invalid_argument("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1");
   Hyperplane::make(job.normal, job.offsets[0]);
   if (!a.camera.empty()) job.camera = parse_camera(a.camera);
   job.output = a.output;
@@ -48,7 +51,9 @@ void run_render(const RenderArgs& a) {
   job.colour_bar = !a.no_bar;
   job.wireframe = a.wireframe;
   if (!a.quiet) job.progress = [](const std::string& line) { progress_line("render", line); };
-  render_sections(load_valid_complex(a.file), job);
+  const TetComplex c = load_valid_complex(a.file);
+  if (!a.isovalues.empty()) job.offsets = isovalue_offsets(c, a.file, job.normal, job.offsets);
+  render_sections(c, job);
 }
 
 struct DemoArgs {
@@ -75,6 +80,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("file", a->file, "complex file")->required();
   auto* off = cmd->add_option("--offset", a->offset, "offset d of the hyperplane n.x = d")->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "A:B:COUNT offsets (frames into the folder given by -o)")->excludes(off);
+  cmd->add_option("--isovalues", a->isovalues, "A:B:COUNT field values on a field's graph (hyperslice import --field)")
+      ->excludes(off)
+      ->excludes("--sweep");
   cmd->add_option("--normal", a->normal, "normal n1,n2,n3,n4")->capture_default_str();
   cmd->add_option("--size", a->size, "picture size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_option("--camera", a->camera, "AZ,EL[,DIST]: azimuth and elevation in degrees, distance (default: framed)");

@@ -66,17 +66,13 @@ void run_slice(SliceArgs a) {
   const glm::dvec4 normal = parse_normal(a.normal);
   const bool graph_normal = normal == glm::dvec4(0, 0, 0, 1);
   if (!a.isovalues.empty() && !graph_normal)
-    throw std::invalid_argument("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1, not " + a.normal);
+    throw std::invalid_argument("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1");
   // Isovalues f become offsets K f once the complex (and so K) is known.
   std::vector<double> offsets = !a.sweep.empty()       ? parse_sweep(a.sweep)
                                 : !a.isovalues.empty() ? parse_sweep(a.isovalues)
                                                        : std::vector<double>{a.offset};
   const TetComplex c = load_valid_complex(a.file);
-  if (!a.isovalues.empty()) {
-    if (!c.is_graph())
-      throw std::invalid_argument("--isovalues: " + a.file + " is not the graph of a field (made by 'hyperslice import --field'); use --sweep");
-    for (double& d : offsets) d *= c.field_scale;
-  }
+  if (!a.isovalues.empty()) offsets = isovalue_offsets(c, a.file, normal, offsets);
   for (double d : offsets) Hyperplane::make(normal, d);  // refuses a bad hyperplane before any work
   // Every output is checked before any work; a sweep's files land together at the end, or
   // none of them.

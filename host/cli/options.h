@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
+#include "complex/complex.h"
 #include "engine/engine.h"
 
 namespace hs::cli {
@@ -23,6 +24,12 @@ glm::dvec4 parse_normal(const std::string& text);
 // "A:B:COUNT": COUNT offsets from A to B inclusive (COUNT 1: just A). Throws
 // std::invalid_argument naming the problem.
 std::vector<double> parse_sweep(const std::string& spec);
+
+// --isovalues: the field values `values` of a graph complex (hyperslice import --field) as
+// offsets K f of the hyperplane w = K f. Throws std::invalid_argument when `c` (read from
+// `file`) is not a graph complex or `normal` is not the default (0, 0, 0, 1).
+std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, const glm::dvec4& normal,
+                                     std::vector<double> values);
 
 // --backend opencl|serial, parsed into `backend` by a CLI11 transformer.
 CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend);
