@@ -81,8 +81,8 @@ int main(int argc, char** argv) {
   const std::int64_t points = argc > 1 ? std::atoll(argv[1]) : 850000;
   ::mkdir(HS_BENCH_CACHE, 0755);
   const std::string path = std::string(HS_BENCH_CACHE) + "/box_" + std::to_string(points) + ".vtu";
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) write_box(path, points);
+  struct stat cached {};
+  if (::stat(path.c_str(), &cached) != 0) write_box(path, points);
   hs::ImportOptions o;
   o.field = "F";
   hs::ImportReport report;
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   const double import_s = clock.seconds();
   std::printf("import %s: %lld tetrahedra, %lld vertices in %.2f s (", path.c_str(), static_cast<long long>(c.num_tets()),
               static_cast<long long>(c.num_vertices()), import_s);
-  for (const auto& [name, s] : report.stages) std::printf(" %s %.2f", name.c_str(), s);
+  for (const auto& st : report.stages) std::printf(" %s %.2f", st.name.c_str(), st.seconds);
   std::printf(" ); peak memory %.0f MiB\n", hs::peak_rss_mib());
   // VTK on the file's own points and field.
   const hs::TetMesh mesh = hs::read_tet_mesh(path);

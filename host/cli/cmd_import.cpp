@@ -67,7 +67,7 @@ void run_import(const ImportArgs& a) {
     throw std::invalid_argument("import: give --field NAME (the isosurfaces of a scalar field) or --position4 (an immersion); " +
                                 a.file + " has the point arrays " + mesh.array_names());
   ImportReport report;
-  report.stages.emplace_back("read", read_seconds);
+  report.stages.push_back({"read", read_seconds});
   const TetComplex c = complex_from_mesh(mesh, o, &report, progress);
   if (progress) progress("save: " + a.output);
   Stopwatch save_clock;
@@ -75,9 +75,9 @@ void run_import(const ImportArgs& a) {
   save_complex(c, a.output, &outputs);
   if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs);
   outputs.commit();
-  report.stages.emplace_back("save", save_clock.seconds());
+  report.stages.push_back({"save", save_clock.seconds()});
   double total = 0;
-  for (const auto& st : report.stages) total += st.second;
+  for (const auto& st : report.stages) total += st.seconds;
   const Topology& t = report.topology;
   if (a.json) {
     nlohmann::ordered_json j;
@@ -102,7 +102,7 @@ void run_import(const ImportArgs& a) {
     j["seconds"] = total;
     j["peak_rss_mib"] = peak_rss_mib();
     nlohmann::ordered_json stages = nlohmann::ordered_json::object();
-    for (const auto& st : report.stages) stages[st.first] = st.second;
+    for (const auto& st : report.stages) stages[st.name] = st.seconds;
     j["stages"] = stages;
     print_json(j);
     return;
@@ -125,7 +125,7 @@ void run_import(const ImportArgs& a) {
               << " points lie where another point lies without being it: the mesh is not conforming there "
                  "(kept apart, not merged)\n";
   std::cout << "  time";
-  for (const auto& st : report.stages) std::cout << " " << st.first << " " << std::fixed << std::setprecision(3) << st.second;
+  for (const auto& st : report.stages) std::cout << " " << st.name << " " << std::fixed << std::setprecision(3) << st.seconds;
   std::cout << " s; total " << total << " s; peak memory " << std::setprecision(0) << peak_rss_mib() << " MiB\n"
             << std::defaultfloat;
 }

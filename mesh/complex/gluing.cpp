@@ -52,39 +52,42 @@ std::vector<std::int32_t> neighbours_by_points(const std::vector<std::int32_t>& 
           throw GluingError(GluingError::RepeatedVertex, "tetrahedron " + std::to_string(t) + " repeats vertex " + std::to_string(v[i]), t);
     }
   }
-  // Facets bucketed by their smallest id (counting sort); facet 4t+i fits in 32 bits since a
-  // complex holds at most 2^29 tetrahedra.
+  // Facets bucketed by their smallest id (counting sort), each entry the other two ids packed
+  // in 64 bits with the facet (4t+i fits in 32 bits: a complex holds at most 2^29
+  // tetrahedra), so that each bucket sorts in place without indirection.
+  struct Entry {
+    std::uint64_t bc;
+    std::uint32_t facet;
+    bool operator<(const Entry& o) const { return bc != o.bc ? bc < o.bc : facet < o.facet; }
+  };
   std::vector<std::uint32_t> start(static_cast<std::size_t>(V) + 1, 0);
-  std::vector<FacetKey> keys(static_cast<std::size_t>(4 * T));
-  for (std::int64_t f = 0; f < 4 * T; ++f) {
-    keys[f] = facet_key(&tet_points[4 * (f / 4)], static_cast<int>(f % 4));
-    ++start[keys[f].a + 1];
-  }
+  for (std::int64_t f = 0; f < 4 * T; ++f) ++start[facet_key(&tet_points[4 * (f / 4)], static_cast<int>(f % 4)).a + 1];
   for (std::int64_t v = 0; v < V; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> order(static_cast<std::size_t>(4 * T));
+  std::vector<Entry> entries(static_cast<std::size_t>(4 * T));
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::int64_t f = 0; f < 4 * T; ++f) order[fill[keys[f].a]++] = static_cast<std::uint32_t>(f);
+    for (std::int64_t f = 0; f < 4 * T; ++f) {
+      const FacetKey k = facet_key(&tet_points[4 * (f / 4)], static_cast<int>(f % 4));
+      entries[fill[k.a]++] = {(static_cast<std::uint64_t>(k.b) << 32) | static_cast<std::uint32_t>(k.c),
+                              static_cast<std::uint32_t>(f)};
+    }
   }
   std::vector<std::int32_t> nb(tet_points.size(), -1);
   for (std::int64_t v = 0; v < V; ++v) {
-    const auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
-    // Within a bucket by (b, c), then by facet so that the order is deterministic.
-    std::sort(first, last, [&](std::uint32_t x, std::uint32_t y) {
-      const FacetKey &kx = keys[x], &ky = keys[y];
-      return kx.b != ky.b ? kx.b < ky.b : kx.c != ky.c ? kx.c < ky.c : x < y;
-    });
+    const auto first = entries.begin() + start[v], last = entries.begin() + start[v + 1];
+    std::sort(first, last);
     for (auto it = first; it != last;) {
       auto run = it + 1;
-      while (run != last && keys[*run] == keys[*it]) ++run;
+      while (run != last && run->bc == it->bc) ++run;
       if (run - it > 2)
-        throw GluingError(GluingError::NonManifoldFacet, "facet " + std::to_string(it[2] % 4) + " of tetrahedron " + std::to_string(it[2] / 4) +
-                              " is shared by more than two tetrahedra (vertices " + std::to_string(keys[*it].a) +
-                              ", " + std::to_string(keys[*it].b) + ", " + std::to_string(keys[*it].c) + ")",
-                          it[2] / 4);
+        throw GluingError(GluingError::NonManifoldFacet,
+                          "facet " + std::to_string(it[2].facet % 4) + " of tetrahedron " + std::to_string(it[2].facet / 4) +
+                              " is shared by more than two tetrahedra (vertices " + std::to_string(v) + ", " +
+                              std::to_string(it->bc >> 32) + ", " + std::to_string(it->bc & 0xFFFFFFFFu) + ")",
+                          it[2].facet / 4);
       if (run - it == 2) {
-        nb[it[0]] = static_cast<std::int32_t>(it[1] / 4);
-        nb[it[1]] = static_cast<std::int32_t>(it[0] / 4);
+        nb[it[0].facet] = static_cast<std::int32_t>(it[1].facet / 4);
+        nb[it[1].facet] = static_cast<std::int32_t>(it[0].facet / 4);
       }
       it = run;
     }

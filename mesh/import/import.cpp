@@ -14,34 +14,11 @@
 #include "complex/gluing.h"
 #include "complex/normals.h"
 #include "meshing/spatial_order.h"
+#include "meshing/stage_timer.h"
 
 namespace hs {
 
 namespace {
-
-class Stages {
- public:
-  Stages(ImportReport* r, const ImportProgress& p) : report_(r), progress_(p) {}
-  void start(const std::string& name, const std::string& detail = "") {
-    stop();
-    name_ = name;
-    t0_ = std::chrono::steady_clock::now();
-    if (progress_) progress_(detail.empty() ? name : name + ": " + detail);
-  }
-  void stop() {
-    if (name_.empty()) return;
-    if (report_)
-      report_->stages.emplace_back(name_, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count());
-    name_.clear();
-  }
-  ~Stages() { stop(); }
-
- private:
-  ImportReport* report_;
-  ImportProgress progress_;
-  std::string name_;
-  std::chrono::steady_clock::time_point t0_;
-};
 
 std::string number(double x) {
   std::ostringstream s;
@@ -80,7 +57,7 @@ TetComplex complex_from_mesh(const TetMesh& mesh, const ImportOptions& o, Import
     throw std::invalid_argument("--position4 takes one 4-component array or four 1-component arrays, got " +
                                 std::to_string(o.position4.size()) + " names");
   if (graph && o.field.size() > 4096) throw std::invalid_argument("--field: a name of more than 4096 bytes");
-  Stages stages(report, progress);
+  detail::StageTimer stages(report ? &report->stages : nullptr, progress);
   stages.start("check", std::to_string(mesh.num_tets()) + " tetrahedra, " + std::to_string(mesh.points.size()) + " points");
   const std::int64_t P = static_cast<std::int64_t>(mesh.points.size()), T = mesh.num_tets();
   if (T > (std::int64_t(1) << 29) || P > std::numeric_limits<std::int32_t>::max())
@@ -266,7 +243,7 @@ TetComplex import_complex(const std::string& path, const ImportOptions& options,
   const auto t0 = std::chrono::steady_clock::now();
   if (progress) progress("read: " + path);
   const TetMesh mesh = read_tet_mesh(path);
-  if (report) report->stages.emplace_back("read", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (report) report->stages.push_back({"read", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
   return complex_from_mesh(mesh, options, report, progress);
 }
 

@@ -12,6 +12,7 @@
 #include "complex/complex.h"
 #include "complex/validate.h"
 #include "import/tet_mesh.h"
+#include "meshing/mesher.h"
 
 namespace hs {
 
@@ -32,11 +33,11 @@ struct ImportReport {
   std::int64_t coincident_points = 0;  // distinct points at the same place (a non-conforming mesh), kept apart
   std::int64_t reoriented = 0;         // tetrahedra whose labels were swapped to orient them
   bool orientable = true;
-  std::vector<std::pair<std::string, double>> stages;  // name, seconds
+  std::vector<MeshStage> stages;
   Topology topology;
 };
 
-using ImportProgress = std::function<void(const std::string&)>;
+using ImportProgress = ProgressFn;
 
 // Builds the complex from the mesh: checks the arrays (present, the right number of components,
 // finite), drops unused points, finds coincident ones (reported, not merged), refuses

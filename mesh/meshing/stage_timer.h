@@ -1,10 +1,10 @@
-// Stage bookkeeping shared by the meshing pipelines: timing into the report, a progress line
-// per stage, and the common last stages (vertex 4-normals, validation). Internal to
-// hyperslice_mesh.
+// Stage bookkeeping shared by the meshing and import pipelines: timing into the report, a
+// progress line per stage, and the common last stages (vertex 4-normals, validation).
 #pragma once
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "meshing/mesher.h"
 
@@ -12,7 +12,8 @@ namespace hs::detail {
 
 class StageTimer {
  public:
-  StageTimer(MeshReport* r, const ProgressFn& p) : report_(r), progress_(p) {}
+  StageTimer(std::vector<MeshStage>* stages, const ProgressFn& p) : stages_(stages), progress_(p) {}
+  StageTimer(MeshReport* r, const ProgressFn& p) : StageTimer(r ? &r->stages : nullptr, p) {}
   void start(const std::string& name, const std::string& detail = "") {
     stop();
     name_ = name;
@@ -22,13 +23,13 @@ class StageTimer {
   void stop() {
     if (name_.empty()) return;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    if (report_) report_->stages.push_back({name_, s});
+    if (stages_) stages_->push_back({name_, s});
     name_.clear();
   }
   ~StageTimer() { stop(); }
 
  private:
-  MeshReport* report_;
+  std::vector<MeshStage>* stages_;
   ProgressFn progress_;
   std::string name_;
   std::chrono::steady_clock::time_point t0_;
