@@ -14,8 +14,4 @@ if(HS_WITH_VTK)
   add_executable(hs_bench_vtk bench_vtk.cpp)
   target_link_libraries(hs_bench_vtk PRIVATE hyperslice_benchsuite ${VTK_LIBRARIES})
   target_compile_definitions(hs_bench_vtk PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
-  add_executable(hs_bench_isosurface bench_isosurface.cpp)
-  target_link_libraries(hs_bench_isosurface PRIVATE hyperslice_import hyperslice_vtkpeer hyperslice_engine hyperslice_perf
-                        VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOCore hs_warnings)
-  target_compile_definitions(hs_bench_isosurface PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
 endif()

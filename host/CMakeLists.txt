@@ -45,10 +45,15 @@ if(HS_WITH_VTK)
                         VTK::FiltersCore hs_warnings)
 endif()
 
-add_library(hyperslice_benchsuite STATIC benchsuite/suite.cpp)
+add_library(hyperslice_benchsuite STATIC benchsuite/isosurfaces.cpp benchsuite/suite.cpp)
 target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_benchsuite PUBLIC hyperslice_engine hyperslice_mesh hyperslice_perf
                       nlohmann_json::nlohmann_json PRIVATE hs_warnings)
+if(HS_WITH_VTK)
+  target_compile_definitions(hyperslice_benchsuite PRIVATE HS_WITH_VTK)
+  target_link_libraries(hyperslice_benchsuite PRIVATE hyperslice_import hyperslice_vtkpeer VTK::CommonCore
+                        VTK::CommonDataModel VTK::IOXML VTK::IOCore)
+endif()
 
 set(HS_CLI_SOURCES
   cli/main.cpp

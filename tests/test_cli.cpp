@@ -216,8 +216,13 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   std::map<std::string, nlohmann::json> main_run;
   std::map<int, std::set<std::string>> child_planes;  // threads -> planes
   int records = 0;
+  std::map<std::string, std::map<std::string, nlohmann::json>> isosurfaces;  // isovalue -> backend -> record
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
+    if (j.value("mesh", "") == "box") {
+      isosurfaces[j["plane"].get<std::string>()][j["backend"].get<std::string>()] = j;
+      continue;
+    }
     for (const char* k : {"sites", "tets", "plane", "active_tets", "triangles", "backend", "device", "threads", "ms",
                           "ms_min", "ms_max", "mtets_per_s", "triangles_per_s", "bytes_per_tet", "bandwidth_gb_s",
                           "floor_ms", "ratio_to_floor", "peak_mib", "stages_ms"})
@@ -237,6 +242,20 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
     }
   }
   EXPECT_EQ(records, 6 + 6);  // 3 planes x 2 backends, then 3 planes x {1, 2} threads
+#if HS_WITH_VTK
+  // The isosurfaces of the imported box: both paths and VTK at each isovalue, with VTK's
+  // triangle count equal to ours (the oracle, here in the benchmark too).
+  ASSERT_EQ(isosurfaces.size(), 3u) << r.out;
+  for (const auto& [iso, by_backend] : isosurfaces) {
+    ASSERT_EQ(by_backend.size(), 3u) << iso;
+    EXPECT_EQ(by_backend.at("opencl")["triangles"], by_backend.at("vtk")["triangles"]) << iso;
+    EXPECT_EQ(by_backend.at("serial")["triangles"], by_backend.at("vtk")["triangles"]) << iso;
+    EXPECT_GT(by_backend.at("opencl")["triangles"].get<int>(), 0) << iso;
+    EXPECT_TRUE(by_backend.at("opencl").contains("speedup_vs_vtk")) << iso;
+  }
+#else
+  EXPECT_TRUE(isosurfaces.empty());
+#endif
   const std::set<std::string> planes{"w=2.9", "w=6.6", "oblique"};
   ASSERT_EQ(child_planes.size(), 2u) << r.out;
   EXPECT_EQ(child_planes[1], planes);

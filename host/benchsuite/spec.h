@@ -2,6 +2,7 @@
 // of `bench --quick` (CLBlast's pattern): which meshes, which hyperplanes.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,5 +39,21 @@ inline std::vector<PlaneSpec> planes() {
   n /= glm::length(n);
   return {{"w=2.9", {0, 0, 0, 1}, 2.9}, {"w=6.6", {0, 0, 0, 1}, 6.6}, {"oblique", n, 0.5}};
 }
+
+// Isosurfaces of an imported mesh (records with mesh "box"; built with VTK): TetGen's Delaunay
+// mesh of the box [0, 2] x [0, 1] x [0, 1] over `points` random points (about 6.7 tetrahedra
+// each), the field below on its points, written once by VTK's XML writer as ParaView saves
+// (raw appended, zlib) and imported by `hyperslice import --field F` in the run. Quick: about
+// 130,000 tetrahedra; else about 5.7 million.
+struct IsoSpec {
+  std::int64_t points;
+  std::uint64_t seed;
+};
+inline IsoSpec isosurface_mesh(bool quick) { return quick ? IsoSpec{20000, 1} : IsoSpec{850000, 1}; }
+inline double isosurface_field(double x, double y, double z) {
+  return std::sin(2 * x) + std::cos(3 * y) * z + 0.3 * x * y;
+}
+// A small isosurface, then two large ones.
+inline std::vector<double> isovalues() { return {-0.5, 0.25, 1.0}; }
 
 }  // namespace hs::bench

@@ -1,5 +1,7 @@
 #include "benchsuite/suite.h"
 
+#include "benchsuite/suite_internal.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -18,8 +20,6 @@
 namespace hs::bench {
 
 namespace fs = std::filesystem;
-
-namespace {
 
 Record measure(Engine& e, const TetComplex& c, const MeshSpec& m, const PlaneSpec& p, int repeat, double bandwidth,
                int threads) {
@@ -47,7 +47,11 @@ Record measure(Engine& e, const TetComplex& c, const MeshSpec& m, const PlaneSpe
   return r;
 }
 
+namespace {
+
 // Per-stage times: the minimum over five profiled slices (after a warm-up).
+}  // namespace
+
 std::vector<StageTime> stages_of(const TetComplex& c, Backend b, const PlaneSpec& p) {
   EngineOptions o;
   o.backend = b;
@@ -66,6 +70,8 @@ std::vector<StageTime> stages_of(const TetComplex& c, Backend b, const PlaneSpec
   }
   return best;
 }
+
+namespace {
 
 // The OpenCL records of a child process with `threads` PoCL threads (PoCL reads
 // POCL_MAX_PTHREAD_COUNT once, at start-up), one JSON object per line.
@@ -103,6 +109,7 @@ std::vector<Record> run_child(const SuiteOptions& o, int threads) {
 nlohmann::ordered_json to_json(const Record& r) {
   nlohmann::ordered_json j;
   j["sites"] = r.sites;
+  j["mesh"] = r.mesh;
   j["tets"] = r.tets;
   j["vertices"] = r.vertices;
   j["plane"] = r.plane;
@@ -122,6 +129,7 @@ nlohmann::ordered_json to_json(const Record& r) {
   j["ratio_to_floor"] = r.median_ms / r.floor_ms;
   j["peak_mib"] = r.peak_mib;
   if (r.ratio_to_serial > 0) j["speedup_vs_serial"] = r.ratio_to_serial;
+  if (r.ratio_to_vtk > 0) j["speedup_vs_vtk"] = r.ratio_to_vtk;
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (const auto& s : r.stages) stages[s.name] = s.ms;
   j["stages_ms"] = stages;
@@ -131,6 +139,7 @@ nlohmann::ordered_json to_json(const Record& r) {
 Record record_from_json(const nlohmann::json& j) {
   Record r;
   r.sites = j.at("sites").get<std::int64_t>();
+  if (j.contains("mesh")) r.mesh = j.at("mesh").get<std::string>();
   r.tets = j.at("tets").get<std::int64_t>();
   r.vertices = j.at("vertices").get<std::int64_t>();
   r.plane = j.at("plane").get<std::string>();
@@ -147,6 +156,7 @@ Record record_from_json(const nlohmann::json& j) {
   r.floor_ms = j.at("floor_ms").get<double>();
   r.peak_mib = j.at("peak_mib").get<double>();
   if (j.contains("speedup_vs_serial")) r.ratio_to_serial = j.at("speedup_vs_serial").get<double>();
+  if (j.contains("speedup_vs_vtk")) r.ratio_to_vtk = j.at("speedup_vs_vtk").get<double>();
   for (const auto& [name, ms] : j.at("stages_ms").items()) r.stages.push_back({name, ms.get<double>()});
   return r;
 }
@@ -219,6 +229,7 @@ SuiteResult run_suite(const SuiteOptions& o) {
       result.records.push_back(ro);
     }
   }
+  if (o.child_threads == 0) run_isosurface_records(o, result);
   if (o.child_threads == 0 && !o.executable.empty())
     for (int t : {1, 2}) {
       if (o.progress) o.progress("OpenCL path with " + std::to_string(t) + " PoCL thread(s)");

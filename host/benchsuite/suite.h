@@ -17,12 +17,14 @@
 namespace hs::bench {
 
 struct Record {
+  std::string mesh = "torus3";  // torus3 (sites = its sites) or box (sites = its points; isosurfaces)
   std::int64_t sites = 0, tets = 0, vertices = 0, active = 0, triangles = 0;
   std::string plane, backend, device;
   int threads = 0;
   double median_ms = 0, min_ms = 0, max_ms = 0, bytes_per_tet = 0, floor_ms = 0, peak_mib = 0;
   double bandwidth_gb_s = 0;
   double ratio_to_serial = 0;  // serial ms / this ms (same process); 0 when not measured
+  double ratio_to_vtk = 0;     // VTK's ms / this ms (same process, isosurfaces); 0 when not measured
   std::vector<StageTime> stages;
 };
 
@@ -40,12 +42,27 @@ struct SuiteOptions {
   std::function<void(const std::string&)> progress;  // one line per step; may be empty
 };
 
+// The import of the isosurface records' mesh, timed in the run.
+struct ImportFigure {
+  std::string file;
+  std::int64_t tets = 0, vertices = 0;
+  double seconds = 0, peak_mib = 0;
+  std::vector<std::pair<std::string, double>> stages;  // name, seconds
+};
+
 struct SuiteResult {
   double bandwidth = 0.0;              // bytes per second
   unsigned bandwidth_threads = 0;
   std::vector<Record> records;         // this process: serial and OpenCL, per mesh and plane
   std::vector<Record> scaling;         // the children's OpenCL records, threads 1 then 2
+  // Built with VTK: per isovalue, the OpenCL, sequential and VTK records (backend "vtk"), and
+  // the import that made their complex. Empty without VTK.
+  std::vector<Record> isosurfaces;
+  ImportFigure import;
 };
+
+// Whether this build has the isosurface records (VTK).
+bool has_isosurface_records();
 
 // The paper's 3-torus with m's sites and seed, loaded from `dir` or meshed and cached there.
 TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,

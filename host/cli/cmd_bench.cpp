@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "benchsuite/suite.h"
@@ -45,6 +46,25 @@ void print_table(const bench::SuiteResult& r) {
     if (x.ratio_to_serial > 0) std::cout << std::setprecision(2) << x.ratio_to_serial << "x";
     std::cout << "\n";
   }
+  if (!r.isosurfaces.empty()) {
+    const bench::ImportFigure& im = r.import;
+    std::cout << "isosurfaces of an imported mesh: " << im.file << " (" << im.tets << " tetrahedra), imported in "
+              << std::setprecision(2) << im.seconds << " s (";
+    for (const auto& [name, s] : im.stages) std::cout << " " << name << " " << s;
+    std::cout << " ), peak memory " << std::setprecision(0) << im.peak_mib << " MiB\n"
+              << "isovalue  backend  triangles  ms (min..max)            vs serial  vs VTK\n";
+    for (const auto& x : r.isosurfaces) {
+      std::cout << std::left << std::setw(10) << x.plane << std::setw(9) << x.backend << std::setw(11) << x.triangles
+                << std::right << std::setprecision(2) << std::setw(7) << x.median_ms << " (" << x.min_ms << ".."
+                << x.max_ms << ")  " << std::setw(12);
+      auto ratio = [](double v) {
+        std::ostringstream t;
+        t << std::fixed << std::setprecision(2) << v << "x";
+        return v > 0 ? t.str() : std::string();
+      };
+      std::cout << ratio(x.ratio_to_serial) << "  " << std::setw(7) << ratio(x.ratio_to_vtk) << "\n";
+    }
+  }
   std::cout << "OpenCL path by PoCL threads (POCL_MAX_PTHREAD_COUNT):\n";
   for (const auto& x : r.scaling)
     std::cout << "  " << x.sites << " sites, " << x.plane << ", " << x.threads << " thread(s): " << std::setprecision(3)
@@ -66,13 +86,14 @@ void run_bench(const BenchArgs& a) {
   if (!a.json && a.child_threads == 0) return print_table(r);
   for (const auto& x : r.records) print_json(bench::to_json(x));
   for (const auto& x : r.scaling) print_json(bench::to_json(x));
+  for (const auto& x : r.isosurfaces) print_json(bench::to_json(x));
 }
 
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Slicing throughput: the OpenCL path against the sequential path and the machine's bandwidth");
+  CLI::App* cmd = app.add_subcommand("bench", "Slicing throughput: the OpenCL path against the sequential path, the machine's bandwidth and (isosurfaces of an imported mesh) VTK");
   cmd->add_flag("--quick", a->quick, "the paper-size mesh only, few repetitions");
   cmd->add_flag("--json", a->json, "one JSON record per line (JSON Lines)");
   cmd->add_option("--cache", a->cache, "folder for the meshes (default: build/bench-cache)");

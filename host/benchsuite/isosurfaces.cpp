@@ -1,0 +1,135 @@
+// The isosurface records of the suite (benchsuite/spec.h, IsoSpec): an imported mesh with a
+// field, both paths and VTK's contour filter on the same data in the same run.
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+#include "benchsuite/suite_internal.h"
+
+#ifndef HS_WITH_VTK
+
+namespace hs::bench {
+bool has_isosurface_records() { return false; }
+void run_isosurface_records(const SuiteOptions&, SuiteResult&) {}
+}  // namespace hs::bench
+
+#else
+
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkZLibDataCompressor.h>
+
+#include "engine/resident.h"
+#include "import/import.h"
+#include "import/tetgen_box.h"
+#include "perf/memory.h"
+#include "perf/timing.h"
+#include "vtkpeer/contour.h"
+
+namespace hs::bench {
+
+namespace {
+
+// The spec's mesh as a user's file: written once by VTK, as ParaView saves.
+std::string cached_vtu(const std::string& dir, const IsoSpec& spec, const std::function<void(const std::string&)>& progress) {
+  const std::string path = dir + "/box_" + std::to_string(spec.points) + "_seed" + std::to_string(spec.seed) + ".vtu";
+  if (std::filesystem::exists(path)) return path;
+  if (progress) progress("meshing a box with TetGen, " + std::to_string(spec.points) + " points (cached in " + path + ")");
+  const TetMesh m = tetgen_box_mesh(spec.points, spec.seed, {0, 0, 0}, {2, 1, 1});
+  vtkNew<vtkUnstructuredGrid> g;
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("F");
+  f->SetNumberOfValues(static_cast<vtkIdType>(m.points.size()));
+  for (std::size_t p = 0; p < m.points.size(); ++p) {
+    pts->SetPoint(static_cast<vtkIdType>(p), m.points[p].x, m.points[p].y, m.points[p].z);
+    f->SetValue(static_cast<vtkIdType>(p), isosurface_field(m.points[p].x, m.points[p].y, m.points[p].z));
+  }
+  g->SetPoints(pts);
+  g->GetPointData()->AddArray(f);
+  g->Allocate(m.num_tets());
+  for (std::int64_t t = 0; t < m.num_tets(); ++t) {
+    const vtkIdType ids[4] = {m.tets[4 * t], m.tets[4 * t + 1], m.tets[4 * t + 2], m.tets[4 * t + 3]};
+    g->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  std::filesystem::create_directories(dir);
+  const std::string partial = path + ".partial";
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  vtkNew<vtkZLibDataCompressor> zlib;
+  w->SetFileName(partial.c_str());
+  w->SetInputData(g);
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  w->SetCompressor(zlib);
+  if (w->Write() != 1) throw std::runtime_error("bench: cannot write " + partial);
+  std::filesystem::rename(partial, path);
+  return path;
+}
+
+}  // namespace
+
+bool has_isosurface_records() { return true; }
+
+void run_isosurface_records(const SuiteOptions& o, SuiteResult& result) {
+  const IsoSpec spec = isosurface_mesh(o.quick);
+  const std::string path = cached_vtu(o.cache, spec, o.progress);
+  if (o.progress) o.progress("importing " + path);
+  ImportOptions io;
+  io.field = "F";
+  ImportReport report;
+  Stopwatch clock;
+  const TetComplex c = import_complex(path, io, &report);
+  result.import.file = path;
+  result.import.seconds = clock.seconds();
+  result.import.tets = c.num_tets();
+  result.import.vertices = c.num_vertices();
+  result.import.peak_mib = peak_rss_mib();
+  for (const auto& st : report.stages) result.import.stages.emplace_back(st.name, st.seconds);
+  // VTK on the file's own points and field.
+  const TetMesh mesh = read_tet_mesh(path);
+  VtkContour vtk(mesh.points, mesh.tets, mesh.array("F")->values);
+  auto serial = make_engine(c, {Backend::Serial});
+  auto opencl = make_engine(c, {Backend::OpenCL});
+  const MeshSpec as_mesh{spec.points, spec.seed};
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (double iso : isovalues()) {
+    const PlaneSpec p{"F=" + std::to_string(iso).substr(0, std::to_string(iso).find('.') + 3), {0, 0, 0, 1}, iso};
+    if (o.progress) o.progress("isosurface " + p.name);
+    Record ro = measure(*opencl, c, as_mesh, p, o.repeat, result.bandwidth, threads);
+    ro.stages = stages_of(c, Backend::OpenCL, p);
+    Record rs = measure(*serial, c, as_mesh, p, o.repeat, result.bandwidth, 1);
+    rs.stages = stages_of(c, Backend::Serial, p);
+    std::int64_t triangles = vtk.contour(iso);  // warm-up
+    const Timing t = time_repeated(o.repeat, [&] { triangles = vtk.contour(iso); });
+    Record rv = rs;
+    rv.backend = "vtk";
+    rv.device = "vtkContour3DLinearGrid (merged points, normals), " + VtkContour::backend();
+    rv.threads = threads;
+    rv.triangles = triangles;
+    rv.active = 0;
+    rv.median_ms = t.median_ms;
+    rv.min_ms = t.min_ms;
+    rv.max_ms = t.max_ms;
+    rv.stages.clear();
+    rv.peak_mib = peak_rss_mib();
+    ro.ratio_to_serial = rs.median_ms / ro.median_ms;
+    ro.ratio_to_vtk = rv.median_ms / ro.median_ms;
+    rs.ratio_to_vtk = rv.median_ms / rs.median_ms;
+    for (Record* r : {&rs, &ro, &rv}) {
+      r->mesh = "box";
+      result.isosurfaces.push_back(*r);
+    }
+  }
+}
+
+}  // namespace hs::bench
+
+#endif
