@@ -408,6 +408,24 @@ TEST(Import, BadMeshesAreRefusedNamingTheFileAndTheProblem) {
   ImportOptions zero = f;
   zero.field_scale = 0.0;
   EXPECT_NE(import_error(two_tets(), zero).find("--field-scale must be finite and nonzero"), std::string::npos);
+  // Four scalar arrays as the immersion: the graph again, spelled out.
+  TetMesh four = two_tets();
+  for (int a = 0; a < 3; ++a) {
+    PointArray coordinate{std::string(1, "XYZ"[a]), 1, {}};
+    for (const auto& x : four.points) coordinate.values.push_back(x[a]);
+    four.arrays.push_back(coordinate);
+  }
+  ImportOptions xyzw;
+  xyzw.position4 = {"X", "Y", "Z", "F"};
+  ImportReport r4;
+  const TetComplex immersed = complex_from_mesh(four, xyzw, &r4);
+  EXPECT_FALSE(immersed.is_graph());
+  EXPECT_EQ(r4.topology.tets, 2);
+  EXPECT_TRUE(r4.topology.oriented);
+  std::vector<float> w;
+  for (const auto& p : immersed.position) w.push_back(p.w);
+  std::sort(w.begin(), w.end());
+  EXPECT_EQ(w, (std::vector<float>{0, 1, 2, 3, 4}));
   ImportOptions p4;
   p4.position4 = {"F", "F", "V"};
   EXPECT_NE(import_error(two_tets(), p4).find("one 4-component array or four 1-component arrays"), std::string::npos);
