@@ -166,6 +166,11 @@ void make_part(const std::string& out, double size, int version, bool binary) {
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "--help" || mode == "-h") {
+    std::cout << "hyperslice-gmsh: Gmsh's SDK in a process of its own, run by hyperslice (import of .msh, gmsh-part)\n"
+                 "usage: hyperslice-gmsh read MESH.msh OUT | part OUT.msh SIZE VERSION BINARY\n";
+    return 0;
+  }
   try {
     if (mode == "read" && argc == 4) read_mesh(argv[2], argv[3]);
     else if (mode == "part" && argc == 6) make_part(argv[2], std::atof(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]) != 0);
