@@ -3,6 +3,8 @@
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -101,7 +103,9 @@ void run_isosurface_records(const SuiteOptions& o, SuiteResult& result) {
   const MeshSpec as_mesh{spec.points, spec.seed};
   const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (double iso : isovalues()) {
-    const PlaneSpec p{"F=" + std::to_string(iso).substr(0, std::to_string(iso).find('.') + 3), {0, 0, 0, 1}, iso};
+    std::ostringstream name;
+    name << "F=" << std::fixed << std::setprecision(2) << iso;
+    const PlaneSpec p{name.str(), {0, 0, 0, 1}, iso};
     if (o.progress) o.progress("isosurface " + p.name);
     Record ro = measure(*opencl, c, as_mesh, p, o.repeat, result.bandwidth, threads);
     ro.stages = stages_of(c, Backend::OpenCL, p);

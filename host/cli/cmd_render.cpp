@@ -33,10 +33,7 @@ void run_render(const RenderArgs& a) {
   parse_size(a.size, job.width, job.height);
   if (a.output.empty()) throw std::invalid_argument("render: -o OUT.png or -o DIR/ is required");
   job.normal = parse_normal(a.normal);
-  job.offsets = !a.sweep.empty() ? parse_sweep(a.sweep) : !a.isovalues.empty() ? parse_sweep(a.isovalues)
-                                                                            : std::vector<double>{a.offset};
-  if (!a.isovalues.empty() && job.normal != glm::dvec4(0, 0, 0, 1))
-    throw std::invalid_argument("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1");
+  job.offsets = requested_offsets(a.offset, a.sweep, a.isovalues, job.normal);
   Hyperplane::make(job.normal, job.offsets[0]);
   if (!a.camera.empty()) job.camera = parse_camera(a.camera);
   job.output = a.output;
@@ -52,7 +49,7 @@ void run_render(const RenderArgs& a) {
   job.wireframe = a.wireframe;
   if (!a.quiet) job.progress = [](const std::string& line) { progress_line("render", line); };
   const TetComplex c = load_valid_complex(a.file);
-  if (!a.isovalues.empty()) job.offsets = isovalue_offsets(c, a.file, job.normal, job.offsets);
+  if (!a.isovalues.empty()) job.offsets = isovalue_offsets(c, a.file, job.offsets);
   render_sections(c, job);
 }
 

@@ -65,23 +65,18 @@ void run_slice(SliceArgs a) {
   if (!a.device.empty()) a.engine.device = parse_device(a.device);
   const glm::dvec4 normal = parse_normal(a.normal);
   const bool graph_normal = normal == glm::dvec4(0, 0, 0, 1);
-  if (!a.isovalues.empty() && !graph_normal)
-    throw std::invalid_argument("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1");
-  // Isovalues f become offsets K f once the complex (and so K) is known.
-  std::vector<double> offsets = !a.sweep.empty()       ? parse_sweep(a.sweep)
-                                : !a.isovalues.empty() ? parse_sweep(a.isovalues)
-                                                       : std::vector<double>{a.offset};
-  const TetComplex c = load_valid_complex(a.file);
-  if (!a.isovalues.empty()) offsets = isovalue_offsets(c, a.file, normal, offsets);
-  for (double d : offsets) Hyperplane::make(normal, d);  // refuses a bad hyperplane before any work
-  // Every output is checked before any work; a sweep's files land together at the end, or
-  // none of them.
+  std::vector<double> offsets = requested_offsets(a.offset, a.sweep, a.isovalues, normal);
+  // Every output is checked before any work (loading included); a sweep's files land together
+  // at the end, or none of them.
   std::vector<std::string> paths;
   if (!a.output.empty())
     for (std::size_t k = 0; k < offsets.size(); ++k) {
       paths.push_back(numbered(a.output, k, offsets.size()));
       check_surface_path(paths.back());
     }
+  const TetComplex c = load_valid_complex(a.file);
+  if (!a.isovalues.empty()) offsets = isovalue_offsets(c, a.file, offsets);
+  for (double d : offsets) Hyperplane::make(normal, d);  // refuses a bad hyperplane before slicing
   OutputSet outputs;
   std::unique_ptr<Engine> engine = make_engine(c, a.engine);
   Surface s;

@@ -81,10 +81,16 @@ void progress_line(const std::string& command, const std::string& text) {
   std::cerr << "[" << command << "] " << text << std::endl;
 }
 
-std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, const glm::dvec4& normal,
-                                     std::vector<double> values) {
-  if (normal != glm::dvec4(0, 0, 0, 1))
+std::vector<double> requested_offsets(double offset, const std::string& sweep, const std::string& isovalues,
+                                      const glm::dvec4& normal) {
+  if (!isovalues.empty() && normal != glm::dvec4(0, 0, 0, 1))
     throw std::invalid_argument("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1");
+  if (!sweep.empty()) return parse_sweep(sweep);
+  if (!isovalues.empty()) return parse_sweep(isovalues);
+  return {offset};
+}
+
+std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values) {
   if (!c.is_graph())
     throw std::invalid_argument("--isovalues: " + file +
                                 " is not the graph of a field (made by 'hyperslice import --field'); use --sweep");

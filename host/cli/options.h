@@ -25,11 +25,16 @@ glm::dvec4 parse_normal(const std::string& text);
 // std::invalid_argument naming the problem.
 std::vector<double> parse_sweep(const std::string& spec);
 
+// What --offset, --sweep or --isovalues ask for (the one given; isovalues still as field values,
+// before the complex is loaded). Throws std::invalid_argument for a bad A:B:COUNT, or
+// --isovalues with a normal other than the default (0, 0, 0, 1).
+std::vector<double> requested_offsets(double offset, const std::string& sweep, const std::string& isovalues,
+                                      const glm::dvec4& normal);
+
 // --isovalues: the field values `values` of a graph complex (hyperslice import --field) as
 // offsets K f of the hyperplane w = K f. Throws std::invalid_argument when `c` (read from
-// `file`) is not a graph complex or `normal` is not the default (0, 0, 0, 1).
-std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, const glm::dvec4& normal,
-                                     std::vector<double> values);
+// `file`) is not a graph complex.
+std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values);
 
 // --backend opencl|serial, parsed into `backend` by a CLI11 transformer.
 CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend);
