@@ -6,7 +6,7 @@ add_executable(hs_bench_mesh bench_mesh.cpp)
 target_link_libraries(hs_bench_mesh PRIVATE hyperslice_mesh hyperslice_perf benchmark::benchmark hs_warnings)
 
 add_executable(hs_bench_slice bench_slice.cpp)
-target_link_libraries(hs_bench_slice PRIVATE hyperslice_benchsuite benchmark::benchmark hs_warnings)
+target_link_libraries(hs_bench_slice PRIVATE hyperslice_benchsuite hyperslice_topology benchmark::benchmark hs_warnings)
 target_compile_definitions(hs_bench_slice PRIVATE HS_BENCH_CACHE="${CMAKE_BINARY_DIR}/bench-cache")
 
 # The VTK peer side by side with both paths (built where VTK is, -DHS_WITH_VTK=ON).

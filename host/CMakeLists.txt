@@ -18,6 +18,7 @@ target_include_directories(hyperslice_cl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_cl PUBLIC OpenCL::OpenCL PRIVATE hs_warnings)
 
 add_library(hyperslice_engine STATIC
+  engine/critical.cpp
   engine/engine.cpp
   engine/engine_opencl.cpp
   engine/engine_serial.cpp
@@ -45,6 +46,11 @@ if(HS_WITH_VTK)
                         VTK::FiltersCore hs_warnings)
 endif()
 
+# The topology timeline: critical points (engine) and one slice per interval.
+add_library(hyperslice_topology STATIC topology/timeline.cpp)
+target_include_directories(hyperslice_topology PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hs_warnings)
+
 add_library(hyperslice_benchsuite STATIC benchsuite/isosurfaces.cpp benchsuite/suite.cpp)
 target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_benchsuite PUBLIC hyperslice_engine hyperslice_mesh hyperslice_perf
@@ -63,8 +69,9 @@ set(HS_CLI_SOURCES
   cli/cmd_info.cpp
   cli/cmd_mesh.cpp
   cli/cmd_slice.cpp
+  cli/cmd_timeline.cpp
 )
-set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_import hyperslice_io hyperslice_mesh hs_cli11 nlohmann_json::nlohmann_json)
+set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_topology hyperslice_import hyperslice_io hyperslice_mesh hs_cli11 nlohmann_json::nlohmann_json)
 
 if(HS_WITH_GRAPHICS)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

@@ -8,6 +8,7 @@
 // to a few ulps.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct EngineOptions {
   int device = -1;  // index into list_opencl_devices(); -1: PoCL's CPU device, else the first
   HueMode hue = HueMode::Auto;
   bool profile = false;  // record per-stage times (OpenCL events; adds a little overhead)
+  // Link vertices one OpenCL work-item holds (at most HS_LINK_CAPACITY, kernels/common/
+  // critical.h); vertices with larger links are finished on the host. Tests lower it.
+  int link_capacity = 128;
 };
 
 // Milliseconds of one slice's stages, in order (empty unless EngineOptions::profile).
@@ -45,6 +49,10 @@ class Engine {
   // hyperplane misses the manifold) is not an error.
   virtual void slice(const Hyperplane& h, Surface& out) = 0;
   virtual std::string backend() const = 0;
+  // The lower-link code of every vertex for the height h.normal . x (h.offset is ignored) and
+  // the heights themselves, as the slicing steps compute them (kernels/common/critical.h; the
+  // vertex star is built on the first call and kept resident). engine/critical.h decodes them.
+  virtual void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) = 0;
   // True when the complex is non-orientable: orientation angles are then shown folded,
   // min(theta, pi - theta), in [0, pi/2] (docs/DESIGN.md, "Colours").
   bool folded_hue() const { return folded_hue_; }

@@ -6,6 +6,7 @@
 #include "common/slice.h"
 #include "engine/engine.h"
 #include "engine/hyperplane.h"
+#include "engine/resident.h"
 
 namespace hs {
 
@@ -32,6 +33,12 @@ inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) 
   return (mode == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (non_orientable ? HS_HUE_FOLD : 0u) |
          (c.exact_normals ? HS_SHADE_EXACT : 0u);
 }
+
+// Link codes (kernels/common/critical.h) on the host, with scratch for the largest link: every
+// vertex on the sequential path, the vertices too large for a work-item on the OpenCL path.
+// code[k] is written for vertex vertices[k], or for vertex k when vertices is null.
+void host_vertex_links(const VertexStar& star, const hs_int4* tets, const hs_uint* glue, const float* height,
+                       const hs_uint* vertices, std::size_t count, hs_uint* code);
 
 std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o);
 std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o);

@@ -16,6 +16,8 @@
 #include "engine/kernel_abi.h"
 #include "engine/resident.h"
 #include "engine/vp.h"
+#include "common/critical.h"
+#include "kernels/critical_signatures.h"
 #include "kernels/slice_signatures.h"
 
 namespace hs {
@@ -24,7 +26,8 @@ namespace {
 
 class OpenClEngine final : public Engine {
  public:
-  OpenClEngine(const TetComplex& c, const EngineOptions& o) : rt_(o.device, o.profile), profile_(o.profile) {
+  OpenClEngine(const TetComplex& c, const EngineOptions& o)
+      : rt_(o.device, o.profile), profile_(o.profile), link_capacity_(std::clamp(o.link_capacity, 1, HS_LINK_CAPACITY)) {
     const ResidentComplex r = make_resident(c, kScanBlock);
     V_ = r.num_vertices();
     max_ring_ = r.max_ring;
@@ -64,6 +67,15 @@ class OpenClEngine final : public Engine {
     } catch (const cl::Error& e) {
       throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
                                ") while slicing on " + rt_.description());
+    }
+  }
+
+  void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) override {
+    try {
+      run_vertex_links(h, code, height);
+    } catch (const cl::Error& e) {
+      throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
+                               ") while reading vertex links on " + rt_.description());
     }
   }
 
@@ -129,6 +141,55 @@ class OpenClEngine final : public Engine {
                                               ev.getProfilingInfo<CL_PROFILING_COMMAND_START>())});
   }
 
+  void run_vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) {
+    cl::CommandQueue& q = rt_.queue();
+    stages_.clear();
+    events_.clear();
+    if (star_begin_.capacity() == 0) {
+      // The star is built once, on the host from the resident tetrahedra, then kept on the
+      // device; so is the program (slicing alone never pays for either).
+      std::vector<hs_int4> tets(T_);
+      if (T_ > 0) q.enqueueReadBuffer(tets_.buffer(), CL_TRUE, 0, sizeof(hs_int4) * T_, tets.data());
+      star_ = make_vertex_star(tets, V_);
+      star_begin_.upload(rt_.context(), star_.begin.data(), star_.begin.size());
+      star_corner_.upload(rt_.context(), star_.corner.data(), star_.corner.size());
+      star_.corner = {};  // the device holds it; the host keeps begin and max_link
+      critical_ = rt_.build(kernels::critical::source, "kernels/critical.cl", "-cl-std=CL1.2");
+      vertex_link_ = decltype(vertex_link_)(critical_);
+      heights_.reserve(rt_.context(), V_);
+      codes_.reserve(rt_.context(), V_);
+    }
+    hs_plane H = to_plane(h);
+    H.d = 0.0f;
+    const VpSet vertices{V_};
+    run(vertex_side_.bind(V_, pos_, H, heights_), vertices, "heights");
+    run(vertex_link_.bind(V_, link_capacity_, star_begin_, star_corner_, tets_, glue_, heights_, codes_), vertices,
+        "vertex_link");
+    code.resize(V_);
+    height.resize(V_);
+    read(heights_.buffer(), height);
+    read(codes_.buffer(), code);
+    q.finish();
+    for (auto& [name, ev] : events_)
+      stages_.push_back({name, 1e-6 * double(ev.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
+                                              ev.getProfilingInfo<CL_PROFILING_COMMAND_START>())});
+    std::vector<hs_uint> large;
+    for (hs_uint v = 0; v < V_; ++v)
+      if (code[v] & HS_LINK_OVERFLOW) large.push_back(v);
+    if (large.empty()) return;
+    // Links beyond a work-item's scratch: the same steps on the host, over the star read back.
+    std::vector<hs_int4> tets(T_);
+    std::vector<hs_uint> glue(4 * static_cast<std::size_t>(T_));
+    q.enqueueReadBuffer(tets_.buffer(), CL_TRUE, 0, sizeof(hs_int4) * T_, tets.data());
+    q.enqueueReadBuffer(glue_.buffer(), CL_TRUE, 0, sizeof(hs_uint) * glue.size(), glue.data());
+    star_.corner.resize(4 * static_cast<std::size_t>(T_));
+    q.enqueueReadBuffer(star_corner_.buffer(), CL_TRUE, 0, sizeof(hs_uint) * star_.corner.size(), star_.corner.data());
+    std::vector<hs_uint> fixed(large.size());
+    host_vertex_links(star_, tets.data(), glue.data(), height.data(), large.data(), large.size(), fixed.data());
+    star_.corner = {};
+    for (std::size_t k = 0; k < large.size(); ++k) code[large[k]] = fixed[k];
+  }
+
   void run(cl::Kernel& k, const VpSet& set, const char* name) {
     if (set.count == 0) return;
     if (!profile_) {
@@ -174,6 +235,13 @@ class OpenClEngine final : public Engine {
   VpKernel<kernels::slice::polygons> polygons_;
   VpKernel<kernels::slice::route> route_;
   VpKernel<kernels::slice::triangles> triangles_;
+  // Critical points: the program, the vertex star and the per-query variables.
+  int link_capacity_;
+  cl::Program critical_;
+  VpKernel<kernels::critical::vertex_link> vertex_link_;
+  VertexStar star_;
+  Pvar<hs_uint> star_begin_, star_corner_, codes_;
+  Pvar<float> heights_;
   // The resident complex.
   Pvar<hs_float4> pos_, vn4_;
   Pvar<hs_int4> tets_;

@@ -88,11 +88,29 @@ class SerialEngine final : public Engine {
     stage("triangles");
   }
 
+  void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) override {
+    const hs_uint V = r_.num_vertices();
+    stages_.clear();
+    mark_ = std::chrono::steady_clock::now();
+    if (star_.begin.empty()) {
+      star_ = make_vertex_star(r_.tets, V);
+      stage("vertex_star");
+    }
+    const hs_float4 n = h.normal;
+    height.resize(V);
+    for (hs_uint v = 0; v < V; ++v) height[v] = hs_vertex_side(r_.position[v], n, 0.0f);
+    stage("heights");
+    code.resize(V);
+    host_vertex_links(star_, r_.tets.data(), r_.glue.data(), height.data(), nullptr, V, code.data());
+    stage("vertex_link");
+  }
+
   std::string backend() const override { return "serial"; }
   std::string device() const override { return "host (one thread)"; }
 
  private:
   ResidentComplex r_;
+  VertexStar star_;  // built on the first vertex_links
   hs_uint hue_bits_ = 0;
   bool profile_;
   std::chrono::steady_clock::time_point mark_;

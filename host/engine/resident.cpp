@@ -12,6 +12,26 @@
 
 namespace hs {
 
+VertexStar make_vertex_star(const std::vector<hs_int4>& tets, hs_uint num_vertices) {
+  VertexStar star;
+  star.begin.assign(static_cast<std::size_t>(num_vertices) + 1, 0);
+  for (const hs_int4& t : tets)
+    for (int i = 0; i < 4; ++i) ++star.begin[static_cast<std::size_t>(t[i]) + 1];
+  hs_uint largest = 0;
+  for (hs_uint v = 0; v < num_vertices; ++v) {
+    largest = std::max(largest, star.begin[v + 1]);
+    star.begin[v + 1] += star.begin[v];
+  }
+  // A link with F triangles has at most F + 2 vertices (a disc: V = 1 + (F + boundary
+  // edges) / 2 with at most V boundary edges; a sphere F / 2 + 2).
+  star.max_link = largest + 2;
+  star.corner.resize(4 * tets.size());
+  std::vector<hs_uint> next(star.begin.begin(), star.begin.end() - 1);
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) star.corner[next[tets[t][i]]++] = static_cast<hs_uint>(4 * t + i);
+  return star;
+}
+
 ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
   // The engine's own guard, whoever calls it: on a complex that passes it every walk stays on
   // tetrahedra that hold its edge, so the kernels stay within their arrays.

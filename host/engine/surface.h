@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -32,6 +33,32 @@ struct SurfaceTopology {
   bool orientable = false;  // manifold, and its triangles can be rewound to be oriented (a Klein
                             // bottle cannot); a section of a non-orientable manifold may be either
 };
+
+// One connected component of a section, as an abstract surface: by the classification of
+// surfaces it is determined by orientability, genus and the number of boundary curves.
+struct ComponentTopology {
+  std::int64_t vertices = 0, edges = 0, faces = 0;
+  std::int64_t euler = 0;
+  std::int64_t boundary_curves = 0;
+  bool manifold = true;     // every edge in one or two triangles
+  bool orientable = true;
+  // Orientable: the genus, (2 - euler - boundary_curves) / 2. Non-orientable: the number of
+  // cross-caps, 2 - euler - boundary_curves. Meaningless (0) where not manifold.
+  std::int64_t genus = 0;
+
+  // "sphere", "torus", "genus-3 surface", "disc", "annulus", "Klein bottle", "projective
+  // plane", "Moebius band", ...; "non-manifold" where an edge has three or more triangles.
+  std::string name() const;
+  // Same surface (the counts of vertices, edges and faces aside).
+  bool same_surface(const ComponentTopology& o) const {
+    return euler == o.euler && boundary_curves == o.boundary_curves && manifold == o.manifold &&
+           orientable == o.orientable && genus == o.genus;
+  }
+};
+
+// The components of a section (vertices that no triangle uses are left out), in the order of
+// their smallest vertex. Throws std::logic_error as analyze does.
+std::vector<ComponentTopology> analyze_components(const Surface& s);
 
 // Counts, Euler characteristic, components, watertightness and orientation of a section.
 // Throws std::logic_error when a triangle names a vertex the surface does not have (an engine
