@@ -6,10 +6,12 @@
 #   io          hyperslice_io          section writers (PLY, OBJ, VTP)
 #   perf        hyperslice_perf        stopwatch, median-of-repeats, peak memory
 #   vtkpeer     hyperslice_vtkpeer     VTK's contour filter: the tests' oracle, bench's peer  (VTK)
+#   topology    hyperslice_topology    the topology timeline: critical points, one slice per interval
 #   benchsuite  hyperslice_benchsuite  the benchmark spec and suite (`hyperslice bench`, bench/)
 #   render      hyperslice_render      headless OpenGL pictures              (graphics)
 #   demo        hyperslice_demo        the paper's Plates                    (graphics)
 #   viewer      hyperslice_viewer      the interactive window                (graphics)
+#   plot        hyperslice_plot        timeline pictures (Cairo: PNG, SVG)   (graphics)
 #   cli         hyperslice             the command line: parse, call, print
 find_package(OpenCL REQUIRED)
 
@@ -103,11 +105,23 @@ if(HS_WITH_GRAPHICS)
   target_include_directories(hyperslice_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} "${IMGUI_BACKENDS_DIR}")
   target_link_libraries(hyperslice_viewer PUBLIC hyperslice_render PRIVATE glfw PkgConfig::IMGUI hs_warnings)
 
+  # Timeline pictures: Cairo (PNG and SVG).
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+  if(NOT CAIRO_FOUND)
+    message(FATAL_ERROR "Cairo not found: install the Debian package libcairo2-dev (scripts/setup.sh), or configure with -DHS_WITH_GRAPHICS=OFF")
+  endif()
+  add_library(hyperslice_plot STATIC plot/timeline_plot.cpp)
+  target_include_directories(hyperslice_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice_plot PUBLIC hyperslice_topology PRIVATE PkgConfig::CAIRO hs_warnings)
+
   list(APPEND HS_CLI_SOURCES cli/cmd_render.cpp cli/cmd_view.cpp cli/graphics_options.cpp)
-  list(APPEND HS_CLI_LIBS hyperslice_demo hyperslice_viewer)
+  list(APPEND HS_CLI_LIBS hyperslice_demo hyperslice_viewer hyperslice_plot)
 else()
   list(APPEND HS_CLI_SOURCES cli/cmd_no_graphics.cpp)
 endif()
 
 add_executable(hyperslice ${HS_CLI_SOURCES})
 target_link_libraries(hyperslice PRIVATE ${HS_CLI_LIBS} hs_warnings)
+if(HS_WITH_GRAPHICS)
+  target_compile_definitions(hyperslice PRIVATE HS_WITH_GRAPHICS)
+endif()

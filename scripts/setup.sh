@@ -15,6 +15,7 @@ packages=(
   libegl-dev libgl-dev libopengl-dev  # headless OpenGL through EGL (glvnd)
   libegl-mesa0 libglx-mesa0 libgl1-mesa-dri  # Mesa's EGL and GLX, llvmpipe
   libpng-dev
+  libcairo2-dev fonts-dejavu-core     # timeline pictures (PNG, SVG) and their text
   libvtk9-dev libgmsh-dev             # VTK (.vtu, .vtk, the contour oracle) and Gmsh (.msh)
   libglfw3-dev libimgui-dev           # the interactive viewer
   xvfb xauth                          # its tests run under a virtual X server

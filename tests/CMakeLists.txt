@@ -16,9 +16,10 @@ if(HS_BUILD_TESTS)
     test_io.cpp
     test_perm.cpp
     test_sites.cpp
+    test_timeline.cpp
     test_validate.cpp
   )
-  set(HS_TEST_LIBS hyperslice_io hyperslice_mesh hyperslice_benchsuite nlohmann_json::nlohmann_json)
+  set(HS_TEST_LIBS hyperslice_io hyperslice_mesh hyperslice_benchsuite hyperslice_topology nlohmann_json::nlohmann_json)
   if(HS_WITH_GRAPHICS)
     list(APPEND HS_TEST_SOURCES test_cli_graphics.cpp test_demo.cpp test_render.cpp)
     list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)
