@@ -89,9 +89,19 @@ if(HS_WITH_GRAPHICS)
   target_include_directories(hyperslice_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(hyperslice_render PUBLIC hyperslice_engine OpenGL::OpenGL OpenGL::EGL PNG::PNG PRIVATE hs_warnings)
 
+  # Timeline pictures: Cairo (PNG and SVG).
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+  if(NOT CAIRO_FOUND)
+    message(FATAL_ERROR "Cairo not found: install the Debian package libcairo2-dev (scripts/setup.sh), or configure with -DHS_WITH_GRAPHICS=OFF")
+  endif()
+  add_library(hyperslice_plot STATIC plot/timeline_plot.cpp)
+  target_include_directories(hyperslice_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice_plot PUBLIC hyperslice_topology PRIVATE PkgConfig::CAIRO hs_warnings)
+
   add_library(hyperslice_demo STATIC demo/plates.cpp)
   target_include_directories(hyperslice_demo PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice_demo PUBLIC hyperslice_render hyperslice_mesh hyperslice_perf
+  target_link_libraries(hyperslice_demo PUBLIC hyperslice_render hyperslice_mesh hyperslice_perf hyperslice_plot
                         nlohmann_json::nlohmann_json PRIVATE hs_warnings)
 
   # The interactive viewer: GLFW window, Dear ImGui panel (Debian's libimgui-dev includes the
@@ -103,16 +113,7 @@ if(HS_WITH_GRAPHICS)
   target_include_directories(hyperslice_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
   find_path(IMGUI_BACKENDS_DIR imgui_impl_glfw.h PATHS ${IMGUI_INCLUDE_DIRS} PATH_SUFFIXES backends REQUIRED)
   target_include_directories(hyperslice_viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} "${IMGUI_BACKENDS_DIR}")
-  target_link_libraries(hyperslice_viewer PUBLIC hyperslice_render PRIVATE glfw PkgConfig::IMGUI hs_warnings)
-
-  # Timeline pictures: Cairo (PNG and SVG).
-  pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
-  if(NOT CAIRO_FOUND)
-    message(FATAL_ERROR "Cairo not found: install the Debian package libcairo2-dev (scripts/setup.sh), or configure with -DHS_WITH_GRAPHICS=OFF")
-  endif()
-  add_library(hyperslice_plot STATIC plot/timeline_plot.cpp)
-  target_include_directories(hyperslice_plot PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice_plot PUBLIC hyperslice_topology PRIVATE PkgConfig::CAIRO hs_warnings)
+  target_link_libraries(hyperslice_viewer PUBLIC hyperslice_render hyperslice_topology PRIVATE glfw PkgConfig::IMGUI hs_warnings)
 
   list(APPEND HS_CLI_SOURCES cli/cmd_render.cpp cli/cmd_view.cpp cli/graphics_options.cpp)
   list(APPEND HS_CLI_LIBS hyperslice_demo hyperslice_viewer hyperslice_plot)

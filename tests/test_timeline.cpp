@@ -132,6 +132,14 @@ TEST(Timeline, ThePapersThreeTorusFollowsItsSmoothMorseFunction) {
       EXPECT_NEAR(tl.events[tl.merged[k].last_event].offset, smooth[k], 0.3f) << k;
     }
     EXPECT_TRUE(tl.disagreements.empty());
+    // The viewer's keys: from w = 0 (two tori) the next change leads into genus 2, the one
+    // before into two tori again, then genus 2 below.
+    const float up = tl.next_change(0.0f);
+    ASSERT_LT(tl.merged_at(up), tl.merged.size());
+    EXPECT_EQ(tl.merged[tl.merged_at(up)].shape.describe(), "genus-2 surface");
+    EXPECT_EQ(tl.merged[tl.merged_at(tl.previous_change(up))].shape.describe(), "2 x torus");
+    EXPECT_EQ(tl.merged[tl.merged_at(tl.previous_change(tl.previous_change(up)))].shape.describe(), "genus-2 surface");
+    EXPECT_EQ(tl.next_change(100.0f), 100.0f);  // nothing above
   }
 }
 

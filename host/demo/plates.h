@@ -16,7 +16,8 @@
 namespace hs {
 
 struct PlatesOptions {
-  std::string output = "plates";  // folder: torus3.hsc, plate_1..8.png, plates.png, plates.md, plates.json
+  // folder: torus3.hsc, plate_1..8.png, plates.png, timeline.png, plates.md, plates.json
+  std::string output = "plates";
   int width = 960, height = 720;
   std::int64_t sites = 6500;
   std::uint64_t seed = 1;
@@ -29,6 +30,9 @@ struct PlateRow {
   int plate = 0;
   double offset = 0, ms = 0;  // ms: median of five slices
   std::int64_t active = 0, triangles = 0, euler = 0, components = 0;
+  // Where the plate lies on the topology timeline along w (topology/timeline.h): the merged
+  // interval's section and ends, "(lo, hi]".
+  std::string section, interval;
 };
 
 struct PlatesResult {

@@ -233,11 +233,12 @@ void check_timeline_plot_path(const std::string& path) {
   check_output_path(path);
 }
 
-void write_timeline_plot(const Timeline& tl, const std::string& path, const TimelinePlotLabels& labels) {
+void write_timeline_plot(const Timeline& tl, const std::string& path, const TimelinePlotLabels& labels,
+                         OutputSet* set) {
   check_timeline_plot_path(path);
   if (tl.critical.empty()) throw std::invalid_argument("the timeline has no critical point to draw");
   const bool svg = ends_with(path, ".svg");
-  write_file_atomically(path, [&](std::ostream& out) {
+  const FileWriter write = [&](std::ostream& out) {
     cairo_surface_t* surface = svg ? cairo_svg_surface_create_for_stream(to_stream, &out, kWidth, kHeight)
                                    : cairo_image_surface_create(CAIRO_FORMAT_RGB24, int(kWidth), int(kHeight));
     std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> owned(surface, cairo_surface_destroy);
@@ -246,7 +247,9 @@ void write_timeline_plot(const Timeline& tl, const std::string& path, const Time
     else cairo_surface_write_to_png_stream(surface, to_stream, &out);
     if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS)
       throw std::runtime_error(std::string("cairo: ") + cairo_status_to_string(cairo_surface_status(surface)));
-  });
+  };
+  if (set) set->add(path, write);
+  else write_file_atomically(path, write);
 }
 
 }  // namespace hs

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "complex/atomic_file.h"
 #include "topology/timeline.h"
 
 namespace hs {
@@ -19,8 +20,10 @@ struct TimelinePlotLabels {
 // Throws std::invalid_argument or FileError.
 void check_timeline_plot_path(const std::string& path);
 
-// Draws the timeline into PATH (.png, 1200 x 560 pixels, or .svg), written atomically. Throws
-// std::invalid_argument for another extension, FileError when the file cannot be written.
-void write_timeline_plot(const Timeline& tl, const std::string& path, const TimelinePlotLabels& labels);
+// Draws the timeline into PATH (.png, 1200 x 560 pixels, or .svg), written atomically, or
+// staged in `set` to land with its other files. Throws std::invalid_argument for another
+// extension, FileError when the file cannot be written.
+void write_timeline_plot(const Timeline& tl, const std::string& path, const TimelinePlotLabels& labels,
+                         OutputSet* set = nullptr);
 
 }  // namespace hs

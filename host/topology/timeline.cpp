@@ -66,6 +66,30 @@ std::size_t Timeline::merged_at(float d) const {
   return merged.size();
 }
 
+namespace {
+
+// Just inside merged interval k (k >= 1), above the change that starts it.
+float just_after(const Timeline& tl, std::size_t k) {
+  const MergedInterval& m = tl.merged[k];
+  const double range = double(tl.critical.back().offset) - double(tl.critical.front().offset);
+  const double hi = std::isfinite(m.hi) ? double(m.hi) : double(m.lo) + range;
+  return static_cast<float>(double(m.lo) + std::min(0.5 * (hi - double(m.lo)), 0.01 * range));
+}
+
+}  // namespace
+
+float Timeline::next_change(float d) const {
+  for (std::size_t k = 1; k < merged.size(); ++k)
+    if (just_after(*this, k) > d) return just_after(*this, k);
+  return d;
+}
+
+float Timeline::previous_change(float d) const {
+  for (std::size_t k = merged.size(); k-- > 1;)
+    if (just_after(*this, k) < d) return just_after(*this, k);
+  return d;
+}
+
 Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOptions& options) {
   const auto start = Clock::now();
   Timeline tl;

@@ -78,6 +78,11 @@ struct Timeline {
   // between two. A slice at a critical value shows the section below it (a vertex on H counts
   // as above), so merged interval k holds (lo, hi].
   std::size_t merged_at(float d) const;
+  // The offset just after the next change of section above d (below d for previous_change):
+  // inside the merged interval that follows the change, a hundredth of the height range in
+  // (or half-way, if it is shorter). d itself when there is none.
+  float next_change(float d) const;
+  float previous_change(float d) const;
 };
 
 struct TimelineOptions {

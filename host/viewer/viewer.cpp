@@ -23,6 +23,8 @@
 #include "common/colour.h"
 #include "render/image.h"
 #include "render/renderer.h"
+#include "topology/timeline.h"
+#include "topology/timeline.h"
 
 namespace hs {
 
@@ -74,6 +76,41 @@ void offset_range(const TetComplex& c, ViewState& st) {
   }
 }
 
+// The panel's timeline: the merged intervals as bands along the offset, the Euler
+// characteristic as a step line, a marker at the current offset, and the section there.
+void draw_timeline(const Timeline& tl, bool current, float offset) {
+  ImGui::Separator();
+  if (!current) {
+    ImGui::TextUnformatted("timeline: for another normal (t recomputes it)");
+    return;
+  }
+  const float lo = tl.critical.front().offset, hi = tl.critical.back().offset;
+  const float pad = 0.04f * std::max(hi - lo, 1e-6f), x0 = lo - pad, x1 = hi + pad;
+  const float width = 260.0f, height = 46.0f;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const auto x = [&](float d) { return p.x + width * std::clamp((d - x0) / (x1 - x0), 0.0f, 1.0f); };
+  std::int64_t e_lo = 0, e_hi = 0;
+  for (const auto& in : tl.intervals) e_lo = std::min(e_lo, in.shape.euler), e_hi = std::max(e_hi, in.shape.euler);
+  const auto y = [&](std::int64_t e) {
+    return p.y + height - 4.0f - (height - 8.0f) * float(e - e_lo) / float(std::max<std::int64_t>(1, e_hi - e_lo));
+  };
+  for (std::size_t k = 0; k < tl.merged.size(); ++k)
+    dl->AddRectFilled(ImVec2(x(tl.merged[k].lo), p.y), ImVec2(x(tl.merged[k].hi), p.y + height),
+                      k % 2 ? IM_COL32(70, 80, 110, 255) : IM_COL32(50, 55, 70, 255));
+  for (const auto& in : tl.intervals)
+    dl->AddLine(ImVec2(x(in.lo), y(in.shape.euler)), ImVec2(x(in.hi), y(in.shape.euler)), IM_COL32(230, 230, 230, 255), 1.5f);
+  dl->AddLine(ImVec2(x(offset), p.y), ImVec2(x(offset), p.y + height), IM_COL32(255, 200, 40, 255), 2.0f);
+  ImGui::Dummy(ImVec2(width, height + 2));
+  const std::size_t k = tl.merged_at(offset);
+  if (k < tl.merged.size())
+    ImGui::Text("section: %s, offset in (%.3g, %.3g]", tl.merged[k].shape.describe().c_str(), tl.merged[k].lo,
+                tl.merged[k].hi);
+  else
+    ImGui::TextUnformatted("section: in a transition (several close critical points)");
+  ImGui::TextUnformatted("page up / down, ] / [: next / previous change");
+}
+
 }  // namespace
 
 void run_viewer(const TetComplex& c, const ViewerOptions& o) {
@@ -104,6 +141,9 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   st.camera.frame_projection(c, Hyperplane::make(st.normal, st.offset));
   if (o.camera) st.camera.set_view(*o.camera);
   std::unique_ptr<Engine> engine = make_engine(c, {st.backend});
+  // The topology timeline of the current normal (t recomputes it after the normal turns).
+  Timeline timeline = compute_timeline(*engine, Hyperplane::make(st.normal, 0.0));
+  glm::dvec4 timeline_normal = st.normal;
   {
     auto drawer = std::make_unique<SurfaceDrawer>();
     Surface s;
@@ -132,7 +172,9 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
       }
       last_x = mx;
       last_y = my;
-      // Keys: up/down move the offset, space plays the sweep, w wireframe, p screenshot.
+      // Keys: up/down move the offset, page up/down (or ] and [) jump to the next and previous
+      // change of the section's topology, t recomputes the timeline for a turned normal, space
+      // plays the sweep, w wireframe, p screenshot.
       auto pressed = [&](int key) {
         const bool down = glfwGetKey(window, key) == GLFW_PRESS;
         const bool was = keys_down[key];
@@ -143,6 +185,14 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
         const double step = 0.005 * (st.hi - st.lo);
         if (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS) st.offset += step, st.dirty = true;
         if (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS) st.offset -= step, st.dirty = true;
+        if (pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_RIGHT_BRACKET))
+          st.offset = timeline.next_change(float(st.offset)), st.dirty = true;
+        if (pressed(GLFW_KEY_PAGE_DOWN) || pressed(GLFW_KEY_LEFT_BRACKET))
+          st.offset = timeline.previous_change(float(st.offset)), st.dirty = true;
+        if (pressed(GLFW_KEY_T) && timeline_normal != st.normal) {
+          timeline = compute_timeline(*engine, Hyperplane::make(st.normal, 0.0));
+          timeline_normal = st.normal;
+        }
         if (pressed(GLFW_KEY_SPACE)) st.playing = !st.playing;
         if (pressed(GLFW_KEY_W)) st.wireframe = !st.wireframe;
         if (pressed(GLFW_KEY_P)) {
@@ -196,6 +246,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
                   s.num_triangles());
       ImGui::Text("Euler %lld, %lld components", static_cast<long long>(top.euler), static_cast<long long>(top.components));
       ImGui::Text("slice %.2f ms (%s), frame %.2f ms", slice_ms, engine->backend().c_str(), frame_ms);
+      draw_timeline(timeline, timeline_normal == st.normal, float(st.offset));
       // The colour bar: orientation angle 0 (left) to pi (right), or the folded angle 0 to pi/2
       // on a non-orientable manifold.
       const bool folded = engine->folded_hue();
