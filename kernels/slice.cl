@@ -61,25 +61,30 @@ __kernel void compact(const uint T, const uint block, const uint nlive, __global
   }
 }
 
-/* One work-item per active slot i < A. Reads active_tets, tets, pos, s, cases; writes the
- * polygon normal and 4-normal of active_tets[i] into normals[2i], normals[2i + 1].
+/* One work-item per active slot i < A. Reads active_tets, tets, pos, s, cases, glue,
+ * slot_of; writes the polygon normal and (routed hue only) the 4-normal of active_tets[i]
+ * into normals[2i], normals[2i + 1], and its gluings re-addressed to slots into active_glue[4i .. 4i + 3].
  * Global size: A, padded. */
 __kernel void polygons(const uint A, __global const int* active_tets, __global const int4* tets,
                        __global const float4* pos, __global const float* s,
-                       __global const uchar* cases, const hs_plane H, __global float4* normals) {
+                       __global const uchar* cases, const hs_plane H, const uint hue_mode, __global const uint* glue,
+                       __global const int* slot_of, __global float4* normals, __global uint* active_glue) {
   const uint i = get_global_id(0);
   if (i < A) {
     const int t = active_tets[i];
-    hs_polygon(i, t, tets, pos, s, cases[t], H, normals);
+    const uint c = cases[t];
+    hs_polygon(i, t, tets, pos, s, c, H, hue_mode, normals);
+    hs_readdress(i, t, c, glue, slot_of, active_glue);
   }
 }
 
 /* One work-item per active slot i < A: the router (hs_route) for the crossed edges it owns.
- * Reads the resident complex, the slice's cases, slots, bases and normals; writes
- * edge_vertex of every tetrahedron on its rings and its surface vertices (out_pos,
- * out_normal, out_rgba). Global size: A, padded. */
-__kernel void route(const uint A, __global const int* active_tets, __global const int* slot_of,
-                    __global const int4* tets, __global const uint* glue,
+ * Reads the slice's active_glue (its rings, on slots), cases, bases and normals, and of the
+ * resident complex the owner's tetrahedron, positions and 4-normals; writes edge_vertex of
+ * every slot on its rings and its surface vertices (out_pos, out_normal, out_rgba).
+ * Global size: A, padded. */
+__kernel void route(const uint A, __global const int* active_tets, __global const int4* tets,
+                    __global const uint* active_glue,
                     __global const uchar* owner_mask, __global const uchar* cases,
                     __global const float4* pos, __global const float* s,
                     __global const float4* vertex_normal4, const hs_plane H, const uint hue_mode,
@@ -90,7 +95,7 @@ __kernel void route(const uint A, __global const int* active_tets, __global cons
                     __global uint* out_rgba) {
   const uint i = get_global_id(0);
   if (i < A)
-    hs_route(i, active_tets, slot_of, tets, glue, owner_mask, cases, pos, s, vertex_normal4, H,
+    hs_route(i, active_tets, tets, active_glue, owner_mask, cases, pos, s, vertex_normal4, H,
              hue_mode, max_ring, bases, normals, edge_vertex, out_pos, out_normal, out_rgba);
 }
 

@@ -115,9 +115,10 @@ class OpenClEngine final : public Engine {
         "compact");
     const VpSet active{A};
     if (A > 0) {
-      run(polygons_.bind(A, active_, tets_, pos_, s_, cases_, H, normals_), active, "polygons");
       const hs_uint hue = hue_bits_;
-      run(route_.bind(A, active_, slot_of_, tets_, glue_, owner_, cases_, pos_, s_, vn4_, H, hue, max_ring_, bases_,
+      run(polygons_.bind(A, active_, tets_, pos_, s_, cases_, H, hue, glue_, slot_of_, normals_, active_glue_), active,
+          "polygons");
+      run(route_.bind(A, active_, tets_, active_glue_, owner_, cases_, pos_, s_, vn4_, H, hue, max_ring_, bases_,
                       normals_, edge_vertex_, out_pos_, out_normal_, out_rgba_),
           active, "route");
       run(triangles_.bind(A, H.flip, active_, cases_, bases_, edge_vertex_, out_tri_, out_tri_tet_), active,
@@ -215,6 +216,7 @@ class OpenClEngine final : public Engine {
     active_.reserve(ctx, active);
     bases_.reserve(ctx, 2 * active);
     normals_.reserve(ctx, 2 * active);
+    active_glue_.reserve(ctx, 4 * active);
     edge_vertex_.reserve(ctx, 6 * active);
     out_pos_.reserve(ctx, verts);
     out_normal_.reserve(ctx, verts);
@@ -255,7 +257,7 @@ class OpenClEngine final : public Engine {
   Pvar<hs_uchar> cases_;
   Pvar<hs_int> slot_of_, active_, edge_vertex_;
   Pvar<hs_uint4> sums_;
-  Pvar<hs_uint> bases_, live_list_;
+  Pvar<hs_uint> bases_, live_list_, active_glue_;
   Pvar<hs_float4> normals_;
   // The surface.
   Pvar<hs_float4> out_pos_, out_normal_;

@@ -58,6 +58,7 @@ class SerialEngine final : public Engine {
     out.active_tets.resize(A);
     bases_.resize(2 * static_cast<std::size_t>(A));
     normals_.resize(2 * static_cast<std::size_t>(A));
+    active_glue_.resize(4 * static_cast<std::size_t>(A));
     edge_vertex_.resize(6 * static_cast<std::size_t>(A));
     out.position.resize(total.z);
     out.normal.resize(total.z);
@@ -72,12 +73,13 @@ class SerialEngine final : public Engine {
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
       const hs_int t = out.active_tets[i];
-      hs_polygon(i, t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, normals_.data());
+      hs_polygon(i, t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, hue_bits_, normals_.data());
+      hs_readdress(i, t, cases_[t], r_.glue.data(), slot_of_.data(), active_glue_.data());
     }
     stage("polygons");
     const hs_uint mode = hue_bits_;
     for (hs_uint i = 0; i < A; ++i)
-      hs_route(i, out.active_tets.data(), slot_of_.data(), r_.tets.data(), r_.glue.data(), r_.owner_mask.data(),
+      hs_route(i, out.active_tets.data(), r_.tets.data(), active_glue_.data(), r_.owner_mask.data(),
                cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, r_.max_ring, bases_.data(),
                normals_.data(), edge_vertex_.data(), out.position.data(),
                out.normal.data(), out.rgba.data());
@@ -124,7 +126,7 @@ class SerialEngine final : public Engine {
   std::vector<hs_uchar> cases_, live_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
-  std::vector<hs_uint> bases_, live_list_;
+  std::vector<hs_uint> bases_, live_list_, active_glue_;
   std::vector<hs_float4> normals_;
 };
 

@@ -117,9 +117,28 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base,
 
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
  * coordinates) and the tetrahedron's 4-normal, side by side in normals[2 slot], [2 slot + 1]
- * so that the router reads one cache line per step. ---- */
+ * so that the router reads one cache line per step; and its gluings re-addressed to the active
+ * set (hs_readdress), so that the router walks only the compact arrays of the slice. ---- */
+
+/* active_glue[4 slot + f] = the gluing word of facet f with the neighbour's slot in place of
+ * its tetrahedron, for every facet that holds a crossed edge (its neighbour is then active:
+ * every tetrahedron around a crossed edge is cut); HS_GLUE_BOUNDARY for the others, which no
+ * ring walk crosses (a walk around a crossed edge crosses only facets that hold it). */
+HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const hs_uint* glue,
+                            HS_GLOBAL const hs_int* slot_of, HS_GLOBAL hs_uint* active_glue) {
+  for (hs_uint f = 0u; f < 4u; ++f) {
+    const hs_uint others = 15u & ~(1u << f), states = c & others;
+    const hs_uint word = glue[4u * (hs_uint)t + f];
+    hs_uint out = HS_GLUE_BOUNDARY;
+    if (states != 0u && states != others && word != HS_GLUE_BOUNDARY)
+      out = ((hs_uint)slot_of[word >> 5] << 5) | (word & 31u);
+    active_glue[4u * slot + f] = out;
+  }
+}
+
 HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
-                          HS_GLOBAL const float* s, hs_uint c, hs_plane H, HS_GLOBAL hs_float4* normals) {
+                          HS_GLOBAL const float* s, hs_uint c, hs_plane H, hs_uint hue_mode,
+                          HS_GLOBAL hs_float4* normals) {
   const hs_int4 v = tets[t];
   hs_float4 q[6];
   const hs_uint crossed = HS_CASE_CROSSED[c];
@@ -133,7 +152,10 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets,
     sum = sum + hs_cross3(q1 - q0, q2 - q0);
   }
   normals[2u * slot] = sum;
-  normals[2u * slot + 1u] = hs_tet_normal4(pos[v.x], pos[v.y], pos[v.z], pos[v.w]);
+  /* The tetrahedron's 4-normal only where the hue is routed: the paper's mode reads the vertex
+   * 4-normals instead. */
+  if ((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED)
+    normals[2u * slot + 1u] = hs_tet_normal4(pos[v.x], pos[v.y], pos[v.z], pos[v.w]);
 }
 
 /* ---- Step 5, one per active tetrahedron: the router. For each crossed edge it owns, the
@@ -142,8 +164,8 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets,
  * tetrahedra it passes and leaving the surface vertex id with each of them
  * (edge_vertex[6 slot + local edge]); back home it writes the surface vertex (common/shade.h):
  * position in H's coordinates, unit normal with the orientation angle in w, colour. ---- */
-HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_int* slot_of,
-                        HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_uint* glue,
+HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_int4* tets,
+                        HS_GLOBAL const hs_uint* active_glue,
                         HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL const hs_uchar* cases,
                         HS_GLOBAL const hs_float4* pos, HS_GLOBAL const float* s,
                         HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode, hs_uint max_ring,
@@ -154,19 +176,21 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
   const hs_int t = active_tets[slot];
   const hs_uint c = cases[t];
   const hs_uint owned = HS_CASE_CROSSED[c] & owner_mask[t];
+  const hs_uint routed = (hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED;
   hs_uint vid = bases[2u * slot + 1u];
   for (hs_uint e = 0u; e < 6u; ++e) {
     if (!((owned >> e) & 1u)) continue;
     hs_float4 sum_n = HS_F4(0.0f, 0.0f, 0.0f, 0.0f), sum_n4 = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
-    hs_ring_walk w = hs_ring_begin(t, HS_EDGE_TUPLE[e]);
+    /* The walk is on active slots (hs_readdress): it reads only the slice's compact arrays. */
+    hs_ring_walk w = hs_ring_begin((hs_int)slot, HS_EDGE_TUPLE[e]);
     for (hs_uint step = 0u; step < max_ring; ++step) {
-      const hs_int u = slot_of[w.at.tet];
+      const hs_int u = w.at.tet;
       /* Aligned with the owner's orientation before summing (w.sign is -1 only past an odd
        * number of orientation-reversing gluings, which orientable complexes do not have). */
       sum_n = sum_n + normals[2 * u] * w.sign;
-      sum_n4 = sum_n4 + normals[2 * u + 1] * w.sign;
+      if (routed) sum_n4 = sum_n4 + normals[2 * u + 1] * w.sign;
       edge_vertex[6 * u + hs_tuple_edge(w.at.perm)] = (hs_int)vid;
-      if (!hs_ring_step(&w, glue)) break;
+      if (!hs_ring_step(&w, active_glue)) break;
     }
     const hs_edge_cut cut = hs_crossed_edge(tets[t], e, s);
     const float theta = hs_shown_angle((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_VERTEX
