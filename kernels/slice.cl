@@ -15,15 +15,28 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const hs_pla
 
 /* One work-item per tetrahedron of the live blocks. Reads live_list[nlive], tets[T], s[V];
  * writes cases[t] = its case index (0..15); culled blocks keep stale cases, which nothing
- * reads. Global size: nlive x HS_SCAN_BLOCK; local size: one block. */
+ * reads. Global size: nlive x HS_SCAN_BLOCK; local size: one block. For large live sets,
+ * after vertex_side. */
 __kernel void classify(const uint T, const uint nlive, __global const uint* live_list,
                        __global const int4* tets, __global const float* s, __global uchar* cases) {
   const uint i = get_global_id(0);
   const uint t = i < nlive * HS_SCAN_BLOCK ? live_list[i / HS_SCAN_BLOCK] * HS_SCAN_BLOCK + i % HS_SCAN_BLOCK : T;
   if (t < T) {
     const int4 v = tets[t];
-    const uint c = HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
-    cases[t] = (uchar)c;
+    cases[t] = (uchar)HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
+  }
+}
+
+/* The same, the side values computed on the spot from pos[V] (no vertex_side first): for
+ * live sets with fewer tetrahedra than the complex has vertices. Same global size. */
+__kernel void classify_at(const uint T, const uint nlive, __global const uint* live_list,
+                          __global const int4* tets, __global const float4* pos, const hs_plane H,
+                          __global uchar* cases) {
+  const uint i = get_global_id(0);
+  const uint t = i < nlive * HS_SCAN_BLOCK ? live_list[i / HS_SCAN_BLOCK] * HS_SCAN_BLOCK + i % HS_SCAN_BLOCK : T;
+  if (t < T) {
+    const int4 v = tets[t];
+    cases[t] = (uchar)hs_case_of(v, pos, H.n, H.d);
   }
 }
 
@@ -61,19 +74,18 @@ __kernel void compact(const uint T, const uint block, const uint nlive, __global
   }
 }
 
-/* One work-item per active slot i < A. Reads active_tets, tets, pos, s, cases, glue,
+/* One work-item per active slot i < A. Reads active_tets, tets, pos, cases, glue,
  * slot_of; writes the polygon normal and (routed hue only) the 4-normal of active_tets[i]
  * into normals[2i], normals[2i + 1], and its gluings re-addressed to slots into active_glue[4i .. 4i + 3].
  * Global size: A, padded. */
 __kernel void polygons(const uint A, __global const int* active_tets, __global const int4* tets,
-                       __global const float4* pos, __global const float* s,
-                       __global const uchar* cases, const hs_plane H, const uint hue_mode, __global const uint* glue,
+                       __global const float4* pos, __global const uchar* cases, const hs_plane H, const uint hue_mode, __global const uint* glue,
                        __global const int* slot_of, __global float4* normals, __global uint* active_glue) {
   const uint i = get_global_id(0);
   if (i < A) {
     const int t = active_tets[i];
     const uint c = cases[t];
-    hs_polygon(i, t, tets, pos, s, c, H, hue_mode, normals);
+    hs_polygon(i, t, tets, pos, c, H, hue_mode, normals);
     hs_readdress(i, t, c, glue, slot_of, active_glue);
   }
 }
@@ -86,7 +98,7 @@ __kernel void polygons(const uint A, __global const int* active_tets, __global c
 __kernel void route(const uint A, __global const int* active_tets, __global const int4* tets,
                     __global const uint* active_glue,
                     __global const uchar* owner_mask, __global const uchar* cases,
-                    __global const float4* pos, __global const float* s,
+                    __global const float4* pos,
                     __global const float4* vertex_normal4, const hs_plane H, const uint hue_mode,
                     const uint max_ring,
                     __global const uint* bases, __global const float4* normals,
@@ -95,7 +107,7 @@ __kernel void route(const uint A, __global const int* active_tets, __global cons
                     __global uint* out_rgba) {
   const uint i = get_global_id(0);
   if (i < A)
-    hs_route(i, active_tets, tets, active_glue, owner_mask, cases, pos, s, vertex_normal4, H,
+    hs_route(i, active_tets, tets, active_glue, owner_mask, cases, pos, vertex_normal4, H,
              hue_mode, max_ring, bases, normals, edge_vertex, out_pos, out_normal, out_rgba);
 }
 

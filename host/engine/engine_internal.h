@@ -15,6 +15,13 @@ namespace hs {
 constexpr hs_uint kScanBlock = HS_SCAN_BLOCK;
 inline hs_uint scan_blocks(hs_uint tets) { return (tets + kScanBlock - 1) / kScanBlock; }
 
+// Whether a slice classifies its live blocks from side values computed on the spot (a small
+// live set) rather than after a pass over every vertex (vertex_side): the pass streams V
+// positions, the spot values cost four position gathers and dot products per live
+// tetrahedron, measured here at about eight times a streamed vertex each (800k-site torus3:
+// 8.2 ms against 0.6 + 2.9 ms at w = 2.9, 0.3 ms saved at w = 6.6). Either gives the same bits.
+inline bool classify_on_the_spot(std::size_t live_tets, std::size_t vertices) { return 8 * live_tets < vertices; }
+
 inline hs_plane to_plane(const Hyperplane& h) {
   hs_plane p;
   p.n = h.normal;

@@ -45,14 +45,15 @@ class OpenClEngine final : public Engine {
     live_.resize(nblocks_);
     live_host_.resize(nblocks_ + 1);
     live_list_.reserve(ctx, nblocks_ + 1);
-    s_.reserve(ctx, V_);
     cases_.reserve(ctx, T_);
+    s_.reserve(ctx, V_);
     slot_of_.reserve(ctx, T_);
     sums_.reserve(ctx, nblocks_ + 1);
     reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
     program_ = rt_.build(kernels::slice::source, "kernels/slice.cl", "-cl-std=CL1.2");
     vertex_side_ = decltype(vertex_side_)(program_);
     classify_ = decltype(classify_)(program_);
+    classify_at_ = decltype(classify_at_)(program_);
     block_count_ = decltype(block_count_)(program_);
     block_scan_ = decltype(block_scan_)(program_);
     compact_ = decltype(compact_)(program_);
@@ -86,11 +87,10 @@ class OpenClEngine final : public Engine {
   void run_slice(const Hyperplane& h, Surface& out) {
     cl::CommandQueue& q = rt_.queue();
     const hs_plane H = to_plane(h);
-    const VpSet vertices{V_}, one{1, 1};
+    const VpSet one{1, 1};
     stages_.clear();
     events_.clear();
 
-    run(vertex_side_.bind(V_, pos_, H, s_), vertices, "vertex_side");
     // Culling on the host (the front end, as on the Connection Machine): the live blocks go to
     // the device with the slice's other parameters, so no read-back is needed to size the
     // classification.
@@ -100,7 +100,12 @@ class OpenClEngine final : public Engine {
     const hs_uint L = live_host_[nblocks_];
     if (L > 0) q.enqueueWriteBuffer(live_list_.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, live_host_.data());
     const VpSet live_tets{static_cast<std::size_t>(L) * kScanBlock, kScanBlock}, live_blocks{L, 64};
-    run(classify_.bind(T_, L, live_list_, tets_, s_, cases_), live_tets, "classify");
+    if (classify_on_the_spot(live_tets.count, V_)) {
+      run(classify_at_.bind(T_, L, live_list_, tets_, pos_, H, cases_), live_tets, "classify");
+    } else {
+      run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
+      run(classify_.bind(T_, L, live_list_, tets_, s_, cases_), live_tets, "classify");
+    }
     // Enumerate: count per live block, scan, then read the totals (16 bytes) to size the outputs.
     run(block_count_.bind(T_, kScanBlock, L, live_list_, cases_, owner_, sums_), live_blocks, "block_count");
     run(block_scan_.bind(L, sums_), one, "block_scan");
@@ -116,9 +121,9 @@ class OpenClEngine final : public Engine {
     const VpSet active{A};
     if (A > 0) {
       const hs_uint hue = hue_bits_;
-      run(polygons_.bind(A, active_, tets_, pos_, s_, cases_, H, hue, glue_, slot_of_, normals_, active_glue_), active,
+      run(polygons_.bind(A, active_, tets_, pos_, cases_, H, hue, glue_, slot_of_, normals_, active_glue_), active,
           "polygons");
-      run(route_.bind(A, active_, tets_, active_glue_, owner_, cases_, pos_, s_, vn4_, H, hue, max_ring_, bases_,
+      run(route_.bind(A, active_, tets_, active_glue_, owner_, cases_, pos_, vn4_, H, hue, max_ring_, bases_,
                       normals_, edge_vertex_, out_pos_, out_normal_, out_rgba_),
           active, "route");
       run(triangles_.bind(A, H.flip, active_, cases_, bases_, edge_vertex_, out_tri_, out_tri_tet_), active,
@@ -231,6 +236,7 @@ class OpenClEngine final : public Engine {
   cl::Program program_;
   VpKernel<kernels::slice::vertex_side> vertex_side_;
   VpKernel<kernels::slice::classify> classify_;
+  VpKernel<kernels::slice::classify_at> classify_at_;
   VpKernel<kernels::slice::block_count> block_count_;
   VpKernel<kernels::slice::block_scan> block_scan_;
   VpKernel<kernels::slice::compact> compact_;

@@ -16,8 +16,8 @@ namespace {
 class SerialEngine final : public Engine {
  public:
   SerialEngine(const TetComplex& c, const EngineOptions& o) : r_(make_resident(c, kScanBlock)), profile_(o.profile) {
-    s_.resize(r_.num_vertices());
     cases_.resize(r_.num_tets());
+    s_.resize(r_.num_vertices());
     slot_of_.resize(r_.num_tets());
     sums_.resize(scan_blocks(r_.num_tets()) + 1);
     live_.resize(scan_blocks(r_.num_tets()));
@@ -28,22 +28,29 @@ class SerialEngine final : public Engine {
 
   void slice(const Hyperplane& h, Surface& out) override {
     const hs_plane H = to_plane(h);
-    const hs_uint V = r_.num_vertices(), T = r_.num_tets(), B = kScanBlock;
+    const hs_uint T = r_.num_tets(), B = kScanBlock;
     const hs_uint nblocks = scan_blocks(T);
     stages_.clear();
     mark_ = std::chrono::steady_clock::now();
-    for (hs_uint v = 0; v < V; ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
-    stage("vertex_side");
     for (hs_uint b = 0; b < nblocks; ++b)
       live_[b] = static_cast<hs_uchar>(hs_block_straddles(r_.block_box[2 * b], r_.block_box[2 * b + 1], H.n, H.d));
     hs_list_live(nblocks, live_.data(), live_list_.data());
     const hs_uint L = live_list_[nblocks];
     stage("cull_blocks");
-    for (hs_uint i = 0; i < L * B; ++i) {
-      const hs_uint t = live_list_[i / B] * B + i % B;
-      if (t >= T) continue;
-      const hs_int4 v = r_.tets[t];
-      cases_[t] = static_cast<hs_uchar>(HS_CASE_INDEX(s_.data(), v.x, v.y, v.z, v.w));
+    if (classify_on_the_spot(std::size_t(L) * B, r_.num_vertices())) {
+      for (hs_uint i = 0; i < L * B; ++i) {
+        const hs_uint t = live_list_[i / B] * B + i % B;
+        if (t < T) cases_[t] = static_cast<hs_uchar>(hs_case_of(r_.tets[t], r_.position.data(), H.n, H.d));
+      }
+    } else {
+      for (hs_uint v = 0; v < r_.num_vertices(); ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
+      stage("vertex_side");
+      for (hs_uint i = 0; i < L * B; ++i) {
+        const hs_uint t = live_list_[i / B] * B + i % B;
+        if (t >= T) continue;
+        const hs_int4 v = r_.tets[t];
+        cases_[t] = static_cast<hs_uchar>(HS_CASE_INDEX(s_.data(), v.x, v.y, v.z, v.w));
+      }
     }
     stage("classify");
     for (hs_uint i = 0; i < L; ++i) {
@@ -73,14 +80,14 @@ class SerialEngine final : public Engine {
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
       const hs_int t = out.active_tets[i];
-      hs_polygon(i, t, r_.tets.data(), r_.position.data(), s_.data(), cases_[t], H, hue_bits_, normals_.data());
+      hs_polygon(i, t, r_.tets.data(), r_.position.data(), cases_[t], H, hue_bits_, normals_.data());
       hs_readdress(i, t, cases_[t], r_.glue.data(), slot_of_.data(), active_glue_.data());
     }
     stage("polygons");
     const hs_uint mode = hue_bits_;
     for (hs_uint i = 0; i < A; ++i)
       hs_route(i, out.active_tets.data(), r_.tets.data(), active_glue_.data(), r_.owner_mask.data(),
-               cases_.data(), r_.position.data(), s_.data(), r_.vertex_normal4.data(), H, mode, r_.max_ring, bases_.data(),
+               cases_.data(), r_.position.data(), r_.vertex_normal4.data(), H, mode, r_.max_ring, bases_.data(),
                normals_.data(), edge_vertex_.data(), out.position.data(),
                out.normal.data(), out.rgba.data());
     stage("route");

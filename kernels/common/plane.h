@@ -54,6 +54,17 @@ HS_INLINE hs_float4 hs_edge_point(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float
   return hs_cut_point(hs_crossed_edge(v, e, s), pos);
 }
 
+/* The point where local edge e crosses H, from the tetrahedron's vertex ids v, positions x and
+ * values s by label (loaded once by the caller): the same bits as hs_edge_point, since the
+ * interpolation runs in global vertex order either way. */
+HS_INLINE hs_float4 hs_edge_point_of(hs_int4 v, hs_uint e, const hs_float4* x, const float* sv) {
+  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
+  hs_uint la = HS_EDGE_END[e][0], lb = HS_EDGE_END[e][1];
+  if (ids[lb] < ids[la]) { const hs_uint tmp = la; la = lb; lb = tmp; }
+  const float t = sv[la] / (sv[la] - sv[lb]);
+  return x[la] + (x[lb] - x[la]) * t;
+}
+
 /* Its coordinates in H's basis (w = 0). */
 HS_INLINE hs_float4 hs_in_plane(hs_float4 p, hs_plane H) {
   return HS_F4(hs_dot4(p, H.e1), hs_dot4(p, H.e2), hs_dot4(p, H.e3), 0.0f);

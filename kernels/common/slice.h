@@ -44,6 +44,27 @@ HS_INLINE hs_uint hs_state(HS_GLOBAL const float* s, hs_int v) {
 /* ---- Step 2, one per tetrahedron: the case index of vertices a, b, c, d (labels 0..3).
  * A macro, expanded in the kernel's body: measured on PoCL 3.1, a helper function doing the
  * four gathers runs 4x slower than the same gathers written in the kernel. ---- */
+/* A crossed edge (common/plane.h) with its side values computed from the positions. */
+HS_INLINE hs_edge_cut hs_crossed_edge_at(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4* pos, hs_float4 n, float d) {
+  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
+  hs_edge_cut x;
+  x.a = ids[HS_EDGE_END[e][0]];
+  x.b = ids[HS_EDGE_END[e][1]];
+  if (x.b < x.a) { const hs_int tmp = x.a; x.a = x.b; x.b = tmp; }
+  const float sa = hs_vertex_side(pos[x.a], n, d), sb = hs_vertex_side(pos[x.b], n, d);
+  x.t = sa / (sa - sb);
+  return x;
+}
+
+/* The same case index from the positions, the side values computed on the spot (bit for bit
+ * those of hs_vertex_side): no pass over every vertex before the live blocks are known. */
+HS_INLINE hs_uint hs_case_of(hs_int4 v, HS_GLOBAL const hs_float4* pos, hs_float4 n, float d) {
+  const float s0 = hs_vertex_side(pos[v.x], n, d), s1 = hs_vertex_side(pos[v.y], n, d);
+  const float s2 = hs_vertex_side(pos[v.z], n, d), s3 = hs_vertex_side(pos[v.w], n, d);
+  return ((HS_AS_UINT(s0) >> 31) ^ 1u) | (((HS_AS_UINT(s1) >> 31) ^ 1u) << 1) | (((HS_AS_UINT(s2) >> 31) ^ 1u) << 2) |
+         (((HS_AS_UINT(s3) >> 31) ^ 1u) << 3);
+}
+
 #define HS_CASE_INDEX(s, a, b, c, d) \
   (hs_state((s), (a)) | (hs_state((s), (b)) << 1) | (hs_state((s), (c)) << 2) | (hs_state((s), (d)) << 3))
 
@@ -137,13 +158,17 @@ HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const h
 }
 
 HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
-                          HS_GLOBAL const float* s, hs_uint c, hs_plane H, hs_uint hue_mode,
+                          hs_uint c, hs_plane H, hs_uint hue_mode,
                           HS_GLOBAL hs_float4* normals) {
   const hs_int4 v = tets[t];
+  /* The four vertices once (not twice per crossed edge). */
+  const hs_float4 x[4] = {pos[v.x], pos[v.y], pos[v.z], pos[v.w]};
+  const float sv[4] = {hs_vertex_side(x[0], H.n, H.d), hs_vertex_side(x[1], H.n, H.d), hs_vertex_side(x[2], H.n, H.d),
+                       hs_vertex_side(x[3], H.n, H.d)};
   hs_float4 q[6];
   const hs_uint crossed = HS_CASE_CROSSED[c];
   for (hs_uint e = 0u; e < 6u; ++e)
-    q[e] = ((crossed >> e) & 1u) ? hs_in_plane(hs_edge_point(v, e, pos, s), H) : HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
+    q[e] = ((crossed >> e) & 1u) ? hs_in_plane(hs_edge_point_of(v, e, x, sv), H) : HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
   hs_float4 sum = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
   for (hs_uint k = 0u; k < HS_CASE_TRIANGLES[c]; ++k) {
     const hs_float4 q0 = q[HS_CASE_EDGES[c][3u * k]];
@@ -155,7 +180,7 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets,
   /* The tetrahedron's 4-normal only where the hue is routed: the paper's mode reads the vertex
    * 4-normals instead. */
   if ((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED)
-    normals[2u * slot + 1u] = hs_tet_normal4(pos[v.x], pos[v.y], pos[v.z], pos[v.w]);
+    normals[2u * slot + 1u] = hs_tet_normal4(x[0], x[1], x[2], x[3]);
 }
 
 /* ---- Step 5, one per active tetrahedron: the router. For each crossed edge it owns, the
@@ -167,7 +192,7 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets,
 HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_int4* tets,
                         HS_GLOBAL const hs_uint* active_glue,
                         HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL const hs_uchar* cases,
-                        HS_GLOBAL const hs_float4* pos, HS_GLOBAL const float* s,
+                        HS_GLOBAL const hs_float4* pos,
                         HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode, hs_uint max_ring,
                         HS_GLOBAL const hs_uint* bases, HS_GLOBAL const hs_float4* normals,
                         HS_GLOBAL hs_int* edge_vertex,
@@ -192,7 +217,7 @@ HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GL
       edge_vertex[6 * u + hs_tuple_edge(w.at.perm)] = (hs_int)vid;
       if (!hs_ring_step(&w, active_glue)) break;
     }
-    const hs_edge_cut cut = hs_crossed_edge(tets[t], e, s);
+    const hs_edge_cut cut = hs_crossed_edge_at(tets[t], e, pos, H.n, H.d);
     const float theta = hs_shown_angle((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_VERTEX
                                            ? hs_vertex_angle(cut, vertex_normal4, H.n)
                                            : hs_routed_angle(sum_n4, H.n),
