@@ -44,6 +44,8 @@ TEST(BenchSuite, RecordJsonRoundTrips) {
   r.bytes_per_tet = 36.5;
   r.bandwidth_gb_s = 50.0;
   r.floor_ms = 0.03;
+  r.read_bytes = 2.5e5;
+  r.read_floor_ms = 0.005;
   r.peak_mib = 100.0;
   r.ratio_to_serial = 1.5;
   r.stages = {{"classify", 0.1}, {"route", 0.2}};
@@ -56,6 +58,8 @@ TEST(BenchSuite, RecordJsonRoundTrips) {
   EXPECT_EQ(back.triangles, r.triangles);
   EXPECT_DOUBLE_EQ(back.median_ms, r.median_ms);
   EXPECT_DOUBLE_EQ(back.ratio_to_serial, 1.5);
+  EXPECT_DOUBLE_EQ(back.read_bytes, 2.5e5);
+  EXPECT_DOUBLE_EQ(j["ratio_to_read_floor"].get<double>(), 0.5 / 0.005);
   ASSERT_EQ(back.stages.size(), 2u);
   EXPECT_EQ(back.stages[1].name, "route");
   nlohmann::json missing = nlohmann::json::parse(j.dump());

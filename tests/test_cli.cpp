@@ -225,12 +225,20 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
     }
     for (const char* k : {"sites", "tets", "plane", "active_tets", "triangles", "backend", "device", "threads", "ms",
                           "ms_min", "ms_max", "mtets_per_s", "triangles_per_s", "bytes_per_tet", "bandwidth_gb_s",
-                          "floor_ms", "ratio_to_floor", "peak_mib", "stages_ms"})
+                          "floor_ms", "ratio_to_floor", "read_bytes", "read_floor_ms", "ratio_to_read_floor",
+                          "peak_mib", "stages_ms"})
       ASSERT_TRUE(j.contains(k)) << k << " in " << line;
     EXPECT_LE(j["ms_min"].get<double>(), j["ms"].get<double>());
     EXPECT_LE(j["ms"].get<double>(), j["ms_max"].get<double>());
     EXPECT_GT(j["bandwidth_gb_s"].get<double>(), 0.0);
     EXPECT_LE(j["bytes_per_tet"].get<double>(), 40.0);
+    // What a slice reads is a part of the resident complex (a small section a small part).
+    const double resident = j["bytes_per_tet"].get<double>() * j["tets"].get<double>();
+    EXPECT_GT(j["read_bytes"].get<double>(), 0.0);
+    EXPECT_LT(j["read_bytes"].get<double>(), 1.5 * resident) << line;
+    if (j["plane"] == "w=6.6") {
+      EXPECT_LT(j["read_bytes"].get<double>(), 0.5 * resident) << line;
+    }
     ++records;
     const std::string plane = j["plane"].get<std::string>(), backend = j["backend"].get<std::string>();
     // The main run's OpenCL records carry the ratio to its serial records; a child's do not.

@@ -246,6 +246,34 @@ TEST(Engine, Torus3PlatesHaveThePapersTopology) {
   }
 }
 
+// The traffic a slice reports (the benchmark's read floor) is what it made: its active set and
+// surface, the same on both paths; a small section reads a small part of what a large one does.
+TEST(Engine, SliceTrafficDescribesTheSlice) {
+  const TetComplex& c = test::torus3(150000);
+  auto serial = make_engine(c, {Backend::Serial});
+  auto opencl = make_engine(c, {Backend::OpenCL});
+  Surface s;
+  double small = 0, large = 0;
+  for (const double w : {2.9, 6.6}) {
+    for (Engine* e : {serial.get(), opencl.get()}) {
+      e->slice(Hyperplane::make({0, 0, 0, 1}, w), s);
+      const SliceTraffic& t = e->last_traffic();
+      EXPECT_EQ(t.active, s.active_tets.size()) << e->backend();
+      EXPECT_EQ(t.triangles, s.num_triangles());
+      EXPECT_EQ(t.surface_vertices, s.num_vertices());
+      EXPECT_EQ(t.tets, std::size_t(c.num_tets()));
+      EXPECT_GE(t.live_tets, t.active);
+      // The pass over every vertex runs unless the live blocks are small (docs/DESIGN.md).
+      EXPECT_EQ(t.vertex_pass, 8 * t.live_tets >= t.vertices) << "w = " << w;
+      (w < 5.0 ? large : small) = slice_bytes_read(t);
+    }
+    EXPECT_EQ(serial->last_traffic().live_tets, opencl->last_traffic().live_tets);
+  }
+  EXPECT_LT(small, 0.5 * large);
+  EXPECT_GE(opencl->parallelism(), 1u);
+  EXPECT_EQ(serial->parallelism(), 1u);
+}
+
 TEST(Engine, StructuredHyperplanes) {
   const TetComplex& c = test::sphere3(3);
   Pair& e = engines(c);

@@ -101,7 +101,7 @@ void run_isosurface_records(const SuiteOptions& o, SuiteResult& result) {
   auto serial = make_engine(c, {Backend::Serial});
   auto opencl = make_engine(c, {Backend::OpenCL});
   const MeshSpec as_mesh{spec.points, spec.seed};
-  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = static_cast<int>(opencl->parallelism());
   for (double iso : isovalues()) {
     std::ostringstream name;
     name << "F=" << std::fixed << std::setprecision(2) << iso;
@@ -109,7 +109,7 @@ void run_isosurface_records(const SuiteOptions& o, SuiteResult& result) {
     if (o.progress) o.progress("isosurface " + p.name);
     Record ro = measure(*opencl, c, as_mesh, p, o.repeat, result.bandwidth, threads);
     ro.stages = stages_of(c, Backend::OpenCL, p);
-    Record rs = measure(*serial, c, as_mesh, p, o.repeat, result.bandwidth, 1);
+    Record rs = measure(*serial, c, as_mesh, p, o.repeat, result.bandwidth_one, 1);
     rs.stages = stages_of(c, Backend::Serial, p);
     std::int64_t triangles = vtk.contour(iso);  // warm-up
     const Timing t = time_repeated(o.repeat, [&] { triangles = vtk.contour(iso); });

@@ -43,6 +43,8 @@ Record measure(Engine& e, const TetComplex& c, const MeshSpec& m, const PlaneSpe
   r.bytes_per_tet = device_bytes_per_tet(c);
   r.bandwidth_gb_s = bandwidth * 1e-9;
   r.floor_ms = 1e3 * r.bytes_per_tet * double(r.tets) / bandwidth;
+  r.read_bytes = slice_bytes_read(e.last_traffic());
+  r.read_floor_ms = 1e3 * r.read_bytes / bandwidth;
   r.peak_mib = peak_rss_mib();
   return r;
 }
@@ -127,6 +129,9 @@ nlohmann::ordered_json to_json(const Record& r) {
   j["bandwidth_gb_s"] = r.bandwidth_gb_s;
   j["floor_ms"] = r.floor_ms;
   j["ratio_to_floor"] = r.median_ms / r.floor_ms;
+  j["read_bytes"] = r.read_bytes;
+  j["read_floor_ms"] = r.read_floor_ms;
+  j["ratio_to_read_floor"] = r.read_floor_ms > 0 ? r.median_ms / r.read_floor_ms : 0.0;
   j["peak_mib"] = r.peak_mib;
   if (r.ratio_to_serial > 0) j["speedup_vs_serial"] = r.ratio_to_serial;
   if (r.ratio_to_vtk > 0) j["speedup_vs_vtk"] = r.ratio_to_vtk;
@@ -154,6 +159,8 @@ Record record_from_json(const nlohmann::json& j) {
   r.bytes_per_tet = j.at("bytes_per_tet").get<double>();
   r.bandwidth_gb_s = j.at("bandwidth_gb_s").get<double>();
   r.floor_ms = j.at("floor_ms").get<double>();
+  r.read_bytes = j.at("read_bytes").get<double>();
+  r.read_floor_ms = j.at("read_floor_ms").get<double>();
   r.peak_mib = j.at("peak_mib").get<double>();
   if (j.contains("speedup_vs_serial")) r.ratio_to_serial = j.at("speedup_vs_serial").get<double>();
   if (j.contains("speedup_vs_vtk")) r.ratio_to_vtk = j.at("speedup_vs_vtk").get<double>();
@@ -208,20 +215,25 @@ double read_bandwidth(bool quick, unsigned threads) {
 
 SuiteResult run_suite(const SuiteOptions& o) {
   SuiteResult result;
-  result.bandwidth_threads = std::max(1u, std::thread::hardware_concurrency());
-  result.bandwidth = read_bandwidth(o.quick, result.bandwidth_threads);
-  const char* env_threads = std::getenv("POCL_MAX_PTHREAD_COUNT");
-  const int threads = env_threads ? std::atoi(env_threads) : static_cast<int>(std::thread::hardware_concurrency());
+  int threads = 0;
   for (const auto& m : meshes(o.quick)) {
     const TetComplex c = cached_mesh(o.cache, m, o.progress);
     std::unique_ptr<Engine> serial = o.child_threads > 0 ? nullptr : make_engine(c, {Backend::Serial});
     auto opencl = make_engine(c, {Backend::OpenCL});
+    if (threads == 0) {
+      // The probe reads with as many threads as the device runs (PoCL: its pthreads, which
+      // POCL_MAX_PTHREAD_COUNT sets), and with one for the sequential records.
+      threads = static_cast<int>(opencl->parallelism());
+      result.bandwidth_threads = static_cast<unsigned>(threads);
+      result.bandwidth = read_bandwidth(o.quick, result.bandwidth_threads);
+      result.bandwidth_one = read_bandwidth(o.quick, 1);
+    }
     for (const auto& p : planes()) {
       if (o.progress) o.progress(std::to_string(m.sites) + " sites, " + p.name);
       Record ro = measure(*opencl, c, m, p, o.repeat, result.bandwidth, threads);
       ro.stages = stages_of(c, Backend::OpenCL, p);
       if (serial) {
-        Record rs = measure(*serial, c, m, p, o.repeat, result.bandwidth, 1);
+        Record rs = measure(*serial, c, m, p, o.repeat, result.bandwidth_one, 1);
         rs.stages = stages_of(c, Backend::Serial, p);
         ro.ratio_to_serial = rs.median_ms / ro.median_ms;
         result.records.push_back(rs);

@@ -22,7 +22,11 @@ struct Record {
   std::string plane, backend, device;
   int threads = 0;
   double median_ms = 0, min_ms = 0, max_ms = 0, bytes_per_tet = 0, floor_ms = 0, peak_mib = 0;
-  double bandwidth_gb_s = 0;
+  double bandwidth_gb_s = 0;    // the probe with the record's thread count
+  // The bytes the slice reads (engine.h, slice_bytes_read: live blocks, active set, surface)
+  // and one pass over them at bandwidth_gb_s: the floor of what this slice touches, beside
+  // floor_ms (one pass over the whole resident complex).
+  double read_bytes = 0, read_floor_ms = 0;
   double ratio_to_serial = 0;  // serial ms / this ms (same process); 0 when not measured
   double ratio_to_vtk = 0;     // VTK's ms / this ms (same process, isosurfaces); 0 when not measured
   std::vector<StageTime> stages;
@@ -51,8 +55,9 @@ struct ImportFigure {
 };
 
 struct SuiteResult {
-  double bandwidth = 0.0;              // bytes per second
-  unsigned bandwidth_threads = 0;
+  double bandwidth = 0.0;              // bytes per second, read by as many threads as the OpenCL device has
+  unsigned bandwidth_threads = 0;      // compute units
+  double bandwidth_one = 0.0;          // by one thread (the floor of the sequential records)
   std::vector<Record> records;         // this process: serial and OpenCL, per mesh and plane
   std::vector<Record> scaling;         // the children's OpenCL records, threads 1 then 2
   // Built with VTK: per isovalue, the OpenCL, sequential and VTK records (backend "vtk"), and

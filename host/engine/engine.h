@@ -36,6 +36,23 @@ struct EngineOptions {
   int link_capacity = 128;
 };
 
+// What the last slice touched, for the benchmark's floor (benchsuite): the tetrahedra of the
+// live blocks, whether it ran the pass over every vertex, and the bytes it read by the model
+// of slice_bytes_read.
+struct SliceTraffic {
+  std::size_t blocks = 0, live_tets = 0, active = 0, surface_vertices = 0, triangles = 0;
+  std::size_t vertices = 0, tets = 0;  // of the complex
+  bool vertex_pass = false;
+};
+
+// Bytes a slice reads and writes once each, by a model of its steps (docs/DESIGN.md,
+// "Virtual processors"): block boxes (32 B per block); per live tetrahedron its vertex ids
+// (16), owner bits and case (2); the positions of every vertex (16 each) where the vertex pass
+// ran, else of the live tetrahedra's share of them; per active tetrahedron its gluings (16),
+// slot, bases, normals, re-addressed gluings and edge vertices (84); per surface vertex two
+// 4-normals read (32) and its position, normal and colour written (36); per triangle 16.
+double slice_bytes_read(const SliceTraffic& t);
+
 // Milliseconds of one slice's stages, in order (empty unless EngineOptions::profile).
 struct StageTime {
   std::string name;
@@ -59,9 +76,14 @@ class Engine {
   virtual std::string device() const = 0;
   // Per-stage times of the last slice (profile mode), else empty.
   virtual std::vector<StageTime> last_stages() const { return stages_; }
+  // What the last slice touched.
+  const SliceTraffic& last_traffic() const { return traffic_; }
+  // Threads (compute units) the backend runs on: 1 for the sequential path.
+  virtual unsigned parallelism() const = 0;
 
  protected:
   std::vector<StageTime> stages_;
+  SliceTraffic traffic_;
   bool folded_hue_ = false;
 };
 

@@ -82,6 +82,9 @@ class OpenClEngine final : public Engine {
 
   std::string backend() const override { return "opencl"; }
   std::string device() const override { return rt_.description(); }
+  unsigned parallelism() const override {
+    return std::max<cl_uint>(1, rt_.device().getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>());
+  }
 
  private:
   void run_slice(const Hyperplane& h, Surface& out) {
@@ -112,6 +115,8 @@ class OpenClEngine final : public Engine {
     hs_uint4 total;
     q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * L, sizeof(hs_uint4), &total);
     const hs_uint A = total.y, tris = total.x, verts = total.z;
+    traffic_ = {nblocks_, std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), A, verts, tris, V_, T_,
+                !classify_on_the_spot(live_tets.count, V_)};
     reserve_active(A, verts);
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
     out_tri_tet_.reserve(rt_.context(), tris);

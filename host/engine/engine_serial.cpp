@@ -37,6 +37,12 @@ class SerialEngine final : public Engine {
     hs_list_live(nblocks, live_.data(), live_list_.data());
     const hs_uint L = live_list_[nblocks];
     stage("cull_blocks");
+    traffic_ = {};
+    traffic_.blocks = nblocks;
+    traffic_.live_tets = std::min<std::size_t>(std::size_t(L) * B, T);
+    traffic_.vertices = r_.num_vertices();
+    traffic_.tets = T;
+    traffic_.vertex_pass = !classify_on_the_spot(std::size_t(L) * B, r_.num_vertices());
     if (classify_on_the_spot(std::size_t(L) * B, r_.num_vertices())) {
       for (hs_uint i = 0; i < L * B; ++i) {
         const hs_uint t = live_list_[i / B] * B + i % B;
@@ -62,6 +68,9 @@ class SerialEngine final : public Engine {
     stage("block_scan");
     const hs_uint4 total = sums_[L];
     const hs_uint A = total.y;
+    traffic_.active = A;
+    traffic_.surface_vertices = total.z;
+    traffic_.triangles = total.x;
     out.active_tets.resize(A);
     bases_.resize(2 * static_cast<std::size_t>(A));
     normals_.resize(2 * static_cast<std::size_t>(A));
@@ -116,6 +125,7 @@ class SerialEngine final : public Engine {
 
   std::string backend() const override { return "serial"; }
   std::string device() const override { return "host (one thread)"; }
+  unsigned parallelism() const override { return 1; }
 
  private:
   ResidentComplex r_;
