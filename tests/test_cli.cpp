@@ -79,12 +79,22 @@ TEST(Cli, ModelsListsTheExamplesAndEachMeshes) {
   EXPECT_NE(r.err.find("the 2-tori would cross the alpha-axis"), std::string::npos) << r.err;
 }
 
-TEST(Cli, EveryCommandHasHelp) {
-  for (const char* c : {"", "mesh ", "info ", "validate "}) {
-    const Result r = run(std::string(c) + "--help");
+TEST(Cli, EveryCommandHasHelpAndVersion) {
+  for (const char* c : {"", "mesh ", "import ", "gmsh-part ", "models ", "info ", "validate ", "slice ", "timeline ",
+                        "render ", "demo ", "bench ", "view "}) {
+    Result r = run(std::string(c) + "--help");
     EXPECT_EQ(r.rc, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c << r.out;
+    r = run(std::string(c) + "--version");
+    EXPECT_EQ(r.rc, 0) << c;
+    EXPECT_EQ(r.out, "hyperslice 0.1\n") << c;
   }
+  // An unknown command is named, with the known ones, as a usage error.
+  const Result r = run("frobnicate x.hsc");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("unknown command 'frobnicate'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("timeline"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1);
 }
 
 TEST(Cli, BadInputGetsOneClearLineAndNoFile) {
@@ -153,6 +163,17 @@ TEST(Cli, SliceJsonReportsTheSectionOnBothBackends) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(lines(r.out), 3);
   for (const char* f : {"/sweep_0000.vtp", "/sweep_0001.vtp", "/sweep_0002.vtp"}) EXPECT_TRUE(fs::exists(dir() + f)) << f;
+  // Beside a VTP sweep, a ParaView collection timed by offset, naming the files beside it.
+  const std::string pvd = slurp(dir() + "/sweep.pvd");
+  EXPECT_NE(pvd.find("type=\"Collection\""), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("timestep=\"-0.5\" group=\"\" part=\"0\" file=\"sweep_0000.vtp\""), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("timestep=\"0\" group=\"\" part=\"0\" file=\"sweep_0001.vtp\""), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("timestep=\"0.5\" group=\"\" part=\"0\" file=\"sweep_0002.vtp\""), std::string::npos) << pvd;
+  // Each file carries its hyperplane (normal, basis, offset) and counts as field data.
+  const std::string vtp = slurp(dir() + "/sweep_0001.vtp");
+  for (const char* name : {"Name=\"e1\"", "Name=\"e3\"", "Name=\"unit_normal\"", "Name=\"offset\"", "Name=\"triangles\"",
+                           "Name=\"euler\""})
+    EXPECT_NE(vtp.find(name), std::string::npos) << name;
   r = run("slice " + file + " --offset 3 --json");  // misses the sphere: empty, not an error
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["triangles"], 0);

@@ -1,4 +1,5 @@
 // hyperslice slice: cut a complex by hyperplanes, report the sections, write surfaces.
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "complex/complex_file.h"
+#include "complex/atomic_file.h"
 #include "engine/engine.h"
 #include "io/surface_writers.h"
 #include "perf/timing.h"
@@ -33,6 +35,10 @@ std::string numbered(const std::string& path, std::size_t k, std::size_t count) 
   std::ostringstream s;
   s << path.substr(0, dot) << '_' << std::setw(4) << std::setfill('0') << k << path.substr(dot);
   return s.str();
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 int parse_device(const std::string& text) {
@@ -74,6 +80,10 @@ void run_slice(SliceArgs a) {
       paths.push_back(numbered(a.output, k, offsets.size()));
       check_surface_path(paths.back());
     }
+  // A VTP sweep also gets a ParaView collection, OUT.pvd, timed by offset (or isovalue).
+  const std::string pvd = paths.size() > 1 && ends_with(a.output, ".vtp") ? a.output.substr(0, a.output.size() - 4) + ".pvd" : "";
+  if (!pvd.empty()) check_output_path(pvd);
+  std::vector<TimeStep> steps;
   const TetComplex c = load_valid_complex(a.file);
   if (!a.isovalues.empty()) offsets = isovalue_offsets(c, a.file, offsets);
   for (double d : offsets) Hyperplane::make(normal, d);  // refuses a bad hyperplane before slicing
@@ -93,11 +103,28 @@ void run_slice(SliceArgs a) {
       labels.texts.push_back({"complex", c.provenance});
       labels.texts.push_back({"normal", a.normal});
       labels.numbers.push_back({"offset", offsets[k]});
+      // The hyperplane in full (the section's x, y, z are along e1, e2, e3) and the counts.
+      const auto vec = [](const glm::vec4& v) {
+        std::ostringstream text;
+        text.precision(9);
+        text << v.x << "," << v.y << "," << v.z << "," << v.w;
+        return text.str();
+      };
+      labels.texts.push_back({"unit_normal", vec(h.normal)});
+      labels.texts.push_back({"e1", vec(h.e1)});
+      labels.texts.push_back({"e2", vec(h.e2)});
+      labels.texts.push_back({"e3", vec(h.e3)});
+      labels.numbers.push_back({"triangles", double(s.num_triangles())});
+      labels.numbers.push_back({"vertices", double(s.num_vertices())});
+      labels.numbers.push_back({"euler", double(top.euler)});
+      labels.numbers.push_back({"components", double(top.components)});
       if (isosurface) {
         labels.texts.push_back({"field", c.field_name});
         labels.numbers.push_back({"isovalue", isovalue});
       }
       write_surface(s, paths[k], &outputs, labels);
+      if (!pvd.empty())
+        steps.push_back({isosurface ? isovalue : offsets[k], std::filesystem::path(paths[k]).filename().string()});
     }
     if (a.json) {
       nlohmann::ordered_json j;
@@ -140,6 +167,7 @@ void run_slice(SliceArgs a) {
                 << t.median_ms << " ms (" << engine->backend() << ")\n" << std::defaultfloat;
     }
   }
+  if (!pvd.empty()) write_pvd(steps, pvd, &outputs);
   outputs.commit();
 }
 

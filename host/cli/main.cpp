@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.h"
 
@@ -25,6 +26,25 @@ int main(int argc, char** argv) {
   hs::cli::add_demo_command(app);
   hs::cli::add_bench_command(app);
   hs::cli::add_view_command(app);
+  // --version answers on every subcommand too; an unknown first word is named (CLI11 alone
+  // would say only that a subcommand is required).
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--version") {
+      std::cout << "hyperslice 0.1\n";
+      return 0;
+    }
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      found = found || sub->get_name() == argv[1];
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!found) {
+      std::cerr << "hyperslice: unknown command '" << argv[1] << "' (commands: " << known << "; see hyperslice --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

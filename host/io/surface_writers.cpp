@@ -128,6 +128,28 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const 
   w.write(path, set);
 }
 
+void write_pvd(const std::vector<TimeStep>& steps, const std::string& path, OutputSet* set) {
+  const FileWriter write = [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "  <Collection>\n";
+    out.precision(9);
+    for (const TimeStep& t : steps) {
+      std::string file;  // XML-escaped
+      for (const char ch : t.file) {
+        if (ch == '&') file += "&amp;";
+        else if (ch == '"') file += "&quot;";
+        else if (ch == '<') file += "&lt;";
+        else if (ch == '>') file += "&gt;";
+        else file += ch;
+      }
+      out << "    <DataSet timestep=\"" << t.time << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+    }
+    out << "  </Collection>\n</VTKFile>\n";
+  };
+  if (set) set->add(path, write);
+  else write_file_atomically(path, write);
+}
+
 void check_surface_path(const std::string& path) {
   if (!ends_with(path, ".ply") && !ends_with(path, ".obj") && !ends_with(path, ".vtp"))
     throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");

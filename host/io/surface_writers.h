@@ -27,6 +27,15 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullp
 void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
 // VTK XML PolyData: point arrays Normals (3), angle (1), rgb (3 x UInt8); triangles as Polys.
 void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
+// A ParaView collection (.pvd) of a sweep's VTP files: one DataSet per file with its time
+// value (the offset, or the isovalue), file names relative to the collection's folder, so
+// ParaView's time axis is the sweep's parameter rather than the file index.
+struct TimeStep {
+  double time = 0.0;
+  std::string file;  // relative to the .pvd
+};
+void write_pvd(const std::vector<TimeStep>& steps, const std::string& path, OutputSet* set = nullptr);
+
 // By extension: .ply, .obj or .vtp; throws std::invalid_argument for anything else.
 void write_surface(const Surface& s, const std::string& path, OutputSet* set = nullptr,
                    const SectionLabels& labels = {});
