@@ -67,6 +67,7 @@ set(HS_CLI_SOURCES
   cli/main.cpp
   cli/options.cpp
   cli/cmd_bench.cpp
+  cli/cmd_export.cpp
   cli/cmd_import.cpp
   cli/cmd_info.cpp
   cli/cmd_mesh.cpp
@@ -125,4 +126,8 @@ add_executable(hyperslice ${HS_CLI_SOURCES})
 target_link_libraries(hyperslice PRIVATE ${HS_CLI_LIBS} hs_warnings)
 if(HS_WITH_GRAPHICS)
   target_compile_definitions(hyperslice PRIVATE HS_WITH_GRAPHICS)
+endif()
+if(HS_WITH_REGINA)
+  target_compile_definitions(hyperslice PRIVATE HS_WITH_REGINA)
+  target_link_libraries(hyperslice PRIVATE hyperslice_regina)
 endif()

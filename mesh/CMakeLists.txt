@@ -64,3 +64,11 @@ if(HS_WITH_GMSH)
   target_compile_definitions(hyperslice_import PRIVATE HS_WITH_GMSH HS_GMSH_HELPER="$<TARGET_FILE:hyperslice-gmsh>")
   add_dependencies(hyperslice_import hyperslice-gmsh)
 endif()
+
+# mesh/regina: the complex as a Regina triangulation (isomorphism signature, homology, data
+# files), through Regina's own library. Included as "regina/...".
+if(HS_WITH_REGINA)
+  add_library(hyperslice_regina STATIC regina/regina_export.cpp)
+  target_include_directories(hyperslice_regina PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice_regina PUBLIC hyperslice_complex PRIVATE Regina::engine hs_warnings)
+endif()

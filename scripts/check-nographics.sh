@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Builds the smallest hyperslice (-DHS_WITH_GRAPHICS=OFF -DHS_WITH_VTK=OFF -DHS_WITH_GMSH=OFF)
-# into build-nographics/ and checks that it meshes and slices, that its graphics commands and
-# the VTK and Gmsh formats say in one line that they are not in this build, and that the binary
-# links no EGL, OpenGL, GLFW, libpng, VTK or Gmsh library.
+# Builds the smallest hyperslice (-DHS_WITH_GRAPHICS=OFF -DHS_WITH_VTK=OFF -DHS_WITH_GMSH=OFF
+# -DHS_WITH_REGINA=OFF) into build-nographics/ and checks that it meshes, slices and tells the
+# timeline, that its graphics commands, the VTK and Gmsh formats and the Regina export say in
+# one line that they are not in this build, and that the binary links no EGL, OpenGL, GLFW,
+# libpng, Cairo, VTK, Gmsh or Regina library.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-nographics -DCMAKE_BUILD_TYPE=Release -DHS_WITH_GRAPHICS=OFF -DHS_WITH_VTK=OFF \
-  -DHS_WITH_GMSH=OFF -DHS_BUILD_TESTS=OFF \
+  -DHS_WITH_GMSH=OFF -DHS_WITH_REGINA=OFF -DHS_BUILD_TESTS=OFF \
   -DHS_BUILD_BENCH=OFF >/dev/null
 cmake --build build-nographics -j"$(nproc)" --target hyperslice >/dev/null
 bin=build-nographics/host/hyperslice
@@ -20,6 +21,17 @@ if "$bin" render "$tmp/s.hsc" -o "$tmp/x.png" 2>"$tmp/err"; then
   exit 1
 fi
 grep -q "this build has no graphics" "$tmp/err"
+"$bin" timeline "$tmp/s.hsc" --json | grep -q '"holds":true'
+if "$bin" timeline "$tmp/s.hsc" -o "$tmp/t.png" 2>"$tmp/err"; then
+  echo "check-nographics: a timeline picture was drawn in a build without graphics" >&2
+  exit 1
+fi
+grep -q "this build has no graphics" "$tmp/err"
+if "$bin" export "$tmp/s.hsc" 2>"$tmp/err"; then
+  echo "check-nographics: export succeeded in a build without Regina" >&2
+  exit 1
+fi
+grep -q "this build has no Regina" "$tmp/err"
 for ext in vtu msh; do
   : >"$tmp/m.$ext"
   if "$bin" import "$tmp/m.$ext" --field F -q -o "$tmp/m.hsc" 2>"$tmp/err"; then
@@ -29,9 +41,9 @@ for ext in vtu msh; do
   grep -Eq "built without (VTK|Gmsh): rebuild with -DHS_WITH_(VTK|GMSH)=ON" "$tmp/err"
   [ "$(wc -l <"$tmp/err")" -eq 1 ]  # one line
 done
-if ldd "$bin" | grep -Eiq 'libEGL|libGL|libOpenGL|glfw|libpng|libvtk|libgmsh'; then
-  echo "check-nographics: the binary links a graphics, VTK or Gmsh library:" >&2
-  ldd "$bin" | grep -Ei 'libEGL|libGL|libOpenGL|glfw|libpng|libvtk|libgmsh' >&2
+if ldd "$bin" | grep -Eiq 'libEGL|libGL|libOpenGL|glfw|libpng|libcairo|libvtk|libgmsh|libregina'; then
+  echo "check-nographics: the binary links a graphics, VTK, Gmsh or Regina library:" >&2
+  ldd "$bin" | grep -Ei 'libEGL|libGL|libOpenGL|glfw|libpng|libcairo|libvtk|libgmsh|libregina' >&2
   exit 1
 fi
-echo "check-nographics: the build without graphics, VTK and Gmsh meshes and slices, refuses their formats in one line, and links none of their libraries"
+echo "check-nographics: the build without graphics, VTK, Gmsh and Regina meshes, slices and tells the timeline, refuses the rest in one line, and links none of their libraries"

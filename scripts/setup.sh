@@ -17,6 +17,7 @@ packages=(
   libpng-dev
   libcairo2-dev fonts-dejavu-core     # timeline pictures (PNG, SVG) and their text
   libvtk9-dev libgmsh-dev             # VTK (.vtu, .vtk, the contour oracle) and Gmsh (.msh)
+  regina-normal-dev                   # Regina: export, isomorphism signatures, homology
   libglfw3-dev libimgui-dev           # the interactive viewer
   xvfb xauth                          # its tests run under a virtual X server
 )

@@ -30,6 +30,11 @@ if(HS_BUILD_TESTS)
     list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
   endif()
 
+  if(HS_WITH_REGINA)
+    list(APPEND HS_TEST_SOURCES test_regina.cpp)
+    list(APPEND HS_TEST_LIBS hyperslice_regina Regina::engine)
+  endif()
+
   add_executable(hs_tests ${HS_TEST_SOURCES})
   target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(hs_tests PRIVATE ${HS_TEST_LIBS} GTest::gtest_main hs_warnings)

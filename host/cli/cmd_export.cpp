@@ -1,0 +1,73 @@
+// hyperslice export: the complex for other tools; today Regina (a data file, the isomorphism
+// signature, the homology Regina computes).
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "cli/commands.h"
+#include "cli/options.h"
+#include "complex/atomic_file.h"
+#include "complex/complex_file.h"
+#ifdef HS_WITH_REGINA
+#include "regina/regina_export.h"
+#endif
+
+namespace hs::cli {
+
+namespace {
+
+struct ExportArgs {
+  std::string file, regina;
+  bool isosig = false, json = false;
+};
+
+void run_export(const ExportArgs& a) {
+  if (a.file.empty()) throw std::invalid_argument("export: a complex FILE is required");
+#ifndef HS_WITH_REGINA
+  throw std::invalid_argument("export: this build has no Regina (configure with -DHS_WITH_REGINA=ON)");
+#else
+  if (!a.regina.empty()) check_output_path(a.regina);
+  const TetComplex c = load_valid_complex(a.file);
+  const ReginaSummary s = regina_summary(c, a.isosig);
+  if (!a.regina.empty()) write_regina_file(c, a.regina);
+  if (a.json) {
+    nlohmann::ordered_json j;
+    j["file"] = a.file;
+    j["tetrahedra"] = s.tetrahedra;
+    if (a.isosig) j["isosig"] = s.isosig;
+    j["homology_h1"] = s.homology;
+    j["simplified_tetrahedra"] = s.simplified_tetrahedra;
+    j["valid"] = s.valid;
+    j["orientable"] = s.orientable;
+    j["closed"] = s.closed;
+    if (!a.regina.empty()) j["regina_file"] = a.regina;
+    print_json(j);
+    return;
+  }
+  if (a.isosig && !a.json) {
+    std::cout << s.isosig << "\n";
+    return;
+  }
+  std::cout << a.file << ": Regina reads " << s.tetrahedra << " tetrahedra, " << (s.valid ? "a valid" : "an invalid")
+            << ", " << (s.closed ? "closed" : "bounded") << ", " << (s.orientable ? "orientable" : "non-orientable")
+            << " 3-manifold triangulation; H1 = " << s.homology << " (homology of Regina's simplification to "
+            << s.simplified_tetrahedra << " tetrahedra)\n";
+  if (!a.regina.empty()) std::cout << "  Regina data file: " << a.regina << "\n";
+#endif
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+  auto a = std::make_shared<ExportArgs>();
+  CLI::App* cmd = app.add_subcommand("export", "The complex as a Regina triangulation: data file, isomorphism signature, homology");
+  cmd->add_option("file", a->file, "complex file");
+  cmd->add_option("--regina", a->regina, "write a Regina data file (.rga, compressed XML)");
+  cmd->add_flag("--isosig", a->isosig,
+                "print Regina's isomorphism signature (quadratic in the size: minutes beyond a few thousand tetrahedra)");
+  cmd->add_flag("--json", a->json, "one JSON object: tetrahedra, homology_h1, valid, orientable, closed (isosig with --isosig)");
+  cmd->callback([a] { run_export(*a); });
+}
+
+}  // namespace hs::cli

@@ -1,0 +1,87 @@
+// Regina as the oracle of the complexes' topology: the triangulation rebuilt through Regina's
+// library has the homology the mathematics predicts, and the data file reads back in Regina.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regina-normal/packet/packet.h>
+#include <regina-normal/triangulation/dim3.h>
+
+#include "cli_support.h"
+#include "complex/validate.h"
+#include "regina/regina_export.h"
+#include "test_support.h"
+
+namespace hs {
+namespace {
+
+const TetComplex& klein3_small() {
+  static const TetComplex c = [] {
+    SiteOptions o;
+    o.sites = 1000;
+    o.seed = test::seed();
+    return mesh_model(make_klein3(), o);
+  }();
+  return c;
+}
+
+// H1 of the 3-torus is Z^3, of the 3-sphere 0, of the Klein bottle times a circle Z^2 + Z_2;
+// Regina's validity, orientability and closedness agree with validate().
+TEST(Regina, HomologyIsWhatTheMathematicsPredicts) {
+  const struct {
+    const char* name;
+    const TetComplex* c;
+    const char* h1;
+  } cases[] = {
+      {"torus3", &test::torus3(500), "3 Z"},
+      {"sphere3", &test::sphere3(2), "0"},
+      {"klein3", &klein3_small(), "2 Z + Z_2"},
+  };
+  for (const auto& k : cases) {
+    const ReginaSummary s = regina_summary(*k.c, false);
+    EXPECT_EQ(s.homology, k.h1) << k.name;
+    EXPECT_EQ(s.tetrahedra, k.c->num_tets()) << k.name;
+    EXPECT_TRUE(s.valid) << k.name;
+    EXPECT_TRUE(s.closed) << k.name;
+    EXPECT_EQ(s.orientable, validate(*k.c).topology.orientable) << k.name;
+    EXPECT_LT(s.simplified_tetrahedra, 20) << k.name;
+  }
+}
+
+// The data file opens in Regina as the same triangulation (the same isomorphism signature).
+TEST(Regina, DataFileReadsBackAsTheSameTriangulation) {
+  const TetComplex& c = test::sphere3(1);
+  const std::string path = test::dir() + "/s1.rga";
+  write_regina_file(c, path);
+  const std::shared_ptr<regina::Packet> root = regina::open(path.c_str());
+  ASSERT_TRUE(root) << path;
+  const auto* tri = dynamic_cast<const regina::PacketOf<regina::Triangulation<3>>*>(root.get());
+  ASSERT_NE(tri, nullptr);
+  EXPECT_EQ(long(tri->size()), c.num_tets());
+  EXPECT_EQ(tri->isoSig(), regina_summary(c, true).isosig);
+  EXPECT_EQ(tri->label(), c.provenance);
+}
+
+TEST(ReginaCli, ExportPrintsHomologyIsosigAndWritesTheFile) {
+  const std::string file = test::dir() + "/rs.hsc", rga = test::dir() + "/rs.rga";
+  ASSERT_EQ(test::run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  auto r = test::run("export " + file + " --json --isosig --regina " + rga);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["homology_h1"], "0");
+  EXPECT_EQ(j["tetrahedra"], 128);
+  EXPECT_EQ(j["valid"], true);
+  EXPECT_FALSE(j["isosig"].get<std::string>().empty());
+  EXPECT_TRUE(std::filesystem::exists(rga));
+  r = test::run("export " + file + " --isosig");
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_EQ(r.out, j["isosig"].get<std::string>() + "\n");
+  r = test::run("export " + test::dir() + "/none.hsc");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.err.find("none.hsc"), std::string::npos);
+  r = test::run("export " + file + " --regina " + test::dir() + "/no/such/dir/x.rga");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.err.find("no/such/dir"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace hs
