@@ -39,13 +39,16 @@ TEST(Writers, PlyReadsBackExactly) {
   EXPECT_NE(header.find("format binary_little_endian 1.0"), std::string::npos);
   EXPECT_NE(header.find("element vertex " + std::to_string(s.num_vertices()) + "\n"), std::string::npos);
   EXPECT_NE(header.find("element face " + std::to_string(s.num_triangles()) + "\n"), std::string::npos);
-  EXPECT_NE(header.find("property float angle"), std::string::npos);
-  ASSERT_EQ(bytes.size(), end + 31 * s.num_vertices() + 13 * s.num_triangles());
+  EXPECT_NE(header.find("property float angle\nproperty float u\nproperty float v\n"), std::string::npos);
+  ASSERT_EQ(bytes.size(), end + 39 * s.num_vertices() + 13 * s.num_triangles());
   const char* p = bytes.data() + end;
-  for (std::size_t v = 0; v < s.num_vertices(); ++v, p += 31) {
-    float f[6], angle;
+  for (std::size_t v = 0; v < s.num_vertices(); ++v, p += 39) {
+    float f[6], angle, uv[2];
     std::memcpy(f, p, 24);
     std::memcpy(&angle, p + 27, 4);
+    std::memcpy(uv, p + 31, 8);
+    ASSERT_NEAR(uv[0] * 3.14159265f, angle, 1e-6f);  // the angle survives readers that keep only u, v
+    ASSERT_EQ(uv[1], 0.5f);
     for (int k = 0; k < 3; ++k) {
       ASSERT_EQ(f[k], s.position[v][k]);
       ASSERT_EQ(f[3 + k], s.normal[v][k]);
@@ -67,7 +70,7 @@ TEST(Writers, ObjHasVerticesNormalsAndOneBasedFaces) {
   write_obj(s, path);
   std::ifstream f(path);
   std::string line;
-  std::size_t v = 0, vn = 0, faces = 0;
+  std::size_t v = 0, vn = 0, vt = 0, faces = 0;
   while (std::getline(f, line)) {
     std::istringstream in(line);
     std::string tag;
@@ -79,17 +82,24 @@ TEST(Writers, ObjHasVerticesNormalsAndOneBasedFaces) {
       ++v;
     } else if (tag == "vn") {
       ++vn;
+    } else if (tag == "vt") {
+      float u, w;
+      in >> u >> w;
+      ASSERT_NEAR(u * 3.14159265f, s.normal[vt].w, 1e-5f);
+      ++vt;
     } else if (tag == "f") {
       std::string a;
       for (int k = 0; k < 3; ++k) {
         in >> a;
-        ASSERT_EQ(std::stoul(a.substr(0, a.find('/'))), s.triangles[3 * faces + k] + 1);
+        const std::string id = std::to_string(s.triangles[3 * faces + k] + 1);
+        ASSERT_EQ(a, id + "/" + id + "/" + id);  // position, texture coordinate, normal
       }
       ++faces;
     }
   }
   EXPECT_EQ(v, s.num_vertices());
   EXPECT_EQ(vn, s.num_vertices());
+  EXPECT_EQ(vt, s.num_vertices());
   EXPECT_EQ(faces, s.num_triangles());
 }
 

@@ -53,9 +53,12 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
       << "property float x\nproperty float y\nproperty float z\n"
       << "property float nx\nproperty float ny\nproperty float nz\n"
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float angle\n"
+      // The angle again as a texture coordinate u = angle / pi (v = 0.5): VTK's and Blender's
+      // PLY readers drop unknown properties but keep u and v (as TCoords, as a UV map).
+      << "property float u\nproperty float v\n"
       << "element face " << s.num_triangles() << "\nproperty list uchar uint vertex_indices\nend_header\n";
     std::vector<char> buf;
-    buf.reserve(s.num_vertices() * 31);
+    buf.reserve(s.num_vertices() * 39);
     for (std::size_t v = 0; v < s.num_vertices(); ++v) {
       const float xyz[7] = {s.position[v].x, s.position[v].y, s.position[v].z,
                             s.normal[v].x,   s.normal[v].y,   s.normal[v].z, s.normal[v].w};
@@ -66,6 +69,9 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
                                     static_cast<unsigned char>((c >> 16) & 0xFF)};
       buf.insert(buf.end(), rgb, rgb + 3);
       buf.insert(buf.end(), p + 24, p + 28);
+      const float uv[2] = {s.normal[v].w / 3.14159265f, 0.5f};
+      const char* q = reinterpret_cast<const char*>(uv);
+      buf.insert(buf.end(), q, q + 8);
     }
     f.write(buf.data(), static_cast<std::streamsize>(buf.size()));
     for (std::size_t t = 0; t < s.num_triangles(); ++t) {
@@ -82,11 +88,13 @@ void write_obj(const Surface& s, const std::string& path, OutputSet* set, const 
     f.precision(9);
     for (const auto& p : s.position) f << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
     for (const auto& n : s.normal) f << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
+    // The orientation angle as a texture coordinate, u = angle / pi, as in the PLY.
+    for (const auto& n : s.normal) f << "vt " << n.w / 3.14159265f << " 0.5\n";
     for (std::size_t t = 0; t < s.num_triangles(); ++t) {
       f << 'f';
       for (int i = 0; i < 3; ++i) {
         const std::uint32_t v = s.triangles[3 * t + i] + 1;
-        f << ' ' << v << "//" << v;
+        f << ' ' << v << '/' << v << '/' << v;
       }
       f << '\n';
     }

@@ -20,10 +20,12 @@ struct SectionLabels {
   std::vector<std::pair<std::string, std::string>> texts;  // e.g. {"field", "temperature"}
 };
 
-// PLY, binary little-endian: vertex x y z nx ny nz (float) red green blue (uchar) angle
-// (float); face vertex_indices (uchar count, uint indices).
+// PLY, binary little-endian: vertex x y z nx ny nz (float) red green blue (uchar) angle u v
+// (float; u = angle / pi, v = 0.5, for readers that keep only texture coordinates); face
+// vertex_indices (uchar count, uint indices).
 void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
-// Wavefront OBJ with vertex normals (v, vn, f a//a b//b c//c).
+// Wavefront OBJ with vertex normals and the angle as a texture coordinate (v, vn, vt u 0.5 with
+// u = angle / pi, f a/a/a b/b/b c/c/c).
 void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
 // VTK XML PolyData: point arrays Normals (3), angle (1), rgb (3 x UInt8); triangles as Polys.
 void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
