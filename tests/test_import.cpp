@@ -31,11 +31,14 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridWriter.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "cli_support.h"
+#include "test_support.h"
 #include "complex/atomic_file.h"
 #include "complex/complex_file.h"
+#include "complex/vtu_export.h"
 #include "complex/vtu_export.h"
 #include "engine/engine.h"
 #include "import/gmsh_part.h"
@@ -559,6 +562,50 @@ TEST(ImportCli, FromAGmshPartToIsosurfacesThatParaViewLabels) {
   EXPECT_NE(r.err.find("takes the default --normal"), std::string::npos) << r.err;
 }
 #endif
+
+// The .vtu's projections, read back by VTK: xyz is the first three coordinates of R^4; the
+// stereographic projection maps the unit 3-sphere one to one onto R^3 (its inverse, applied to
+// VTK's points, gives back the R4 array), and the file names the projection in its field data.
+TEST(VtuExport, ProjectionsReadBackByVtk) {
+  const TetComplex& c = test::sphere3(2);
+  for (const VtuProjection projection : {VtuProjection::Xyz, VtuProjection::Yzw, VtuProjection::Stereographic}) {
+    const std::string path = test::dir() + "/proj_" + vtu_projection_name(projection) + ".vtu";
+    write_vtu(c, path, nullptr, projection);
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    ASSERT_EQ(grid->GetNumberOfPoints(), c.num_vertices());
+    auto* name = vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("projection"));
+    ASSERT_NE(name, nullptr);
+    EXPECT_EQ(name->GetValue(0), vtu_projection_name(projection));
+    std::set<std::array<float, 3>> distinct;
+    for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v) {
+      double p[3];
+      grid->GetPoint(v, p);
+      const glm::vec4& x = c.position[static_cast<std::size_t>(v)];
+      distinct.insert({float(p[0]), float(p[1]), float(p[2])});
+      if (projection == VtuProjection::Xyz) {
+        EXPECT_EQ(float(p[0]), x.x);
+        EXPECT_EQ(float(p[2]), x.z);
+      } else if (projection == VtuProjection::Yzw) {
+        EXPECT_EQ(float(p[0]), x.y);
+        EXPECT_EQ(float(p[2]), x.w);
+      } else {
+        // The inverse of the stereographic projection from u: q.u = (|p|^2 - 1) / (|p|^2 + 1).
+        const double r2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+        const double* u = kStereographicPole;
+        const double qu = x.x * u[0] + x.y * u[1] + x.z * u[2] + x.w * u[3];
+        ASSERT_NEAR((r2 - 1) / (r2 + 1), qu, 1e-4) << v;
+      }
+    }
+    // Dropping w folds the sphere in two (each (x, y, z) twice, but for the equator);
+    // stereographically every vertex has a point of its own.
+    if (projection == VtuProjection::Stereographic) EXPECT_EQ(distinct.size(), std::size_t(c.num_vertices()));
+    else EXPECT_LT(distinct.size(), std::size_t(c.num_vertices()));
+  }
+  EXPECT_THROW(parse_vtu_projection("polar"), std::invalid_argument);
+}
 
 }  // namespace
 }  // namespace hs

@@ -20,7 +20,7 @@ namespace hs::cli {
 namespace {
 
 struct ImportArgs {
-  std::string file, output, vtu, field, position4;
+  std::string file, output, vtu, field, position4, vtu_projection = "xyz";
   double field_scale = 1.0;
   bool json = false, quiet = false;
 };
@@ -53,6 +53,7 @@ void run_import(const ImportArgs& a) {
   check_output_path(a.output);
   if (!a.vtu.empty()) check_output_path(a.vtu);
   if (!a.vtu.empty() && a.vtu == a.output) throw std::invalid_argument("--vtu and -o name the same file");
+  const VtuProjection projection = parse_vtu_projection(a.vtu_projection);
   ImportOptions o;
   o.field = a.field;
   o.field_scale = a.field_scale;
@@ -73,7 +74,7 @@ void run_import(const ImportArgs& a) {
   Stopwatch save_clock;
   OutputSet outputs;
   save_complex(c, a.output, &outputs);
-  if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs);
+  if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs, projection);
   outputs.commit();
   report.stages.push_back({"save", save_clock.seconds()});
   double total = 0;
@@ -167,6 +168,9 @@ void add_import_command(CLI::App& app) {
       ->excludes(field);
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the complex as VTK XML UnstructuredGrid");
+  cmd->add_option("--vtu-projection", a->vtu_projection,
+                  "the .vtu's points from R^4: xyz (drop w), xyw, xzw, yzw, or stereographic")
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "print one JSON object instead of the summary");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress on stderr");
   cmd->callback([a] { run_import(*a); });

@@ -30,7 +30,7 @@ struct MeshArgs {
   std::vector<std::string> params;
   std::string curvature = "max";
   int lattice = 0;
-  std::string output, vtu;
+  std::string output, vtu, vtu_projection = "xyz";
   bool json = false, quiet = false;
 };
 
@@ -70,6 +70,7 @@ void run_mesh(const MeshArgs& a) {
   check_output_path(a.output);
   if (!a.vtu.empty()) check_output_path(a.vtu);
   if (!a.vtu.empty() && a.vtu == a.output) throw std::invalid_argument("--vtu and -o name the same file");
+  const VtuProjection projection = parse_vtu_projection(a.vtu_projection);
   TetComplex c;
   if (a.model == "sphere3") {
     if (!a.params.empty()) throw std::invalid_argument("sphere3 takes no --param (use --level)");
@@ -94,7 +95,7 @@ void run_mesh(const MeshArgs& a) {
   Stopwatch save_clock;
   OutputSet outputs;  // the .hsc and the .vtu land together or not at all
   save_complex(c, a.output, &outputs);
-  if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs);
+  if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs, projection);
   outputs.commit();
   report.stages.push_back({"save", save_clock.seconds()});
   const Topology& top = report.topology;
@@ -189,6 +190,10 @@ void add_mesh_command(CLI::App& app) {
           "", ""));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
+  cmd->add_option("--vtu-projection", a->vtu_projection,
+                  "the .vtu's points from R^4: xyz (drop w), xyw, xzw, yzw, or stereographic (from the top of the "
+                  "bounding sphere: a 3-sphere one to one)")
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "print one JSON object instead of the summary");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress on stderr");
   cmd->callback([a] { run_mesh(*a); });

@@ -1,17 +1,91 @@
 #include "complex/vtu_export.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "complex/vtk_xml.h"
 
 namespace hs {
 
-void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set) {
-  const std::uint64_t V = static_cast<std::uint64_t>(c.num_vertices()), T = static_cast<std::uint64_t>(c.num_tets());
+VtuProjection parse_vtu_projection(const std::string& name) {
+  for (VtuProjection p : {VtuProjection::Xyz, VtuProjection::Xyw, VtuProjection::Xzw, VtuProjection::Yzw,
+                          VtuProjection::Stereographic})
+    if (name == vtu_projection_name(p)) return p;
+  throw std::invalid_argument("--vtu-projection " + name + ": must be xyz, xyw, xzw, yzw or stereographic");
+}
+
+const char* vtu_projection_name(VtuProjection p) {
+  switch (p) {
+    case VtuProjection::Xyz: return "xyz";
+    case VtuProjection::Xyw: return "xyw";
+    case VtuProjection::Xzw: return "xzw";
+    case VtuProjection::Yzw: return "yzw";
+    case VtuProjection::Stereographic: return "stereographic";
+  }
+  return "xyz";
+}
+
+namespace {
+
+std::vector<float> projected(const TetComplex& c, VtuProjection projection) {
+  const std::size_t V = static_cast<std::size_t>(c.num_vertices());
   std::vector<float> xyz(3 * V);
-  for (std::uint64_t v = 0; v < V; ++v)
-    for (int k = 0; k < 3; ++k) xyz[3 * v + k] = c.position[v][k];
+  if (projection != VtuProjection::Stereographic) {
+    const int axes[4][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
+    const int* a = axes[static_cast<int>(projection)];
+    for (std::size_t v = 0; v < V; ++v)
+      for (int k = 0; k < 3; ++k) xyz[3 * v + k] = c.position[v][a[k]];
+    return xyz;
+  }
+  // Stereographic from the top of the bounding sphere (centre the mean vertex, radius the
+  // farthest vertex), in units of the radius.
+  double centre[4] = {0, 0, 0, 0};
+  for (const auto& x : c.position)
+    for (int k = 0; k < 4; ++k) centre[k] += x[k];
+  for (double& m : centre) m /= std::max<double>(1.0, double(V));
+  double r = 0.0;
+  for (const auto& x : c.position) {
+    double d2 = 0.0;
+    for (int k = 0; k < 4; ++k) d2 += (x[k] - centre[k]) * (x[k] - centre[k]);
+    r = std::max(r, std::sqrt(d2));
+  }
+  if (!(r > 0.0)) r = 1.0;
+  // An orthonormal basis of the pole's complement: Gram-Schmidt on the axes x, y, z.
+  const double* u = kStereographicPole;
+  double basis[3][4];
+  for (int b = 0; b < 3; ++b) {
+    double e[4] = {0, 0, 0, 0};
+    e[b] = 1.0;
+    const double eu = e[0] * u[0] + e[1] * u[1] + e[2] * u[2] + e[3] * u[3];
+    for (int k = 0; k < 4; ++k) e[k] -= eu * u[k];
+    for (int j = 0; j < b; ++j) {
+      const double ej = e[0] * basis[j][0] + e[1] * basis[j][1] + e[2] * basis[j][2] + e[3] * basis[j][3];
+      for (int k = 0; k < 4; ++k) e[k] -= ej * basis[j][k];
+    }
+    const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
+    for (int k = 0; k < 4; ++k) basis[b][k] = e[k] / n;
+  }
+  for (std::size_t v = 0; v < V; ++v) {
+    double q[4];
+    for (int k = 0; k < 4; ++k) q[k] = (c.position[v][k] - centre[k]) / r;
+    const double qu = q[0] * u[0] + q[1] * u[1] + q[2] * u[2] + q[3] * u[3];
+    const double denominator = std::max(1.0 - qu, 1e-6);  // at the pole: far, but finite
+    for (int b = 0; b < 3; ++b) {
+      const double coordinate = q[0] * basis[b][0] + q[1] * basis[b][1] + q[2] * basis[b][2] + q[3] * basis[b][3];
+      xyz[3 * v + b] = static_cast<float>(coordinate / denominator);
+    }
+  }
+  return xyz;
+}
+
+}  // namespace
+
+void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set, VtuProjection projection) {
+  const std::uint64_t V = static_cast<std::uint64_t>(c.num_vertices()), T = static_cast<std::uint64_t>(c.num_tets());
+  const std::vector<float> xyz = projected(c, projection);
   std::vector<std::int64_t> offsets(T);
   for (std::uint64_t t = 0; t < T; ++t) offsets[t] = static_cast<std::int64_t>(4 * (t + 1));
   std::vector<std::uint8_t> types(T, 10);  // VTK_TETRA
@@ -20,6 +94,7 @@ void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set) {
 
   VtkXmlWriter w("UnstructuredGrid", "NumberOfPoints=\"" + std::to_string(V) + "\" NumberOfCells=\"" +
                                          std::to_string(T) + "\"");
+  w.field_string("projection", vtu_projection_name(projection));
   w.open("PointData");
   w.array("Float32", "R4", 4, c.position.data(), 16 * V);
   if (!c.normal4.empty()) w.array("Float32", "normal4", 4, c.normal4.data(), 16 * V);
