@@ -1,6 +1,12 @@
 // The site generator: reproducible, matched on identified facets, denser where curvature is.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+#include "meshing/stage_timer.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -117,6 +123,34 @@ TEST(Sites, TheMeshKeepsEveryBoundaryTriangleOfPAndGluesThem) {
   EXPECT_GT(r.boundary_triangles, 0);
   EXPECT_TRUE(r.topology.closed);
   EXPECT_EQ(r.topology.euler, 0);
+}
+
+}  // namespace
+}  // namespace hs
+
+namespace hs {
+namespace {
+
+// A stage that says nothing while it runs (TetGen) gets a line a second with its estimate;
+// each line begins with '\r' (a terminal redraws it in place), and none comes after the stage.
+TEST(Progress, TickerReportsElapsedAndEstimateUntilTheStageEnds) {
+  std::vector<std::string> lines;
+  std::mutex m;
+  {
+    detail::ProgressTicker ticker(
+        [&](const std::string& line) {
+          std::lock_guard<std::mutex> lock(m);
+          lines.push_back(line);
+        },
+        "tetgen", 7.0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1300));
+  }
+  const std::size_t seen = lines.size();
+  ASSERT_GE(seen, 1u);
+  EXPECT_EQ(lines[0], "\rtetgen: 1 s of about 7 s");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  EXPECT_EQ(lines.size(), seen);  // stopped with the stage
+  detail::ProgressTicker silent({}, "tetgen", 1.0);  // no callback: no thread, nothing printed
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "cli/options.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -78,6 +80,21 @@ void print_json(const nlohmann::ordered_json& j) {
 }
 
 void progress_line(const std::string& command, const std::string& text) {
+  // A line that begins with '\r' updates the one before: redrawn in place on a terminal, a
+  // plain line elsewhere (a log keeps every tick).
+  static const bool terminal = ::isatty(2) != 0;
+  static bool open_line = false;  // a redrawn line is on the terminal, unfinished
+  if (!text.empty() && text[0] == '\r') {
+    if (terminal) {
+      std::cerr << "\r\033[K[" << command << "] " << text.substr(1) << std::flush;
+      open_line = true;
+    } else {
+      std::cerr << "[" << command << "] " << text.substr(1) << std::endl;
+    }
+    return;
+  }
+  if (open_line) std::cerr << "\n";
+  open_line = false;
   std::cerr << "[" << command << "] " << text << std::endl;
 }
 

@@ -227,7 +227,12 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
   timer.start("tetgen", std::to_string(sites.points.size()) + " points, " +
                             std::to_string(sites.boundary_triangles.size()) + " boundary triangles");
   tetgenio out;
-  tetrahedralize_sites(sites, out);
+  {
+    // TetGen says nothing for seconds on large inputs: a line a second with an estimate
+    // (measured here: about 22 microseconds per site, 2,000 to 800,000 sites).
+    detail::ProgressTicker ticker(progress, "tetgen", 2.2e-5 * double(sites.points.size()));
+    tetrahedralize_sites(sites, out);
+  }
 
   timer.start("vertices", std::to_string(out.numberoftetrahedra) + " tetrahedra");
   if (report) report->steiner_points = out.numberofpoints - static_cast<std::int64_t>(sites.points.size());
