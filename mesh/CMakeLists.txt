@@ -8,6 +8,7 @@ add_library(hyperslice_complex STATIC
   complex/gluing.cpp
   complex/normals.cpp
   complex/perm.cpp
+  complex/progress_ticker.cpp
   complex/validate.cpp
   complex/vtk_xml.cpp
   complex/vtu_export.cpp

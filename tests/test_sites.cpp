@@ -5,7 +5,7 @@
 #include <mutex>
 #include <thread>
 
-#include "meshing/stage_timer.h"
+#include "complex/progress_ticker.h"
 
 #include <cmath>
 #include <cstring>
@@ -137,7 +137,7 @@ TEST(Progress, TickerReportsElapsedAndEstimateUntilTheStageEnds) {
   std::vector<std::string> lines;
   std::mutex m;
   {
-    detail::ProgressTicker ticker(
+    ProgressTicker ticker(
         [&](const std::string& line) {
           std::lock_guard<std::mutex> lock(m);
           lines.push_back(line);
@@ -150,7 +150,7 @@ TEST(Progress, TickerReportsElapsedAndEstimateUntilTheStageEnds) {
   EXPECT_EQ(lines[0], "\rtetgen: 1 s of about 7 s");
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   EXPECT_EQ(lines.size(), seen);  // stopped with the stage
-  detail::ProgressTicker silent({}, "tetgen", 1.0);  // no callback: no thread, nothing printed
+  ProgressTicker silent({}, "tetgen", 1.0);  // no callback: no thread, nothing printed
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "cli/options.h"
 #include "complex/atomic_file.h"
 #include "complex/complex_file.h"
+#include "complex/progress_ticker.h"
 #ifdef HS_WITH_REGINA
 #include "regina/regina_export.h"
 #endif
@@ -29,7 +30,14 @@ void run_export(const ExportArgs& a) {
 #else
   if (!a.regina.empty()) check_output_path(a.regina);
   const TetComplex c = load_valid_complex(a.file);
-  const ReginaSummary s = regina_summary(c, a.isosig);
+  ReginaSummary s;
+  {
+    // Regina's simplification (and signature) are quadratic: 5.7 s at 10,000 tetrahedra here.
+    const double n = double(c.num_tets());
+    ProgressTicker ticker([](const std::string& line) { progress_line("export", line); }, "regina",
+                          (a.isosig ? 2.0 : 1.0) * 5.7 * (n / 1e4) * (n / 1e4));
+    s = regina_summary(c, a.isosig);
+  }
   if (!a.regina.empty()) write_regina_file(c, a.regina);
   if (a.json) {
     nlohmann::ordered_json j;

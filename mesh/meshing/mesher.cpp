@@ -230,7 +230,7 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
   {
     // TetGen says nothing for seconds on large inputs: a line a second with an estimate
     // (measured here: about 22 microseconds per site, 2,000 to 800,000 sites).
-    detail::ProgressTicker ticker(progress, "tetgen", 2.2e-5 * double(sites.points.size()));
+    ProgressTicker ticker(progress, "tetgen", 2.2e-5 * double(sites.points.size()));
     tetrahedralize_sites(sites, out);
   }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "complex/progress_ticker.h"
 #include "meshing/mesher.h"
 
 namespace hs::detail {
@@ -34,21 +35,6 @@ class StageTimer {
   ProgressFn progress_;
   std::string name_;
   std::chrono::steady_clock::time_point t0_;
-};
-
-// While alive, a line of progress every second for a stage that says nothing while it runs
-// (TetGen): "NAME: T s of about E s". Lines begin with '\r' so that a terminal printer can
-// redraw them in place (host/cli: progress_line). E is the caller's estimate.
-class ProgressTicker {
- public:
-  ProgressTicker(const ProgressFn& progress, std::string name, double estimate_s);
-  ~ProgressTicker();
-  ProgressTicker(const ProgressTicker&) = delete;
-  ProgressTicker& operator=(const ProgressTicker&) = delete;
-
- private:
-  struct State;
-  std::unique_ptr<State> state_;
 };
 
 // Vertex 4-normals, then the full validation; returns the topology (also into the report).
