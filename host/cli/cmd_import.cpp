@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "complex/progress_ticker.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
 #include "import/gmsh_part.h"
@@ -69,7 +70,13 @@ void run_import(const ImportArgs& a) {
                                 a.file + " has the point arrays " + mesh.array_names());
   ImportReport report;
   report.stages.push_back({"read", read_seconds});
-  const TetComplex c = complex_from_mesh(mesh, o, &report, progress);
+  TetComplex c;
+  {
+    // Its stages print a line each; between them a line a second with an estimate (measured
+    // here: about 1.3 microseconds per tetrahedron, 8.1 s for 5.7 million with the read).
+    ProgressTicker ticker(progress, "import", 1.3e-6 * double(mesh.num_tets()));
+    c = complex_from_mesh(mesh, o, &report, progress);
+  }
   if (progress) progress("save: " + a.output);
   Stopwatch save_clock;
   OutputSet outputs;
