@@ -14,16 +14,6 @@
 namespace hs {
 namespace {
 
-const TetComplex& klein3_small() {
-  static const TetComplex c = [] {
-    SiteOptions o;
-    o.sites = 1000;
-    o.seed = test::seed();
-    return mesh_model(make_klein3(), o);
-  }();
-  return c;
-}
-
 // H1 of the 3-torus is Z^3, of the 3-sphere 0, of the Klein bottle times a circle Z^2 + Z_2;
 // Regina's validity, orientability and closedness agree with validate().
 TEST(Regina, HomologyIsWhatTheMathematicsPredicts) {
@@ -34,7 +24,7 @@ TEST(Regina, HomologyIsWhatTheMathematicsPredicts) {
   } cases[] = {
       {"torus3", &test::torus3(500), "3 Z"},
       {"sphere3", &test::sphere3(2), "0"},
-      {"klein3", &klein3_small(), "2 Z + Z_2"},
+      {"klein3", &test::klein3(1000), "2 Z + Z_2"},
   };
   for (const auto& k : cases) {
     const ReginaSummary s = regina_summary(*k.c, false);

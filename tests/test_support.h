@@ -33,6 +33,19 @@ inline const TetComplex& torus3(std::int64_t sites, std::uint64_t s = seed()) {
   return *slot;
 }
 
+// Meshes of klein3 (the Klein bottle times a circle), cached per (sites, seed).
+inline const TetComplex& klein3(std::int64_t sites, std::uint64_t s = seed()) {
+  static std::map<std::pair<std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
+  auto& slot = cache[{sites, s}];
+  if (!slot) {
+    SiteOptions o;
+    o.sites = sites;
+    o.seed = s;
+    slot = std::make_unique<TetComplex>(mesh_model(make_klein3(), o));
+  }
+  return *slot;
+}
+
 inline const TetComplex& sphere3(int level) {
   static std::map<int, std::unique_ptr<TetComplex>> cache;
   auto& slot = cache[level];

@@ -39,16 +39,6 @@ const TetComplex& model_file(const std::string& name, std::int64_t sites) {
   return *slot;
 }
 
-const TetComplex& klein3() {
-  static const TetComplex c = [] {
-    SiteOptions o;
-    o.sites = 6500;
-    o.seed = test::seed();
-    return mesh_model(make_klein3(), o);
-  }();
-  return c;
-}
-
 std::vector<std::string> merged_sections(const Timeline& tl) {
   std::vector<std::string> out;
   for (const auto& m : tl.merged) out.push_back(m.shape.describe());
@@ -151,7 +141,7 @@ TEST(Timeline, MorseBookkeepingHoldsAndIntervalsMatchSlices) {
   const std::vector<std::pair<std::string, const TetComplex*>> complexes = {
       {"torus3", &test::torus3(6500)},
       {"sphere3", &test::sphere3(3)},
-      {"klein3", &klein3()},
+      {"klein3", &test::klein3(6500)},
       {"graph3", &model_file("graph3.toml", 3000)},
       {"thick_torus", &model_file("thick_torus.toml", 4000)},
   };
@@ -185,7 +175,7 @@ TEST(Timeline, MorseBookkeepingHoldsAndIntervalsMatchSlices) {
 // OpenCL path's scratch is too small for most links (they are then finished on the host).
 TEST(Timeline, CriticalPointsAgreeOnBothPaths) {
   std::mt19937_64 rng(test::seed() + 7);
-  for (const TetComplex* c : {&test::torus3(6500), &klein3(), &model_file("thick_torus.toml", 4000)}) {
+  for (const TetComplex* c : {&test::torus3(6500), &test::klein3(6500), &model_file("thick_torus.toml", 4000)}) {
     const Hyperplane h = Hyperplane::make(random_normal(rng), 0.0);
     auto serial = make_engine(*c, {Backend::Serial});
     const std::vector<CriticalPoint> ref = find_critical_points(*serial, h);
@@ -210,7 +200,7 @@ TEST(Timeline, CriticalPointsAgreeOnBothPaths) {
 // Per-component topology on sections whose surfaces are known: two Klein bottles (klein3 at a
 // low w), a torus (the thickened Clifford torus), discs and annuli with boundary.
 TEST(Timeline, SectionShapesNameTheSurfaces) {
-  auto e = make_engine(klein3(), {Backend::Serial});
+  auto e = make_engine(test::klein3(6500), {Backend::Serial});
   Surface s;
   e->slice(Hyperplane::make({0, 0, 0, 1}, 0.3), s);
   EXPECT_EQ(section_shape(s).describe(), "2 x Klein bottle");
