@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "complex/complex.h"
 #include "meshing/mesher.h"
@@ -20,30 +21,25 @@ inline std::uint64_t seed() {
   return s ? std::strtoull(s, nullptr, 10) : 1;
 }
 
-// Meshes of torus3 (a = 4, b = 2), cached per (sites, seed) for the whole test run.
-inline const TetComplex& torus3(std::int64_t sites, std::uint64_t s = seed()) {
-  static std::map<std::pair<std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
-  auto& slot = cache[{sites, s}];
+// Meshes of a model, cached per (name, sites, seed) for the whole test run.
+inline const TetComplex& cached_model(const std::string& name, Model (*make)(), std::int64_t sites, std::uint64_t s) {
+  static std::map<std::tuple<std::string, std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
+  auto& slot = cache[{name, sites, s}];
   if (!slot) {
     SiteOptions o;
     o.sites = sites;
     o.seed = s;
-    slot = std::make_unique<TetComplex>(mesh_model(make_torus3(), o));
+    slot = std::make_unique<TetComplex>(mesh_model(make(), o));
   }
   return *slot;
 }
 
-// Meshes of klein3 (the Klein bottle times a circle), cached per (sites, seed).
+// torus3 (a = 4, b = 2) and klein3 (the Klein bottle times a circle).
+inline const TetComplex& torus3(std::int64_t sites, std::uint64_t s = seed()) {
+  return cached_model("torus3", [] { return make_torus3(); }, sites, s);
+}
 inline const TetComplex& klein3(std::int64_t sites, std::uint64_t s = seed()) {
-  static std::map<std::pair<std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
-  auto& slot = cache[{sites, s}];
-  if (!slot) {
-    SiteOptions o;
-    o.sites = sites;
-    o.seed = s;
-    slot = std::make_unique<TetComplex>(mesh_model(make_klein3(), o));
-  }
-  return *slot;
+  return cached_model("klein3", [] { return make_klein3(); }, sites, s);
 }
 
 inline const TetComplex& sphere3(int level) {
