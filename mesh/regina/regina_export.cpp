@@ -31,6 +31,10 @@ regina::Triangulation<3> to_regina(const TetComplex& c) {
         tet[static_cast<std::size_t>(t)]->join(i, other, gluing);
       }
   }
+  // Regina's move constructor copies the skeleton's cached flags (valid_, ...) whether or not
+  // they were computed, which UBSan reports as loads of uninitialized bools: computing the
+  // skeleton here (it is needed anyway) makes them defined before the triangulation moves.
+  (void)tri.isValid();
   return tri;
 }
 
