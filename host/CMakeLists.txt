@@ -21,6 +21,7 @@ target_link_libraries(hyperslice_cl PUBLIC OpenCL::OpenCL PRIVATE hs_warnings)
 
 add_library(hyperslice_engine STATIC
   engine/critical.cpp
+  engine/double_points.cpp
   engine/engine.cpp
   engine/engine_opencl.cpp
   engine/engine_serial.cpp
@@ -48,8 +49,9 @@ if(HS_WITH_VTK)
                         VTK::FiltersCore hs_warnings)
 endif()
 
-# The topology timeline: critical points (engine) and one slice per interval.
-add_library(hyperslice_topology STATIC topology/timeline.cpp)
+# The topology along a sweep: the timeline (critical points, one slice per interval) and the
+# self-check (double points and the curves they leave in a section).
+add_library(hyperslice_topology STATIC topology/selfcheck.cpp topology/timeline.cpp)
 target_include_directories(hyperslice_topology PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hs_warnings)
 
@@ -73,6 +75,7 @@ set(HS_CLI_SOURCES
   cli/cmd_mesh.cpp
   cli/cmd_slice.cpp
   cli/cmd_timeline.cpp
+  cli/cmd_selfcheck.cpp
 )
 set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_topology hyperslice_import hyperslice_io hyperslice_mesh hs_cli11 nlohmann_json::nlohmann_json)
 

@@ -13,7 +13,7 @@ target_link_libraries(hs_embed_kernel PRIVATE hs_warnings)
 set(HS_KERNEL_GEN "${CMAKE_CURRENT_BINARY_DIR}/include/kernels")
 file(MAKE_DIRECTORY "${HS_KERNEL_GEN}")
 add_library(hs_embedded_kernels STATIC)
-foreach(program slice critical)
+foreach(program slice critical double_points)
   set(out_cpp "${CMAKE_CURRENT_BINARY_DIR}/${program}_cl.cpp")
   set(out_h "${HS_KERNEL_GEN}/${program}_signatures.h")
   add_custom_command(

@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,7 @@
 #include "complex/atomic_file.h"
 #include "engine/engine.h"
 #include "io/surface_writers.h"
+#include "topology/selfcheck.h"
 #include "perf/timing.h"
 
 namespace hs::cli {
@@ -26,6 +28,8 @@ struct SliceArgs {
   EngineOptions engine;
   bool json = false;
   int repeat = 1;
+  bool crossings = false;     // run the self-check and cut its double points with each section
+  double near_miss = 2.0;     // flag components closer than this many local mesh sizes
 };
 
 // PATH for one section; PATH's stem with _NNNN for the k-th of a sweep.
@@ -89,6 +93,9 @@ void run_slice(SliceArgs a) {
   for (double d : offsets) Hyperplane::make(normal, d);  // refuses a bad hyperplane before slicing
   OutputSet outputs;
   std::unique_ptr<Engine> engine = make_engine(c, a.engine);
+  // The double points once, for every section of the run.
+  std::optional<SelfCheck> check;
+  if (a.crossings) check = run_selfcheck(*engine);
   Surface s;
   // One slice before timing: PoCL compiles each kernel's work-group function on first use.
   engine->slice(Hyperplane::make(normal, offsets[0]), s);
@@ -96,6 +103,12 @@ void run_slice(SliceArgs a) {
     const Hyperplane h = Hyperplane::make(normal, offsets[k]);
     const Timing t = time_repeated(a.repeat, [&] { engine->slice(h, s); });
     const SurfaceTopology top = analyze(s);
+    CrossingCurves crossing;
+    std::vector<NearMiss> near;
+    if (check) {
+      crossing = section_crossings(check->surface, h);
+      near = find_near_misses(s, a.near_miss, &crossing);
+    }
     const bool isosurface = c.is_graph() && graph_normal;
     const double isovalue = offsets[k] / c.field_scale;
     if (!paths.empty()) {
@@ -122,7 +135,12 @@ void run_slice(SliceArgs a) {
         labels.texts.push_back({"field", c.field_name});
         labels.numbers.push_back({"isovalue", isovalue});
       }
-      write_surface(s, paths[k], &outputs, labels);
+      if (check) {
+        labels.numbers.push_back({"self_intersection_curves", double(crossing.curves)});
+        labels.numbers.push_back({"self_intersection_length", crossing.length});
+        labels.numbers.push_back({"near_misses", double(near.size())});
+      }
+      write_surface(s, paths[k], &outputs, labels, check ? &crossing.lines : nullptr);
       if (!pvd.empty())
         steps.push_back({isosurface ? isovalue : offsets[k], std::filesystem::path(paths[k]).filename().string()});
     }
@@ -150,6 +168,21 @@ void run_slice(SliceArgs a) {
       j["ms"] = t.median_ms;
       j["ms_min"] = t.min_ms;
       j["repeat"] = a.repeat;
+      if (check) {
+        j["embedded"] = check->embedded();
+        j["self_intersection"] = {{"curves", crossing.curves},
+                                  {"closed", crossing.closed},
+                                  {"length", crossing.length},
+                                  {"segments", crossing.lines.num_segments()},
+                                  {"curve_lengths", crossing.curve_length}};
+        nlohmann::ordered_json places = nlohmann::ordered_json::array();
+        for (const NearMiss& m : near)
+          places.push_back({{"position", {m.position.x, m.position.y, m.position.z}},
+                            {"distance", m.distance},
+                            {"mesh_size", m.mesh_size},
+                            {"components", {m.component_a, m.component_b}}});
+        j["near_misses"] = {{"count", near.size()}, {"factor", a.near_miss}, {"places", places}};
+      }
       if (a.engine.profile) j["stages_ms"] = stages_json(engine->last_stages());
       print_json(j);
     } else {
@@ -165,6 +198,12 @@ void run_slice(SliceArgs a) {
                                    : "not watertight") << ", "
                 << (top.oriented ? "oriented" : top.orientable ? "orientable" : "non-orientable") << "; " << std::fixed << std::setprecision(3)
                 << t.median_ms << " ms (" << engine->backend() << ")\n" << std::defaultfloat;
+      if (check)
+        std::cout << "  " << (check->embedded() ? "the complex is embedded: no self-intersection"
+                                                : "crosses itself along " + std::to_string(crossing.curves) + " curves (" +
+                                                      std::to_string(crossing.closed) + " closed), length " +
+                                                      std::to_string(crossing.length))
+                  << "; " << near.size() << " near misses (components within " << a.near_miss << " mesh sizes)\n";
     }
   }
   if (!pvd.empty()) write_pvd(steps, pvd, &outputs);
@@ -190,6 +229,12 @@ void add_slice_command(CLI::App& app) {
   add_hue_option(cmd, a->engine.hue);
   cmd->add_option("-o,--output", a->output, "write the section: .ply, .obj or .vtp (numbered for a sweep)");
   cmd->add_flag("--json", a->json, "one JSON object per offset");
+  cmd->add_flag("--crossings", a->crossings,
+                "run the self-check once and report, and write as lines, the curves where each section crosses itself");
+  cmd->add_option("--near-miss", a->near_miss,
+                  "with --crossings: flag places where two components come within this many local mesh sizes")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--repeat", a->repeat, "slices per offset; ms is their median")->capture_default_str();
   cmd->add_flag("--stages", a->engine.profile, "with --json: per-stage milliseconds of the last slice (profiling on)");
   cmd->callback([a] { run_slice(*a); });

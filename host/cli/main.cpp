@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   hs::cli::add_validate_command(app);
   hs::cli::add_slice_command(app);
   hs::cli::add_timeline_command(app);
+  hs::cli::add_selfcheck_command(app);
   hs::cli::add_export_command(app);
   hs::cli::add_render_command(app);
   hs::cli::add_demo_command(app);

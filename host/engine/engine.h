@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "complex/complex.h"
+#include "engine/double_points.h"
 #include "engine/hyperplane.h"
 #include "engine/surface.h"
 
@@ -70,6 +71,10 @@ class Engine {
   // the heights themselves, as the slicing steps compute them (kernels/common/critical.h; the
   // vertex star is built on the first call and kept resident). engine/critical.h decodes them.
   virtual void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) = 0;
+  // The double points of the complex: every pair of tetrahedra that share no vertex and whose
+  // images meet, with their polygon (engine/double_points.h), the grid built on the host and
+  // dropped after the call. The same pairs, in the same order, with the same bits on both paths.
+  virtual void double_pairs(DoublePairs& out) = 0;
   // True when the complex is non-orientable: orientation angles are then shown folded,
   // min(theta, pi - theta), in [0, pi/2] (docs/DESIGN.md, "Colours").
   bool folded_hue() const { return folded_hue_; }

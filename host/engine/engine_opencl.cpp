@@ -6,6 +6,7 @@
 //   blocks:     count, scan, compact  (enumerate the active set in tetrahedron order)
 //   active:     polygons, route (messages around edges by tnext), triangles
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 #include "engine/vp.h"
 #include "common/critical.h"
 #include "kernels/critical_signatures.h"
+#include "kernels/double_points_signatures.h"
 #include "kernels/slice_signatures.h"
 
 namespace hs {
@@ -201,6 +203,111 @@ class OpenClEngine final : public Engine {
     for (std::size_t k = 0; k < large.size(); ++k) code[large[k]] = fixed[k];
   }
 
+  void double_pairs(DoublePairs& out) override {
+    try {
+      run_double_pairs(out);
+    } catch (const cl::Error& e) {
+      throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
+                               ") while looking for double points on " + rt_.description());
+    }
+  }
+
+  // The tree is built on the host from the resident arrays read back and uploaded; one
+  // work-item per tetrahedron walks it and tests its candidates on the spot, keeping up to
+  // kHitRoom hits (the host walks again for a tetrahedron with more); one work-item per hit
+  // then computes its polygon in full.
+  void run_double_pairs(DoublePairs& out) {
+    using clock = std::chrono::steady_clock;
+    constexpr hs_uint kHitRoom = 8;
+    cl::CommandQueue& q = rt_.queue();
+    const cl::Context& ctx = rt_.context();
+    stages_.clear();
+    events_.clear();
+    const auto t0 = clock::now();
+    std::vector<hs_int4> tets(T_);
+    std::vector<hs_float4> resident_pos(V_);
+    if (T_ > 0) q.enqueueReadBuffer(tets_.buffer(), CL_TRUE, 0, sizeof(hs_int4) * T_, tets.data());
+    if (V_ > 0) q.enqueueReadBuffer(pos_.buffer(), CL_TRUE, 0, sizeof(hs_float4) * V_, resident_pos.data());
+    const std::vector<hs_float4> pos = jittered_positions(resident_pos, tets);
+    const DoublePointIndex index = make_double_point_index(pos, tets);
+    const auto t1 = clock::now();
+    out.tets = T_;
+    out.index_bytes = index.bytes();
+    out.index_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    out.candidates = 0;
+    out.polygons.clear();
+    if (T_ == 0) return;
+    if (dp_program_() == nullptr) {
+      dp_program_ = rt_.build(kernels::double_points::source, "kernels/double_points.cl", "-cl-std=CL1.2");
+      dp_search_ = decltype(dp_search_)(dp_program_);
+      dp_polygon_ = decltype(dp_polygon_)(dp_program_);
+    }
+    Pvar<hs_float4> box, node_box, jittered;
+    jittered.upload(ctx, pos.data(), pos.size());
+    Pvar<hs_uint> candidates, found;
+    Pvar<hs_int> hits;
+    box.upload(ctx, index.box.data(), index.box.size());
+    node_box.upload(ctx, index.node_box.data(), index.node_box.size());
+    candidates.reserve(ctx, T_);
+    found.reserve(ctx, T_);
+    hits.reserve(ctx, std::size_t{kHitRoom} * T_);
+    run(dp_search_.bind(T_, tets_, jittered, box, node_box, index.tree, kHitRoom, candidates, found, hits), VpSet{T_},
+        "dp_search");
+    std::vector<hs_uint> cand(T_), nfound(T_);
+    std::vector<hs_int> room(std::size_t{kHitRoom} * T_);
+    q.enqueueReadBuffer(candidates.buffer(), CL_FALSE, 0, sizeof(hs_uint) * T_, cand.data());
+    q.enqueueReadBuffer(found.buffer(), CL_FALSE, 0, sizeof(hs_uint) * T_, nfound.data());
+    q.enqueueReadBuffer(hits.buffer(), CL_TRUE, 0, sizeof(hs_int) * room.size(), room.data());
+    std::vector<hs_int> ha, hb, more;
+    for (hs_uint a = 0; a < T_; ++a) {
+      out.candidates += cand[a];
+      if (nfound[a] <= kHitRoom) {
+        for (hs_uint k = 0; k < nfound[a]; ++k) ha.push_back(static_cast<hs_int>(a)), hb.push_back(room[kHitRoom * a + k]);
+        continue;
+      }
+      more.clear();
+      search_double_pairs_of(static_cast<std::int32_t>(a), index, pos, tets, more);
+      for (const hs_int b : more) ha.push_back(static_cast<hs_int>(a)), hb.push_back(b);
+    }
+    const auto H = static_cast<hs_uint>(ha.size());
+    if (H > 0) {
+      Pvar<hs_int> hit_a, hit_b;
+      hit_a.upload(ctx, ha.data(), H);
+      hit_b.upload(ctx, hb.data(), H);
+      Pvar<hs_uchar> hn;
+      Pvar<hs_float4> xs;
+      Pvar<hs_int> keys;
+      hn.reserve(ctx, H);
+      xs.reserve(ctx, std::size_t{HS_DP_MAX_VERTICES} * H);
+      keys.reserve(ctx, std::size_t{HS_DP_MAX_VERTICES} * HS_DP_KEY_WORDS * H);
+      run(dp_polygon_.bind(H, hit_a, hit_b, tets_, jittered, hn, xs, keys), VpSet{H}, "dp_polygon");
+      std::vector<hs_uchar> nh(H);
+      std::vector<hs_float4> x(std::size_t{HS_DP_MAX_VERTICES} * H);
+      std::vector<hs_int> k(std::size_t{HS_DP_MAX_VERTICES} * HS_DP_KEY_WORDS * H);
+      q.enqueueReadBuffer(hn.buffer(), CL_FALSE, 0, H, nh.data());
+      q.enqueueReadBuffer(xs.buffer(), CL_FALSE, 0, sizeof(hs_float4) * x.size(), x.data());
+      q.enqueueReadBuffer(keys.buffer(), CL_TRUE, 0, sizeof(hs_int) * k.size(), k.data());
+      out.polygons.resize(H);
+      for (hs_uint i = 0; i < H; ++i) {
+        DoublePolygon& p = out.polygons[i];
+        p.a = ha[i];
+        p.b = hb[i];
+        for (hs_uint j = 0; j < nh[i]; ++j) {
+          const std::size_t at = std::size_t{HS_DP_MAX_VERTICES} * i + j;
+          p.x.push_back(x[at]);
+          std::array<std::int32_t, HS_DP_KEY_WORDS> key{};
+          for (int w = 0; w < HS_DP_KEY_WORDS; ++w) key[w] = k[at * HS_DP_KEY_WORDS + w];
+          p.key.push_back(key);
+        }
+      }
+    }
+    q.finish();
+    out.search_ms = std::chrono::duration<double, std::milli>(clock::now() - t1).count();
+    for (auto& [name, ev] : events_)
+      stages_.push_back({name, 1e-6 * double(ev.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
+                                              ev.getProfilingInfo<CL_PROFILING_COMMAND_START>())});
+  }
+
   void run(cl::Kernel& k, const VpSet& set, const char* name) {
     if (set.count == 0) return;
     if (!profile_) {
@@ -253,6 +360,10 @@ class OpenClEngine final : public Engine {
   cl::Program critical_;
   VpKernel<kernels::critical::vertex_link> vertex_link_;
   VertexStar star_;
+  // Double points: the program, built on the first query.
+  cl::Program dp_program_;
+  VpKernel<kernels::double_points::dp_search> dp_search_;
+  VpKernel<kernels::double_points::dp_polygon> dp_polygon_;
   Pvar<hs_uint> star_begin_, star_corner_, codes_;
   Pvar<float> heights_;
   // The resident complex.

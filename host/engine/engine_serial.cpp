@@ -123,6 +123,22 @@ class SerialEngine final : public Engine {
     stage("vertex_link");
   }
 
+  void double_pairs(DoublePairs& out) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<hs_float4> pos = jittered_positions(r_.position, r_.tets);
+    const DoublePointIndex index = make_double_point_index(pos, r_.tets);
+    const auto t1 = std::chrono::steady_clock::now();
+    const DoublePairSearch found = search_double_pairs(index, pos, r_.tets);
+    out.tets = r_.num_tets();
+    out.candidates = found.candidates;
+    out.polygons.clear();
+    for (const auto& [a, b] : found.hits) out.polygons.push_back(double_polygon(a, b, pos, r_.tets));
+    const auto t2 = std::chrono::steady_clock::now();
+    out.index_bytes = index.bytes();
+    out.index_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    out.search_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  }
+
   std::string backend() const override { return "serial"; }
   std::string device() const override { return "host (one thread)"; }
   unsigned parallelism() const override { return 1; }

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "cl/cl_config.h"
+#include "common/double_point.h"
 #include "common/plane.h"
 #include "common/portable.h"
 
@@ -21,5 +22,8 @@ static_assert(sizeof(hs_uchar) == sizeof(cl_uchar) && sizeof(float) == sizeof(cl
 static_assert(sizeof(hs_plane) == 80 && alignof(hs_plane) == 16, "hs_plane as OpenCL lays it out");
 static_assert(offsetof(hs_plane, e1) == 16 && offsetof(hs_plane, e3) == 48, "hs_plane basis");
 static_assert(offsetof(hs_plane, d) == 64 && offsetof(hs_plane, flip) == 68, "hs_plane offset and flip");
+
+// The self-check's tree: two uints.
+static_assert(sizeof(hs_dp_tree) == 8 && offsetof(hs_dp_tree, levels) == 4, "hs_dp_tree as OpenCL lays it out");
 
 }  // namespace hs

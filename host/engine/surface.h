@@ -21,6 +21,16 @@ struct Surface {
   std::size_t num_triangles() const { return triangles.size() / 3; }
 };
 
+// Line segments that go with a section (the curves along which its image crosses itself), in
+// H's coordinates like it; the writers append their points after the surface's vertices.
+struct Polylines {
+  std::vector<glm::vec4> points;          // xyz in H's basis, w = 0
+  std::vector<std::uint32_t> segments;    // two point ids each
+
+  std::size_t num_segments() const { return segments.size() / 2; }
+  bool empty() const { return segments.empty(); }
+};
+
 struct SurfaceTopology {
   std::int64_t vertices = 0, edges = 0, faces = 0;
   std::int64_t euler = 0;       // V - E + F

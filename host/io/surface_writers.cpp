@@ -44,19 +44,23 @@ std::vector<std::string> label_lines(const SectionLabels& labels) {
 
 }  // namespace
 
-void write_ply(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
+void write_ply(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
+               const Polylines* lines) {
+  const std::size_t L = lines ? lines->points.size() : 0, E = lines ? lines->num_segments() : 0;
   write_output(path, [&](std::ostream& f) {
     f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice cross-section\n";
     for (const auto& line : label_lines(labels)) f << "comment " << line << "\n";
     f
-      << "element vertex " << s.num_vertices() << "\n"
+      << "element vertex " << s.num_vertices() + L << "\n"
       << "property float x\nproperty float y\nproperty float z\n"
       << "property float nx\nproperty float ny\nproperty float nz\n"
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float angle\n"
       // The angle again as a texture coordinate u = angle / pi (v = 0.5): VTK's and Blender's
       // PLY readers drop unknown properties but keep u and v (as TCoords, as a UV map).
       << "property float u\nproperty float v\n"
-      << "element face " << s.num_triangles() << "\nproperty list uchar uint vertex_indices\nend_header\n";
+      << "element face " << s.num_triangles() << "\nproperty list uchar uint vertex_indices\n";
+    if (E > 0) f << "element edge " << E << "\nproperty int vertex1\nproperty int vertex2\n";
+    f << "end_header\n";
     std::vector<char> buf;
     buf.reserve(s.num_vertices() * 39);
     for (std::size_t v = 0; v < s.num_vertices(); ++v) {
@@ -73,20 +77,36 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
       const char* q = reinterpret_cast<const char*>(uv);
       buf.insert(buf.end(), q, q + 8);
     }
+    for (std::size_t k = 0; k < L; ++k) {
+      const glm::vec4 p = lines->points[k];
+      const float xyz[6] = {p.x, p.y, p.z, 0.0f, 0.0f, 0.0f};
+      const char* x = reinterpret_cast<const char*>(xyz);
+      buf.insert(buf.end(), x, x + 24);
+      const unsigned char rgb[3] = {kCrossingRgba & 0xFF, (kCrossingRgba >> 8) & 0xFF, (kCrossingRgba >> 16) & 0xFF};
+      buf.insert(buf.end(), rgb, rgb + 3);
+      const float tail[3] = {0.0f, 0.0f, 0.5f};
+      const char* t = reinterpret_cast<const char*>(tail);
+      buf.insert(buf.end(), t, t + 12);
+    }
     f.write(buf.data(), static_cast<std::streamsize>(buf.size()));
     for (std::size_t t = 0; t < s.num_triangles(); ++t) {
       put(f, static_cast<unsigned char>(3));
       f.write(reinterpret_cast<const char*>(&s.triangles[3 * t]), 12);
     }
+    for (std::size_t e = 0; e < E; ++e)
+      for (int i = 0; i < 2; ++i) put(f, static_cast<std::int32_t>(s.num_vertices() + lines->segments[2 * e + i]));
   }, set);
 }
 
-void write_obj(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
+void write_obj(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
+               const Polylines* lines) {
   write_output(path, [&](std::ostream& f) {
     f << "# hyperslice cross-section: " << s.num_vertices() << " vertices, " << s.num_triangles() << " triangles\n";
     for (const auto& line : label_lines(labels)) f << "# " << line << "\n";
     f.precision(9);
     for (const auto& p : s.position) f << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    if (lines)
+      for (const auto& p : lines->points) f << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
     for (const auto& n : s.normal) f << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
     // The orientation angle as a texture coordinate, u = angle / pi, as in the PLY.
     for (const auto& n : s.normal) f << "vt " << n.w / 3.14159265f << " 0.5\n";
@@ -98,14 +118,23 @@ void write_obj(const Surface& s, const std::string& path, OutputSet* set, const 
       }
       f << '\n';
     }
+    if (lines && !lines->empty()) {
+      f << "g self_intersections\n";
+      for (std::size_t e = 0; e < lines->num_segments(); ++e)
+        f << "l " << s.num_vertices() + lines->segments[2 * e] + 1 << ' ' << s.num_vertices() + lines->segments[2 * e + 1] + 1
+          << '\n';
+    }
   }, set);
 }
 
-void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
-  const std::size_t V = s.num_vertices(), F = s.num_triangles();
-  std::vector<float> xyz(3 * V), nrm(3 * V), angle(V);
-  std::vector<std::uint8_t> rgb(3 * V);
-  for (std::size_t v = 0; v < V; ++v) {
+void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
+               const Polylines* lines) {
+  const std::size_t S = s.num_vertices(), F = s.num_triangles();
+  const std::size_t L = lines ? lines->points.size() : 0, E = lines ? lines->num_segments() : 0;
+  const std::size_t V = S + L;
+  std::vector<float> xyz(3 * V, 0.0f), nrm(3 * V, 0.0f), angle(V, 0.0f);
+  std::vector<std::uint8_t> rgb(3 * V), crossing(V, 0);
+  for (std::size_t v = 0; v < S; ++v) {
     for (int k = 0; k < 3; ++k) {
       xyz[3 * v + k] = s.position[v][k];
       nrm[3 * v + k] = s.normal[v][k];
@@ -113,11 +142,25 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const 
     }
     angle[v] = s.normal[v].w;
   }
+  for (std::size_t k = 0; k < L; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      xyz[3 * (S + k) + i] = lines->points[k][i];
+      rgb[3 * (S + k) + i] = static_cast<std::uint8_t>((kCrossingRgba >> (8 * i)) & 0xFF);
+    }
+    crossing[S + k] = 1;
+  }
+  std::vector<std::int64_t> line_conn(2 * E), line_offsets(E);
+  for (std::size_t e = 0; e < E; ++e) {
+    line_conn[2 * e] = static_cast<std::int64_t>(S + lines->segments[2 * e]);
+    line_conn[2 * e + 1] = static_cast<std::int64_t>(S + lines->segments[2 * e + 1]);
+    line_offsets[e] = static_cast<std::int64_t>(2 * (e + 1));
+  }
   std::vector<std::int64_t> offsets(F);
   for (std::size_t t = 0; t < F; ++t) offsets[t] = static_cast<std::int64_t>(3 * (t + 1));
   std::vector<std::int64_t> conn(s.triangles.begin(), s.triangles.end());
   VtkXmlWriter w("PolyData", "NumberOfPoints=\"" + std::to_string(V) +
-                                 "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+                                 "\" NumberOfVerts=\"0\" NumberOfLines=\"" + std::to_string(E) +
+                                 "\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
                                  std::to_string(F) + "\"");
   for (const auto& [name, value] : labels.texts) w.field_string(name, value);
   for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
@@ -125,10 +168,17 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const 
   w.array("Float32", "Normals", 3, nrm.data(), 12 * V);
   w.array("Float32", "angle", 1, angle.data(), 4 * V);
   w.array("UInt8", "rgb", 3, rgb.data(), 3 * V);
+  if (L > 0) w.array("UInt8", "self_intersection", 1, crossing.data(), V);
   w.close("PointData");
   w.open("Points");
   w.array("Float32", "Points", 3, xyz.data(), 12 * V);
   w.close("Points");
+  if (E > 0) {
+    w.open("Lines");
+    w.array("Int64", "connectivity", 1, line_conn.data(), 8 * line_conn.size());
+    w.array("Int64", "offsets", 1, line_offsets.data(), 8 * E);
+    w.close("Lines");
+  }
   w.open("Polys");
   w.array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
   w.array("Int64", "offsets", 1, offsets.data(), 8 * F);
@@ -164,10 +214,71 @@ void check_surface_path(const std::string& path) {
   check_output_path(path);
 }
 
-void write_surface(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels) {
-  if (ends_with(path, ".ply")) return write_ply(s, path, set, labels);
-  if (ends_with(path, ".obj")) return write_obj(s, path, set, labels);
-  if (ends_with(path, ".vtp")) return write_vtp(s, path, set, labels);
+void write_surface(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
+                   const Polylines* lines) {
+  if (ends_with(path, ".ply")) return write_ply(s, path, set, labels, lines);
+  if (ends_with(path, ".obj")) return write_obj(s, path, set, labels, lines);
+  if (ends_with(path, ".vtp")) return write_vtp(s, path, set, labels, lines);
+  throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
+}
+
+void write_double_points(const std::vector<glm::vec4>& points, const std::vector<std::uint32_t>& triangles,
+                         const std::string& path, OutputSet* set, const SectionLabels& labels) {
+  const std::size_t V = points.size(), F = triangles.size() / 3;
+  if (ends_with(path, ".vtp")) {
+    std::vector<float> xyz(3 * V), w4(V);
+    for (std::size_t v = 0; v < V; ++v) {
+      for (int k = 0; k < 3; ++k) xyz[3 * v + k] = points[v][k];
+      w4[v] = points[v].w;
+    }
+    std::vector<std::int64_t> offsets(F), conn(triangles.begin(), triangles.end());
+    for (std::size_t t = 0; t < F; ++t) offsets[t] = static_cast<std::int64_t>(3 * (t + 1));
+    VtkXmlWriter w("PolyData", "NumberOfPoints=\"" + std::to_string(V) +
+                                   "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+                                   std::to_string(F) + "\"");
+    for (const auto& [name, value] : labels.texts) w.field_string(name, value);
+    for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
+    w.open("PointData", "Scalars=\"w\"");
+    w.array("Float32", "w", 1, w4.data(), 4 * V);
+    w.close("PointData");
+    w.open("Points");
+    w.array("Float32", "Points", 3, xyz.data(), 12 * V);
+    w.close("Points");
+    w.open("Polys");
+    w.array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
+    w.array("Int64", "offsets", 1, offsets.data(), 8 * F);
+    w.close("Polys");
+    w.write(path, set);
+    return;
+  }
+  if (ends_with(path, ".ply")) {
+    write_output(path, [&](std::ostream& f) {
+      f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice double points in R^4\n";
+      for (const auto& line : label_lines(labels)) f << "comment " << line << "\n";
+      f << "element vertex " << V << "\nproperty float x\nproperty float y\nproperty float z\nproperty float w\n"
+        << "element face " << F << "\nproperty list uchar uint vertex_indices\nend_header\n";
+      for (const glm::vec4& p : points) {
+        const float x[4] = {p.x, p.y, p.z, p.w};
+        f.write(reinterpret_cast<const char*>(x), 16);
+      }
+      for (std::size_t t = 0; t < F; ++t) {
+        put(f, static_cast<unsigned char>(3));
+        f.write(reinterpret_cast<const char*>(&triangles[3 * t]), 12);
+      }
+    }, set);
+    return;
+  }
+  if (ends_with(path, ".obj")) {
+    write_output(path, [&](std::ostream& f) {
+      f << "# hyperslice double points in R^4: " << V << " vertices, " << F << " triangles; x y z per v, w in the line after\n";
+      for (const auto& line : label_lines(labels)) f << "# " << line << "\n";
+      f.precision(9);
+      for (const glm::vec4& p : points) f << "v " << p.x << ' ' << p.y << ' ' << p.z << "\n# w " << p.w << '\n';
+      for (std::size_t t = 0; t < F; ++t)
+        f << "f " << triangles[3 * t] + 1 << ' ' << triangles[3 * t + 1] + 1 << ' ' << triangles[3 * t + 2] + 1 << '\n';
+    }, set);
+    return;
+  }
   throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
 }
 

@@ -3,6 +3,7 @@
 // throws FileError on failure.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,15 +21,31 @@ struct SectionLabels {
   std::vector<std::pair<std::string, std::string>> texts;  // e.g. {"field", "temperature"}
 };
 
+// Each section writer takes the section's self-intersection curves as `lines` (none when null
+// or empty): their points follow the surface's vertices, with a zero normal, angle 0 and the
+// curve colour, and the segments are written as the format's lines.
+//
 // PLY, binary little-endian: vertex x y z nx ny nz (float) red green blue (uchar) angle u v
 // (float; u = angle / pi, v = 0.5, for readers that keep only texture coordinates); face
-// vertex_indices (uchar count, uint indices).
-void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
+// vertex_indices (uchar count, uint indices); with lines, edge vertex1 vertex2 (int).
+void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
+               const Polylines* lines = nullptr);
 // Wavefront OBJ with vertex normals and the angle as a texture coordinate (v, vn, vt u 0.5 with
-// u = angle / pi, f a/a/a b/b/b c/c/c).
-void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
-// VTK XML PolyData: point arrays Normals (3), angle (1), rgb (3 x UInt8); triangles as Polys.
-void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
+// u = angle / pi, f a/a/a b/b/b c/c/c); with lines, a group self_intersections of l a b.
+void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
+               const Polylines* lines = nullptr);
+// VTK XML PolyData: point arrays Normals (3), angle (1), rgb (3 x UInt8), self_intersection
+// (UInt8, 1 on the curves' points); triangles as Polys, curve segments as Lines.
+void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
+               const Polylines* lines = nullptr);
+// The colour of self-intersection curves in files and pictures, 0xAABBGGRR (opaque black).
+inline constexpr std::uint32_t kCrossingRgba = 0xFF000000u;
+
+// The double-point surface of a self-check (points in R^4, triangles): VTP with x, y, z as the
+// points and w as a point array "w"; PLY with x y z w per vertex; OBJ with x y z (w in a
+// comment line per vertex, "# w"). By extension, as write_surface.
+void write_double_points(const std::vector<glm::vec4>& points, const std::vector<std::uint32_t>& triangles,
+                         const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
 // A ParaView collection (.pvd) of a sweep's VTP files: one DataSet per file with its time
 // value (the offset, or the isovalue), file names relative to the collection's folder, so
 // ParaView's time axis is the sweep's parameter rather than the file index.
@@ -40,9 +57,11 @@ void write_pvd(const std::vector<TimeStep>& steps, const std::string& path, Outp
 
 // By extension: .ply, .obj or .vtp; throws std::invalid_argument for anything else.
 void write_surface(const Surface& s, const std::string& path, OutputSet* set = nullptr,
-                   const SectionLabels& labels = {});
+                   const SectionLabels& labels = {}, const Polylines* lines = nullptr);
 // The checks write_surface makes of the extension and of the target (check_output_path),
 // without writing. Throws std::invalid_argument or FileError.
 void check_surface_path(const std::string& path);
+// The same checks for write_double_points.
+inline void check_double_points_path(const std::string& path) { check_surface_path(path); }
 
 }  // namespace hs

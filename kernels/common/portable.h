@@ -28,6 +28,7 @@ typedef uint4 hs_uint4;
 #define HS_FMAX(a, b) fmax((a), (b))
 #define HS_FABS(x) fabs(x)
 #define HS_AS_UINT(x) as_uint(x)
+#define HS_CLZ(x) clz(x)
 #define HS_ALIGN16 /* float4 is 16-byte aligned in OpenCL C already */
 #else
 #include <cmath>
@@ -57,6 +58,8 @@ inline std::uint32_t hs_as_uint(float x) {
   return u;
 }
 #define HS_AS_UINT(x) hs_as_uint(x)
+/* Leading zero bits of a nonzero 32-bit value. */
+#define HS_CLZ(x) ((hs_uint)__builtin_clz(x))
 /* glm::vec4 is 4-byte aligned; a struct shared with OpenCL C must align its float4 members as
  * the device does (host/engine/kernel_abi.h checks the sizes). */
 #define HS_ALIGN16 alignas(16)
