@@ -91,7 +91,7 @@ if(HS_WITH_GRAPHICS)
     render/section_picture.cpp
   )
   target_include_directories(hyperslice_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice_render PUBLIC hyperslice_engine OpenGL::OpenGL OpenGL::EGL PNG::PNG PRIVATE hs_warnings)
+  target_link_libraries(hyperslice_render PUBLIC hyperslice_engine hyperslice_topology OpenGL::OpenGL OpenGL::EGL PNG::PNG PRIVATE hs_warnings)
 
   # Timeline pictures: Cairo (PNG and SVG).
   find_package(PkgConfig REQUIRED)

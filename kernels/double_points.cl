@@ -4,17 +4,19 @@
  * (double_points_signatures.h). */
 #include "common/double_point.h"
 
-/* One work-item per tetrahedron a < T: the walk of common/double_point.h (hs_dp_search), each
- * candidate tested exactly on the spot. Reads tets, pos, box (lo, hi per tetrahedron) and the
- * tree's node_box; writes candidates[a], found[a] (the hits, which may exceed capacity: the
- * host finishes those tetrahedra) and the first `capacity` partners b to hits[capacity a ..).
- * Global size: T, padded. */
-__kernel void dp_search(const uint T, __global const int4* tets, __global const float4* pos,
+/* One work-item per leaf j < L of the tree: the walk of common/double_point.h
+ * (hs_dp_search_leaf) for the leaf's tetrahedra, each candidate tested exactly on the spot.
+ * Reads tets, pos, box (lo, hi per tetrahedron) and the tree's node_box; writes candidates[j],
+ * found[j] (the hits, which may exceed capacity: the host finishes those leaves) and the first
+ * `capacity` hits (a, b) to hit_a, hit_b [capacity j ..). Global size: L, padded. */
+__kernel void dp_search(const uint T, const uint L, __global const int4* tets, __global const float4* pos,
                         __global const float4* box, __global const float4* node_box, const hs_dp_tree tree,
-                        const uint capacity, __global uint* candidates, __global uint* found, __global int* hits) {
-  const uint a = get_global_id(0);
-  if (a < T)
-    found[a] = hs_dp_search((int)a, T, tets, pos, box, node_box, tree, capacity, hits + capacity * a, candidates + a);
+                        const uint capacity, __global uint* candidates, __global uint* found, __global int* hit_a,
+                        __global int* hit_b) {
+  const uint j = get_global_id(0);
+  if (j < L)
+    found[j] = hs_dp_search_leaf(j, T, tets, pos, box, node_box, tree, capacity, hit_a + capacity * j,
+                                 hit_b + capacity * j, candidates + j);
 }
 
 /* One work-item per hit i < P: the polygon where tetrahedra owner[i] and partner[i] meet.

@@ -104,6 +104,31 @@ TEST(Cli, EveryShippedExampleRendersAndTheKleinBottleViews) {
   }
 }
 
+// render --crossings draws the self-intersection curves in white over the section, and the
+// viewer shows them with --crossings.
+TEST(Cli, RenderAndViewDrawTheCrossingCurves) {
+  const std::string f8 = dir() + "/f8_render.hsc";
+  ASSERT_EQ(run("mesh --model " + std::string(HS_SOURCE_DIR) + "/mesh/models/figure8_torus3.toml --sites 1500 -q -o " + f8).rc, 0);
+  auto white = [&](const std::string& extra, const std::string& png) {
+    const Result r = run("render " + f8 + " --offset 0.1 --size 320x240 --no-colour-bar -q " + extra + " -o " + png);
+    EXPECT_EQ(r.rc, 0) << r.err;
+    const hs::Image img = hs::read_png(png);
+    int n = 0;
+    for (int y = 0; y < img.height - 40; ++y)  // above the caption
+      for (int x = 0; x < img.width; ++x) n += img.at(x, y)[0] > 230 && img.at(x, y)[1] > 230 && img.at(x, y)[2] > 230;
+    return n;
+  };
+  const int plain = white("", dir() + "/f8_plain.png"), crossed = white("--crossings", dir() + "/f8_crossed.png");
+  EXPECT_GT(crossed, plain + 40) << "the curves add white pixels (" << plain << " -> " << crossed << ")";
+  ASSERT_EQ(std::system("command -v xvfb-run >/dev/null"), 0) << "xvfb-run is missing: run scripts/setup.sh";
+  const std::string shot = dir() + "/f8-view.png";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(HS_BINARY) + " view " + f8 +
+                          " --offset 0.1 --size 320x240 --frames 3 --crossings -q --screenshot " + shot + " 2>" +
+                          dir() + "/f8-view-err";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << slurp(dir() + "/f8-view-err");
+  EXPECT_EQ(hs::read_png(shot).width, 320);
+}
+
 // The render command's outputs follow mesh's and slice's rules: no missing folders made, a
 // sweep wants a folder, and a failed sweep leaves no new folder.
 TEST(Cli, RenderOutputsFollowTheSameRules) {

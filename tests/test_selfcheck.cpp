@@ -217,11 +217,18 @@ TEST(SelfCheck, Cli) {
   const std::string vtp = test::slurp(test::dir() + "/f8_section.vtp");
   EXPECT_NE(vtp.find("<Lines>"), std::string::npos);
   EXPECT_NE(vtp.find("self_intersection"), std::string::npos);
+  r = test::run("info " + f8 + " --selfcheck --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(r.out)["embedded"].get<bool>());
   // Sphere: embedded.
   const std::string s3 = test::dir() + "/s3_cli.hsc";
   ASSERT_EQ(test::run("mesh --model sphere3 --level 2 -q -o " + s3).rc, 0);
   r = test::run("selfcheck " + s3);
   EXPECT_NE(r.out.find(": embedded"), std::string::npos) << r.out;
+  r = test::run("info " + s3 + " --selfcheck");
+  EXPECT_NE(r.out.find("embedded in R^4"), std::string::npos) << r.out;
+  r = test::run("info " + s3 + " --json");
+  EXPECT_FALSE(nlohmann::json::parse(r.out).contains("embedded")) << "only when the check has been run";
   // Bad input: a missing file, a wrong extension.
   r = test::run("selfcheck " + test::dir() + "/no-such.hsc");
   EXPECT_NE(r.rc, 0);

@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "complex/complex_file.h"
 #include "complex/validate.h"
 #include "engine/resident.h"
+#include "topology/selfcheck.h"
 
 namespace hs::cli {
 
@@ -19,7 +21,17 @@ namespace {
 struct FileArgs {
   std::string file;
   bool json = false;
+  bool selfcheck = false;  // info: also run the self-check (embedded or immersed)
+  Backend backend = Backend::OpenCL;
 };
+
+// The self-check of a valid complex for info --selfcheck.
+SelfCheck info_selfcheck(const TetComplex& c, const FileArgs& a) {
+  EngineOptions o;
+  o.backend = a.backend;
+  std::unique_ptr<Engine> engine = make_engine(c, o);
+  return run_selfcheck(*engine);
+}
 
 // With --json a file that cannot be read still gives one object: valid false, the error.
 TetComplex load_or_report(const FileArgs& a) {
@@ -40,6 +52,8 @@ void run_info(const FileArgs& a) {
   const TetComplex c = load_or_report(a);
   const Validation v = validate(c);
   const Topology& t = v.topology;
+  std::optional<SelfCheck> check;
+  if (a.selfcheck && v.ok) check = info_selfcheck(c, a);
   if (a.json) {
     nlohmann::ordered_json j;
     j["file"] = a.file;
@@ -67,6 +81,10 @@ void run_info(const FileArgs& a) {
     j["has_param"] = c.has_param();
     if (c.is_graph()) j["field"] = {{"name", c.field_name}, {"scale", c.field_scale}};
     j["zero_normals"] = t.zero_normals;
+    if (check) {
+      j["embedded"] = check->embedded();
+      j["double_point_pairs"] = check->pairs.size();
+    }
     j["valid"] = v.ok;
     j["error"] = v.error;
     print_json(j);
@@ -96,6 +114,11 @@ void run_info(const FileArgs& a) {
     std::cout << "  the graph of the field '" << c.field_name << "' scaled by " << std::defaultfloat << c.field_scale
               << ": the isosurface " << c.field_name << " = f is the section w = " << c.field_scale << " f\n";
   if (t.zero_normals > 0) std::cout << "  " << t.zero_normals << " vertices have a zero-length 4-normal\n";
+  if (check)
+    std::cout << "  " << (check->embedded() ? "embedded in R^4 (no two tetrahedra without a common vertex meet)"
+                                            : "immersed: " + std::to_string(check->pairs.size()) +
+                                                  " pairs of tetrahedra meet (hyperslice selfcheck for the double points)")
+              << "\n";
   if (!v.ok) throw ExitStatus{1};
 }
 
@@ -126,6 +149,8 @@ void add_info_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("info", "Summarize a complex file (counts, topology, memory); exit 1 when it is not a valid complex");
   cmd->add_option("file", a->file, "complex file written by 'hyperslice mesh'")->required();
   cmd->add_flag("--json", a->json, "print one JSON object");
+  cmd->add_flag("--selfcheck", a->selfcheck, "also say whether the complex is embedded or immersed (embedded: true|false)");
+  add_backend_option(cmd, a->backend);
   cmd->callback([a] { run_info(*a); });
 }
 

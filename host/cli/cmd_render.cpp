@@ -25,7 +25,7 @@ struct RenderArgs {
   std::string file, output, sweep, isovalues, normal = "0,0,0,1", size = "960x720", camera;
   double offset = 0.0;
   Backend backend = Backend::OpenCL;
-  bool no_bar = false, wireframe = false, quiet = false;
+  bool no_bar = false, wireframe = false, quiet = false, crossings = false;
 };
 
 void run_render(const RenderArgs& a) {
@@ -47,6 +47,7 @@ void run_render(const RenderArgs& a) {
   job.backend = a.backend;
   job.colour_bar = !a.no_bar;
   job.wireframe = a.wireframe;
+  job.crossings = a.crossings;
   if (!a.quiet) job.progress = [](const std::string& line) { progress_line("render", line); };
   const TetComplex c = load_valid_complex(a.file);
   if (!a.isovalues.empty()) job.offsets = isovalue_offsets(c, a.file, job.offsets);
@@ -87,6 +88,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "OUT.png for one section, DIR/ for a sweep")->required();
   cmd->add_flag("--no-colour-bar", a->no_bar, "leave out the colour bar");
   cmd->add_flag("--wireframe", a->wireframe, "draw the triangle edges too");
+  cmd->add_flag("--crossings", a->crossings,
+                "run the self-check once and draw where each section crosses itself (white curves)");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress on stderr");
   cmd->callback([a] { run_render(*a); });
 }

@@ -19,7 +19,7 @@ struct ViewArgs {
   Backend backend = Backend::OpenCL;
   double offset = 0.0;
   int frames = 0, samples = 0;
-  bool quiet = false;
+  bool quiet = false, crossings = false;
 };
 
 }  // namespace
@@ -37,6 +37,7 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("--screenshot", a->screenshot, "PNG written after the last frame (with --frames)");
   cmd->add_option("--samples", a->samples, "multisampling of the window (0, 2, 4, ...)")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "no frame-time summary");
+  cmd->add_flag("--crossings", a->crossings, "start with the self-intersection curves shown (key c toggles them)");
   cmd->callback([a, off] {
     ViewerOptions o;
     o.normal = parse_normal(a->normal);
@@ -50,6 +51,7 @@ void add_view_command(CLI::App& app) {
     o.screenshot = a->screenshot;
     if (!o.screenshot.empty() && o.frames <= 0) throw std::invalid_argument("--screenshot needs --frames N");
     o.quiet = a->quiet;
+    o.crossings = a->crossings;
     o.samples = std::max(0, std::min(a->samples, 16));
     const TetComplex c = load_valid_complex(a->file);
     run_viewer(c, o);

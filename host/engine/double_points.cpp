@@ -101,34 +101,32 @@ DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, con
   return out;
 }
 
-std::size_t search_double_pairs_of(std::int32_t a, const DoublePointIndex& index, const std::vector<hs_float4>& pos,
-                                   const std::vector<hs_int4>& tets, std::vector<std::int32_t>& partners) {
+std::size_t search_double_pairs_of_leaf(std::uint32_t j, const DoublePointIndex& index, const std::vector<hs_float4>& pos,
+                                        const std::vector<hs_int4>& tets,
+                                        std::vector<std::pair<std::int32_t, std::int32_t>>& hits) {
   const auto T = static_cast<hs_uint>(tets.size());
-  const std::size_t first = partners.size();
   hs_uint candidates = 0;
-  hs_int room[8];
-  const hs_uint found = hs_dp_search(a, T, tets.data(), pos.data(), index.box.data(), index.node_box.data(), index.tree,
-                                     8, room, &candidates);
-  if (found <= 8) {
-    partners.insert(partners.end(), room, room + found);
-  } else {
-    partners.resize(first + found);
-    hs_dp_search(a, T, tets.data(), pos.data(), index.box.data(), index.node_box.data(), index.tree, found,
-                 partners.data() + first, &candidates);
+  constexpr hs_uint kRoom = 32;
+  hs_int ra[kRoom], rb[kRoom];
+  const hs_uint found = hs_dp_search_leaf(j, T, tets.data(), pos.data(), index.box.data(), index.node_box.data(),
+                                          index.tree, kRoom, ra, rb, &candidates);
+  if (found <= kRoom) {
+    for (hs_uint k = 0; k < found; ++k) hits.emplace_back(ra[k], rb[k]);
+    return candidates;
   }
+  std::vector<hs_int> va(found), vb(found);
+  hs_dp_search_leaf(j, T, tets.data(), pos.data(), index.box.data(), index.node_box.data(), index.tree, found,
+                    va.data(), vb.data(), &candidates);
+  for (hs_uint k = 0; k < found; ++k) hits.emplace_back(va[k], vb[k]);
   return candidates;
 }
 
 DoublePairSearch search_double_pairs(const DoublePointIndex& index, const std::vector<hs_float4>& pos,
                                      const std::vector<hs_int4>& tets) {
   DoublePairSearch out;
-  std::vector<std::int32_t> partners;
-  for (std::size_t a = 0; a < tets.size(); ++a) {
-    partners.clear();
-    const auto t = static_cast<std::int32_t>(a);
-    out.candidates += search_double_pairs_of(t, index, pos, tets, partners);
-    for (const std::int32_t b : partners) out.hits.emplace_back(t, b);
-  }
+  const std::uint32_t L = double_point_leaves(tets.size());
+  for (std::uint32_t j = 0; j < L; ++j) out.candidates += search_double_pairs_of_leaf(j, index, pos, tets, out.hits);
+  std::sort(out.hits.begin(), out.hits.end());
   return out;
 }
 

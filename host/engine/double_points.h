@@ -65,12 +65,19 @@ struct DoublePairSearch {
   std::vector<std::pair<std::int32_t, std::int32_t>> hits;  // (a, b), a < b, in (a, b) order
 };
 
-// The tree's search on the host (hs_dp_search), for every tetrahedron: what both paths find.
+// The tree's search on the host (hs_dp_search_leaf), for every leaf: what both paths find, the
+// hits sorted into (a, b) order.
 DoublePairSearch search_double_pairs(const DoublePointIndex& index, const std::vector<hs_float4>& pos,
                                      const std::vector<hs_int4>& tets);
-// The hits of tetrahedron a alone, appended to `partners`; returns its candidate count.
-std::size_t search_double_pairs_of(std::int32_t a, const DoublePointIndex& index, const std::vector<hs_float4>& pos,
-                                   const std::vector<hs_int4>& tets, std::vector<std::int32_t>& partners);
+// The hits of leaf j's tetrahedra alone, appended to `hits` in walk order; returns its
+// candidate count.
+std::size_t search_double_pairs_of_leaf(std::uint32_t j, const DoublePointIndex& index, const std::vector<hs_float4>& pos,
+                                        const std::vector<hs_int4>& tets,
+                                        std::vector<std::pair<std::int32_t, std::int32_t>>& hits);
+// The leaves the walk runs over: those that hold a tetrahedron.
+inline std::uint32_t double_point_leaves(std::size_t tets) {
+  return static_cast<std::uint32_t>((tets + HS_DP_LEAF - 1) / HS_DP_LEAF);
+}
 // The same over every pair of tetrahedra, without the tree (quadratic: for tests of the tree on
 // small complexes).
 DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets);

@@ -212,10 +212,10 @@ class OpenClEngine final : public Engine {
     }
   }
 
-  // The tree is built on the host from the resident arrays read back and uploaded; one
-  // work-item per tetrahedron walks it and tests its candidates on the spot, keeping up to
-  // kHitRoom hits (the host walks again for a tetrahedron with more); one work-item per hit
-  // then computes its polygon in full.
+  // The tree is built on the host from the resident arrays read back (the positions jittered)
+  // and uploaded; one work-item per leaf walks it and tests its tetrahedra's candidates on the
+  // spot, keeping up to kHitRoom hits (the host walks again for a leaf with more); one
+  // work-item per hit then computes its polygon in full.
   void run_double_pairs(DoublePairs& out) {
     using clock = std::chrono::steady_clock;
     constexpr hs_uint kHitRoom = 8;
@@ -244,31 +244,35 @@ class OpenClEngine final : public Engine {
     }
     Pvar<hs_float4> box, node_box, jittered;
     jittered.upload(ctx, pos.data(), pos.size());
+    const hs_uint L = double_point_leaves(T_);
     Pvar<hs_uint> candidates, found;
-    Pvar<hs_int> hits;
+    Pvar<hs_int> room_a, room_b;
     box.upload(ctx, index.box.data(), index.box.size());
     node_box.upload(ctx, index.node_box.data(), index.node_box.size());
-    candidates.reserve(ctx, T_);
-    found.reserve(ctx, T_);
-    hits.reserve(ctx, std::size_t{kHitRoom} * T_);
-    run(dp_search_.bind(T_, tets_, jittered, box, node_box, index.tree, kHitRoom, candidates, found, hits), VpSet{T_},
-        "dp_search");
-    std::vector<hs_uint> cand(T_), nfound(T_);
-    std::vector<hs_int> room(std::size_t{kHitRoom} * T_);
-    q.enqueueReadBuffer(candidates.buffer(), CL_FALSE, 0, sizeof(hs_uint) * T_, cand.data());
-    q.enqueueReadBuffer(found.buffer(), CL_FALSE, 0, sizeof(hs_uint) * T_, nfound.data());
-    q.enqueueReadBuffer(hits.buffer(), CL_TRUE, 0, sizeof(hs_int) * room.size(), room.data());
-    std::vector<hs_int> ha, hb, more;
-    for (hs_uint a = 0; a < T_; ++a) {
-      out.candidates += cand[a];
-      if (nfound[a] <= kHitRoom) {
-        for (hs_uint k = 0; k < nfound[a]; ++k) ha.push_back(static_cast<hs_int>(a)), hb.push_back(room[kHitRoom * a + k]);
+    candidates.reserve(ctx, L);
+    found.reserve(ctx, L);
+    room_a.reserve(ctx, std::size_t{kHitRoom} * L);
+    room_b.reserve(ctx, std::size_t{kHitRoom} * L);
+    run(dp_search_.bind(T_, L, tets_, jittered, box, node_box, index.tree, kHitRoom, candidates, found, room_a, room_b),
+        VpSet{L, 64}, "dp_search");
+    std::vector<hs_uint> cand(L), nfound(L);
+    std::vector<hs_int> ra(std::size_t{kHitRoom} * L), rb(std::size_t{kHitRoom} * L);
+    q.enqueueReadBuffer(candidates.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, cand.data());
+    q.enqueueReadBuffer(found.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, nfound.data());
+    q.enqueueReadBuffer(room_a.buffer(), CL_FALSE, 0, sizeof(hs_int) * ra.size(), ra.data());
+    q.enqueueReadBuffer(room_b.buffer(), CL_TRUE, 0, sizeof(hs_int) * rb.size(), rb.data());
+    std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+    for (hs_uint j = 0; j < L; ++j) {
+      out.candidates += cand[j];
+      if (nfound[j] <= kHitRoom) {
+        for (hs_uint k = 0; k < nfound[j]; ++k) pairs.emplace_back(ra[kHitRoom * j + k], rb[kHitRoom * j + k]);
         continue;
       }
-      more.clear();
-      search_double_pairs_of(static_cast<std::int32_t>(a), index, pos, tets, more);
-      for (const hs_int b : more) ha.push_back(static_cast<hs_int>(a)), hb.push_back(b);
+      search_double_pairs_of_leaf(j, index, pos, tets, pairs);
     }
+    std::sort(pairs.begin(), pairs.end());
+    std::vector<hs_int> ha, hb;
+    for (const auto& [a, b] : pairs) ha.push_back(a), hb.push_back(b);
     const auto H = static_cast<hs_uint>(ha.size());
     if (H > 0) {
       Pvar<hs_int> hit_a, hit_b;

@@ -38,8 +38,8 @@ void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullp
 // (UInt8, 1 on the curves' points); triangles as Polys, curve segments as Lines.
 void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
                const Polylines* lines = nullptr);
-// The colour of self-intersection curves in files and pictures, 0xAABBGGRR (opaque black).
-inline constexpr std::uint32_t kCrossingRgba = 0xFF000000u;
+// The colour of self-intersection curves in files, 0xAABBGGRR: white, as in the pictures.
+inline constexpr std::uint32_t kCrossingRgba = 0xFFFFFFFFu;
 
 // The double-point surface of a self-check (points in R^4, triangles): VTP with x, y, z as the
 // points and w as a point array "w"; PLY with x y z w per vertex; OBJ with x y z (w in a

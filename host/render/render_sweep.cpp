@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "render/section_picture.h"
+#include "topology/selfcheck.h"
 
 namespace hs {
 
@@ -47,16 +48,33 @@ void render_sections(const TetComplex& c, const RenderJob& job) {
   Renderer renderer(job.width, job.height);
   Camera cam = framed_camera(c, *engine, job.normal, job.offsets);
   if (job.camera) cam.set_view(*job.camera);
+  std::optional<SelfCheck> check;
+  if (job.crossings) {
+    if (job.progress) job.progress("self-check (double points of the complex)");
+    check = run_selfcheck(*engine);
+    if (job.progress)
+      job.progress(check->embedded() ? "embedded: no self-intersection"
+                                     : "immersed: " + std::to_string(check->pairs.size()) + " pairs");
+  }
   Surface s;
   std::vector<Image> frames;
   OutputSet outputs;  // the frames and the sheet land together, or none of them
   if (folder) folder->create();
   for (std::size_t k = 0; k < job.offsets.size(); ++k) {
-    engine->slice(Hyperplane::make(job.normal, job.offsets[k]), s);
+    const Hyperplane h = Hyperplane::make(job.normal, job.offsets[k]);
+    engine->slice(h, s);
     const SurfaceTopology top = analyze(s);
     std::vector<std::string> caption = section_caption(job.normal, job.offsets[k], s, top, c.num_tets());
     if (engine->folded_hue()) caption.insert(caption.begin(), kFoldedCaption);
-    Image img = section_picture(renderer, s, cam, caption, job.colour_bar, job.wireframe, engine->folded_hue());
+    CrossingCurves crossing;
+    if (check) {
+      crossing = section_crossings(check->surface, h);
+      caption.insert(caption.begin(), check->embedded() ? std::string("EMBEDDED: NO SELF-INTERSECTION")
+                                                        : "SELF-INTERSECTION (WHITE): " + std::to_string(crossing.curves) +
+                                                              " CURVES, LENGTH " + format_fixed(crossing.length));
+    }
+    Image img = section_picture(renderer, s, cam, caption, job.colour_bar, job.wireframe, engine->folded_hue(),
+                                check ? &crossing.lines : nullptr);
     const std::string path = folder ? folder->file(names[k]) : job.output;
     write_png(img, path, &outputs);
     if (job.progress)

@@ -24,6 +24,9 @@ struct RenderJob {
   std::optional<CameraView> camera;  // unset: framed on the whole sweep
   Backend backend = Backend::OpenCL;
   bool colour_bar = true, wireframe = false;
+  // Run the self-check once and draw each section's self-intersection curves (and say their
+  // number and length in the caption).
+  bool crossings = false;
   std::function<void(const std::string&)> progress;  // one line per picture; may be empty
 };
 

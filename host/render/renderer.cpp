@@ -45,6 +45,7 @@ layout(location = 1) in vec3 normal;
 layout(location = 2) in vec4 colour;
 uniform mat4 view;
 uniform mat4 projection;
+uniform float depth_bias;
 out vec3 shade;
 void main() {
   vec4 eye = view * vec4(position, 1.0);
@@ -53,14 +54,18 @@ void main() {
   float lambert = abs(dot(n, normalize(-eye.xyz)));
   shade = colour.rgb * (0.18 + 0.82 * lambert);
   gl_Position = projection * eye;
+  gl_Position.z -= depth_bias * gl_Position.w;
 }
 )";
 
 const char* kFragmentShader = R"(#version 330 core
 in vec3 shade;
 uniform int flat_colour;
+uniform vec3 line_colour;
 out vec4 frag;
-void main() { frag = flat_colour == 1 ? vec4(0.05, 0.05, 0.05, 1.0) : vec4(shade, 1.0); }
+void main() {
+  frag = flat_colour == 1 ? vec4(0.05, 0.05, 0.05, 1.0) : flat_colour == 2 ? vec4(line_colour, 1.0) : vec4(shade, 1.0);
+}
 )";
 
 GLuint compile(GLenum kind, const char* src) {
@@ -102,7 +107,8 @@ SurfaceDrawer::~SurfaceDrawer() {
   glDeleteProgram(program_);
 }
 
-void SurfaceDrawer::draw(const Surface& s, const Camera& cam, int width, int height, bool wireframe) {
+void SurfaceDrawer::draw(const Surface& s, const Camera& cam, int width, int height, bool wireframe,
+                         const Polylines* lines) {
   struct Vertex {
     float p[3], n[3];
     std::uint32_t rgba;
@@ -138,6 +144,7 @@ void SurfaceDrawer::draw(const Surface& s, const Camera& cam, int width, int hei
   glUniformMatrix4fv(glGetUniformLocation(program_, "view"), 1, GL_FALSE, glm::value_ptr(view));
   glUniformMatrix4fv(glGetUniformLocation(program_, "projection"), 1, GL_FALSE, glm::value_ptr(proj));
   glUniform1i(glGetUniformLocation(program_, "flat_colour"), 0);
+  glUniform1f(glGetUniformLocation(program_, "depth_bias"), 0.0f);
   glDrawElements(GL_TRIANGLES, GLsizei(s.triangles.size()), GL_UNSIGNED_INT, nullptr);
   if (wireframe) {
     glUniform1i(glGetUniformLocation(program_, "flat_colour"), 1);
@@ -146,6 +153,19 @@ void SurfaceDrawer::draw(const Surface& s, const Camera& cam, int width, int hei
     glPolygonOffset(-1.0f, -1.0f);
     glDrawElements(GL_TRIANGLES, GLsizei(s.triangles.size()), GL_UNSIGNED_INT, nullptr);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+  if (lines && !lines->empty()) {
+    std::vector<Vertex> lv(lines->points.size());
+    for (std::size_t v = 0; v < lv.size(); ++v)
+      lv[v] = {{lines->points[v].x, lines->points[v].y, lines->points[v].z}, {0.0f, 0.0f, 1.0f}, 0xFFFFFFFFu};
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lv.size() * sizeof(Vertex)), lv.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(lines->segments.size() * 4), lines->segments.data(), GL_STREAM_DRAW);
+    glUniform1i(glGetUniformLocation(program_, "flat_colour"), 2);
+    glUniform3fv(glGetUniformLocation(program_, "line_colour"), 1, kCrossingColour);
+    // A crossing curve lies on two sheets at once: pulled towards the eye by a small fraction
+    // of the depth range so that neither sheet hides it where it is in front.
+    glUniform1f(glGetUniformLocation(program_, "depth_bias"), 0.002f);
+    glDrawElements(GL_LINES, GLsizei(lines->segments.size()), GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
 }
@@ -197,9 +217,9 @@ Renderer::~Renderer() {
   g_.reset();
 }
 
-Image Renderer::render(const Surface& s, const Camera& cam, bool wireframe) {
+Image Renderer::render(const Surface& s, const Camera& cam, bool wireframe, const Polylines* lines) {
   glBindFramebuffer(GL_FRAMEBUFFER, g_->msaa_fbo);
-  drawer_->draw(s, cam, width_, height_, wireframe);
+  drawer_->draw(s, cam, width_, height_, wireframe, lines);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, g_->msaa_fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g_->fbo);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

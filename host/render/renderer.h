@@ -36,6 +36,10 @@ struct Camera {
   void set_view(const CameraView& view);
 };
 
+// The colour of self-intersection curves in pictures and the viewer (linear RGB): white, which
+// no hue of the colour map is.
+inline constexpr float kCrossingColour[3] = {1.0f, 1.0f, 1.0f};
+
 // Draws a surface into the bound framebuffer of the current OpenGL 3.3 context (a headless
 // one, or a window's). Precondition: a context is current for its whole life.
 class SurfaceDrawer {
@@ -44,8 +48,11 @@ class SurfaceDrawer {
   ~SurfaceDrawer();
   SurfaceDrawer(const SurfaceDrawer&) = delete;
   SurfaceDrawer& operator=(const SurfaceDrawer&) = delete;
-  // Clears and draws at viewport size width x height.
-  void draw(const Surface& s, const Camera& camera, int width, int height, bool wireframe = false);
+  // Clears and draws at viewport size width x height; `lines` (the section's
+  // self-intersection curves, in its coordinates) over it in kCrossingColour, pulled a little
+  // towards the eye so that the surfaces they lie on do not hide them.
+  void draw(const Surface& s, const Camera& camera, int width, int height, bool wireframe = false,
+            const Polylines* lines = nullptr);
 
  private:
   unsigned program_ = 0, vao_ = 0, vbo_ = 0, ebo_ = 0;
@@ -59,7 +66,7 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  Image render(const Surface& s, const Camera& camera, bool wireframe = false);
+  Image render(const Surface& s, const Camera& camera, bool wireframe = false, const Polylines* lines = nullptr);
   const std::string& gl_renderer() const { return gl_.renderer(); }
   const std::string& gl_version() const { return gl_.version(); }
 

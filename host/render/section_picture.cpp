@@ -49,8 +49,8 @@ std::vector<std::string> section_caption(const glm::dvec4& n, double offset, con
 }
 
 Image section_picture(Renderer& r, const Surface& s, const Camera& cam, const std::vector<std::string>& text, bool bar,
-                      bool wire, bool folded) {
-  Image img = r.render(s, cam, wire);
+                      bool wire, bool folded, const Polylines* crossings) {
+  Image img = r.render(s, cam, wire, crossings);
   const int scale = std::max(1, img.height / 360);
   for (std::size_t i = 0; i < text.size(); ++i)
     draw_text(img, 10 * scale, img.height - int(text.size() - i) * 11 * scale - 2 * scale, text[i], 0xFFE8E8E8u, scale);

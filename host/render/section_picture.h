@@ -27,7 +27,7 @@ std::vector<std::string> section_caption(const glm::dvec4& normal, double offset
 // The render, the caption along the bottom, and the colour bar when `bar` (of the folded angle
 // when `folded`: a non-orientable manifold, Engine::folded_hue).
 Image section_picture(Renderer& r, const Surface& s, const Camera& cam, const std::vector<std::string>& caption,
-                      bool bar, bool wireframe, bool folded = false);
+                      bool bar, bool wireframe, bool folded = false, const Polylines* crossings = nullptr);
 
 // The caption line that says the hue is the folded angle.
 inline const char* kFoldedCaption = "NON-ORIENTABLE: HUE IS THE FOLDED ANGLE MIN(THETA, PI - THETA)";

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -23,7 +24,7 @@
 #include "common/colour.h"
 #include "render/image.h"
 #include "render/renderer.h"
-#include "topology/timeline.h"
+#include "topology/selfcheck.h"
 #include "topology/timeline.h"
 
 namespace hs {
@@ -144,6 +145,10 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   // The topology timeline of the current normal (t recomputes it after the normal turns).
   Timeline timeline = compute_timeline(*engine, Hyperplane::make(st.normal, 0.0));
   glm::dvec4 timeline_normal = st.normal;
+  // The self-check, run the first time the crossing curves are shown (key c).
+  std::optional<SelfCheck> check;
+  bool show_crossings = o.crossings;
+  CrossingCurves crossing;
   {
     auto drawer = std::make_unique<SurfaceDrawer>();
     Surface s;
@@ -174,7 +179,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
       last_y = my;
       // Keys: up/down move the offset, page up/down (or ] and [) jump to the next and previous
       // change of the section's topology, t recomputes the timeline for a turned normal, space
-      // plays the sweep, w wireframe, p screenshot.
+      // plays the sweep, w wireframe, c the self-intersection curves, p screenshot.
       auto pressed = [&](int key) {
         const bool down = glfwGetKey(window, key) == GLFW_PRESS;
         const bool was = keys_down[key];
@@ -195,6 +200,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
         }
         if (pressed(GLFW_KEY_SPACE)) st.playing = !st.playing;
         if (pressed(GLFW_KEY_W)) st.wireframe = !st.wireframe;
+        if (pressed(GLFW_KEY_C)) show_crossings = !show_crossings;
         if (pressed(GLFW_KEY_P)) {
           int w = 0, h = 0;
           glfwGetFramebufferSize(window, &w, &h);
@@ -212,6 +218,8 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
       engine->slice(Hyperplane::make(st.normal, st.offset), s);
       slice_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
       if (st.dirty) top = analyze(s), st.dirty = false;
+      if (show_crossings && !check) check = run_selfcheck(*engine);
+      if (show_crossings) crossing = section_crossings(check->surface, Hyperplane::make(st.normal, st.offset));
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -236,6 +244,13 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
       if (st.dirty) offset_range(c, st);
       ImGui::Checkbox("play sweep (space)", &st.playing);
       ImGui::Checkbox("wireframe (w)", &st.wireframe);
+      ImGui::Checkbox("self-intersections (c)", &show_crossings);
+      if (show_crossings && check) {
+        if (check->embedded())
+          ImGui::TextUnformatted("embedded: the complex does not cross itself");
+        else
+          ImGui::Text("crosses itself (white): %zu curves, length %.3g", crossing.curves, crossing.length);
+      }
       int backend = st.backend == Backend::OpenCL ? 0 : 1;
       if (ImGui::RadioButton("OpenCL", &backend, 0) | ImGui::RadioButton("sequential", &backend, 1)) {
         const Backend b = backend == 0 ? Backend::OpenCL : Backend::Serial;
@@ -264,7 +279,8 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
       int w = 0, h = 0;
       glfwGetFramebufferSize(window, &w, &h);
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      drawer->draw(s, st.camera, std::max(w, 1), std::max(h, 1), st.wireframe);
+      drawer->draw(s, st.camera, std::max(w, 1), std::max(h, 1), st.wireframe,
+                   show_crossings && check ? &crossing.lines : nullptr);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frame;
       if (o.frames > 0 && frame == o.frames && !o.screenshot.empty()) save_screenshot(w, h, o.screenshot);

@@ -25,6 +25,7 @@ struct ViewerOptions {
   std::string screenshot;  // written at exit when set (PNG)
   int samples = 0;         // multisampling of the window (llvmpipe: each sample costs frame rate)
   bool quiet = false;
+  bool crossings = false;  // start with the self-intersection curves shown (key c toggles)
 };
 
 // Runs the viewer until the window closes (or `frames` have been drawn). Throws

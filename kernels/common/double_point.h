@@ -4,8 +4,9 @@
  * tile the double-point surface.
  *
  * Candidates come from a tree of boxes over the tetrahedra in the complex's (spatial) order,
- * built on the host (engine/double_points.h): one virtual processor per tetrahedron A walks it
- * and meets every B > A whose box overlaps A's, so each pair is met once. (A uniform grid
+ * built on the host (engine/double_points.h): one virtual processor per leaf of the tree walks it
+ * for the leaf's tetrahedra and meets every B > A whose box overlaps A's, so each pair is met
+ * once. (A uniform grid
  * was tried first: the curvature-graded meshes put thousands of small tetrahedra in the cells
  * that a few large ones need, and the pairs per cell grow as the square.)
  *
@@ -35,7 +36,7 @@
  * tetrahedra HS_DP_LEAF j .. HS_DP_LEAF (j + 1) - 1 in the complex's order. The complex is
  * spatially ordered (mesh/meshing/spatial_order.h), so a node's tetrahedra lie close together
  * and its box is tight; an empty leaf has an empty box (lo > hi). Passed by value. */
-#define HS_DP_LEAF 8
+#define HS_DP_LEAF 16
 #define HS_DP_STACK 40
 typedef struct {
   hs_uint leaves;
@@ -273,49 +274,119 @@ HS_INLINE hs_uint hs_dp_polygon(hs_int ta, hs_int4 ia, hs_int tb, hs_int4 ib, HS
   return n;
 }
 
-/* The double points of tetrahedron a, found by walking the tree from the root into the nodes
- * whose box overlaps a's and that hold some b > a. A candidate is a b > a whose box overlaps
- * a's, that shares no vertex with a and that neither hyperplane separates; it is a hit when
- * the two meet (hs_dp_polygon). Writes the count of candidates to *candidates and the first
- * `capacity` hits, in increasing b, to hits; returns the count of hits (which may exceed
- * capacity: the caller walks again with room for them all). */
-HS_INLINE hs_uint hs_dp_search(hs_int a, hs_uint T, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
-                               HS_GLOBAL const hs_float4* box, HS_GLOBAL const hs_float4* node_box, hs_dp_tree tree,
-                               hs_uint capacity, HS_GLOBAL hs_int* hits, HS_GLOBAL hs_uint* candidates) {
-  const hs_float4 lo = box[2 * a], hi = box[2 * a + 1];
-  const hs_int4 ia = tets[a];
-  const hs_float4 xa[4] = {pos[ia.x], pos[ia.y], pos[ia.z], pos[ia.w]};
-  const hs_float4 na = hs_tet_normal4(xa[0], xa[1], xa[2], xa[3]);
+/* The dual frame of a tetrahedron x[0..3] with 4-normal n: rows r[0..2] with
+ * r[i] . (x[j + 1] - x[0]) = delta_ij and r . n = 0, so that a point p of its hyperplane has
+ * barycentric coordinates r[i] . (p - x[0]) (i = 0, 1, 2, for x[1..3]) and one minus their sum
+ * (for x[0]). */
+HS_INLINE void hs_dp_dual_frame(const hs_float4* x, hs_float4 n, hs_float4* r) {
+  const hs_float4 e[3] = {x[1] - x[0], x[2] - x[0], x[3] - x[0]};
+  const hs_float4 zero = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
+  for (int i = 0; i < 3; ++i) {
+    const hs_float4 c = hs_tet_normal4(zero, e[(i + 1) % 3], e[(i + 2) % 3], n);
+    const float d = hs_dot4(c, e[i]);
+    r[i] = d != 0.0f ? c * (1.0f / d) : zero;
+  }
+}
+
+/* A cheap test that tetrahedron b misses tetrahedron a (x, n, dual frame r): b's section by
+ * a's hyperplane (the points where b's edges cross it) lies wholly outside one facet of a, by a
+ * margin of 1e-3 in barycentric terms. Only turns away pairs that cannot meet; the exact
+ * tests decide the rest. */
+HS_INLINE int hs_dp_section_misses(const hs_float4* x, hs_float4 n, const hs_float4* r, const hs_float4* y) {
+  float s[4];
+  for (int k = 0; k < 4; ++k) s[k] = hs_dot4(n, y[k] - x[0]);
+  int out0 = 1, out1 = 1, out2 = 1, out3 = 1, any = 0;
+  for (int e = 0; e < 6; ++e) {
+    const int k = HS_DP_EDGE[e][0], l = HS_DP_EDGE[e][1];
+    if ((s[k] >= 0.0f) == (s[l] >= 0.0f)) continue;
+    const hs_float4 p = y[k] + (y[l] - y[k]) * (s[k] / (s[k] - s[l])) - x[0];
+    const float l1 = hs_dot4(r[0], p), l2 = hs_dot4(r[1], p), l3 = hs_dot4(r[2], p);
+    const float l0 = 1.0f - l1 - l2 - l3;
+    out0 &= l0 < -1e-3f;
+    out1 &= l1 < -1e-3f;
+    out2 &= l2 < -1e-3f;
+    out3 &= l3 < -1e-3f;
+    any = 1;
+  }
+  return !any || out0 || out1 || out2 || out3;
+}
+
+/* The double points of leaf j's tetrahedra: one walk of the tree for the whole leaf, from the
+ * root into the nodes whose box overlaps the leaf's and that hold a leaf j2 >= j; at each such
+ * leaf, each a of leaf j whose box overlaps j2's meets every b > a of j2. A candidate is a b > a
+ * whose box overlaps a's, that shares no vertex with a and that neither hyperplane separates;
+ * it is a hit when the two meet (hs_dp_polygon). Writes the count of candidates to
+ * *candidates and the first `capacity` hits as (a, b) to hit_a, hit_b (in walk order: by j2,
+ * then a, then b); returns the count of hits (which may exceed capacity: the caller walks
+ * again with room for them all). One walk per leaf rather than per tetrahedron: the node tests
+ * are most of a walk, and a leaf's tetrahedra share them. */
+HS_INLINE hs_uint hs_dp_search_leaf(hs_uint j, hs_uint T, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
+                                    HS_GLOBAL const hs_float4* box, HS_GLOBAL const hs_float4* node_box, hs_dp_tree tree,
+                                    hs_uint capacity, HS_GLOBAL hs_int* hit_a, HS_GLOBAL hs_int* hit_b,
+                                    HS_GLOBAL hs_uint* candidates) {
+  const hs_uint leaf = tree.leaves + j;
+  const hs_float4 llo = node_box[2u * leaf], lhi = node_box[2u * leaf + 1u];
+  const hs_uint a0 = j * HS_DP_LEAF;
+  hs_uint na_count = 0u;
+  hs_int4 ia[HS_DP_LEAF];
+  hs_float4 alo[HS_DP_LEAF], ahi[HS_DP_LEAF], xa[HS_DP_LEAF][4], na[HS_DP_LEAF], ra[HS_DP_LEAF][3];
+  for (hs_uint k = 0u; k < HS_DP_LEAF && a0 + k < T; ++k) {
+    ia[k] = tets[a0 + k];
+    alo[k] = box[2u * (a0 + k)];
+    ahi[k] = box[2u * (a0 + k) + 1u];
+    xa[k][0] = pos[ia[k].x];
+    xa[k][1] = pos[ia[k].y];
+    xa[k][2] = pos[ia[k].z];
+    xa[k][3] = pos[ia[k].w];
+    na[k] = hs_tet_normal4(xa[k][0], xa[k][1], xa[k][2], xa[k][3]);
+    hs_dp_dual_frame(xa[k], na[k], ra[k]);
+    ++na_count;
+  }
+  hs_uint count = 0u, found = 0u;
+  if (na_count == 0u) {
+    *candidates = 0u;
+    return 0u;
+  }
   hs_uint stack[HS_DP_STACK];
-  hs_uint top = 0u, count = 0u, found = 0u;
+  hs_uint top = 0u;
   stack[top++] = 1u;
   while (top > 0u) {
     const hs_uint node = stack[--top];
-    if (!hs_dp_boxes_overlap(lo, hi, node_box[2u * node], node_box[2u * node + 1u])) continue;
+    if (!hs_dp_boxes_overlap(llo, lhi, node_box[2u * node], node_box[2u * node + 1u])) continue;
     /* The leaves under node: depth d = floor(log2 node), span leaves >> d. */
     const hs_uint d = 31u - HS_CLZ(node);
     const hs_uint span = tree.leaves >> d, first = (node - (1u << d)) * span;
-    if ((first + span) * HS_DP_LEAF <= (hs_uint)a + 1u) continue; /* holds no b > a */
+    if (first + span <= j) continue; /* holds no leaf j2 >= j */
     if (span > 1u) {
-      /* The right child first onto the stack, so the left one (lower b) is walked first. */
+      /* The right child first onto the stack, so the left one (lower leaves) is walked first. */
       stack[top++] = 2u * node + 1u;
       stack[top++] = 2u * node;
       continue;
     }
-    for (hs_uint b = first * HS_DP_LEAF; b < (first + 1u) * HS_DP_LEAF && b < T; ++b) {
-      if (b <= (hs_uint)a) continue;
-      if (!hs_dp_boxes_overlap(lo, hi, box[2u * b], box[2u * b + 1u])) continue;
-      const hs_int4 ib = tets[b];
-      if (hs_dp_share_vertex(ia, ib)) continue;
-      const hs_float4 xb[4] = {pos[ib.x], pos[ib.y], pos[ib.z], pos[ib.w]};
-      if (hs_dp_separated_by(xa, na, xb) || hs_dp_separated_by(xb, hs_tet_normal4(xb[0], xb[1], xb[2], xb[3]), xa))
-        continue;
-      ++count;
-      hs_float4 px[HS_DP_MAX_VERTICES];
-      hs_int pk[HS_DP_MAX_VERTICES * HS_DP_KEY_WORDS];
-      if (hs_dp_polygon(a, ia, (hs_int)b, ib, pos, px, pk) == 0u) continue;
-      if (found < capacity) hits[found] = (hs_int)b;
-      ++found;
+    const hs_uint j2 = node - tree.leaves;
+    const hs_float4 blo = node_box[2u * node], bhi = node_box[2u * node + 1u];
+    for (hs_uint k = 0u; k < na_count; ++k) {
+      const hs_uint a = a0 + k;
+      if (!hs_dp_boxes_overlap(alo[k], ahi[k], blo, bhi)) continue;
+      for (hs_uint b = j2 * HS_DP_LEAF; b < (j2 + 1u) * HS_DP_LEAF && b < T; ++b) {
+        if (b <= a) continue;
+        if (!hs_dp_boxes_overlap(alo[k], ahi[k], box[2u * b], box[2u * b + 1u])) continue;
+        const hs_int4 ib = tets[b];
+        if (hs_dp_share_vertex(ia[k], ib)) continue;
+        const hs_float4 xb[4] = {pos[ib.x], pos[ib.y], pos[ib.z], pos[ib.w]};
+        const hs_float4 nb = hs_tet_normal4(xb[0], xb[1], xb[2], xb[3]);
+        if (hs_dp_separated_by(xa[k], na[k], xb) || hs_dp_separated_by(xb, nb, xa[k])) continue;
+        ++count;
+        if (hs_dp_section_misses(xa[k], na[k], ra[k], xb)) continue;
+        hs_float4 px[HS_DP_MAX_VERTICES];
+        hs_int pk[HS_DP_MAX_VERTICES * HS_DP_KEY_WORDS];
+        if (hs_dp_polygon((hs_int)a, ia[k], (hs_int)b, ib, pos, px, pk) == 0u) continue;
+        if (found < capacity) {
+          hit_a[found] = (hs_int)a;
+          hit_b[found] = (hs_int)b;
+        }
+        ++found;
+      }
     }
   }
   *candidates = count;
