@@ -7,6 +7,10 @@
 // And the topology timeline along w: BM_CriticalPoints/<sites>/<backend> (the lower links of
 // every vertex, the star already resident), BM_SectionShape/<sites> (the topology of the
 // plate-4 section, components and genus) and BM_Timeline/<sites>/<backend> (all of it).
+//
+// And the self-check: BM_SelfCheck/<sites>/<backend> (the tree, the walk, the exact tests and
+// the weld; the program already built), with the candidate and intersecting pairs and the
+// tree's bytes as counters.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -16,6 +20,7 @@
 #include "benchsuite/suite.h"
 #include "engine/critical.h"
 #include "engine/engine.h"
+#include "topology/selfcheck.h"
 #include "topology/timeline.h"
 
 namespace {
@@ -71,6 +76,16 @@ void timeline(benchmark::State& state, hs::bench::MeshSpec m, hs::Backend b) {
   state.counters["slices_ms"] = tl.slices_ms;
 }
 
+void selfcheck(benchmark::State& state, hs::bench::MeshSpec m, hs::Backend b) {
+  auto e = hs::make_engine(mesh(m), {b});
+  hs::SelfCheck sc = hs::run_selfcheck(*e);  // builds the program
+  for (auto _ : state) sc = hs::run_selfcheck(*e);
+  state.counters["tets"] = double(sc.tets);
+  state.counters["candidates"] = double(sc.candidates);
+  state.counters["pairs"] = double(sc.pairs.size());
+  state.counters["index_MB"] = double(sc.index_bytes) * 1e-6;
+}
+
 const int registered = [] {
   for (const auto& m : hs::bench::meshes(false))
     for (const auto& p : hs::bench::planes())
@@ -92,6 +107,11 @@ const int registered = [] {
     for (auto [b, name] : {std::pair{hs::Backend::Serial, "serial"}, std::pair{hs::Backend::OpenCL, "opencl"}})
       benchmark::RegisterBenchmark(("BM_Timeline/" + std::to_string(m.sites) + "/" + name).c_str(),
                                    [=](benchmark::State& st) { timeline(st, m, b); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    for (auto [b, name] : {std::pair{hs::Backend::Serial, "serial"}, std::pair{hs::Backend::OpenCL, "opencl"}})
+      benchmark::RegisterBenchmark(("BM_SelfCheck/" + std::to_string(m.sites) + "/" + name).c_str(),
+                                   [=](benchmark::State& st) { selfcheck(st, m, b); })
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
   }

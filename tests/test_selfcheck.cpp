@@ -66,6 +66,18 @@ TEST(SelfCheck, TheThreeSphereIsEmbeddedAtEveryLevelAndUnderRigidMotions) {
   }
 }
 
+// The smooth 3-torus (a = 4, b = 2) is embedded; its PL complex is once the mesh resolves it.
+// At the paper's 6,500 sites the coarse slivers of the faces psi = 0, pi cross (a few dozen
+// pairs, each confirmed by EveryPairMeetsInDoublePrecision's oracle on torus3 at 2,000 sites);
+// at 60,000 sites (seed 1) none do. The check must say so, and not only "immersed" everywhere.
+TEST(SelfCheck, TheThreeTorusIsEmbeddedOnceTheMeshResolvesIt) {
+  const SelfCheck fine = check(test::torus3(60000, 1));
+  EXPECT_TRUE(fine.embedded()) << fine.pairs.size() << " pairs";
+  EXPECT_GT(fine.candidates, 100000u) << "the hyperplane tests left pairs for the exact test to decide";
+  const SelfCheck moved_fine = check(moved(test::torus3(60000, 1), test::seed()));
+  EXPECT_TRUE(moved_fine.embedded()) << "after a rigid motion: " << moved_fine.pairs.size() << " pairs";
+}
+
 TEST(SelfCheck, TheSpunFigure8TorusIsImmersedAlongTheSpunDoubleCircle) {
   const TetComplex& c = figure8_torus3(6500);
   const SelfCheck s = check(c);

@@ -29,7 +29,7 @@ struct SliceArgs {
   bool json = false;
   int repeat = 1;
   bool crossings = false;     // run the self-check and cut its double points with each section
-  double near_miss = 2.0;     // flag components closer than this many local mesh sizes
+  double near_miss = kNearMissFactor;  // flag components closer than this many local mesh sizes
 };
 
 // PATH for one section; PATH's stem with _NNNN for the k-th of a sweep.

@@ -69,9 +69,11 @@ void render_sections(const TetComplex& c, const RenderJob& job) {
     CrossingCurves crossing;
     if (check) {
       crossing = section_crossings(check->surface, h);
-      caption.insert(caption.begin(), check->embedded() ? std::string("EMBEDDED: NO SELF-INTERSECTION")
-                                                        : "SELF-INTERSECTION (WHITE): " + std::to_string(crossing.curves) +
-                                                              " CURVES, LENGTH " + format_fixed(crossing.length));
+      const std::size_t near = find_near_misses(s, kNearMissFactor, &crossing).size();
+      caption.insert(caption.begin(), (check->embedded() ? std::string("EMBEDDED: NO SELF-INTERSECTION")
+                                                         : "SELF-INTERSECTION (WHITE): " + std::to_string(crossing.curves) +
+                                                               " CURVES, LENGTH " + format_fixed(crossing.length)) +
+                                          "   " + std::to_string(near) + " NEAR MISSES");
     }
     Image img = section_picture(renderer, s, cam, caption, job.colour_bar, job.wireframe, engine->folded_hue(),
                                 check ? &crossing.lines : nullptr);

@@ -73,6 +73,10 @@ struct NearMiss {
   std::int64_t component_a = -1, component_b = -1;  // in analyze_components' order
 };
 
+// The default multiple of the local mesh size below which two components are a near miss: two
+// edge lengths, closer than the mesh can separate sheets without their triangles touching.
+inline constexpr double kNearMissFactor = 2.0;
+
 // The near misses of a section: vertex pairs of different components closer than `factor`
 // times the local mesh size, one per pair of components and cluster (pairs within a mesh size of
 // a reported one are the same place). `crossings` removes the places where the components in

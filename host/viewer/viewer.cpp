@@ -149,6 +149,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   std::optional<SelfCheck> check;
   bool show_crossings = o.crossings;
   CrossingCurves crossing;
+  std::size_t near_misses = 0;
   {
     auto drawer = std::make_unique<SurfaceDrawer>();
     Surface s;
@@ -219,7 +220,10 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
       slice_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
       if (st.dirty) top = analyze(s), st.dirty = false;
       if (show_crossings && !check) check = run_selfcheck(*engine);
-      if (show_crossings) crossing = section_crossings(check->surface, Hyperplane::make(st.normal, st.offset));
+      if (show_crossings) {
+        crossing = section_crossings(check->surface, Hyperplane::make(st.normal, st.offset));
+        near_misses = find_near_misses(s, kNearMissFactor, &crossing).size();
+      }
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
@@ -250,6 +254,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
           ImGui::TextUnformatted("embedded: the complex does not cross itself");
         else
           ImGui::Text("crosses itself (white): %zu curves, length %.3g", crossing.curves, crossing.length);
+        ImGui::Text("%zu near misses (components within %.0f mesh sizes)", near_misses, kNearMissFactor);
       }
       int backend = st.backend == Backend::OpenCL ? 0 : 1;
       if (ImGui::RadioButton("OpenCL", &backend, 0) | ImGui::RadioButton("sequential", &backend, 1)) {
