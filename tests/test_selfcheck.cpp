@@ -20,18 +20,7 @@
 namespace hs {
 namespace {
 
-const TetComplex& figure8_torus3(std::int64_t sites) {
-  static std::map<std::int64_t, std::unique_ptr<TetComplex>> cache;
-  auto& slot = cache[sites];
-  if (!slot) {
-    SiteOptions o;
-    o.sites = sites;
-    o.seed = test::seed();
-    slot = std::make_unique<TetComplex>(
-        mesh_model(load_model_description(std::string(HS_SOURCE_DIR) + "/mesh/models/figure8_torus3.toml"), o));
-  }
-  return *slot;
-}
+const TetComplex& figure8_torus3(std::int64_t sites) { return test::described("figure8_torus3.toml", sites); }
 
 SelfCheck check(const TetComplex& c, Backend b = Backend::OpenCL) {
   EngineOptions o;

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "complex/complex.h"
+#include "meshing/description.h"
 #include "meshing/mesher.h"
 #include "meshing/sphere3.h"
 #include "meshing/model.h"
@@ -35,6 +36,20 @@ inline const TetComplex& cached_model(const std::string& name, Model (*make)(), 
 }
 
 // torus3 (a = 4, b = 2) and klein3 (the Klein bottle times a circle).
+// A shipped description file (mesh/models/NAME) meshed, cached per (name, sites, seed).
+inline const TetComplex& described(const std::string& name, std::int64_t sites, std::uint64_t s = seed()) {
+  static std::map<std::tuple<std::string, std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
+  auto& slot = cache[{name, sites, s}];
+  if (!slot) {
+    SiteOptions o;
+    o.sites = sites;
+    o.seed = s;
+    slot = std::make_unique<TetComplex>(
+        mesh_model(load_model_description(std::string(HS_SOURCE_DIR) + "/mesh/models/" + name), o));
+  }
+  return *slot;
+}
+
 inline const TetComplex& torus3(std::int64_t sites, std::uint64_t s = seed()) {
   return cached_model("torus3", [] { return make_torus3(); }, sites, s);
 }

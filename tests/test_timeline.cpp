@@ -26,18 +26,7 @@ glm::dvec4 random_normal(std::mt19937_64& rng) {
   return {g(rng), g(rng), g(rng), g(rng)};
 }
 
-const TetComplex& model_file(const std::string& name, std::int64_t sites) {
-  static std::map<std::string, std::unique_ptr<TetComplex>> cache;
-  auto& slot = cache[name];
-  if (!slot) {
-    SiteOptions o;
-    o.sites = sites;
-    o.seed = test::seed();
-    slot = std::make_unique<TetComplex>(
-        mesh_model(load_model_description(std::string(HS_SOURCE_DIR) + "/mesh/models/" + name), o));
-  }
-  return *slot;
-}
+const TetComplex& model_file(const std::string& name, std::int64_t sites) { return test::described(name, sites); }
 
 std::vector<std::string> merged_sections(const Timeline& tl) {
   std::vector<std::string> out;

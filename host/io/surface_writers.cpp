@@ -42,6 +42,37 @@ std::vector<std::string> label_lines(const SectionLabels& labels) {
   return lines;
 }
 
+// The piece's header attributes for V points, E line segments and F triangles.
+std::string polydata_counts(std::size_t V, std::size_t E, std::size_t F) {
+  return "NumberOfPoints=\"" + std::to_string(V) + "\" NumberOfVerts=\"0\" NumberOfLines=\"" + std::to_string(E) +
+         "\" NumberOfStrips=\"0\" NumberOfPolys=\"" + std::to_string(F) + "\"";
+}
+
+// Points (xyz, three per point), then the segments as Lines (two point ids each; none: no
+// Lines element) and the triangles as Polys, then the file.
+void put_cells_and_write(VtkXmlWriter& w, const std::vector<float>& xyz, const std::vector<std::int64_t>& segments,
+                         const std::vector<std::uint32_t>& triangles, const std::string& path, OutputSet* set) {
+  w.open("Points");
+  w.array("Float32", "Points", 3, xyz.data(), 4 * xyz.size());
+  w.close("Points");
+  const std::size_t E = segments.size() / 2, F = triangles.size() / 3;
+  if (E > 0) {
+    std::vector<std::int64_t> offsets(E);
+    for (std::size_t e = 0; e < E; ++e) offsets[e] = static_cast<std::int64_t>(2 * (e + 1));
+    w.open("Lines");
+    w.array("Int64", "connectivity", 1, segments.data(), 8 * segments.size());
+    w.array("Int64", "offsets", 1, offsets.data(), 8 * E);
+    w.close("Lines");
+  }
+  std::vector<std::int64_t> offsets(F), conn(triangles.begin(), triangles.end());
+  for (std::size_t t = 0; t < F; ++t) offsets[t] = static_cast<std::int64_t>(3 * (t + 1));
+  w.open("Polys");
+  w.array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
+  w.array("Int64", "offsets", 1, offsets.data(), 8 * F);
+  w.close("Polys");
+  w.write(path, set);
+}
+
 }  // namespace
 
 void write_ply(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
@@ -149,19 +180,9 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const 
     }
     crossing[S + k] = 1;
   }
-  std::vector<std::int64_t> line_conn(2 * E), line_offsets(E);
-  for (std::size_t e = 0; e < E; ++e) {
-    line_conn[2 * e] = static_cast<std::int64_t>(S + lines->segments[2 * e]);
-    line_conn[2 * e + 1] = static_cast<std::int64_t>(S + lines->segments[2 * e + 1]);
-    line_offsets[e] = static_cast<std::int64_t>(2 * (e + 1));
-  }
-  std::vector<std::int64_t> offsets(F);
-  for (std::size_t t = 0; t < F; ++t) offsets[t] = static_cast<std::int64_t>(3 * (t + 1));
-  std::vector<std::int64_t> conn(s.triangles.begin(), s.triangles.end());
-  VtkXmlWriter w("PolyData", "NumberOfPoints=\"" + std::to_string(V) +
-                                 "\" NumberOfVerts=\"0\" NumberOfLines=\"" + std::to_string(E) +
-                                 "\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
-                                 std::to_string(F) + "\"");
+  std::vector<std::int64_t> segments(2 * E);
+  for (std::size_t e = 0; e < 2 * E; ++e) segments[e] = static_cast<std::int64_t>(S + lines->segments[e]);
+  VtkXmlWriter w("PolyData", polydata_counts(V, E, F));
   for (const auto& [name, value] : labels.texts) w.field_string(name, value);
   for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
   w.open("PointData", "Normals=\"Normals\"");
@@ -170,20 +191,7 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const 
   w.array("UInt8", "rgb", 3, rgb.data(), 3 * V);
   if (L > 0) w.array("UInt8", "self_intersection", 1, crossing.data(), V);
   w.close("PointData");
-  w.open("Points");
-  w.array("Float32", "Points", 3, xyz.data(), 12 * V);
-  w.close("Points");
-  if (E > 0) {
-    w.open("Lines");
-    w.array("Int64", "connectivity", 1, line_conn.data(), 8 * line_conn.size());
-    w.array("Int64", "offsets", 1, line_offsets.data(), 8 * E);
-    w.close("Lines");
-  }
-  w.open("Polys");
-  w.array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
-  w.array("Int64", "offsets", 1, offsets.data(), 8 * F);
-  w.close("Polys");
-  w.write(path, set);
+  put_cells_and_write(w, xyz, segments, s.triangles, path, set);
 }
 
 void write_pvd(const std::vector<TimeStep>& steps, const std::string& path, OutputSet* set) {
@@ -231,24 +239,13 @@ void write_double_points(const std::vector<glm::vec4>& points, const std::vector
       for (int k = 0; k < 3; ++k) xyz[3 * v + k] = points[v][k];
       w4[v] = points[v].w;
     }
-    std::vector<std::int64_t> offsets(F), conn(triangles.begin(), triangles.end());
-    for (std::size_t t = 0; t < F; ++t) offsets[t] = static_cast<std::int64_t>(3 * (t + 1));
-    VtkXmlWriter w("PolyData", "NumberOfPoints=\"" + std::to_string(V) +
-                                   "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
-                                   std::to_string(F) + "\"");
+    VtkXmlWriter w("PolyData", polydata_counts(V, 0, F));
     for (const auto& [name, value] : labels.texts) w.field_string(name, value);
     for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
     w.open("PointData", "Scalars=\"w\"");
     w.array("Float32", "w", 1, w4.data(), 4 * V);
     w.close("PointData");
-    w.open("Points");
-    w.array("Float32", "Points", 3, xyz.data(), 12 * V);
-    w.close("Points");
-    w.open("Polys");
-    w.array("Int64", "connectivity", 1, conn.data(), 8 * conn.size());
-    w.array("Int64", "offsets", 1, offsets.data(), 8 * F);
-    w.close("Polys");
-    w.write(path, set);
+    put_cells_and_write(w, xyz, {}, triangles, path, set);
     return;
   }
   if (ends_with(path, ".ply")) {
