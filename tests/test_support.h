@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -22,8 +23,10 @@ inline std::uint64_t seed() {
   return s ? std::strtoull(s, nullptr, 10) : 1;
 }
 
-// Meshes of a model, cached per (name, sites, seed) for the whole test run.
-inline const TetComplex& cached_model(const std::string& name, Model (*make)(), std::int64_t sites, std::uint64_t s) {
+// Meshes of a model, cached per (name, sites, seed) for the whole test run; `make` builds the
+// model the first time.
+inline const TetComplex& cached_model(const std::string& name, const std::function<Model()>& make, std::int64_t sites,
+                                      std::uint64_t s) {
   static std::map<std::tuple<std::string, std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
   auto& slot = cache[{name, sites, s}];
   if (!slot) {
@@ -35,21 +38,14 @@ inline const TetComplex& cached_model(const std::string& name, Model (*make)(), 
   return *slot;
 }
 
-// torus3 (a = 4, b = 2) and klein3 (the Klein bottle times a circle).
-// A shipped description file (mesh/models/NAME) meshed, cached per (name, sites, seed).
+// A shipped description file (mesh/models/NAME) meshed, cached like cached_model.
 inline const TetComplex& described(const std::string& name, std::int64_t sites, std::uint64_t s = seed()) {
-  static std::map<std::tuple<std::string, std::int64_t, std::uint64_t>, std::unique_ptr<TetComplex>> cache;
-  auto& slot = cache[{name, sites, s}];
-  if (!slot) {
-    SiteOptions o;
-    o.sites = sites;
-    o.seed = s;
-    slot = std::make_unique<TetComplex>(
-        mesh_model(load_model_description(std::string(HS_SOURCE_DIR) + "/mesh/models/" + name), o));
-  }
-  return *slot;
+  return cached_model("mesh/models/" + name,
+                      [&] { return load_model_description(std::string(HS_SOURCE_DIR) + "/mesh/models/" + name); },
+                      sites, s);
 }
 
+// torus3 (a = 4, b = 2) and klein3 (the Klein bottle times a circle).
 inline const TetComplex& torus3(std::int64_t sites, std::uint64_t s = seed()) {
   return cached_model("torus3", [] { return make_torus3(); }, sites, s);
 }
