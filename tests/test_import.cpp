@@ -23,6 +23,8 @@
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -609,3 +611,52 @@ TEST(VtuExport, ProjectionsReadBackByVtk) {
 
 }  // namespace
 }  // namespace hs
+
+namespace {
+
+using namespace hs::test;
+
+// VTK reads a section written with its self-intersection curves: the same triangles, the
+// curves as line cells on points flagged self_intersection, and the double-point surface with
+// its w array (an independent reader of the files slice --crossings and selfcheck write).
+TEST(Import, VtkReadsTheCrossingCurvesAndTheDoublePoints) {
+  const std::string d = dir(), f8 = d + "/f8_vtk.hsc";
+  ASSERT_EQ(run("mesh --model " + std::string(HS_SOURCE_DIR) + "/mesh/models/figure8_torus3.toml --sites 1500 -q -o " + f8).rc, 0);
+  Result r = run("slice " + f8 + " --offset 0.1 --crossings --json -o " + d + "/f8_vtk.vtp");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((d + "/f8_vtk.vtp").c_str());
+  reader->Update();
+  vtkPolyData* p = reader->GetOutput();
+  EXPECT_EQ(p->GetNumberOfPolys(), j["triangles"].get<vtkIdType>());
+  EXPECT_EQ(p->GetNumberOfLines(), j["self_intersection"]["segments"].get<vtkIdType>());
+  ASSERT_GT(p->GetNumberOfLines(), 0);
+  vtkDataArray* flag = p->GetPointData()->GetArray("self_intersection");
+  ASSERT_NE(flag, nullptr);
+  // Every line cell joins two flagged points, and their lengths add up to the reported length.
+  double length = 0.0;
+  vtkCellArray* lines = p->GetLines();
+  lines->InitTraversal();
+  vtkNew<vtkIdList> ids;
+  while (lines->GetNextCell(ids)) {
+    ASSERT_EQ(ids->GetNumberOfIds(), 2);
+    double a[3], b[3];
+    p->GetPoint(ids->GetId(0), a);
+    p->GetPoint(ids->GetId(1), b);
+    EXPECT_EQ(flag->GetTuple1(ids->GetId(0)), 1.0);
+    EXPECT_EQ(flag->GetTuple1(ids->GetId(1)), 1.0);
+    length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+  }
+  EXPECT_NEAR(length, j["self_intersection"]["length"].get<double>(), 1e-4 * length);
+  r = run("selfcheck " + f8 + " --json -o " + d + "/f8_vtk_doubles.vtp");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto k = nlohmann::json::parse(r.out);
+  vtkNew<vtkXMLPolyDataReader> doubles;
+  doubles->SetFileName((d + "/f8_vtk_doubles.vtp").c_str());
+  doubles->Update();
+  EXPECT_EQ(doubles->GetOutput()->GetNumberOfPolys(), k["double_points"]["triangles"].get<vtkIdType>());
+  ASSERT_NE(doubles->GetOutput()->GetPointData()->GetArray("w"), nullptr);
+}
+
+}  // namespace

@@ -56,12 +56,13 @@ void put_cells_and_write(VtkXmlWriter& w, const std::vector<float>& xyz, const s
   w.array("Float32", "Points", 3, xyz.data(), 4 * xyz.size());
   w.close("Points");
   const std::size_t E = segments.size() / 2, F = triangles.size() / 3;
+  // Every array must live until w.write (VtkXmlWriter keeps pointers).
+  std::vector<std::int64_t> line_offsets(E);
+  for (std::size_t e = 0; e < E; ++e) line_offsets[e] = static_cast<std::int64_t>(2 * (e + 1));
   if (E > 0) {
-    std::vector<std::int64_t> offsets(E);
-    for (std::size_t e = 0; e < E; ++e) offsets[e] = static_cast<std::int64_t>(2 * (e + 1));
     w.open("Lines");
     w.array("Int64", "connectivity", 1, segments.data(), 8 * segments.size());
-    w.array("Int64", "offsets", 1, offsets.data(), 8 * E);
+    w.array("Int64", "offsets", 1, line_offsets.data(), 8 * E);
     w.close("Lines");
   }
   std::vector<std::int64_t> offsets(F), conn(triangles.begin(), triangles.end());
