@@ -56,10 +56,9 @@ DoublePointIndex make_double_point_index(const std::vector<hs_float4>& pos, cons
     ix.box[2 * t + 1] = hi;
   }
   const std::size_t leaves_needed = std::max<std::size_t>(1, (T + HS_DP_LEAF - 1) / HS_DP_LEAF);
-  hs_uint leaves = 1, levels = 0;
-  while (leaves < leaves_needed) leaves <<= 1, ++levels;
+  hs_uint leaves = 1;
+  while (leaves < leaves_needed) leaves <<= 1;
   ix.tree.leaves = leaves;
-  ix.tree.levels = levels;
   constexpr float inf = std::numeric_limits<float>::infinity();
   ix.node_box.assign(4 * std::size_t{leaves}, hs_float4(inf));
   for (std::size_t i = 1; i < 2 * std::size_t{leaves}; ++i) ix.node_box[2 * i + 1] = hs_float4(-inf);
@@ -78,24 +77,23 @@ DoublePointIndex make_double_point_index(const std::vector<hs_float4>& pos, cons
 DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets) {
   DoublePairSearch out;
   const auto T = static_cast<std::int32_t>(tets.size());
-  auto corners = [&](std::int32_t t, hs_float4* x, hs_float4& lo, hs_float4& hi) {
+  std::vector<hs_float4> lo(T), hi(T);
+  for (std::int32_t t = 0; t < T; ++t) {
     const hs_int4 v = tets[t];
-    x[0] = pos[v.x], x[1] = pos[v.y], x[2] = pos[v.z], x[3] = pos[v.w];
-    lo = glm::min(glm::min(x[0], x[1]), glm::min(x[2], x[3]));
-    hi = glm::max(glm::max(x[0], x[1]), glm::max(x[2], x[3]));
-  };
-  hs_float4 px[HS_DP_MAX_VERTICES];
-  hs_int pk[HS_DP_MAX_VERTICES * HS_DP_KEY_WORDS];
+    lo[t] = glm::min(glm::min(pos[v.x], pos[v.y]), glm::min(pos[v.z], pos[v.w]));
+    hi[t] = glm::max(glm::max(pos[v.x], pos[v.y]), glm::max(pos[v.z], pos[v.w]));
+  }
   for (std::int32_t a = 0; a < T; ++a) {
-    hs_float4 xa[4], loa, hia;
-    corners(a, xa, loa, hia);
+    const hs_int4 v = tets[a];
+    const hs_float4 xa[4] = {pos[v.x], pos[v.y], pos[v.z], pos[v.w]};
+    const hs_float4 na = hs_tet_normal4(xa[0], xa[1], xa[2], xa[3]);
+    hs_float4 ra[3];
+    hs_dp_dual_frame(xa, na, ra);
     for (std::int32_t b = a + 1; b < T; ++b) {
-      hs_float4 xb[4], lob, hib;
-      corners(b, xb, lob, hib);
-      if (!hs_dp_boxes_overlap(loa, hia, lob, hib) || hs_dp_share_vertex(tets[a], tets[b]) || hs_dp_separated(xa, xb))
-        continue;
-      ++out.candidates;
-      if (hs_dp_polygon(a, tets[a], b, tets[b], pos.data(), px, pk) > 0) out.hits.emplace_back(a, b);
+      if (!hs_dp_boxes_overlap(lo[a], hi[a], lo[b], hi[b])) continue;
+      const int kind = hs_dp_classify_pair(a, v, xa, na, ra, b, tets[b], pos.data());
+      out.candidates += kind > 0;
+      if (kind == 2) out.hits.emplace_back(a, b);
     }
   }
   return out;

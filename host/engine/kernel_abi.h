@@ -23,7 +23,7 @@ static_assert(sizeof(hs_plane) == 80 && alignof(hs_plane) == 16, "hs_plane as Op
 static_assert(offsetof(hs_plane, e1) == 16 && offsetof(hs_plane, e3) == 48, "hs_plane basis");
 static_assert(offsetof(hs_plane, d) == 64 && offsetof(hs_plane, flip) == 68, "hs_plane offset and flip");
 
-// The self-check's tree: two uints.
-static_assert(sizeof(hs_dp_tree) == 8 && offsetof(hs_dp_tree, levels) == 4, "hs_dp_tree as OpenCL lays it out");
+// The self-check's tree: one uint.
+static_assert(sizeof(hs_dp_tree) == 4, "hs_dp_tree as OpenCL lays it out");
 
 }  // namespace hs

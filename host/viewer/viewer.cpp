@@ -150,6 +150,7 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   bool show_crossings = o.crossings;
   CrossingCurves crossing;
   std::size_t near_misses = 0;
+  bool crossings_stale = true;  // the section moved while the curves were hidden
   {
     auto drawer = std::make_unique<SurfaceDrawer>();
     Surface s;
@@ -218,9 +219,12 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
       const auto s0 = std::chrono::steady_clock::now();
       engine->slice(Hyperplane::make(st.normal, st.offset), s);
       slice_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+      const bool changed = st.dirty || crossings_stale;
       if (st.dirty) top = analyze(s), st.dirty = false;
       if (show_crossings && !check) check = run_selfcheck(*engine);
-      if (show_crossings) {
+      // The curves and near misses of the section, again only when it has moved.
+      crossings_stale = !show_crossings && (changed || crossings_stale);
+      if (show_crossings && changed) {
         crossing = section_crossings(check->surface, Hyperplane::make(st.normal, st.offset));
         near_misses = find_near_misses(s, kNearMissFactor, &crossing).size();
       }

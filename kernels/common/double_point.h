@@ -40,7 +40,6 @@
 #define HS_DP_STACK 40
 typedef struct {
   hs_uint leaves;
-  hs_uint levels; /* log2(leaves) */
 } hs_dp_tree;
 
 HS_INLINE int hs_dp_boxes_overlap(hs_float4 lo_a, hs_float4 hi_a, hs_float4 lo_b, hs_float4 hi_b) {
@@ -74,12 +73,6 @@ HS_INLINE int hs_dp_separated_by(const hs_float4* a, hs_float4 na, const hs_floa
     below &= s < -tol;
   }
   return above | below;
-}
-
-/* The cheap test of a candidate: either tetrahedron's hyperplane separates the other. */
-HS_INLINE int hs_dp_separated(const hs_float4* a, const hs_float4* b) {
-  return hs_dp_separated_by(a, hs_tet_normal4(a[0], a[1], a[2], a[3]), b) ||
-         hs_dp_separated_by(b, hs_tet_normal4(b[0], b[1], b[2], b[3]), a);
 }
 
 /* det(c0, c1, c2, c3) of four column vectors, by 2x2 minors of the top and bottom rows. */
@@ -311,6 +304,21 @@ HS_INLINE int hs_dp_section_misses(const hs_float4* x, hs_float4 n, const hs_flo
   return !any || out0 || out1 || out2 || out3;
 }
 
+/* What a pair a < b with overlapping boxes is: 0, not a candidate (a shared vertex, or either
+ * hyperplane separates the other); 1, a candidate that does not meet; 2, a hit (hs_dp_polygon
+ * finds a polygon). xa, na, ra: a's corners, 4-normal and dual frame, which the caller computes
+ * once per a. The one definition the tree's walk and the brute-force check share. */
+HS_INLINE int hs_dp_classify_pair(hs_int a, hs_int4 ia, const hs_float4* xa, hs_float4 na, const hs_float4* ra, hs_int b,
+                                  hs_int4 ib, HS_GLOBAL const hs_float4* pos) {
+  if (hs_dp_share_vertex(ia, ib)) return 0;
+  const hs_float4 xb[4] = {pos[ib.x], pos[ib.y], pos[ib.z], pos[ib.w]};
+  if (hs_dp_separated_by(xa, na, xb) || hs_dp_separated_by(xb, hs_tet_normal4(xb[0], xb[1], xb[2], xb[3]), xa)) return 0;
+  if (hs_dp_section_misses(xa, na, ra, xb)) return 1;
+  hs_float4 px[HS_DP_MAX_VERTICES];
+  hs_int pk[HS_DP_MAX_VERTICES * HS_DP_KEY_WORDS];
+  return hs_dp_polygon(a, ia, b, ib, pos, px, pk) > 0u ? 2 : 1;
+}
+
 /* The double points of leaf j's tetrahedra: one walk of the tree for the whole leaf, from the
  * root into the nodes whose box overlaps the leaf's and that hold a leaf j2 >= j; at each such
  * leaf, each a of leaf j whose box overlaps j2's meets every b > a of j2. A candidate is a b > a
@@ -371,16 +379,10 @@ HS_INLINE hs_uint hs_dp_search_leaf(hs_uint j, hs_uint T, HS_GLOBAL const hs_int
       for (hs_uint b = j2 * HS_DP_LEAF; b < (j2 + 1u) * HS_DP_LEAF && b < T; ++b) {
         if (b <= a) continue;
         if (!hs_dp_boxes_overlap(alo[k], ahi[k], box[2u * b], box[2u * b + 1u])) continue;
-        const hs_int4 ib = tets[b];
-        if (hs_dp_share_vertex(ia[k], ib)) continue;
-        const hs_float4 xb[4] = {pos[ib.x], pos[ib.y], pos[ib.z], pos[ib.w]};
-        const hs_float4 nb = hs_tet_normal4(xb[0], xb[1], xb[2], xb[3]);
-        if (hs_dp_separated_by(xa[k], na[k], xb) || hs_dp_separated_by(xb, nb, xa[k])) continue;
+        const int kind = hs_dp_classify_pair((hs_int)a, ia[k], xa[k], na[k], ra[k], (hs_int)b, tets[b], pos);
+        if (kind == 0) continue;
         ++count;
-        if (hs_dp_section_misses(xa[k], na[k], ra[k], xb)) continue;
-        hs_float4 px[HS_DP_MAX_VERTICES];
-        hs_int pk[HS_DP_MAX_VERTICES * HS_DP_KEY_WORDS];
-        if (hs_dp_polygon((hs_int)a, ia[k], (hs_int)b, ib, pos, px, pk) == 0u) continue;
+        if (kind == 1) continue;
         if (found < capacity) {
           hit_a[found] = (hs_int)a;
           hit_b[found] = (hs_int)b;
