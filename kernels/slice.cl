@@ -60,62 +60,56 @@ __kernel void block_scan(const uint nblocks, __global uint4* sums) {
 }
 
 /* One work-item per live block i < nlive. Reads cases, owner_mask, sums[i]; writes the slots
- * of its active tetrahedra in order: active_tets[slot], slot_of[t], bases[2 slot ..].
- * Global size: nlive, padded. */
+ * of its active tetrahedra in order: active[slot] (tetrahedron, case and owned edges, first
+ * triangle and surface vertex), active_tets[slot], slot_of[t]. Global size: nlive, padded. */
 __kernel void compact(const uint T, const uint block, const uint nlive, __global const uint* live_list,
                       __global const uchar* cases, __global const uchar* owner_mask,
-                      __global const uint4* sums, __global int* active_tets,
-                      __global int* slot_of, __global uint* bases) {
+                      __global const uint4* sums, __global hs_active* active, __global int* active_tets,
+                      __global int* slot_of) {
   const uint i = get_global_id(0);
   if (i < nlive) {
     const uint b = live_list[i];
-    hs_compact_block(b * block, min(T, (b + 1) * block), sums[i], cases, owner_mask, active_tets,
-                     slot_of, bases);
+    hs_compact_block(b * block, min(T, (b + 1) * block), sums[i], cases, owner_mask, active, active_tets, slot_of);
   }
 }
 
-/* One work-item per active slot i < A. Reads active_tets, tets, pos, cases, glue,
- * slot_of; writes the polygon normal and (routed hue only) the 4-normal of active_tets[i]
- * into normals[2i], normals[2i + 1], and its gluings re-addressed to slots into active_glue[4i .. 4i + 3].
+/* One work-item per active slot i < A. Reads active[i], and of the resident complex the
+ * tetrahedron, its positions, gluings and (paper's hue, exact shading) vertex 4-normals, and
+ * slot_of of its neighbours; writes ring[i] (its polygon normal and its gluings re-addressed to
+ * slots), normal4[i] (routed hue only), and for each crossed edge it owns the surface vertex's
+ * position, angle and colour (paper's hue) and exact-normal direction (shade_aux).
  * Global size: A, padded. */
-__kernel void polygons(const uint A, __global const int* active_tets, __global const int4* tets,
-                       __global const float4* pos, __global const uchar* cases, const hs_plane H, const uint hue_mode, __global const uint* glue,
-                       __global const int* slot_of, __global float4* normals, __global uint* active_glue) {
+__kernel void polygons(const uint A, __global const hs_active* active, __global const int4* tets,
+                       __global const float4* pos, __global const float4* vertex_normal4, const hs_plane H,
+                       const uint hue_mode, __global const uint* glue, __global const int* slot_of,
+                       __global hs_ring_slot* ring, __global float4* normal4, __global float4* out_pos,
+                       __global float4* out_normal, __global uint* out_rgba, __global float4* shade_aux) {
   const uint i = get_global_id(0);
   if (i < A) {
-    const int t = active_tets[i];
-    const uint c = cases[t];
-    hs_polygon(i, t, tets, pos, c, H, hue_mode, normals);
-    hs_readdress(i, t, c, glue, slot_of, active_glue);
+    const hs_active rec = active[i];
+    hs_polygon(i, rec, tets, pos, vertex_normal4, H, hue_mode, ring, normal4, out_pos, out_normal, out_rgba,
+               shade_aux);
+    hs_readdress(i, rec.tet, rec.code & 15u, glue, slot_of, ring);
   }
 }
 
 /* One work-item per active slot i < A: the router (hs_route) for the crossed edges it owns.
- * Reads the slice's active_glue (its rings, on slots), cases, bases and normals, and of the
- * resident complex the owner's tetrahedron, positions and 4-normals; writes edge_vertex of
- * every slot on its rings and its surface vertices (out_pos, out_normal, out_rgba).
- * Global size: A, padded. */
-__kernel void route(const uint A, __global const int* active_tets, __global const int4* tets,
-                    __global const uint* active_glue,
-                    __global const uchar* owner_mask, __global const uchar* cases,
-                    __global const float4* pos,
-                    __global const float4* vertex_normal4, const hs_plane H, const uint hue_mode,
-                    const uint max_ring,
-                    __global const uint* bases, __global const float4* normals,
-                    __global int* edge_vertex,
-                    __global float4* out_pos, __global float4* out_normal,
+ * Reads only the slice's compact arrays: active, ring (its rings, on slots), normal4 (routed
+ * hue), shade_aux; writes edge_vertex of every slot on its rings and finishes its surface
+ * vertices (out_normal, and out_rgba where the hue is routed). Global size: A, padded. */
+__kernel void route(const uint A, __global const hs_active* active, __global const hs_ring_slot* ring,
+                    __global const float4* normal4, const hs_plane H, const uint hue_mode, const uint max_ring,
+                    __global const float4* shade_aux, __global int* edge_vertex, __global float4* out_normal,
                     __global uint* out_rgba) {
   const uint i = get_global_id(0);
-  if (i < A)
-    hs_route(i, active_tets, tets, active_glue, owner_mask, cases, pos, vertex_normal4, H,
-             hue_mode, max_ring, bases, normals, edge_vertex, out_pos, out_normal, out_rgba);
+  if (i < A) hs_route(i, active, ring, normal4, H, hue_mode, max_ring, shade_aux, edge_vertex, out_normal, out_rgba);
 }
 
-/* One work-item per active slot i < A. Reads active_tets, cases, bases, edge_vertex; writes
- * its triangles' surface vertex ids and source tetrahedra. Global size: A, padded. */
-__kernel void triangles(const uint A, const uint flip, __global const int* active_tets, __global const uchar* cases,
-                        __global const uint* bases, __global const int* edge_vertex,
-                        __global uint* out_triangles, __global int* out_triangle_tet) {
+/* One work-item per active slot i < A. Reads active[i] and edge_vertex; writes its triangles'
+ * surface vertex ids and source tetrahedra. Global size: A, padded. */
+__kernel void triangles(const uint A, const uint flip, __global const hs_active* active,
+                        __global const int* edge_vertex, __global uint* out_triangles,
+                        __global int* out_triangle_tet) {
   const uint i = get_global_id(0);
-  if (i < A) hs_triangles(i, flip, active_tets, cases, bases, edge_vertex, out_triangles, out_triangle_tet);
+  if (i < A) hs_triangles(i, flip, active, edge_vertex, out_triangles, out_triangle_tet);
 }

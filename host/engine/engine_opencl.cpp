@@ -123,18 +123,18 @@ class OpenClEngine final : public Engine {
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
     out_tri_tet_.reserve(rt_.context(), tris);
 
-    run(compact_.bind(T_, kScanBlock, L, live_list_, cases_, owner_, sums_, active_, slot_of_, bases_), live_blocks,
-        "compact");
+    run(compact_.bind(T_, kScanBlock, L, live_list_, cases_, owner_, sums_, active_, active_tets_, slot_of_),
+        live_blocks, "compact");
     const VpSet active{A};
     if (A > 0) {
       const hs_uint hue = hue_bits_;
-      run(polygons_.bind(A, active_, tets_, pos_, cases_, H, hue, glue_, slot_of_, normals_, active_glue_), active,
-          "polygons");
-      run(route_.bind(A, active_, tets_, active_glue_, owner_, cases_, pos_, vn4_, H, hue, max_ring_, bases_,
-                      normals_, edge_vertex_, out_pos_, out_normal_, out_rgba_),
+      run(polygons_.bind(A, active_, tets_, pos_, vn4_, H, hue, glue_, slot_of_, ring_, normal4_, out_pos_,
+                         out_normal_, out_rgba_, shade_aux_),
+          active, "polygons");
+      run(route_.bind(A, active_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
+                      out_rgba_),
           active, "route");
-      run(triangles_.bind(A, H.flip, active_, cases_, bases_, edge_vertex_, out_tri_, out_tri_tet_), active,
-          "triangles");
+      run(triangles_.bind(A, H.flip, active_, edge_vertex_, out_tri_, out_tri_tet_), active, "triangles");
     }
     out.active_tets.resize(A);
     out.position.resize(verts);
@@ -142,7 +142,7 @@ class OpenClEngine final : public Engine {
     out.rgba.resize(verts);
     out.triangles.resize(3 * static_cast<std::size_t>(tris));
     out.triangle_tet.resize(tris);
-    read(active_.buffer(), out.active_tets);
+    read(active_tets_.buffer(), out.active_tets);
     read(out_pos_.buffer(), out.position);
     read(out_normal_.buffer(), out.normal);
     read(out_rgba_.buffer(), out.rgba);
@@ -335,13 +335,15 @@ class OpenClEngine final : public Engine {
   void reserve_active(std::size_t active, std::size_t verts) {
     const cl::Context& ctx = rt_.context();
     active_.reserve(ctx, active);
-    bases_.reserve(ctx, 2 * active);
-    normals_.reserve(ctx, 2 * active);
-    active_glue_.reserve(ctx, 4 * active);
+    active_tets_.reserve(ctx, active);
+    ring_.reserve(ctx, active);
+    // Written and read only where the hue is routed; a placeholder otherwise.
+    normal4_.reserve(ctx, (hue_bits_ & HS_HUE_MODE_MASK) == HS_HUE_ROUTED ? active : 1);
     edge_vertex_.reserve(ctx, 6 * active);
     out_pos_.reserve(ctx, verts);
     out_normal_.reserve(ctx, verts);
     out_rgba_.reserve(ctx, verts);
+    shade_aux_.reserve(ctx, (hue_bits_ & HS_SHADE_EXACT) ? verts : 1);
   }
 
   ClRuntime rt_;
@@ -381,10 +383,12 @@ class OpenClEngine final : public Engine {
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
   Pvar<float> s_;
   Pvar<hs_uchar> cases_;
-  Pvar<hs_int> slot_of_, active_, edge_vertex_;
+  Pvar<hs_int> slot_of_, active_tets_, edge_vertex_;
   Pvar<hs_uint4> sums_;
-  Pvar<hs_uint> bases_, live_list_, active_glue_;
-  Pvar<hs_float4> normals_;
+  Pvar<hs_uint> live_list_;
+  Pvar<hs_active> active_;
+  Pvar<hs_ring_slot> ring_;
+  Pvar<hs_float4> normal4_, shade_aux_;
   // The surface.
   Pvar<hs_float4> out_pos_, out_normal_;
   Pvar<hs_uint> out_rgba_, out_tri_;

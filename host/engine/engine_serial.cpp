@@ -72,37 +72,35 @@ class SerialEngine final : public Engine {
     traffic_.surface_vertices = total.z;
     traffic_.triangles = total.x;
     out.active_tets.resize(A);
-    bases_.resize(2 * static_cast<std::size_t>(A));
-    normals_.resize(2 * static_cast<std::size_t>(A));
-    active_glue_.resize(4 * static_cast<std::size_t>(A));
+    active_.resize(A);
+    ring_.resize(A);
+    if ((hue_bits_ & HS_HUE_MODE_MASK) == HS_HUE_ROUTED) normal4_.resize(A);
     edge_vertex_.resize(6 * static_cast<std::size_t>(A));
     out.position.resize(total.z);
     out.normal.resize(total.z);
     out.rgba.resize(total.z);
+    if (hue_bits_ & HS_SHADE_EXACT) shade_aux_.resize(total.z);
     out.triangles.resize(3 * static_cast<std::size_t>(total.x));
     out.triangle_tet.resize(total.x);
     for (hs_uint i = 0; i < L; ++i) {
       const hs_uint b = live_list_[i];
       hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[i], cases_.data(), r_.owner_mask.data(),
-                       out.active_tets.data(), slot_of_.data(), bases_.data());
+                       active_.data(), out.active_tets.data(), slot_of_.data());
     }
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
-      const hs_int t = out.active_tets[i];
-      hs_polygon(i, t, r_.tets.data(), r_.position.data(), cases_[t], H, hue_bits_, normals_.data());
-      hs_readdress(i, t, cases_[t], r_.glue.data(), slot_of_.data(), active_glue_.data());
+      const hs_active rec = active_[i];
+      hs_polygon(i, rec, r_.tets.data(), r_.position.data(), r_.vertex_normal4.data(), H, hue_bits_, ring_.data(),
+                 normal4_.data(), out.position.data(), out.normal.data(), out.rgba.data(), shade_aux_.data());
+      hs_readdress(i, rec.tet, rec.code & 15u, r_.glue.data(), slot_of_.data(), ring_.data());
     }
     stage("polygons");
-    const hs_uint mode = hue_bits_;
     for (hs_uint i = 0; i < A; ++i)
-      hs_route(i, out.active_tets.data(), r_.tets.data(), active_glue_.data(), r_.owner_mask.data(),
-               cases_.data(), r_.position.data(), r_.vertex_normal4.data(), H, mode, r_.max_ring, bases_.data(),
-               normals_.data(), edge_vertex_.data(), out.position.data(),
-               out.normal.data(), out.rgba.data());
+      hs_route(i, active_.data(), ring_.data(), normal4_.data(), H, hue_bits_, r_.max_ring, shade_aux_.data(),
+               edge_vertex_.data(), out.normal.data(), out.rgba.data());
     stage("route");
     for (hs_uint i = 0; i < A; ++i)
-      hs_triangles(i, H.flip, out.active_tets.data(), cases_.data(), bases_.data(), edge_vertex_.data(),
-                   out.triangles.data(), out.triangle_tet.data());
+      hs_triangles(i, H.flip, active_.data(), edge_vertex_.data(), out.triangles.data(), out.triangle_tet.data());
     stage("triangles");
   }
 
@@ -159,8 +157,10 @@ class SerialEngine final : public Engine {
   std::vector<hs_uchar> cases_, live_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
-  std::vector<hs_uint> bases_, live_list_, active_glue_;
-  std::vector<hs_float4> normals_;
+  std::vector<hs_uint> live_list_;
+  std::vector<hs_active> active_;
+  std::vector<hs_ring_slot> ring_;
+  std::vector<hs_float4> normal4_, shade_aux_;
 };
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "common/double_point.h"
 #include "common/plane.h"
 #include "common/portable.h"
+#include "common/slice.h"
 
 namespace hs {
 
@@ -22,6 +23,12 @@ static_assert(sizeof(hs_uchar) == sizeof(cl_uchar) && sizeof(float) == sizeof(cl
 static_assert(sizeof(hs_plane) == 80 && alignof(hs_plane) == 16, "hs_plane as OpenCL lays it out");
 static_assert(offsetof(hs_plane, e1) == 16 && offsetof(hs_plane, e3) == 48, "hs_plane basis");
 static_assert(offsetof(hs_plane, d) == 64 && offsetof(hs_plane, flip) == 68, "hs_plane offset and flip");
+
+// The slice's compact records: four 32-bit words; four words then a float4 at 16.
+static_assert(sizeof(hs_active) == 16 && offsetof(hs_active, first_vertex) == 12, "hs_active as OpenCL lays it out");
+static_assert(sizeof(hs_ring_slot) == 32 && alignof(hs_ring_slot) == 16 && offsetof(hs_ring_slot, normal) == 16,
+              "hs_ring_slot as OpenCL lays it out");
+static_assert(sizeof(hs_ring_slot) == HS_RING_SLOT_WORDS * sizeof(hs_uint), "ring records are HS_RING_SLOT_WORDS words");
 
 // The self-check's tree: one uint.
 static_assert(sizeof(hs_dp_tree) == 4, "hs_dp_tree as OpenCL lays it out");

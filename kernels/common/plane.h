@@ -25,42 +25,36 @@ typedef struct {
 /* A crossed edge: its vertices in global id order (a < b) and where H cuts it,
  * x = x_a + (x_b - x_a) t, t = s_a / (s_a - s_b). Every tetrahedron around the edge computes
  * the same bits. The edge point, the paper's interpolated angle and the exact shading normal
- * all use it, so the router finds it once per surface vertex. */
+ * all use it. */
 typedef struct {
   hs_int a, b;
   float t;
 } hs_edge_cut;
 
-HS_INLINE hs_edge_cut hs_crossed_edge(hs_int4 v, hs_uint e, HS_GLOBAL const float* s) {
+/* The labels of local edge e in global vertex order: la | lb << 2. */
+HS_INLINE hs_uint hs_edge_labels(hs_int4 v, hs_uint e) {
   const hs_int ids[4] = {v.x, v.y, v.z, v.w};
+  const hs_uint la = HS_EDGE_END[e][0], lb = HS_EDGE_END[e][1];
+  return ids[lb] < ids[la] ? lb | (la << 2) : la | (lb << 2);
+}
+
+/* Local edge e of a tetrahedron with vertex ids v and side values sv by label (loaded once by
+ * the caller). */
+HS_INLINE hs_edge_cut hs_edge_cut_of(hs_int4 v, hs_uint e, const float* sv) {
+  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
+  const hs_uint l = hs_edge_labels(v, e), la = l & 3u, lb = l >> 2;
   hs_edge_cut x;
-  x.a = ids[HS_EDGE_END[e][0]];
-  x.b = ids[HS_EDGE_END[e][1]];
-  if (x.b < x.a) { const hs_int tmp = x.a; x.a = x.b; x.b = tmp; }
-  const float sa = s[x.a], sb = s[x.b];
-  x.t = sa / (sa - sb);
+  x.a = ids[la];
+  x.b = ids[lb];
+  x.t = sv[la] / (sv[la] - sv[lb]);
   return x;
 }
 
-/* The edge point in R^4. */
-HS_INLINE hs_float4 hs_cut_point(hs_edge_cut x, HS_GLOBAL const hs_float4* pos) {
-  const hs_float4 xa = pos[x.a], xb = pos[x.b];
-  return xa + (xb - xa) * x.t;
-}
-
-/* The point where local edge e of a tetrahedron crosses H, in R^4. */
-HS_INLINE hs_float4 hs_edge_point(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4* pos,
-                                  HS_GLOBAL const float* s) {
-  return hs_cut_point(hs_crossed_edge(v, e, s), pos);
-}
-
-/* The point where local edge e crosses H, from the tetrahedron's vertex ids v, positions x and
- * values s by label (loaded once by the caller): the same bits as hs_edge_point, since the
- * interpolation runs in global vertex order either way. */
+/* The point where local edge e crosses H, in R^4, from the vertex positions x by label: the
+ * interpolation runs in global vertex order, so every tetrahedron around the edge gets the
+ * same bits. */
 HS_INLINE hs_float4 hs_edge_point_of(hs_int4 v, hs_uint e, const hs_float4* x, const float* sv) {
-  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
-  hs_uint la = HS_EDGE_END[e][0], lb = HS_EDGE_END[e][1];
-  if (ids[lb] < ids[la]) { const hs_uint tmp = la; la = lb; lb = tmp; }
+  const hs_uint l = hs_edge_labels(v, e), la = l & 3u, lb = l >> 2;
   const float t = sv[la] / (sv[la] - sv[lb]);
   return x[la] + (x[lb] - x[la]) * t;
 }

@@ -44,12 +44,14 @@ HS_INLINE hs_uint hs_swap_p2_p3(hs_uint labels) {
                       hs_perm_image(labels, 2u));
 }
 
-/* Moves to the next tetrahedron around the edge (device form of the gluings). Returns 1 when
+/* Moves to the next tetrahedron around the edge, reading the gluing word of facet f of
+ * tetrahedron u at words[stride u + f] (the device form of the gluings: stride 4 for the
+ * resident array, larger where a slice keeps them inside a wider record). Returns 1 when
  * w->at is a new tetrahedron of the ring, 0 when the walk is over: back at the start of a
  * closed ring, or at the second end of an open one. */
-HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
+HS_INLINE hs_uint hs_ring_step_in(hs_ring_walk* w, HS_GLOBAL const hs_uint* words, hs_uint stride) {
   /* One read of the gluing word of facet p3 (tnext on the device form, spelled out). */
-  hs_uint word = glue[4u * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
+  hs_uint word = words[stride * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
   if (word != HS_GLUE_BOUNDARY) {
     hs_cell_tuple next;
     next.tet = (hs_int)(word >> 5);
@@ -65,13 +67,16 @@ HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
   w->at.tet = w->from.tet;
   w->at.perm = hs_swap_p2_p3(w->from.perm);
   w->sign = 1.0f;
-  word = glue[4u * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
+  word = words[stride * (hs_uint)w->at.tet + hs_perm_image(w->at.perm, 3u)];
   if (word == HS_GLUE_BOUNDARY) return 0u; /* the start is the whole path */
   w->at.tet = (hs_int)(word >> 5);
   w->at.perm = hs_tnext_labels(w->at.perm, HS_PERM_BY_INDEX[word & 31u]);
   w->sign = ((HS_PERM_EVEN_MASK >> (word & 31u)) & 1u) ? -1.0f : 1.0f;
   return 1u;
 }
+
+/* The same over the resident gluings (four words per tetrahedron). */
+HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) { return hs_ring_step_in(w, glue, 4u); }
 
 /* The local edge p0p1 of a cell-tuple's labels. */
 HS_INLINE hs_uint hs_tuple_edge(hs_uint labels) {

@@ -19,7 +19,7 @@
 #define HS_HUE_FOLD 2u
 #define HS_HUE_MODE_MASK 1u
 /* A flag: the vertex 4-normals are the immersion's exact normals, so the shading normal uses
- * them (hs_exact_shading_normal). */
+ * them (hs_exact_direction, hs_exact_blend). */
 #define HS_SHADE_EXACT 4u
 
 /* The angle as shown: theta, or folded into [0, pi/2]. */
@@ -46,18 +46,27 @@ HS_INLINE float hs_vertex_angle(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex
  * H is the section's normal there (the section's tangent space is the manifold's within H).
  * Its length is sin(theta): where the manifold is nearly tangent to H (theta near 0 or pi)
  * the projection says little, so it is blended with the ring's polygon normal, fully trusted
- * from sin(theta) = 0.5, and turned to the polygon normal's side (which carries the winding). */
-HS_INLINE hs_float4 hs_exact_shading_normal(hs_float4 polygon_normal, hs_edge_cut x,
-                                            HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 e1, hs_float4 e2,
-                                            hs_float4 e3) {
+ * from sin(theta) = 0.5, and turned to the polygon normal's side (which carries the winding).
+ * In two halves, so that the part that reads the vertex 4-normals runs where the edge's
+ * vertices are loaded anyway (the polygon step) and the router only blends:
+ * hs_exact_direction gives (unit projection, weight), weight -1 where there is no projection;
+ * hs_exact_blend mixes it with the polygon normal. */
+HS_INLINE hs_float4 hs_exact_direction(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 e1,
+                                       hs_float4 e2, hs_float4 e3) {
   const hs_float4 n4 = vertex_normal4[x.a] + (vertex_normal4[x.b] - vertex_normal4[x.a]) * x.t;
   const hs_float4 proj = HS_F4(hs_dot4(n4, e1), hs_dot4(n4, e2), hs_dot4(n4, e3), 0.0f);
   const float len2 = hs_dot4(proj, proj), n42 = hs_dot4(n4, n4);
-  if (!(len2 > 0.0f) || !(n42 > 0.0f)) return polygon_normal;
+  if (!(len2 > 0.0f) || !(n42 > 0.0f)) return HS_F4(0.0f, 0.0f, 0.0f, -1.0f);
   const float sin_theta = HS_SQRT(len2 / n42);
-  hs_float4 exact = proj * HS_RSQRT(len2);
+  const hs_float4 exact = proj * HS_RSQRT(len2);
+  return HS_F4(exact.x, exact.y, exact.z, HS_FMIN(1.0f, HS_FMAX(0.0f, (sin_theta - 0.15f) / 0.35f)));
+}
+
+HS_INLINE hs_float4 hs_exact_blend(hs_float4 polygon_normal, hs_float4 direction) {
+  const float w = direction.w;
+  if (w < 0.0f) return polygon_normal;
+  hs_float4 exact = HS_F4(direction.x, direction.y, direction.z, 0.0f);
   if (hs_dot4(exact, polygon_normal) < 0.0f) exact = exact * -1.0f;
-  const float w = HS_FMIN(1.0f, HS_FMAX(0.0f, (sin_theta - 0.15f) / 0.35f));
   const hs_float4 blend = exact * w + polygon_normal * (1.0f - w);
   const float b2 = hs_dot4(blend, blend);
   return b2 > 0.0f ? blend * HS_RSQRT(b2) : polygon_normal;

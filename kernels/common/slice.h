@@ -31,6 +31,24 @@
  * so that a work-item finds its block with a shift. */
 #define HS_SCAN_BLOCK 256u
 
+/* An active tetrahedron as the slice's compact arrays hold it (compaction writes it; the
+ * polygon, router and triangle steps read it instead of the resident per-tetrahedron arrays,
+ * which an active set touches only sparsely). 16 bytes on both sides (host/engine/kernel_abi.h). */
+typedef struct {
+  hs_int tet;
+  hs_uint code;           /* case index | owned crossed edges << 4 */
+  hs_uint first_triangle; /* its first triangle in the surface */
+  hs_uint first_vertex;   /* the surface vertex of its first owned crossed edge */
+} hs_active;
+
+/* What a ring walk reads at each step, in one record (half a cache line): the gluings of an
+ * active tetrahedron re-addressed to slots (hs_readdress) and its polygon normal. 32 bytes. */
+typedef struct {
+  hs_uint glue[4];
+  HS_ALIGN16 hs_float4 normal;
+} hs_ring_slot;
+#define HS_RING_SLOT_WORDS 8u
+
 /* ---- Step 1, one virtual processor per vertex: its signed value. Adding +0 turns a -0
  * into +0, so that the sign bit alone tells "above or on" (s >= 0) from "below". ---- */
 HS_INLINE float hs_vertex_side(hs_float4 x, hs_float4 n, float d) { return (hs_dot4(n, x) - d) + 0.0f; }
@@ -44,18 +62,6 @@ HS_INLINE hs_uint hs_state(HS_GLOBAL const float* s, hs_int v) {
 /* ---- Step 2, one per tetrahedron: the case index of vertices a, b, c, d (labels 0..3).
  * A macro, expanded in the kernel's body: measured on PoCL 3.1, a helper function doing the
  * four gathers runs 4x slower than the same gathers written in the kernel. ---- */
-/* A crossed edge (common/plane.h) with its side values computed from the positions. */
-HS_INLINE hs_edge_cut hs_crossed_edge_at(hs_int4 v, hs_uint e, HS_GLOBAL const hs_float4* pos, hs_float4 n, float d) {
-  const hs_int ids[4] = {v.x, v.y, v.z, v.w};
-  hs_edge_cut x;
-  x.a = ids[HS_EDGE_END[e][0]];
-  x.b = ids[HS_EDGE_END[e][1]];
-  if (x.b < x.a) { const hs_int tmp = x.a; x.a = x.b; x.b = tmp; }
-  const float sa = hs_vertex_side(pos[x.a], n, d), sb = hs_vertex_side(pos[x.b], n, d);
-  x.t = sa / (sa - sb);
-  return x;
-}
-
 /* The same case index from the positions, the side values computed on the spot (bit for bit
  * those of hs_vertex_side): no pass over every vertex before the live blocks are known. */
 HS_INLINE hs_uint hs_case_of(hs_int4 v, HS_GLOBAL const hs_float4* pos, hs_float4 n, float d) {
@@ -116,51 +122,62 @@ HS_INLINE void hs_scan_blocks(hs_uint nblocks, HS_GLOBAL hs_uint4* sums) {
   }
 }
 
-/* Slots of the block's active tetrahedra, in tetrahedron order: active_tets[slot] = t,
- * slot_of[t] = slot, bases[slot] = (first triangle, first surface vertex). */
+/* Slots of the block's active tetrahedra, in tetrahedron order: active[slot] (the record the
+ * later steps read instead of the resident per-tetrahedron arrays), active_tets[slot] = t,
+ * slot_of[t] = slot. */
 HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base,
                                 HS_GLOBAL const hs_uchar* cases, HS_GLOBAL const hs_uchar* owner_mask,
-                                HS_GLOBAL hs_int* active_tets, HS_GLOBAL hs_int* slot_of,
-                                HS_GLOBAL hs_uint* bases) {
+                                HS_GLOBAL hs_active* active, HS_GLOBAL hs_int* active_tets,
+                                HS_GLOBAL hs_int* slot_of) {
   hs_uint tri = base.x, slot = base.y, vert = base.z;
   for (hs_uint t = first; t < end; ++t) {
     const hs_uint c = cases[t];
     if (!HS_CASE_TRIANGLES[c]) continue;
+    const hs_uint owned = HS_CASE_CROSSED[c] & owner_mask[t];
+    hs_active r;
+    r.tet = (hs_int)t;
+    r.code = c | (owned << 4);
+    r.first_triangle = tri;
+    r.first_vertex = vert;
+    active[slot] = r;
     active_tets[slot] = (hs_int)t;
     slot_of[t] = (hs_int)slot;
-    bases[2u * slot] = tri;
-    bases[2u * slot + 1u] = vert;
     tri += HS_CASE_TRIANGLES[c];
-    vert += hs_popcount6(HS_CASE_CROSSED[c] & owner_mask[t]);
+    vert += hs_popcount6(owned);
     ++slot;
   }
 }
 
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
- * coordinates) and the tetrahedron's 4-normal, side by side in normals[2 slot], [2 slot + 1]
- * so that the router reads one cache line per step; and its gluings re-addressed to the active
- * set (hs_readdress), so that the router walks only the compact arrays of the slice. ---- */
+ * coordinates) and its gluings re-addressed to the active set, side by side in ring[slot] so
+ * that each step of a ring walk reads one record; the tetrahedron's 4-normal (routed hue
+ * only); and, for each crossed edge it owns, the surface vertex's position, and what of its
+ * shading needs the edge's vertices (the paper's angle and colour, the exact normal's
+ * direction), computed here where the vertices are loaded anyway. ---- */
 
-/* active_glue[4 slot + f] = the gluing word of facet f with the neighbour's slot in place of
- * its tetrahedron, for every facet that holds a crossed edge (its neighbour is then active:
- * every tetrahedron around a crossed edge is cut); HS_GLUE_BOUNDARY for the others, which no
- * ring walk crosses (a walk around a crossed edge crosses only facets that hold it). */
+/* ring[slot].glue[f] = the gluing word of facet f with the neighbour's slot in place of its
+ * tetrahedron, for every facet that holds a crossed edge (its neighbour is then active: every
+ * tetrahedron around a crossed edge is cut); HS_GLUE_BOUNDARY for the others, which no ring
+ * walk crosses (a walk around a crossed edge crosses only facets that hold it). */
 HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const hs_uint* glue,
-                            HS_GLOBAL const hs_int* slot_of, HS_GLOBAL hs_uint* active_glue) {
+                            HS_GLOBAL const hs_int* slot_of, HS_GLOBAL hs_ring_slot* ring) {
   for (hs_uint f = 0u; f < 4u; ++f) {
     const hs_uint others = 15u & ~(1u << f), states = c & others;
     const hs_uint word = glue[4u * (hs_uint)t + f];
     hs_uint out = HS_GLUE_BOUNDARY;
     if (states != 0u && states != others && word != HS_GLUE_BOUNDARY)
       out = ((hs_uint)slot_of[word >> 5] << 5) | (word & 31u);
-    active_glue[4u * slot + f] = out;
+    ring[slot].glue[f] = out;
   }
 }
 
-HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
-                          hs_uint c, hs_plane H, hs_uint hue_mode,
-                          HS_GLOBAL hs_float4* normals) {
-  const hs_int4 v = tets[t];
+HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
+                          HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode,
+                          HS_GLOBAL hs_ring_slot* ring, HS_GLOBAL hs_float4* normal4,
+                          HS_GLOBAL hs_float4* out_pos, HS_GLOBAL hs_float4* out_normal,
+                          HS_GLOBAL hs_uint* out_rgba, HS_GLOBAL hs_float4* shade_aux) {
+  const hs_uint c = rec.code & 15u, owned = rec.code >> 4;
+  const hs_int4 v = tets[rec.tet];
   /* The four vertices once (not twice per crossed edge). */
   const hs_float4 x[4] = {pos[v.x], pos[v.y], pos[v.z], pos[v.w]};
   const float sv[4] = {hs_vertex_side(x[0], H.n, H.d), hs_vertex_side(x[1], H.n, H.d), hs_vertex_side(x[2], H.n, H.d),
@@ -176,76 +193,80 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_int t, HS_GLOBAL const hs_int4* tets,
     const hs_float4 q2 = q[HS_CASE_EDGES[c][3u * k + 2u - H.flip]];
     sum = sum + hs_cross3(q1 - q0, q2 - q0);
   }
-  normals[2u * slot] = sum;
+  ring[slot].normal = sum;
   /* The tetrahedron's 4-normal only where the hue is routed: the paper's mode reads the vertex
    * 4-normals instead. */
-  if ((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED)
-    normals[2u * slot + 1u] = hs_tet_normal4(x[0], x[1], x[2], x[3]);
+  const hs_uint mode = hue_mode & HS_HUE_MODE_MASK;
+  if (mode == HS_HUE_ROUTED) normal4[slot] = hs_tet_normal4(x[0], x[1], x[2], x[3]);
+  hs_uint vid = rec.first_vertex;
+  for (hs_uint e = 0u; e < 6u; ++e) {
+    if (!((owned >> e) & 1u)) continue;
+    out_pos[vid] = q[e];
+    if (mode == HS_HUE_VERTEX || (hue_mode & HS_SHADE_EXACT)) {
+      const hs_edge_cut cut = hs_edge_cut_of(v, e, sv);
+      if (mode == HS_HUE_VERTEX) {
+        const float theta = hs_shown_angle(hs_vertex_angle(cut, vertex_normal4, H.n), hue_mode);
+        out_normal[vid] = HS_F4(0.0f, 0.0f, 0.0f, theta);
+        out_rgba[vid] = hs_angle_rgba(theta);
+      }
+      if (hue_mode & HS_SHADE_EXACT) shade_aux[vid] = hs_exact_direction(cut, vertex_normal4, H.e1, H.e2, H.e3);
+    }
+    ++vid;
+  }
 }
 
 /* ---- Step 5, one per active tetrahedron: the router. For each crossed edge it owns, the
  * message walks the ring (common/ring.h, at most max_ring steps: the largest edge degree of the
- * complex, so no walk is ever cut short), summing the polygon normals and 4-normals of the
- * tetrahedra it passes and leaving the surface vertex id with each of them
- * (edge_vertex[6 slot + local edge]); back home it writes the surface vertex (common/shade.h):
- * position in H's coordinates, unit normal with the orientation angle in w, colour. ---- */
-HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_int4* tets,
-                        HS_GLOBAL const hs_uint* active_glue,
-                        HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL const hs_uchar* cases,
-                        HS_GLOBAL const hs_float4* pos,
-                        HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode, hs_uint max_ring,
-                        HS_GLOBAL const hs_uint* bases, HS_GLOBAL const hs_float4* normals,
-                        HS_GLOBAL hs_int* edge_vertex,
-                        HS_GLOBAL hs_float4* out_pos, HS_GLOBAL hs_float4* out_normal,
-                        HS_GLOBAL hs_uint* out_rgba) {
-  const hs_int t = active_tets[slot];
-  const hs_uint c = cases[t];
-  const hs_uint owned = HS_CASE_CROSSED[c] & owner_mask[t];
+ * complex, so no walk is ever cut short) over the ring records of step 4, summing the polygon
+ * normals (and 4-normals, routed hue) of the tetrahedra it passes and leaving the surface
+ * vertex id with each of them (edge_vertex[6 slot + local edge]); back home it finishes the
+ * surface vertex (common/shade.h): unit normal with the orientation angle in w, and the colour
+ * where the hue is routed. ---- */
+HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_active* active, HS_GLOBAL const hs_ring_slot* ring,
+                        HS_GLOBAL const hs_float4* normal4, hs_plane H, hs_uint hue_mode, hs_uint max_ring,
+                        HS_GLOBAL const hs_float4* shade_aux, HS_GLOBAL hs_int* edge_vertex,
+                        HS_GLOBAL hs_float4* out_normal, HS_GLOBAL hs_uint* out_rgba) {
+  const hs_active rec = active[slot];
+  const hs_uint owned = rec.code >> 4;
   const hs_uint routed = (hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED;
-  hs_uint vid = bases[2u * slot + 1u];
+  /* The gluing words sit at the head of each 8-word ring record. */
+  HS_GLOBAL const hs_uint* words = (HS_GLOBAL const hs_uint*)ring;
+  hs_uint vid = rec.first_vertex;
   for (hs_uint e = 0u; e < 6u; ++e) {
     if (!((owned >> e) & 1u)) continue;
     hs_float4 sum_n = HS_F4(0.0f, 0.0f, 0.0f, 0.0f), sum_n4 = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
-    /* The walk is on active slots (hs_readdress): it reads only the slice's compact arrays. */
     hs_ring_walk w = hs_ring_begin((hs_int)slot, HS_EDGE_TUPLE[e]);
     for (hs_uint step = 0u; step < max_ring; ++step) {
       const hs_int u = w.at.tet;
       /* Aligned with the owner's orientation before summing (w.sign is -1 only past an odd
        * number of orientation-reversing gluings, which orientable complexes do not have). */
-      sum_n = sum_n + normals[2 * u] * w.sign;
-      if (routed) sum_n4 = sum_n4 + normals[2 * u + 1] * w.sign;
+      sum_n = sum_n + ring[u].normal * w.sign;
+      if (routed) sum_n4 = sum_n4 + normal4[u] * w.sign;
       edge_vertex[6 * u + hs_tuple_edge(w.at.perm)] = (hs_int)vid;
-      if (!hs_ring_step(&w, active_glue)) break;
+      if (!hs_ring_step_in(&w, words, HS_RING_SLOT_WORDS)) break;
     }
-    const hs_edge_cut cut = hs_crossed_edge_at(tets[t], e, pos, H.n, H.d);
-    const float theta = hs_shown_angle((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_VERTEX
-                                           ? hs_vertex_angle(cut, vertex_normal4, H.n)
-                                           : hs_routed_angle(sum_n4, H.n),
-                                       hue_mode);
+    const float theta = routed ? hs_shown_angle(hs_routed_angle(sum_n4, H.n), hue_mode) : out_normal[vid].w;
     const hs_float4 polygon_normal = hs_shading_normal(sum_n);
-    const hs_float4 nrm = (hue_mode & HS_SHADE_EXACT)
-                              ? hs_exact_shading_normal(polygon_normal, cut, vertex_normal4, H.e1, H.e2, H.e3)
-                              : polygon_normal;
-    out_pos[vid] = hs_in_plane(hs_cut_point(cut, pos), H);
+    const hs_float4 nrm = (hue_mode & HS_SHADE_EXACT) ? hs_exact_blend(polygon_normal, shade_aux[vid]) : polygon_normal;
     out_normal[vid] = HS_F4(nrm.x, nrm.y, nrm.z, theta);
-    out_rgba[vid] = hs_angle_rgba(theta);
+    if (routed) out_rgba[vid] = hs_angle_rgba(theta);
     ++vid;
   }
 }
 
 /* ---- Step 6, one per active tetrahedron: its triangles as surface vertex ids. ---- */
-HS_INLINE void hs_triangles(hs_uint slot, hs_uint flip, HS_GLOBAL const hs_int* active_tets, HS_GLOBAL const hs_uchar* cases,
-                            HS_GLOBAL const hs_uint* bases, HS_GLOBAL const hs_int* edge_vertex,
-                            HS_GLOBAL hs_uint* out_triangles, HS_GLOBAL hs_int* out_triangle_tet) {
-  const hs_int t = active_tets[slot];
-  const hs_uint c = cases[t];
-  const hs_uint first = bases[2u * slot];
+HS_INLINE void hs_triangles(hs_uint slot, hs_uint flip, HS_GLOBAL const hs_active* active,
+                            HS_GLOBAL const hs_int* edge_vertex, HS_GLOBAL hs_uint* out_triangles,
+                            HS_GLOBAL hs_int* out_triangle_tet) {
+  const hs_active rec = active[slot];
+  const hs_uint c = rec.code & 15u;
+  const hs_uint first = rec.first_triangle;
   for (hs_uint k = 0u; k < HS_CASE_TRIANGLES[c]; ++k) {
     for (hs_uint j = 0u; j < 3u; ++j) {
       const hs_uint corner = (flip && j > 0u) ? 3u - j : j;
       out_triangles[3u * (first + k) + j] = (hs_uint)edge_vertex[6u * slot + HS_CASE_EDGES[c][3u * k + corner]];
     }
-    out_triangle_tet[first + k] = t;
+    out_triangle_tet[first + k] = rec.tet;
   }
 }
 
