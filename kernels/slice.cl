@@ -13,43 +13,20 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const hs_pla
   if (v < V) s[v] = hs_vertex_side(pos[v], H.n, H.d);
 }
 
-/* One work-item per tetrahedron of the live blocks. Reads live_list[nlive], tets[T], s[V];
- * writes cases[t] = its case index (0..15); culled blocks keep stale cases, which nothing
- * reads. Global size: nlive x HS_SCAN_BLOCK; local size: one block. For large live sets,
- * after vertex_side. */
-__kernel void classify(const uint T, const uint nlive, __global const uint* live_list,
-                       __global const int4* tets, __global const float* s, __global uchar* cases) {
-  const uint i = get_global_id(0);
-  const uint t = i < nlive * HS_SCAN_BLOCK ? live_list[i / HS_SCAN_BLOCK] * HS_SCAN_BLOCK + i % HS_SCAN_BLOCK : T;
-  if (t < T) {
-    const int4 v = tets[t];
-    cases[t] = (uchar)HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
-  }
-}
-
-/* The same, the side values computed on the spot from pos[V] (no vertex_side first): for
- * live sets with fewer tetrahedra than the complex has vertices. Same global size. */
-__kernel void classify_at(const uint T, const uint nlive, __global const uint* live_list,
-                          __global const int4* tets, __global const float4* pos, const hs_plane H,
-                          __global uchar* cases) {
-  const uint i = get_global_id(0);
-  const uint t = i < nlive * HS_SCAN_BLOCK ? live_list[i / HS_SCAN_BLOCK] * HS_SCAN_BLOCK + i % HS_SCAN_BLOCK : T;
-  if (t < T) {
-    const int4 v = tets[t];
-    cases[t] = (uchar)hs_case_of(v, pos, H.n, H.d);
-  }
-}
-
-/* One work-item per live block i < nlive (block b = live_list[i]). Reads cases and owner_mask
- * of the block's tetrahedra; writes sums[i] = (triangles, active tetrahedra, surface
- * vertices). Global size: nlive, padded. */
-__kernel void block_count(const uint T, const uint block, const uint nlive,
-                          __global const uint* live_list, __global const uchar* cases,
-                          __global const uchar* owner_mask, __global uint4* sums) {
+/* One work-item per live block i < nlive (block b = live_list[i]): hs_classify_block. Reads
+ * sub_box, and of the tetrahedra of the block's straddling sub-blocks tets, owner_mask and s[V]
+ * (after vertex_side) or, with at_positions (small live sets), pos[V]; writes cases[t] of every
+ * tetrahedron of the block and sums[i] = (triangles, active tetrahedra, surface vertices,
+ * tetrahedra classified). Global size: nlive, padded. */
+__kernel void classify_count(const uint T, const uint nlive, __global const uint* live_list,
+                             __global const float4* sub_box, const hs_plane H, const uint at_positions,
+                             __global const int4* tets, __global const float* s, __global const float4* pos,
+                             __global const uchar* owner_mask, __global uchar* cases, __global uint4* sums) {
   const uint i = get_global_id(0);
   if (i < nlive) {
     const uint b = live_list[i];
-    sums[i] = hs_block_count(b * block, min(T, (b + 1) * block), cases, owner_mask);
+    sums[i] = hs_classify_block(b * HS_SCAN_BLOCK, min(T, (b + 1) * HS_SCAN_BLOCK), sub_box, H, at_positions, tets, s,
+                                pos, owner_mask, cases);
   }
 }
 

@@ -13,9 +13,10 @@ std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& o)
 
 double slice_bytes_read(const SliceTraffic& t) {
   const double vertex_share =
-      t.vertex_pass ? double(t.vertices) : t.tets ? double(t.vertices) * double(t.live_tets) / double(t.tets) : 0.0;
-  return 32.0 * double(t.blocks) + 18.0 * double(t.live_tets) + 16.0 * vertex_share + (t.vertex_pass ? 4.0 * double(t.vertices) : 0.0) +
-         100.0 * double(t.active) + 68.0 * double(t.surface_vertices) + 16.0 * double(t.triangles);
+      t.vertex_pass ? double(t.vertices) : t.tets ? double(t.vertices) * double(t.classified) / double(t.tets) : 0.0;
+  return 32.0 * double(t.blocks) + 2.0 * double(t.live_tets) + 17.0 * double(t.classified) + 16.0 * vertex_share +
+         (t.vertex_pass ? 4.0 * double(t.vertices) : 0.0) + 112.0 * double(t.active) +
+         84.0 * double(t.surface_vertices) + 16.0 * double(t.triangles);
 }
 
 std::vector<StageTime> merge_stages(const std::vector<StageTime>& stages) {

@@ -41,17 +41,21 @@ struct EngineOptions {
 // live blocks, whether it ran the pass over every vertex, and the bytes it read by the model
 // of slice_bytes_read.
 struct SliceTraffic {
-  std::size_t blocks = 0, live_tets = 0, active = 0, surface_vertices = 0, triangles = 0;
+  // live_tets: the tetrahedra of the live blocks; classified: those of their straddling
+  // sub-blocks, whose vertex ids and sides the classification read.
+  std::size_t blocks = 0, live_tets = 0, classified = 0, active = 0, surface_vertices = 0, triangles = 0;
   std::size_t vertices = 0, tets = 0;  // of the complex
   bool vertex_pass = false;
 };
 
 // Bytes a slice reads and writes once each, by a model of its steps (docs/DESIGN.md,
-// "Virtual processors"): block boxes (32 B per block); per live tetrahedron its vertex ids
-// (16), owner bits and case (2); the positions of every vertex (16 each) where the vertex pass
-// ran, else of the live tetrahedra's share of them; per active tetrahedron its gluings (16),
-// slot, bases, normals, re-addressed gluings and edge vertices (84); per surface vertex two
-// 4-normals read (32) and its position, normal and colour written (36); per triangle 16.
+// "Virtual processors"): block boxes (32 B per block); per live tetrahedron its share of the
+// sub-block boxes and its case (2); per classified tetrahedron its vertex ids and owner bits
+// (17); the positions of every vertex (16 each) and their side values (4) where the vertex pass
+// ran, else of the classified tetrahedra's share of them; per active tetrahedron its record,
+// slot and list entry, vertex ids, gluings, ring record and edge vertices (112); per surface
+// vertex two 4-normals read (32), its position, normal, exact-normal direction and colour
+// written (52); per triangle 16.
 double slice_bytes_read(const SliceTraffic& t);
 
 // Milliseconds of one slice's stages, in order (empty unless EngineOptions::profile).

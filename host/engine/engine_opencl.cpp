@@ -43,6 +43,7 @@ class OpenClEngine final : public Engine {
     tets_.upload(ctx, r.tets.data(), r.tets.size());
     glue_.upload(ctx, r.glue.data(), r.glue.size());
     owner_.upload(ctx, r.owner_mask.data(), r.owner_mask.size());
+    sub_box_.upload(ctx, r.sub_box.data(), r.sub_box.size());
     block_box_ = r.block_box;
     live_.resize(nblocks_);
     live_host_.resize(nblocks_ + 1);
@@ -54,9 +55,7 @@ class OpenClEngine final : public Engine {
     reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
     program_ = rt_.build(kernels::slice::source, "kernels/slice.cl", "-cl-std=CL1.2");
     vertex_side_ = decltype(vertex_side_)(program_);
-    classify_ = decltype(classify_)(program_);
-    classify_at_ = decltype(classify_at_)(program_);
-    block_count_ = decltype(block_count_)(program_);
+    classify_count_ = decltype(classify_count_)(program_);
     block_scan_ = decltype(block_scan_)(program_);
     compact_ = decltype(compact_)(program_);
     polygons_ = decltype(polygons_)(program_);
@@ -104,21 +103,19 @@ class OpenClEngine final : public Engine {
     hs_list_live(nblocks_, live_.data(), live_host_.data());
     const hs_uint L = live_host_[nblocks_];
     if (L > 0) q.enqueueWriteBuffer(live_list_.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, live_host_.data());
-    const VpSet live_tets{static_cast<std::size_t>(L) * kScanBlock, kScanBlock}, live_blocks{L, 64};
-    if (classify_on_the_spot(live_tets.count, V_)) {
-      run(classify_at_.bind(T_, L, live_list_, tets_, pos_, H, cases_), live_tets, "classify");
-    } else {
-      run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
-      run(classify_.bind(T_, L, live_list_, tets_, s_, cases_), live_tets, "classify");
-    }
-    // Enumerate: count per live block, scan, then read the totals (16 bytes) to size the outputs.
-    run(block_count_.bind(T_, kScanBlock, L, live_list_, cases_, owner_, sums_), live_blocks, "block_count");
+    const VpSet live_blocks{L, 64};
+    const bool at_positions = classify_on_the_spot(std::size_t(L) * kScanBlock, V_);
+    if (!at_positions) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
+    run(classify_count_.bind(T_, L, live_list_, sub_box_, H, at_positions ? 1u : 0u, tets_, s_, pos_, owner_, cases_,
+                             sums_),
+        live_blocks, "classify_count");
+    // Enumerate: scan the live blocks' counts, then read the totals (16 bytes) to size the outputs.
     run(block_scan_.bind(L, sums_), one, "block_scan");
     hs_uint4 total;
     q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * L, sizeof(hs_uint4), &total);
     const hs_uint A = total.y, tris = total.x, verts = total.z;
-    traffic_ = {nblocks_, std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), A, verts, tris, V_, T_,
-                !classify_on_the_spot(live_tets.count, V_)};
+    traffic_ = {nblocks_, std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), total.w, A, verts, tris, V_, T_,
+                !at_positions};
     reserve_active(A, verts);
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
     out_tri_tet_.reserve(rt_.context(), tris);
@@ -353,9 +350,7 @@ class OpenClEngine final : public Engine {
   hs_uint V_ = 0, T_ = 0, nblocks_ = 0, max_ring_ = 0;
   cl::Program program_;
   VpKernel<kernels::slice::vertex_side> vertex_side_;
-  VpKernel<kernels::slice::classify> classify_;
-  VpKernel<kernels::slice::classify_at> classify_at_;
-  VpKernel<kernels::slice::block_count> block_count_;
+  VpKernel<kernels::slice::classify_count> classify_count_;
   VpKernel<kernels::slice::block_scan> block_scan_;
   VpKernel<kernels::slice::compact> compact_;
   VpKernel<kernels::slice::polygons> polygons_;
@@ -373,7 +368,7 @@ class OpenClEngine final : public Engine {
   Pvar<hs_uint> star_begin_, star_corner_, codes_;
   Pvar<float> heights_;
   // The resident complex.
-  Pvar<hs_float4> pos_, vn4_;
+  Pvar<hs_float4> pos_, vn4_, sub_box_;
   Pvar<hs_int4> tets_;
   Pvar<hs_uint> glue_;
   Pvar<hs_uchar> owner_;

@@ -37,40 +37,23 @@ class SerialEngine final : public Engine {
     hs_list_live(nblocks, live_.data(), live_list_.data());
     const hs_uint L = live_list_[nblocks];
     stage("cull_blocks");
-    traffic_ = {};
-    traffic_.blocks = nblocks;
-    traffic_.live_tets = std::min<std::size_t>(std::size_t(L) * B, T);
-    traffic_.vertices = r_.num_vertices();
-    traffic_.tets = T;
-    traffic_.vertex_pass = !classify_on_the_spot(std::size_t(L) * B, r_.num_vertices());
-    if (classify_on_the_spot(std::size_t(L) * B, r_.num_vertices())) {
-      for (hs_uint i = 0; i < L * B; ++i) {
-        const hs_uint t = live_list_[i / B] * B + i % B;
-        if (t < T) cases_[t] = static_cast<hs_uchar>(hs_case_of(r_.tets[t], r_.position.data(), H.n, H.d));
-      }
-    } else {
+    const bool at_positions = classify_on_the_spot(std::size_t(L) * B, r_.num_vertices());
+    if (!at_positions) {
       for (hs_uint v = 0; v < r_.num_vertices(); ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
       stage("vertex_side");
-      for (hs_uint i = 0; i < L * B; ++i) {
-        const hs_uint t = live_list_[i / B] * B + i % B;
-        if (t >= T) continue;
-        const hs_int4 v = r_.tets[t];
-        cases_[t] = static_cast<hs_uchar>(HS_CASE_INDEX(s_.data(), v.x, v.y, v.z, v.w));
-      }
     }
-    stage("classify");
     for (hs_uint i = 0; i < L; ++i) {
       const hs_uint b = live_list_[i];
-      sums_[i] = hs_block_count(b * B, std::min(T, (b + 1) * B), cases_.data(), r_.owner_mask.data());
+      sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), H, at_positions ? 1u : 0u,
+                                   r_.tets.data(), s_.data(), r_.position.data(), r_.owner_mask.data(), cases_.data());
     }
-    stage("block_count");
+    stage("classify_count");
     hs_scan_blocks(L, sums_.data());
     stage("block_scan");
     const hs_uint4 total = sums_[L];
     const hs_uint A = total.y;
-    traffic_.active = A;
-    traffic_.surface_vertices = total.z;
-    traffic_.triangles = total.x;
+    traffic_ = {nblocks, std::min<std::size_t>(std::size_t(L) * B, T), total.w, A, total.z, total.x, r_.num_vertices(),
+                T, !at_positions};
     out.active_tets.resize(A);
     active_.resize(A);
     ring_.resize(A);

@@ -8,6 +8,7 @@
 
 #include "common/cell_tuple.h"
 #include "common/ring.h"
+#include "common/slice.h"
 #include "complex/validate.h"
 
 namespace hs {
@@ -68,18 +69,23 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
       } while (hs_ring_step(&w, r.glue.data()));
       r.max_ring = std::max(r.max_ring, degree);
     }
-  const std::int64_t nblocks = (T + block - 1) / block;
-  r.block_box.resize(2 * nblocks);
-  for (std::int64_t b = 0; b < nblocks; ++b) {
-    glm::vec4 lo(INFINITY), hi(-INFINITY);
-    for (std::int64_t t = b * block; t < std::min<std::int64_t>(T, (b + 1) * block); ++t)
-      for (int i = 0; i < 4; ++i) {
-        lo = glm::min(lo, c.position[c.vertex(t, i)]);
-        hi = glm::max(hi, c.position[c.vertex(t, i)]);
-      }
-    r.block_box[2 * b] = lo;
-    r.block_box[2 * b + 1] = hi;
-  }
+  // Boxes of the culling blocks (on the host) and of their sub-blocks (classification).
+  auto boxes = [&](std::int64_t size, std::vector<hs_float4>& out) {
+    const std::int64_t n = (T + size - 1) / size;
+    out.resize(2 * n);
+    for (std::int64_t b = 0; b < n; ++b) {
+      glm::vec4 lo(INFINITY), hi(-INFINITY);
+      for (std::int64_t t = b * size; t < std::min<std::int64_t>(T, (b + 1) * size); ++t)
+        for (int i = 0; i < 4; ++i) {
+          lo = glm::min(lo, c.position[c.vertex(t, i)]);
+          hi = glm::max(hi, c.position[c.vertex(t, i)]);
+        }
+      out[2 * b] = lo;
+      out[2 * b + 1] = hi;
+    }
+  };
+  boxes(block, r.block_box);
+  boxes(HS_SUB_BLOCK, r.sub_box);
   return r;
 }
 

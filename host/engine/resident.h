@@ -18,6 +18,7 @@ struct ResidentComplex {
   std::vector<hs_uint> glue;              // packed gluing words, four per tetrahedron
   std::vector<hs_uchar> owner_mask;       // bit e: this tetrahedron owns its local edge e
   std::vector<hs_float4> block_box;       // lo, hi of each scan block's vertices (culling)
+  std::vector<hs_float4> sub_box;         // the same per HS_SUB_BLOCK tetrahedra (classification)
   hs_uint max_ring = 0;                   // the largest edge degree: the router's bound
   bool non_orientable = false;            // some gluing is even (validate: then not orientable)
 

@@ -30,6 +30,9 @@
 /* Tetrahedra per block of the culling and of the enumeration scan: a compile-time power of two,
  * so that a work-item finds its block with a shift. */
 #define HS_SCAN_BLOCK 256u
+/* Tetrahedra per sub-block: the classification skips a live block's sub-blocks whose boxes lie
+ * on one side of H (a divisor of HS_SCAN_BLOCK). */
+#define HS_SUB_BLOCK 32u
 
 /* An active tetrahedron as the slice's compact arrays hold it (compaction writes it; the
  * polygon, router and triangle steps read it instead of the resident per-tetrahedron arrays,
@@ -94,23 +97,41 @@ HS_INLINE void hs_list_live(hs_uint nblocks, HS_GLOBAL const hs_uchar* live, HS_
   list[nblocks] = n;
 }
 
-/* ---- Step 3, enumeration by scan, one per block of tetrahedra [first, end). ---- */
-/* Counts of the block: x triangles, y active tetrahedra, z surface vertices (owned crossed
- * edges). */
-HS_INLINE hs_uint4 hs_block_count(hs_uint first, hs_uint end, HS_GLOBAL const hs_uchar* cases,
-                                  HS_GLOBAL const hs_uchar* owner_mask) {
-  hs_uint tri = 0u, act = 0u, vert = 0u;
-  for (hs_uint t = first; t < end; ++t) {
-    const hs_uint c = cases[t];
-    tri += HS_CASE_TRIANGLES[c];
-    act += HS_CASE_TRIANGLES[c] ? 1u : 0u;
-    vert += hs_popcount6(HS_CASE_CROSSED[c] & owner_mask[t]);
+/* ---- Steps 2 and 3a, one per live block of tetrahedra [first, end): the case index of each
+ * tetrahedron (cases[t]), and the block's counts: x triangles, y active tetrahedra, z surface
+ * vertices (owned crossed edges), w tetrahedra classified. A sub-block whose box lies wholly
+ * on one side of H is not classified: its cases are 0 (no triangles). The side values come
+ * from s (the pass over every vertex) or, with at_positions, from the positions on the spot
+ * (the same bits: hs_case_of). ---- */
+HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const hs_float4* sub_box, hs_plane H,
+                                     hs_uint at_positions, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const float* s,
+                                     HS_GLOBAL const hs_float4* pos, HS_GLOBAL const hs_uchar* owner_mask,
+                                     HS_GLOBAL hs_uchar* cases) {
+  hs_uint tri = 0u, act = 0u, vert = 0u, seen = 0u;
+  for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK) {
+    const hs_uint se = sb + HS_SUB_BLOCK < end ? sb + HS_SUB_BLOCK : end;
+    const hs_uint k = sb / HS_SUB_BLOCK;
+    if (!hs_block_straddles(sub_box[2u * k], sub_box[2u * k + 1u], H.n, H.d)) {
+      for (hs_uint t = sb; t < se; ++t) cases[t] = 0u;
+      continue;
+    }
+    seen += se - sb;
+    for (hs_uint t = sb; t < se; ++t) {
+      const hs_int4 v = tets[t];
+      const hs_uint c = at_positions ? hs_case_of(v, pos, H.n, H.d) : HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
+      cases[t] = (hs_uchar)c;
+      if (!HS_CASE_TRIANGLES[c]) continue;
+      tri += HS_CASE_TRIANGLES[c];
+      ++act;
+      vert += hs_popcount6(HS_CASE_CROSSED[c] & owner_mask[t]);
+    }
   }
   hs_uint4 r;
-  r.x = tri; r.y = act; r.z = vert; r.w = 0u;
+  r.x = tri; r.y = act; r.z = vert; r.w = seen;
   return r;
 }
 
+/* ---- Step 3, enumeration by scan over the live blocks. ---- */
 /* Exclusive scan of the block counts in place; the totals land in sums[nblocks]. */
 HS_INLINE void hs_scan_blocks(hs_uint nblocks, HS_GLOBAL hs_uint4* sums) {
   hs_uint4 run;
@@ -118,7 +139,7 @@ HS_INLINE void hs_scan_blocks(hs_uint nblocks, HS_GLOBAL hs_uint4* sums) {
   for (hs_uint b = 0u; b <= nblocks; ++b) {
     const hs_uint4 c = b < nblocks ? sums[b] : run;
     sums[b] = run;
-    if (b < nblocks) { run.x += c.x; run.y += c.y; run.z += c.z; }
+    if (b < nblocks) { run.x += c.x; run.y += c.y; run.z += c.z; run.w += c.w; }
   }
 }
 
