@@ -54,32 +54,36 @@ __kernel void compact(const uint T, const uint block, const uint nlive, __global
  * tetrahedron, its positions, gluings and (paper's hue, exact shading) vertex 4-normals, and
  * slot_of of its neighbours; writes ring[i] (its polygon normal and its gluings re-addressed to
  * slots), normal4[i] (routed hue only), and for each crossed edge it owns the surface vertex's
- * position, angle and colour (paper's hue) and exact-normal direction (shade_aux).
+ * owner (vertex_owner), position, angle and colour (paper's hue) and exact-normal direction (shade_aux).
  * Global size: A, padded. */
 __kernel void polygons(const uint A, __global const hs_active* active, __global const int4* tets,
                        __global const float4* pos, __global const float4* vertex_normal4, const hs_plane H,
                        const uint hue_mode, __global const uint* glue, __global const int* slot_of,
-                       __global hs_ring_slot* ring, __global float4* normal4, __global float4* out_pos,
-                       __global float4* out_normal, __global uint* out_rgba, __global float4* shade_aux) {
+                       __global hs_ring_slot* ring, __global float4* normal4, __global uint* vertex_owner,
+                       __global float4* out_pos, __global float4* out_normal, __global uint* out_rgba,
+                       __global float4* shade_aux) {
   const uint i = get_global_id(0);
   if (i < A) {
     const hs_active rec = active[i];
-    hs_polygon(i, rec, tets, pos, vertex_normal4, H, hue_mode, ring, normal4, out_pos, out_normal, out_rgba,
+    hs_polygon(i, rec, tets, pos, vertex_normal4, H, hue_mode, ring, normal4, vertex_owner, out_pos, out_normal, out_rgba,
                shade_aux);
     hs_readdress(i, rec.tet, rec.code & 15u, glue, slot_of, ring);
   }
 }
 
-/* One work-item per active slot i < A: the router (hs_route) for the crossed edges it owns.
- * Reads only the slice's compact arrays: active, ring (its rings, on slots), normal4 (routed
- * hue), shade_aux; writes edge_vertex of every slot on its rings and finishes its surface
- * vertices (out_normal, and out_rgba where the hue is routed). Global size: A, padded. */
-__kernel void route(const uint A, __global const hs_active* active, __global const hs_ring_slot* ring,
+/* One work-item per group i of HS_ROUTE_LANES consecutive surface vertices of the NV: the
+ * router (hs_route). Reads only the slice's compact arrays: vertex_owner, ring (the rings, on
+ * slots), normal4 (routed hue), shade_aux; writes edge_vertex of every slot on the rings and
+ * finishes the surface vertices (out_normal, and out_rgba where the hue is routed).
+ * Global size: ceil(NV / HS_ROUTE_LANES), padded. */
+__kernel void route(const uint NV, __global const uint* vertex_owner, __global const hs_ring_slot* ring,
                     __global const float4* normal4, const hs_plane H, const uint hue_mode, const uint max_ring,
                     __global const float4* shade_aux, __global int* edge_vertex, __global float4* out_normal,
                     __global uint* out_rgba) {
-  const uint i = get_global_id(0);
-  if (i < A) hs_route(i, active, ring, normal4, H, hue_mode, max_ring, shade_aux, edge_vertex, out_normal, out_rgba);
+  const uint first = get_global_id(0) * HS_ROUTE_LANES;
+  if (first < NV)
+    hs_route(first, min(NV, first + HS_ROUTE_LANES), vertex_owner, ring, normal4, H, hue_mode, max_ring, shade_aux,
+             edge_vertex, out_normal, out_rgba);
 }
 
 /* One work-item per active slot i < A. Reads active[i] and edge_vertex; writes its triangles'

@@ -125,12 +125,12 @@ class OpenClEngine final : public Engine {
     const VpSet active{A};
     if (A > 0) {
       const hs_uint hue = hue_bits_;
-      run(polygons_.bind(A, active_, tets_, pos_, vn4_, H, hue, glue_, slot_of_, ring_, normal4_, out_pos_,
+      run(polygons_.bind(A, active_, tets_, pos_, vn4_, H, hue, glue_, slot_of_, ring_, normal4_, vertex_owner_, out_pos_,
                          out_normal_, out_rgba_, shade_aux_),
           active, "polygons");
-      run(route_.bind(A, active_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
+      run(route_.bind(verts, vertex_owner_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
                       out_rgba_),
-          active, "route");
+          VpSet{(verts + HS_ROUTE_LANES - 1) / HS_ROUTE_LANES, 64}, "route");
       run(triangles_.bind(A, H.flip, active_, edge_vertex_, out_tri_, out_tri_tet_), active, "triangles");
     }
     out.active_tets.resize(A);
@@ -341,6 +341,7 @@ class OpenClEngine final : public Engine {
     out_normal_.reserve(ctx, verts);
     out_rgba_.reserve(ctx, verts);
     shade_aux_.reserve(ctx, (hue_bits_ & HS_SHADE_EXACT) ? verts : 1);
+    vertex_owner_.reserve(ctx, verts);
   }
 
   ClRuntime rt_;
@@ -380,7 +381,7 @@ class OpenClEngine final : public Engine {
   Pvar<hs_uchar> cases_;
   Pvar<hs_int> slot_of_, active_tets_, edge_vertex_;
   Pvar<hs_uint4> sums_;
-  Pvar<hs_uint> live_list_;
+  Pvar<hs_uint> live_list_, vertex_owner_;
   Pvar<hs_active> active_;
   Pvar<hs_ring_slot> ring_;
   Pvar<hs_float4> normal4_, shade_aux_;

@@ -63,6 +63,7 @@ class SerialEngine final : public Engine {
     out.normal.resize(total.z);
     out.rgba.resize(total.z);
     if (hue_bits_ & HS_SHADE_EXACT) shade_aux_.resize(total.z);
+    vertex_owner_.resize(total.z);
     out.triangles.resize(3 * static_cast<std::size_t>(total.x));
     out.triangle_tet.resize(total.x);
     for (hs_uint i = 0; i < L; ++i) {
@@ -74,13 +75,13 @@ class SerialEngine final : public Engine {
     for (hs_uint i = 0; i < A; ++i) {
       const hs_active rec = active_[i];
       hs_polygon(i, rec, r_.tets.data(), r_.position.data(), r_.vertex_normal4.data(), H, hue_bits_, ring_.data(),
-                 normal4_.data(), out.position.data(), out.normal.data(), out.rgba.data(), shade_aux_.data());
+                 normal4_.data(), vertex_owner_.data(), out.position.data(), out.normal.data(), out.rgba.data(), shade_aux_.data());
       hs_readdress(i, rec.tet, rec.code & 15u, r_.glue.data(), slot_of_.data(), ring_.data());
     }
     stage("polygons");
-    for (hs_uint i = 0; i < A; ++i)
-      hs_route(i, active_.data(), ring_.data(), normal4_.data(), H, hue_bits_, r_.max_ring, shade_aux_.data(),
-               edge_vertex_.data(), out.normal.data(), out.rgba.data());
+    for (hs_uint first = 0; first < total.z; first += HS_ROUTE_LANES)
+      hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), vertex_owner_.data(), ring_.data(), normal4_.data(), H,
+               hue_bits_, r_.max_ring, shade_aux_.data(), edge_vertex_.data(), out.normal.data(), out.rgba.data());
     stage("route");
     for (hs_uint i = 0; i < A; ++i)
       hs_triangles(i, H.flip, active_.data(), edge_vertex_.data(), out.triangles.data(), out.triangle_tet.data());
@@ -140,7 +141,7 @@ class SerialEngine final : public Engine {
   std::vector<hs_uchar> cases_, live_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
-  std::vector<hs_uint> live_list_;
+  std::vector<hs_uint> live_list_, vertex_owner_;
   std::vector<hs_active> active_;
   std::vector<hs_ring_slot> ring_;
   std::vector<hs_float4> normal4_, shade_aux_;

@@ -120,9 +120,9 @@ HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const
       const hs_int4 v = tets[t];
       const hs_uint c = at_positions ? hs_case_of(v, pos, H.n, H.d) : HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
       cases[t] = (hs_uchar)c;
-      if (!HS_CASE_TRIANGLES[c]) continue;
+      /* Branch-free: whether a tetrahedron is cut is a coin toss to the branch predictor. */
       tri += HS_CASE_TRIANGLES[c];
-      ++act;
+      act += HS_CASE_TRIANGLES[c] ? 1u : 0u;
       vert += hs_popcount6(HS_CASE_CROSSED[c] & owner_mask[t]);
     }
   }
@@ -151,6 +151,8 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base,
                                 HS_GLOBAL hs_active* active, HS_GLOBAL hs_int* active_tets,
                                 HS_GLOBAL hs_int* slot_of) {
   hs_uint tri = base.x, slot = base.y, vert = base.z;
+  /* A branch on whether t is cut: writing at every tetrahedron and advancing only at cut ones
+   * was measured slower here. */
   for (hs_uint t = first; t < end; ++t) {
     const hs_uint c = cases[t];
     if (!HS_CASE_TRIANGLES[c]) continue;
@@ -172,7 +174,8 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base,
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
  * coordinates) and its gluings re-addressed to the active set, side by side in ring[slot] so
  * that each step of a ring walk reads one record; the tetrahedron's 4-normal (routed hue
- * only); and, for each crossed edge it owns, the surface vertex's position, and what of its
+ * only); and, for each crossed edge it owns, the surface vertex's owner (vertex_owner[vertex]
+ * = slot << 3 | edge, where the router starts), its position, and what of its
  * shading needs the edge's vertices (the paper's angle and colour, the exact normal's
  * direction), computed here where the vertices are loaded anyway. ---- */
 
@@ -194,7 +197,7 @@ HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const h
 
 HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
                           HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode,
-                          HS_GLOBAL hs_ring_slot* ring, HS_GLOBAL hs_float4* normal4,
+                          HS_GLOBAL hs_ring_slot* ring, HS_GLOBAL hs_float4* normal4, HS_GLOBAL hs_uint* vertex_owner,
                           HS_GLOBAL hs_float4* out_pos, HS_GLOBAL hs_float4* out_normal,
                           HS_GLOBAL hs_uint* out_rgba, HS_GLOBAL hs_float4* shade_aux) {
   const hs_uint c = rec.code & 15u, owned = rec.code >> 4;
@@ -222,6 +225,7 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
   hs_uint vid = rec.first_vertex;
   for (hs_uint e = 0u; e < 6u; ++e) {
     if (!((owned >> e) & 1u)) continue;
+    vertex_owner[vid] = (slot << 3) | e;
     out_pos[vid] = q[e];
     if (mode == HS_HUE_VERTEX || (hue_mode & HS_SHADE_EXACT)) {
       const hs_edge_cut cut = hs_edge_cut_of(v, e, sv);
@@ -236,42 +240,56 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
   }
 }
 
-/* ---- Step 5, one per active tetrahedron: the router. For each crossed edge it owns, the
- * message walks the ring (common/ring.h, at most max_ring steps: the largest edge degree of the
+/* ---- Step 5, one per group of HS_ROUTE_LANES consecutive surface vertices: the router. For
+ * each surface vertex (a crossed edge, named by its owner in vertex_owner), the message walks
+ * the edge's ring (common/ring.h, at most max_ring steps: the largest edge degree of the
  * complex, so no walk is ever cut short) over the ring records of step 4, summing the polygon
  * normals (and 4-normals, routed hue) of the tetrahedra it passes and leaving the surface
- * vertex id with each of them (edge_vertex[6 slot + local edge]); back home it finishes the
+ * vertex id with each of them (edge_vertex[6 slot + local edge]); at the end it finishes the
  * surface vertex (common/shade.h): unit normal with the orientation angle in w, and the colour
- * where the hue is routed. ---- */
-HS_INLINE void hs_route(hs_uint slot, HS_GLOBAL const hs_active* active, HS_GLOBAL const hs_ring_slot* ring,
-                        HS_GLOBAL const hs_float4* normal4, hs_plane H, hs_uint hue_mode, hs_uint max_ring,
-                        HS_GLOBAL const hs_float4* shade_aux, HS_GLOBAL hs_int* edge_vertex,
-                        HS_GLOBAL hs_float4* out_normal, HS_GLOBAL hs_uint* out_rgba) {
-  const hs_active rec = active[slot];
-  const hs_uint owned = rec.code >> 4;
+ * where the hue is routed. The group's walks advance in lockstep, one step of each in turn, so
+ * that the loads of several walks are in flight together: a walk is a chain of dependent
+ * loads, and one walk after another left the processor waiting on each (measured: most of the
+ * router's time was the wait for the next ring record). Each walk visits and sums exactly as
+ * it would alone. ---- */
+#define HS_ROUTE_LANES 4u
+HS_INLINE void hs_route(hs_uint first, hs_uint end, HS_GLOBAL const hs_uint* vertex_owner,
+                        HS_GLOBAL const hs_ring_slot* ring, HS_GLOBAL const hs_float4* normal4, hs_plane H,
+                        hs_uint hue_mode, hs_uint max_ring, HS_GLOBAL const hs_float4* shade_aux,
+                        HS_GLOBAL hs_int* edge_vertex, HS_GLOBAL hs_float4* out_normal, HS_GLOBAL hs_uint* out_rgba) {
   const hs_uint routed = (hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED;
   /* The gluing words sit at the head of each 8-word ring record. */
   HS_GLOBAL const hs_uint* words = (HS_GLOBAL const hs_uint*)ring;
-  hs_uint vid = rec.first_vertex;
-  for (hs_uint e = 0u; e < 6u; ++e) {
-    if (!((owned >> e) & 1u)) continue;
-    hs_float4 sum_n = HS_F4(0.0f, 0.0f, 0.0f, 0.0f), sum_n4 = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
-    hs_ring_walk w = hs_ring_begin((hs_int)slot, HS_EDGE_TUPLE[e]);
-    for (hs_uint step = 0u; step < max_ring; ++step) {
-      const hs_int u = w.at.tet;
+  hs_ring_walk w[HS_ROUTE_LANES];
+  hs_float4 sum_n[HS_ROUTE_LANES], sum_n4[HS_ROUTE_LANES];
+  const hs_uint n = end - first;
+  hs_uint alive = 0u;
+  for (hs_uint j = 0u; j < HS_ROUTE_LANES; ++j) {
+    sum_n[j] = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
+    sum_n4[j] = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
+    const hs_uint owner = j < n ? vertex_owner[first + j] : 0u;
+    w[j] = hs_ring_begin((hs_int)(owner >> 3), HS_EDGE_TUPLE[owner & 7u]);
+    if (j < n) alive |= 1u << j;
+  }
+  for (hs_uint step = 0u; step < max_ring && alive != 0u; ++step) {
+    for (hs_uint j = 0u; j < HS_ROUTE_LANES; ++j) {
+      if (!((alive >> j) & 1u)) continue;
+      const hs_int u = w[j].at.tet;
       /* Aligned with the owner's orientation before summing (w.sign is -1 only past an odd
        * number of orientation-reversing gluings, which orientable complexes do not have). */
-      sum_n = sum_n + ring[u].normal * w.sign;
-      if (routed) sum_n4 = sum_n4 + normal4[u] * w.sign;
-      edge_vertex[6 * u + hs_tuple_edge(w.at.perm)] = (hs_int)vid;
-      if (!hs_ring_step_in(&w, words, HS_RING_SLOT_WORDS)) break;
+      sum_n[j] = sum_n[j] + ring[u].normal * w[j].sign;
+      if (routed) sum_n4[j] = sum_n4[j] + normal4[u] * w[j].sign;
+      edge_vertex[6 * u + hs_tuple_edge(w[j].at.perm)] = (hs_int)(first + j);
+      if (!hs_ring_step_in(&w[j], words, HS_RING_SLOT_WORDS)) alive &= ~(1u << j);
     }
-    const float theta = routed ? hs_shown_angle(hs_routed_angle(sum_n4, H.n), hue_mode) : out_normal[vid].w;
-    const hs_float4 polygon_normal = hs_shading_normal(sum_n);
+  }
+  for (hs_uint j = 0u; j < n; ++j) {
+    const hs_uint vid = first + j;
+    const float theta = routed ? hs_shown_angle(hs_routed_angle(sum_n4[j], H.n), hue_mode) : out_normal[vid].w;
+    const hs_float4 polygon_normal = hs_shading_normal(sum_n[j]);
     const hs_float4 nrm = (hue_mode & HS_SHADE_EXACT) ? hs_exact_blend(polygon_normal, shade_aux[vid]) : polygon_normal;
     out_normal[vid] = HS_F4(nrm.x, nrm.y, nrm.z, theta);
     if (routed) out_rgba[vid] = hs_angle_rgba(theta);
-    ++vid;
   }
 }
 
