@@ -26,6 +26,7 @@ add_library(hyperslice_engine STATIC
   engine/engine_opencl.cpp
   engine/engine_serial.cpp
   engine/hyperplane.cpp
+  engine/live_blocks.cpp
   engine/resident.cpp
   engine/surface.cpp
 )

@@ -11,7 +11,10 @@
 
 #include "complex/normals.h"
 #include "complex/validate.h"
+#include "common/slice.h"
 #include "engine/engine.h"
+#include "engine/live_blocks.h"
+#include "engine/resident.h"
 #include "meshing/rng.h"
 #include "test_support.h"
 
@@ -248,6 +251,54 @@ TEST(Engine, Torus3PlatesHaveThePapersTopology) {
 
 // The traffic a slice reports (the benchmark's read floor) is what it made: its active set and
 // surface, the same on both paths; a small section reads a small part of what a large one does.
+// The interval index a run of slices with one normal builds (engine/live_blocks.h) names the
+// same live blocks as testing every block, for axis and seeded random normals and offsets all
+// across the complex, including offsets where no block lives; and a sweep through it gives
+// the same surfaces as a fresh engine for each offset.
+TEST(Engine, IntervalIndexFindsTheSameLiveBlocks) {
+  const TetComplex& c = test::torus3(20000);
+  const ResidentComplex r = make_resident(c, HS_SCAN_BLOCK);
+  Rng rng(test::seed() + 14);
+  LiveBlocks indexed(r.block_box);
+  std::size_t used = 0, checked = 0;
+  for (int k = 0; k < 6; ++k) {
+    const Hyperplane first = k < 2 ? Hyperplane::make({0, 0, k ? 1 : 0, k ? 0 : 1}, 0.0) : random_plane(rng, c);
+    for (int j = 0; j < 40; ++j) {
+      const double d = rng.uniform(-9.0, 9.0);
+      const Hyperplane h = Hyperplane::make(glm::dvec4(first.normal), d);
+      hs_plane H{};
+      H.n = h.normal;
+      H.d = h.offset;
+      std::vector<hs_uint> scan;
+      for (hs_uint b = 0; b < r.block_box.size() / 2; ++b)
+        if (hs_block_straddles(r.block_box[2 * b], r.block_box[2 * b + 1], H.n, H.d)) scan.push_back(b);
+      ASSERT_EQ(indexed.find(H), scan) << "normal " << k << " offset " << d;
+      used += indexed.used_index();
+      ++checked;
+    }
+  }
+  EXPECT_GT(used, checked / 4);  // the rest: first slices of a normal, and large sections
+  // A small section's second slice with a normal examines a few blocks only (at the size of
+  // SliceTrafficDescribesTheSlice's mesh: 3,800 blocks).
+  const ResidentComplex big = make_resident(test::torus3(150000), HS_SCAN_BLOCK);
+  LiveBlocks fresh(big.block_box);
+  hs_plane H{};
+  H.n = glm::vec4(0, 0, 0, 1);
+  H.d = 6.6f;
+  fresh.find(H);
+  EXPECT_FALSE(fresh.used_index());
+  fresh.find(H);
+  EXPECT_TRUE(fresh.used_index());
+  EXPECT_LT(8 * fresh.examined(), big.block_box.size() / 2);
+  auto swept = make_engine(c, {Backend::Serial});
+  Surface a, b;
+  for (const double w : {-6.8, -6.0, 0.1, 2.9, 6.6, 7.5}) {
+    swept->slice(Hyperplane::make({0, 0, 0, 1}, w), a);
+    make_engine(c, {Backend::Serial})->slice(Hyperplane::make({0, 0, 0, 1}, w), b);
+    expect_same(a, b);
+  }
+}
+
 TEST(Engine, SliceTrafficDescribesTheSlice) {
   const TetComplex& c = test::torus3(150000);
   auto serial = make_engine(c, {Backend::Serial});

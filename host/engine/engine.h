@@ -41,6 +41,7 @@ struct EngineOptions {
 // live blocks, whether it ran the pass over every vertex, and the bytes it read by the model
 // of slice_bytes_read.
 struct SliceTraffic {
+  // blocks: the block boxes the culling examined (all, or those the interval index names);
   // live_tets: the tetrahedra of the live blocks; classified: those of their straddling
   // sub-blocks, whose vertex ids and sides the classification read.
   std::size_t blocks = 0, live_tets = 0, classified = 0, active = 0, surface_vertices = 0, triangles = 0;

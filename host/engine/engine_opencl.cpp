@@ -15,6 +15,7 @@
 #include "engine/engine.h"
 #include "engine/engine_internal.h"
 #include "engine/kernel_abi.h"
+#include "engine/live_blocks.h"
 #include "engine/resident.h"
 #include "engine/vp.h"
 #include "common/critical.h"
@@ -44,9 +45,7 @@ class OpenClEngine final : public Engine {
     glue_.upload(ctx, r.glue.data(), r.glue.size());
     owner_.upload(ctx, r.owner_mask.data(), r.owner_mask.size());
     sub_box_.upload(ctx, r.sub_box.data(), r.sub_box.size());
-    block_box_ = r.block_box;
-    live_.resize(nblocks_);
-    live_host_.resize(nblocks_ + 1);
+    blocks_ = std::make_unique<LiveBlocks>(r.block_box);
     live_list_.reserve(ctx, nblocks_ + 1);
     cases_.reserve(ctx, T_);
     s_.reserve(ctx, V_);
@@ -98,11 +97,9 @@ class OpenClEngine final : public Engine {
     // Culling on the host (the front end, as on the Connection Machine): the live blocks go to
     // the device with the slice's other parameters, so no read-back is needed to size the
     // classification.
-    for (hs_uint b = 0; b < nblocks_; ++b)
-      live_[b] = static_cast<hs_uchar>(hs_block_straddles(block_box_[2 * b], block_box_[2 * b + 1], H.n, H.d));
-    hs_list_live(nblocks_, live_.data(), live_host_.data());
-    const hs_uint L = live_host_[nblocks_];
-    if (L > 0) q.enqueueWriteBuffer(live_list_.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, live_host_.data());
+    const std::vector<hs_uint>& live = blocks_->find(H);
+    const auto L = static_cast<hs_uint>(live.size());
+    if (L > 0) q.enqueueWriteBuffer(live_list_.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, live.data());
     const VpSet live_blocks{L, 64};
     const bool at_positions = classify_on_the_spot(std::size_t(L) * kScanBlock, V_);
     if (!at_positions) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
@@ -114,7 +111,7 @@ class OpenClEngine final : public Engine {
     hs_uint4 total;
     q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * L, sizeof(hs_uint4), &total);
     const hs_uint A = total.y, tris = total.x, verts = total.z;
-    traffic_ = {nblocks_, std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), total.w, A, verts, tris, V_, T_,
+    traffic_ = {blocks_->examined(), std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), total.w, A, verts, tris, V_, T_,
                 !at_positions};
     reserve_active(A, verts);
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
@@ -373,9 +370,7 @@ class OpenClEngine final : public Engine {
   Pvar<hs_int4> tets_;
   Pvar<hs_uint> glue_;
   Pvar<hs_uchar> owner_;
-  std::vector<hs_float4> block_box_;  // host copy: culling runs on the host
-  std::vector<hs_uchar> live_;
-  std::vector<hs_uint> live_host_;
+  std::unique_ptr<LiveBlocks> blocks_;  // culling runs on the host
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
   Pvar<float> s_;
   Pvar<hs_uchar> cases_;

@@ -7,6 +7,7 @@
 #include "common/slice.h"
 #include "engine/engine.h"
 #include "engine/engine_internal.h"
+#include "engine/live_blocks.h"
 #include "engine/resident.h"
 
 namespace hs {
@@ -20,8 +21,6 @@ class SerialEngine final : public Engine {
     s_.resize(r_.num_vertices());
     slot_of_.resize(r_.num_tets());
     sums_.resize(scan_blocks(r_.num_tets()) + 1);
-    live_.resize(scan_blocks(r_.num_tets()));
-    live_list_.resize(scan_blocks(r_.num_tets()) + 1);
     folded_hue_ = r_.non_orientable;
     hue_bits_ = hue_bits(c, o.hue, r_.non_orientable);
   }
@@ -29,13 +28,10 @@ class SerialEngine final : public Engine {
   void slice(const Hyperplane& h, Surface& out) override {
     const hs_plane H = to_plane(h);
     const hs_uint T = r_.num_tets(), B = kScanBlock;
-    const hs_uint nblocks = scan_blocks(T);
     stages_.clear();
     mark_ = std::chrono::steady_clock::now();
-    for (hs_uint b = 0; b < nblocks; ++b)
-      live_[b] = static_cast<hs_uchar>(hs_block_straddles(r_.block_box[2 * b], r_.block_box[2 * b + 1], H.n, H.d));
-    hs_list_live(nblocks, live_.data(), live_list_.data());
-    const hs_uint L = live_list_[nblocks];
+    const std::vector<hs_uint>& live_list = blocks_.find(H);
+    const auto L = static_cast<hs_uint>(live_list.size());
     stage("cull_blocks");
     const bool at_positions = classify_on_the_spot(std::size_t(L) * B, r_.num_vertices());
     if (!at_positions) {
@@ -43,7 +39,7 @@ class SerialEngine final : public Engine {
       stage("vertex_side");
     }
     for (hs_uint i = 0; i < L; ++i) {
-      const hs_uint b = live_list_[i];
+      const hs_uint b = live_list[i];
       sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), H, at_positions ? 1u : 0u,
                                    r_.tets.data(), s_.data(), r_.position.data(), r_.owner_mask.data(), cases_.data());
     }
@@ -52,7 +48,7 @@ class SerialEngine final : public Engine {
     stage("block_scan");
     const hs_uint4 total = sums_[L];
     const hs_uint A = total.y;
-    traffic_ = {nblocks, std::min<std::size_t>(std::size_t(L) * B, T), total.w, A, total.z, total.x, r_.num_vertices(),
+    traffic_ = {blocks_.examined(), std::min<std::size_t>(std::size_t(L) * B, T), total.w, A, total.z, total.x, r_.num_vertices(),
                 T, !at_positions};
     out.active_tets.resize(A);
     active_.resize(A);
@@ -67,7 +63,7 @@ class SerialEngine final : public Engine {
     out.triangles.resize(3 * static_cast<std::size_t>(total.x));
     out.triangle_tet.resize(total.x);
     for (hs_uint i = 0; i < L; ++i) {
-      const hs_uint b = live_list_[i];
+      const hs_uint b = live_list[i];
       hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[i], cases_.data(), r_.owner_mask.data(),
                        active_.data(), out.active_tets.data(), slot_of_.data());
     }
@@ -127,6 +123,7 @@ class SerialEngine final : public Engine {
 
  private:
   ResidentComplex r_;
+  LiveBlocks blocks_{r_.block_box};
   VertexStar star_;  // built on the first vertex_links
   hs_uint hue_bits_ = 0;
   bool profile_;
@@ -138,10 +135,10 @@ class SerialEngine final : public Engine {
     mark_ = now;
   }
   std::vector<float> s_;
-  std::vector<hs_uchar> cases_, live_;
+  std::vector<hs_uchar> cases_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
-  std::vector<hs_uint> live_list_, vertex_owner_;
+  std::vector<hs_uint> vertex_owner_;
   std::vector<hs_active> active_;
   std::vector<hs_ring_slot> ring_;
   std::vector<hs_float4> normal4_, shade_aux_;

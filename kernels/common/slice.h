@@ -89,14 +89,6 @@ HS_INLINE hs_uint hs_block_straddles(hs_float4 lo, hs_float4 hi, hs_float4 n, fl
   return (m - r > margin || m + r < -margin) ? 0u : 1u;
 }
 
-/* The live blocks in order: list[0..count) and list[nblocks] = count. One processor. */
-HS_INLINE void hs_list_live(hs_uint nblocks, HS_GLOBAL const hs_uchar* live, HS_GLOBAL hs_uint* list) {
-  hs_uint n = 0u;
-  for (hs_uint b = 0u; b < nblocks; ++b)
-    if (live[b]) list[n++] = b;
-  list[nblocks] = n;
-}
-
 /* ---- Steps 2 and 3a, one per live block of tetrahedra [first, end): the case index of each
  * tetrahedron (cases[t]), and the block's counts: x triangles, y active tetrahedra, z surface
  * vertices (owned crossed edges), w tetrahedra classified. A sub-block whose box lies wholly
