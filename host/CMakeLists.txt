@@ -23,6 +23,7 @@ add_library(hyperslice_engine STATIC
   engine/critical.cpp
   engine/double_points.cpp
   engine/engine.cpp
+  engine/engine_auto.cpp
   engine/engine_opencl.cpp
   engine/engine_serial.cpp
   engine/hyperplane.cpp

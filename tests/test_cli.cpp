@@ -159,6 +159,10 @@ TEST(Cli, SliceJsonReportsTheSectionOnBothBackends) {
     EXPECT_GT(j["ms"].get<double>(), 0.0);
     EXPECT_TRUE(fs::exists(ply));
   }
+  // The default, auto: this small complex's sections run on the sequential path, and say so.
+  Result a = run("slice " + file + " --offset 0.3 --json");
+  ASSERT_EQ(a.rc, 0) << a.err;
+  EXPECT_EQ(nlohmann::json::parse(a.out)["backend"], "serial");
   Result r = run("slice " + file + " --sweep -0.5:0.5:3 --json -o " + dir() + "/sweep.vtp");
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(lines(r.out), 3);
@@ -217,13 +221,16 @@ TEST(Cli, NoOpenClPlatformIsOneClearLine) {
   ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
   const std::string empty = dir() + "/no-icd";
   fs::create_directories(empty);
-  const std::string cmd = "OCL_ICD_VENDORS=" + empty + " OPENCL_VENDOR_PATH=" + empty + " " + std::string(HS_BINARY) +
-                          " slice " + file + " 2>" + dir() + "/err >/dev/null";
-  const int status = std::system(cmd.c_str());
+  const std::string env = "OCL_ICD_VENDORS=" + empty + " OPENCL_VENDOR_PATH=" + empty + " " + std::string(HS_BINARY);
+  const int status = std::system((env + " slice " + file + " --backend opencl 2>" + dir() + "/err >/dev/null").c_str());
   EXPECT_NE(WEXITSTATUS(status), 0);
   const std::string err = slurp(dir() + "/err");
   EXPECT_EQ(lines(err), 1) << err;
   EXPECT_NE(err.find("--backend serial"), std::string::npos) << err;
+  // The default (auto) slices on the sequential path instead, and says so.
+  const int ok = std::system((env + " slice " + file + " --json >" + dir() + "/out 2>/dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(ok), 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir() + "/out"))["backend"], "serial");
 }
 
 // `bench --quick` runs, and its records are complete and consistent (no timing is checked):

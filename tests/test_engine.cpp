@@ -299,6 +299,26 @@ TEST(Engine, IntervalIndexFindsTheSameLiveBlocks) {
   }
 }
 
+// Backend::Auto runs a small section on the sequential path and a large one on the OpenCL
+// path (kAutoSerialBelow live tetrahedra), and gives what that path gives.
+TEST(Engine, AutoPicksThePathBySize) {
+  const TetComplex& c = test::torus3(150000);
+  auto automatic = make_engine(c, {Backend::Auto});
+  Pair& e = engines(c);
+  Surface a, b;
+  for (const double w : {6.6, 2.9}) {
+    const Hyperplane h = Hyperplane::make({0, 0, 0, 1}, w);
+    automatic->slice(h, a);
+    const bool small = automatic->last_traffic().live_tets < 65536;
+    EXPECT_EQ(automatic->backend(), small ? "serial" : "opencl") << "w = " << w;
+    EXPECT_EQ(small, w > 5.0);
+    (small ? e.serial : e.opencl)->slice(h, b);
+    ASSERT_EQ(a.triangles, b.triangles);
+    ASSERT_EQ(a.position.size(), b.position.size());
+    for (std::size_t v = 0; v < a.position.size(); ++v) ASSERT_EQ(a.position[v], b.position[v]) << v;
+  }
+}
+
 TEST(Engine, SliceTrafficDescribesTheSlice) {
   const TetComplex& c = test::torus3(150000);
   auto serial = make_engine(c, {Backend::Serial});

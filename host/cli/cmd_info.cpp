@@ -22,7 +22,7 @@ struct FileArgs {
   std::string file;
   bool json = false;
   bool selfcheck = false;  // info: also run the self-check (embedded or immersed)
-  Backend backend = Backend::OpenCL;
+  Backend backend = Backend::Auto;
 };
 
 // The self-check of a valid complex for info --selfcheck.

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 struct RenderArgs {
   std::string file, output, sweep, isovalues, normal = "0,0,0,1", size = "960x720", camera;
   double offset = 0.0;
-  Backend backend = Backend::OpenCL;
+  Backend backend = Backend::Auto;
   bool no_bar = false, wireframe = false, quiet = false, crossings = false;
 };
 

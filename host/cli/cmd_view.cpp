@@ -16,7 +16,7 @@ namespace {
 
 struct ViewArgs {
   std::string file, normal = "0,0,0,1", camera, size = "1280x720", screenshot;
-  Backend backend = Backend::OpenCL;
+  Backend backend = Backend::Auto;
   double offset = 0.0;
   int frames = 0, samples = 0;
   bool quiet = false, crossings = false;

@@ -59,10 +59,15 @@ std::vector<double> parse_sweep(const std::string& spec) {
 }
 
 CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend) {
-  static const std::map<std::string, Backend> names{{"opencl", Backend::OpenCL}, {"serial", Backend::Serial}};
-  return cmd->add_option("--backend", backend, "opencl (PoCL on the CPU by default) or serial")
+  static const std::map<std::string, Backend> names{
+      {"auto", Backend::Auto}, {"opencl", Backend::OpenCL}, {"serial", Backend::Serial}};
+  backend = Backend::Auto;
+  return cmd->add_option("--backend", backend,
+                         "auto (each slice on the faster path for its size: serial for small sections, else "
+                         "OpenCL; the output's backend names the path that ran), opencl (PoCL on the CPU by "
+                         "default) or serial")
       ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
-      ->default_str("opencl");
+      ->default_str("auto");
 }
 
 CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue) {

@@ -36,7 +36,7 @@ std::vector<double> requested_offsets(double offset, const std::string& sweep, c
 // `file`) is not a graph complex.
 std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values);
 
-// --backend opencl|serial, parsed into `backend` by a CLI11 transformer.
+// --backend auto|opencl|serial (default auto), parsed into `backend` by a CLI11 transformer.
 CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend);
 // --hue routed|vertex.
 CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue);

@@ -21,7 +21,7 @@ struct PlatesOptions {
   int width = 960, height = 720;
   std::int64_t sites = 6500;
   std::uint64_t seed = 1;
-  Backend backend = Backend::OpenCL;
+  Backend backend = Backend::Auto;
   std::optional<CameraView> camera;  // unset: framed on all eight sections
   std::function<void(const std::string&)> progress;
 };

@@ -7,8 +7,9 @@
 namespace hs {
 
 std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& o) {
-  if (o.backend == Backend::Serial) return make_serial_engine(c, o);
-  return make_opencl_engine(c, o);
+  if (o.backend == Backend::Auto) return make_auto_engine(c, o);
+  if (o.backend == Backend::Serial) return make_serial_engine(c, o, make_resident(c, kScanBlock));
+  return make_opencl_engine(c, o, make_resident(c, kScanBlock));
 }
 
 double slice_bytes_read(const SliceTraffic& t) {

@@ -20,7 +20,10 @@
 
 namespace hs {
 
-enum class Backend { OpenCL, Serial };
+// Auto: each slice on the path that is faster at its size (small sections sequential, large
+// ones OpenCL; engine_auto.cpp), the sequential path alone without an OpenCL device. It holds
+// the resident complex twice (once per path).
+enum class Backend { OpenCL, Serial, Auto };
 // Routed: the 4-normals of the tetrahedra around the edge; Vertex: the paper's (vertex
 // 4-normals, angle interpolated); Auto (default): Vertex where the vertex 4-normals are the
 // immersion's exact ones (the most accurate, measured against the analytic 3-torus), else
@@ -71,6 +74,7 @@ class Engine {
   // Slices the resident complex by H into `out`, reusing its buffers. An empty surface (the
   // hyperplane misses the manifold) is not an error.
   virtual void slice(const Hyperplane& h, Surface& out) = 0;
+  // "opencl" or "serial": the path (Backend::Auto: the path of the last slice).
   virtual std::string backend() const = 0;
   // The lower-link code of every vertex for the height h.normal . x (h.offset is ignored) and
   // the heights themselves, as the slicing steps compute them (kernels/common/critical.h; the

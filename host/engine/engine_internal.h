@@ -47,7 +47,17 @@ inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) 
 void host_vertex_links(const VertexStar& star, const hs_int4* tets, const hs_uint* glue, const float* height,
                        const hs_uint* vertices, std::size_t count, hs_uint* code);
 
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o);
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o);
+// The backends over a resident complex made by make_resident(c, kScanBlock).
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o, ResidentComplex r);
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r);
+std::unique_ptr<Engine> make_auto_engine(const TetComplex& c, const EngineOptions& o);
+
+// Backend::Auto slices on the sequential path when the live blocks hold fewer tetrahedra
+// than this, else on the OpenCL path. Measured on the 800,000-site torus3 (2-core EPYC, PoCL
+// 3.1, medians of 30): w = 6.9 (1,940 cut, 13,000 live) sequential 0.21 ms against 0.40;
+// w = 6.6 (7,561 cut, 54,784 live) 1.29-1.37 against 1.67-1.88; w = 6.2 (15,217 cut, above
+// the threshold) 3.9 against 2.7-3.0: below it the OpenCL path's fixed cost of its enqueues
+// and synchronization outweighs its second thread.
+constexpr std::size_t kAutoSerialBelow = 65536;
 
 }  // namespace hs

@@ -29,9 +29,8 @@ namespace {
 
 class OpenClEngine final : public Engine {
  public:
-  OpenClEngine(const TetComplex& c, const EngineOptions& o)
+  OpenClEngine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r)
       : rt_(o.device, o.profile), profile_(o.profile), link_capacity_(std::clamp(o.link_capacity, 1, HS_LINK_CAPACITY)) {
-    const ResidentComplex r = make_resident(c, kScanBlock);
     V_ = r.num_vertices();
     max_ring_ = r.max_ring;
     folded_hue_ = r.non_orientable;
@@ -388,9 +387,9 @@ class OpenClEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o) {
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r) {
   try {
-    return std::make_unique<OpenClEngine>(c, o);
+    return std::make_unique<OpenClEngine>(c, o, r);
   } catch (const cl::Error& e) {
     throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) + ")");
   }

@@ -16,7 +16,7 @@ namespace {
 
 class SerialEngine final : public Engine {
  public:
-  SerialEngine(const TetComplex& c, const EngineOptions& o) : r_(make_resident(c, kScanBlock)), profile_(o.profile) {
+  SerialEngine(const TetComplex& c, const EngineOptions& o, ResidentComplex r) : r_(std::move(r)), profile_(o.profile) {
     cases_.resize(r_.num_tets());
     s_.resize(r_.num_vertices());
     slot_of_.resize(r_.num_tets());
@@ -146,8 +146,8 @@ class SerialEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o) {
-  return std::make_unique<SerialEngine>(c, o);
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o, ResidentComplex r) {
+  return std::make_unique<SerialEngine>(c, o, std::move(r));
 }
 
 }  // namespace hs

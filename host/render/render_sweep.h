@@ -22,7 +22,7 @@ struct RenderJob {
   bool to_folder = false;       // frames into `output` even for one offset
   int width = 960, height = 720;
   std::optional<CameraView> camera;  // unset: framed on the whole sweep
-  Backend backend = Backend::OpenCL;
+  Backend backend = Backend::Auto;
   bool colour_bar = true, wireframe = false;
   // Run the self-check once and draw each section's self-intersection curves (and say their
   // number and length in the caption).

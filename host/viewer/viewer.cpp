@@ -63,7 +63,7 @@ struct ViewState {
   glm::dvec4 normal;
   double offset = 0.0, lo = 0.0, hi = 1.0;
   bool playing = false, wireframe = false, dirty = true;
-  Backend backend = Backend::OpenCL;
+  Backend backend = Backend::Auto;
   Camera camera;
 };
 
@@ -260,9 +260,10 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
           ImGui::Text("crosses itself (white): %zu curves, length %.3g", crossing.curves, crossing.length);
         ImGui::Text("%zu near misses (components within %.0f mesh sizes)", near_misses, kNearMissFactor);
       }
-      int backend = st.backend == Backend::OpenCL ? 0 : 1;
-      if (ImGui::RadioButton("OpenCL", &backend, 0) | ImGui::RadioButton("sequential", &backend, 1)) {
-        const Backend b = backend == 0 ? Backend::OpenCL : Backend::Serial;
+      int backend = st.backend == Backend::Auto ? 0 : st.backend == Backend::OpenCL ? 1 : 2;
+      if (ImGui::RadioButton("auto", &backend, 0) | ImGui::RadioButton("OpenCL", &backend, 1) |
+          ImGui::RadioButton("sequential", &backend, 2)) {
+        const Backend b = backend == 0 ? Backend::Auto : backend == 1 ? Backend::OpenCL : Backend::Serial;
         if (b != st.backend) engine = make_engine(c, {b}), st.backend = b;
       }
       ImGui::Separator();

@@ -20,7 +20,7 @@ struct ViewerOptions {
   bool offset_given = false;
   std::optional<CameraView> camera;  // unset: framed
   int width = 1280, height = 720;
-  Backend backend = Backend::OpenCL;
+  Backend backend = Backend::Auto;
   int frames = 0;          // > 0: render this many frames, then exit
   std::string screenshot;  // written at exit when set (PNG)
   int samples = 0;         // multisampling of the window (llvmpipe: each sample costs frame rate)

@@ -1,0 +1,70 @@
+// Backend::Auto: both paths over one resident complex, each slice on the one that is faster at
+// its size (engine_internal.h, kAutoSerialBelow): small sections on the sequential path, where
+// the OpenCL path's fixed cost would dominate, large ones on the OpenCL path. The two give the
+// same triangles in the same order, so which one ran changes only the time; backend() names it.
+// Whole-complex queries (vertex links, double points) run on the OpenCL path. Without an
+// OpenCL device every slice runs on the sequential path.
+#include <memory>
+#include <stdexcept>
+
+#include "engine/engine.h"
+#include "engine/engine_internal.h"
+#include "engine/live_blocks.h"
+#include "engine/resident.h"
+
+namespace hs {
+
+namespace {
+
+class AutoEngine final : public Engine {
+ public:
+  AutoEngine(const TetComplex& c, const EngineOptions& o) {
+    ResidentComplex r = make_resident(c, kScanBlock);
+    blocks_ = std::make_unique<LiveBlocks>(r.block_box);
+    try {
+      opencl_ = make_opencl_engine(c, o, r);
+    } catch (const std::runtime_error&) {
+      opencl_ = nullptr;  // no OpenCL platform or device: the sequential path alone
+    }
+    serial_ = make_serial_engine(c, o, std::move(r));
+    folded_hue_ = serial_->folded_hue();
+    last_ = opencl_ ? opencl_.get() : serial_.get();
+  }
+
+  void slice(const Hyperplane& h, Surface& out) override {
+    const std::size_t live_tets = blocks_->find(to_plane(h)).size() * std::size_t{kScanBlock};
+    last_ = (!opencl_ || live_tets < kAutoSerialBelow) ? serial_.get() : opencl_.get();
+    last_->slice(h, out);
+    stages_ = last_->last_stages();
+    traffic_ = last_->last_traffic();
+  }
+
+  void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) override {
+    whole()->vertex_links(h, code, height);
+    stages_ = whole()->last_stages();
+  }
+
+  void double_pairs(DoublePairs& out) override {
+    whole()->double_pairs(out);
+    stages_ = whole()->last_stages();
+  }
+
+  // The path of the last slice ("opencl" or "serial"): what ran.
+  std::string backend() const override { return last_->backend(); }
+  std::string device() const override { return last_->device(); }
+  unsigned parallelism() const override { return last_->parallelism(); }
+
+ private:
+  Engine* whole() const { return opencl_ ? opencl_.get() : serial_.get(); }
+  std::unique_ptr<Engine> opencl_, serial_;
+  std::unique_ptr<LiveBlocks> blocks_;
+  Engine* last_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> make_auto_engine(const TetComplex& c, const EngineOptions& o) {
+  return std::make_unique<AutoEngine>(c, o);
+}
+
+}  // namespace hs
