@@ -245,10 +245,15 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   std::map<int, std::set<std::string>> child_planes;  // threads -> planes
   int records = 0;
   std::map<std::string, std::map<std::string, nlohmann::json>> isosurfaces;  // isovalue -> backend -> record
+  std::map<std::string, nlohmann::json> torus_vtk;                             // plane -> VTK's record
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
     if (j.value("mesh", "") == "box") {
       isosurfaces[j["plane"].get<std::string>()][j["backend"].get<std::string>()] = j;
+      continue;
+    }
+    if (j["backend"] == "vtk") {
+      EXPECT_TRUE(torus_vtk.emplace(j["plane"].get<std::string>(), j).second) << "twice: " << line;
       continue;
     }
     for (const char* k : {"sites", "tets", "plane", "active_tets", "triangles", "backend", "device", "threads", "ms",
@@ -279,6 +284,12 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   }
   EXPECT_EQ(records, 6 + 6);  // 3 planes x 2 backends, then 3 planes x {1, 2} threads
 #if HS_WITH_VTK
+  // VTK's contour filter on the torus's planes, beside both paths: the same triangle count.
+  ASSERT_EQ(torus_vtk.size(), 3u) << r.out;
+  for (const auto& [plane, v] : torus_vtk) {
+    EXPECT_EQ(v["triangles"], main_run.at(plane + "/opencl")["triangles"]) << plane;
+    EXPECT_TRUE(main_run.at(plane + "/opencl").contains("speedup_vs_vtk")) << plane;
+  }
   // The isosurfaces of the imported box: both paths and VTK at each isovalue, with VTK's
   // triangle count equal to ours (the oracle, here in the benchmark too).
   ASSERT_EQ(isosurfaces.size(), 3u) << r.out;
@@ -291,6 +302,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   }
 #else
   EXPECT_TRUE(isosurfaces.empty());
+  EXPECT_TRUE(torus_vtk.empty());
 #endif
   const std::set<std::string> planes{"w=2.9", "w=6.6", "oblique"};
   ASSERT_EQ(child_planes.size(), 2u) << r.out;

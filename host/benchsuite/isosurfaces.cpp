@@ -15,10 +15,12 @@
 namespace hs::bench {
 bool has_isosurface_records() { return false; }
 void run_isosurface_records(const SuiteOptions&, SuiteResult&) {}
+bool vtk_plane_record(const TetComplex&, const PlaneSpec&, int, int, const Record&, Record&) { return false; }
 }  // namespace hs::bench
 
 #else
 
+#include <glm/geometric.hpp>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -79,6 +81,37 @@ std::string cached_vtu(const std::string& dir, const IsoSpec& spec, const std::f
 }  // namespace
 
 bool has_isosurface_records() { return true; }
+
+bool vtk_plane_record(const TetComplex& c, const PlaneSpec& p, int repeat, int threads, const Record& like, Record& out) {
+  const Hyperplane h = Hyperplane::make(p.normal, p.offset);
+  std::vector<glm::dvec3> points(c.num_vertices());
+  std::vector<double> scalar(c.num_vertices());
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    const glm::dvec4 x(c.position[v]);
+    points[v] = {glm::dot(x, glm::dvec4(h.e1)), glm::dot(x, glm::dvec4(h.e2)), glm::dot(x, glm::dvec4(h.e3))};
+    scalar[v] = glm::dot(x, glm::dvec4(h.normal));
+  }
+  const std::vector<std::int64_t> tets(c.tet_vertices.begin(), c.tet_vertices.end());
+  VtkContour vtk(points, tets, scalar);
+  std::int64_t triangles = vtk.contour(h.offset);  // warm-up
+  const Timing t = time_repeated(repeat, [&] { triangles = vtk.contour(h.offset); });
+  out = like;
+  out.backend = "vtk";
+  out.device = "vtkContour3DLinearGrid (merged points, normals), " + VtkContour::backend();
+  out.threads = threads;
+  out.triangles = triangles;
+  out.active = 0;
+  out.median_ms = t.median_ms;
+  out.min_ms = t.min_ms;
+  out.max_ms = t.max_ms;
+  out.read_bytes = 0;
+  out.read_floor_ms = 0;
+  out.ratio_to_serial = 0;
+  out.ratio_to_vtk = 0;
+  out.stages.clear();
+  out.peak_mib = peak_rss_mib();
+  return true;
+}
 
 void run_isosurface_records(const SuiteOptions& o, SuiteResult& result) {
   const IsoSpec spec = isosurface_mesh(o.quick);

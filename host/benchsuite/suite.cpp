@@ -232,13 +232,18 @@ SuiteResult run_suite(const SuiteOptions& o) {
       if (o.progress) o.progress(std::to_string(m.sites) + " sites, " + p.name);
       Record ro = measure(*opencl, c, m, p, o.repeat, result.bandwidth, threads);
       ro.stages = stages_of(c, Backend::OpenCL, p);
+      Record rv;
+      const bool vtk = serial && vtk_plane_record(c, p, o.repeat, threads, ro, rv);
       if (serial) {
         Record rs = measure(*serial, c, m, p, o.repeat, result.bandwidth_one, 1);
         rs.stages = stages_of(c, Backend::Serial, p);
         ro.ratio_to_serial = rs.median_ms / ro.median_ms;
+        if (vtk) rs.ratio_to_vtk = rv.median_ms / rs.median_ms;
         result.records.push_back(rs);
       }
+      if (vtk) ro.ratio_to_vtk = rv.median_ms / ro.median_ms;
       result.records.push_back(ro);
+      if (vtk) result.records.push_back(rv);
     }
   }
   if (o.child_threads == 0) run_isosurface_records(o, result);

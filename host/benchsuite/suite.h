@@ -28,7 +28,7 @@ struct Record {
   // floor_ms (one pass over the whole resident complex).
   double read_bytes = 0, read_floor_ms = 0;
   double ratio_to_serial = 0;  // serial ms / this ms (same process); 0 when not measured
-  double ratio_to_vtk = 0;     // VTK's ms / this ms (same process, isosurfaces); 0 when not measured
+  double ratio_to_vtk = 0;     // VTK's ms / this ms (same process); 0 when not measured
   std::vector<StageTime> stages;
 };
 

@@ -38,7 +38,7 @@ void print_table(const bench::SuiteResult& r) {
             << r.bandwidth_threads << " threads, as the OpenCL device), " << r.bandwidth_one * 1e-9
             << " GB/s (1 thread, the sequential records' floor)\n"
             << "sites    tets      plane    backend  cut     triangles  ms (min..max)         Mtets/s  floor ms  x floor"
-               "  read MB  x read floor  vs serial\n";
+               "  read MB  x read floor  vs serial  vs VTK\n";
   for (const auto& x : r.records) {
     std::cout << std::left << std::setw(9) << x.sites << std::setw(10) << x.tets << std::setw(9) << x.plane
               << std::setw(9) << x.backend << std::setw(8) << x.active << std::setw(11) << x.triangles << std::right
@@ -46,8 +46,10 @@ void print_table(const bench::SuiteResult& r) {
               << std::setw(7) << double(x.tets) / (x.median_ms * 1e3) << "  " << std::setw(8) << x.floor_ms << "  "
               << std::setw(7) << x.median_ms / x.floor_ms << "  " << std::setw(7) << x.read_bytes * 1e-6 << "  "
               << std::setw(12) << (x.read_floor_ms > 0 ? x.median_ms / x.read_floor_ms : 0.0) << "  ";
-    if (x.ratio_to_serial > 0) std::cout << std::setprecision(2) << x.ratio_to_serial << "x";
-    std::cout << "\n";
+    std::ostringstream serial, vtk;
+    if (x.ratio_to_serial > 0) serial << std::fixed << std::setprecision(2) << x.ratio_to_serial << "x";
+    if (x.ratio_to_vtk > 0) vtk << std::fixed << std::setprecision(2) << x.ratio_to_vtk << "x";
+    std::cout << std::left << std::setw(11) << serial.str() << vtk.str() << std::right << "\n";
   }
   if (!r.isosurfaces.empty()) {
     const bench::ImportFigure& im = r.import;
