@@ -15,18 +15,20 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const hs_pla
 
 /* One work-item per live block i < nlive (block b = live_list[i]): hs_classify_block. Reads
  * sub_box, and of the tetrahedra of the block's straddling sub-blocks tets, owner_mask and s[V]
- * (after vertex_side) or, with at_positions (small live sets), pos[V]; writes cases[t] of every
- * tetrahedron of the block and sums[i] = (triangles, active tetrahedra, surface vertices,
- * tetrahedra classified). Global size: nlive, padded. */
+ * with shift (the side values after vertex_side, shift 0, or the normal's heights, shift d)
+ * or, with at_positions (small live sets), pos[V]; writes cases[t] of every tetrahedron of the
+ * block and sums[i] = (triangles, active tetrahedra, surface vertices, tetrahedra classified).
+ * Global size: nlive, padded. */
 __kernel void classify_count(const uint T, const uint nlive, __global const uint* live_list,
                              __global const float4* sub_box, const hs_plane H, const uint at_positions,
-                             __global const int4* tets, __global const float* s, __global const float4* pos,
-                             __global const uchar* owner_mask, __global uchar* cases, __global uint4* sums) {
+                             __global const int4* tets, __global const float* s, const float shift,
+                             __global const float4* pos, __global const uchar* owner_mask, __global uchar* cases,
+                             __global uint4* sums) {
   const uint i = get_global_id(0);
   if (i < nlive) {
     const uint b = live_list[i];
     sums[i] = hs_classify_block(b * HS_SCAN_BLOCK, min(T, (b + 1) * HS_SCAN_BLOCK), sub_box, H, at_positions, tets, s,
-                                pos, owner_mask, cases);
+                                shift, pos, owner_mask, cases);
   }
 }
 
@@ -51,13 +53,14 @@ __kernel void compact(const uint T, const uint block, const uint nlive, __global
 }
 
 /* One work-item per active slot i < A. Reads active[i], and of the resident complex the
- * tetrahedron, its positions, gluings and (paper's hue, exact shading) vertex 4-normals, and
- * slot_of of its neighbours; writes ring[i] (its polygon normal and its gluings re-addressed to
+ * tetrahedron, its positions (and heights, with use_heights), gluings and (paper's hue, exact
+ * shading) vertex 4-normals, and slot_of of its neighbours; writes ring[i] (its polygon normal and its gluings re-addressed to
  * slots), normal4[i] (routed hue only), and for each crossed edge it owns the surface vertex's
  * owner (vertex_owner), position, angle and colour (paper's hue) and exact-normal direction (shade_aux).
  * Global size: A, padded. */
 __kernel void polygons(const uint A, __global const hs_active* active, __global const int4* tets,
-                       __global const float4* pos, __global const float4* vertex_normal4, const hs_plane H,
+                       __global const float4* pos, __global const float* heights, const uint use_heights,
+                       __global const float4* vertex_normal4, const hs_plane H,
                        const uint hue_mode, __global const uint* glue, __global const int* slot_of,
                        __global hs_ring_slot* ring, __global float4* normal4, __global uint* vertex_owner,
                        __global float4* out_pos, __global float4* out_normal, __global uint* out_rgba,
@@ -65,7 +68,7 @@ __kernel void polygons(const uint A, __global const hs_active* active, __global 
   const uint i = get_global_id(0);
   if (i < A) {
     const hs_active rec = active[i];
-    hs_polygon(i, rec, tets, pos, vertex_normal4, H, hue_mode, ring, normal4, vertex_owner, out_pos, out_normal, out_rgba,
+    hs_polygon(i, rec, tets, pos, heights, use_heights, vertex_normal4, H, hue_mode, ring, normal4, vertex_owner, out_pos, out_normal, out_rgba,
                shade_aux);
     hs_readdress(i, rec.tet, rec.code & 15u, glue, slot_of, ring);
   }

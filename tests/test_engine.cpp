@@ -290,12 +290,19 @@ TEST(Engine, IntervalIndexFindsTheSameLiveBlocks) {
   fresh.find(H);
   EXPECT_TRUE(fresh.used_index());
   EXPECT_LT(8 * fresh.examined(), big.block_box.size() / 2);
-  auto swept = make_engine(c, {Backend::Serial});
-  Surface a, b;
-  for (const double w : {-6.8, -6.0, 0.1, 2.9, 6.6, 7.5}) {
-    swept->slice(Hyperplane::make({0, 0, 0, 1}, w), a);
-    make_engine(c, {Backend::Serial})->slice(Hyperplane::make({0, 0, 0, 1}, w), b);
-    expect_same(a, b);
+  // From its second slice with one normal an engine also keeps that normal's heights n.x
+  // (classification and side values by a subtraction): the same bits as a fresh engine.
+  for (const Backend backend : {Backend::Serial, Backend::OpenCL}) {
+    auto swept = make_engine(c, {backend});
+    Surface a, b;
+    for (const glm::dvec4 n : {glm::dvec4(0, 0, 0, 1), glm::dvec4(0.3, -0.5, 0.2, 0.78)})
+      for (const double w : {-6.8, -6.0, 0.1, 2.9, 6.6, 7.5}) {
+        swept->slice(Hyperplane::make(n, w), a);
+        make_engine(c, {backend})->slice(Hyperplane::make(n, w), b);
+        ASSERT_EQ(a.triangles, b.triangles) << w;
+        ASSERT_EQ(a.position, b.position) << w;
+        ASSERT_EQ(a.normal, b.normal) << w;
+      }
   }
 }
 
@@ -334,8 +341,11 @@ TEST(Engine, SliceTrafficDescribesTheSlice) {
       EXPECT_EQ(t.surface_vertices, s.num_vertices());
       EXPECT_EQ(t.tets, std::size_t(c.num_tets()));
       EXPECT_GE(t.live_tets, t.active);
-      // The pass over every vertex runs unless the live blocks are small (docs/DESIGN.md).
-      EXPECT_EQ(t.vertex_pass, 8 * t.live_tets >= t.vertices) << "w = " << w;
+      EXPECT_GE(t.classified, t.active);
+      EXPECT_LE(t.classified, t.live_tets);
+      // The pass over every vertex runs on the first slice with a normal when the live blocks
+      // are large; the second keeps the normal's heights instead (docs/DESIGN.md).
+      EXPECT_EQ(t.vertex_pass, w < 5.0 && 8 * t.live_tets >= t.vertices) << "w = " << w;
       (w < 5.0 ? large : small) = slice_bytes_read(t);
     }
     EXPECT_EQ(serial->last_traffic().live_tets, opencl->last_traffic().live_tets);

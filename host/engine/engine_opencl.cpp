@@ -48,6 +48,7 @@ class OpenClEngine final : public Engine {
     live_list_.reserve(ctx, nblocks_ + 1);
     cases_.reserve(ctx, T_);
     s_.reserve(ctx, V_);
+    height_.reserve(ctx, V_);
     slot_of_.reserve(ctx, T_);
     sums_.reserve(ctx, nblocks_ + 1);
     reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
@@ -100,10 +101,21 @@ class OpenClEngine final : public Engine {
     const auto L = static_cast<hs_uint>(live.size());
     if (L > 0) q.enqueueWriteBuffer(live_list_.buffer(), CL_FALSE, 0, sizeof(hs_uint) * L, live.data());
     const VpSet live_blocks{L, 64};
-    const bool at_positions = classify_on_the_spot(std::size_t(L) * kScanBlock, V_);
-    if (!at_positions) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
-    run(classify_count_.bind(T_, L, live_list_, sub_box_, H, at_positions ? 1u : 0u, tets_, s_, pos_, owner_, cases_,
-                             sums_),
+    // A run of slices with one normal (the interval index is built for it) keeps the normal's
+    // heights n.x: no pass over every vertex, and the side values by a subtraction.
+    const bool heights = blocks_->used_index();
+    if (heights && !(has_height_ && height_n_ == H.n)) {
+      hs_plane H0 = H;
+      H0.d = 0.0f;
+      run(vertex_side_.bind(V_, pos_, H0, height_), VpSet{V_}, "heights");
+      height_n_ = H.n;
+      has_height_ = true;
+    }
+    const bool at_positions = !heights && classify_on_the_spot(std::size_t(L) * kScanBlock, V_);
+    const bool vertex_pass = !heights && !at_positions;
+    if (vertex_pass) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
+    run(classify_count_.bind(T_, L, live_list_, sub_box_, H, at_positions ? 1u : 0u, tets_, heights ? height_ : s_,
+                             heights ? H.d : 0.0f, pos_, owner_, cases_, sums_),
         live_blocks, "classify_count");
     // Enumerate: scan the live blocks' counts, then read the totals (16 bytes) to size the outputs.
     run(block_scan_.bind(L, sums_), one, "block_scan");
@@ -111,7 +123,7 @@ class OpenClEngine final : public Engine {
     q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * L, sizeof(hs_uint4), &total);
     const hs_uint A = total.y, tris = total.x, verts = total.z;
     traffic_ = {blocks_->examined(), std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), total.w, A, verts, tris, V_, T_,
-                !at_positions};
+                vertex_pass};
     reserve_active(A, verts);
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
     out_tri_tet_.reserve(rt_.context(), tris);
@@ -121,7 +133,7 @@ class OpenClEngine final : public Engine {
     const VpSet active{A};
     if (A > 0) {
       const hs_uint hue = hue_bits_;
-      run(polygons_.bind(A, active_, tets_, pos_, vn4_, H, hue, glue_, slot_of_, ring_, normal4_, vertex_owner_, out_pos_,
+      run(polygons_.bind(A, active_, tets_, pos_, height_, heights ? 1u : 0u, vn4_, H, hue, glue_, slot_of_, ring_, normal4_, vertex_owner_, out_pos_,
                          out_normal_, out_rgba_, shade_aux_),
           active, "polygons");
       run(route_.bind(verts, vertex_owner_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
@@ -371,7 +383,9 @@ class OpenClEngine final : public Engine {
   Pvar<hs_uchar> owner_;
   std::unique_ptr<LiveBlocks> blocks_;  // culling runs on the host
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
-  Pvar<float> s_;
+  Pvar<float> s_, height_;  // side values; the heights n.x of normal height_n_
+  hs_float4 height_n_{0, 0, 0, 0};
+  bool has_height_ = false;
   Pvar<hs_uchar> cases_;
   Pvar<hs_int> slot_of_, active_tets_, edge_vertex_;
   Pvar<hs_uint4> sums_;

@@ -33,15 +33,27 @@ class SerialEngine final : public Engine {
     const std::vector<hs_uint>& live_list = blocks_.find(H);
     const auto L = static_cast<hs_uint>(live_list.size());
     stage("cull_blocks");
-    const bool at_positions = classify_on_the_spot(std::size_t(L) * B, r_.num_vertices());
-    if (!at_positions) {
+    // A run of slices with one normal (the interval index is built for it) keeps the normal's
+    // heights n.x: no pass over every vertex, and the side values by a subtraction.
+    const bool heights = blocks_.used_index();
+    if (heights && !(has_height_ && height_n_ == H.n)) {
+      height_.resize(r_.num_vertices());
+      for (hs_uint v = 0; v < r_.num_vertices(); ++v) height_[v] = hs_vertex_side(r_.position[v], H.n, 0.0f);
+      height_n_ = H.n;
+      has_height_ = true;
+      stage("heights");
+    }
+    const bool at_positions = !heights && classify_on_the_spot(std::size_t(L) * B, r_.num_vertices());
+    const bool vertex_pass = !heights && !at_positions;
+    if (vertex_pass) {
       for (hs_uint v = 0; v < r_.num_vertices(); ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
       stage("vertex_side");
     }
     for (hs_uint i = 0; i < L; ++i) {
       const hs_uint b = live_list[i];
       sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), H, at_positions ? 1u : 0u,
-                                   r_.tets.data(), s_.data(), r_.position.data(), r_.owner_mask.data(), cases_.data());
+                                   r_.tets.data(), heights ? height_.data() : s_.data(), heights ? H.d : 0.0f,
+                                   r_.position.data(), r_.owner_mask.data(), cases_.data());
     }
     stage("classify_count");
     hs_scan_blocks(L, sums_.data());
@@ -49,7 +61,7 @@ class SerialEngine final : public Engine {
     const hs_uint4 total = sums_[L];
     const hs_uint A = total.y;
     traffic_ = {blocks_.examined(), std::min<std::size_t>(std::size_t(L) * B, T), total.w, A, total.z, total.x, r_.num_vertices(),
-                T, !at_positions};
+                T, vertex_pass};
     out.active_tets.resize(A);
     active_.resize(A);
     ring_.resize(A);
@@ -70,7 +82,7 @@ class SerialEngine final : public Engine {
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
       const hs_active rec = active_[i];
-      hs_polygon(i, rec, r_.tets.data(), r_.position.data(), r_.vertex_normal4.data(), H, hue_bits_, ring_.data(),
+      hs_polygon(i, rec, r_.tets.data(), r_.position.data(), height_.data(), heights ? 1u : 0u, r_.vertex_normal4.data(), H, hue_bits_, ring_.data(),
                  normal4_.data(), vertex_owner_.data(), out.position.data(), out.normal.data(), out.rgba.data(), shade_aux_.data());
       hs_readdress(i, rec.tet, rec.code & 15u, r_.glue.data(), slot_of_.data(), ring_.data());
     }
@@ -134,7 +146,9 @@ class SerialEngine final : public Engine {
     stages_.push_back({name, std::chrono::duration<double, std::milli>(now - mark_).count()});
     mark_ = now;
   }
-  std::vector<float> s_;
+  std::vector<float> s_, height_;  // side values; the heights n.x of normal height_n_
+  hs_float4 height_n_{0, 0, 0, 0};
+  bool has_height_ = false;
   std::vector<hs_uchar> cases_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;

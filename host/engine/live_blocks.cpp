@@ -68,16 +68,19 @@ const std::vector<hs_uint>& LiveBlocks::find(const hs_plane& H) {
     const float top = static_cast<float>(d + slack), bottom = static_cast<float>(d - slack);
     const auto k = static_cast<std::size_t>(std::upper_bound(low_.begin(), low_.end(), top) - low_.begin());
     examined_ = (k + kChunk - 1) / kChunk;  // chunk maxima read
+    mark_.assign(nb, 0);
     for (std::size_t c = 0; c * kChunk < k; ++c) {
       if (chunk_high_[c] < bottom) continue;
       for (std::size_t j = c * kChunk; j < std::min(k, (c + 1) * kChunk); ++j) {
         if (high_[j] < bottom) continue;
         ++examined_;
         const hs_uint b = order_[j];
-        if (hs_block_straddles(box_[2 * b], box_[2 * b + 1], H.n, H.d)) live_.push_back(b);
+        mark_[b] = static_cast<hs_uchar>(hs_block_straddles(box_[2 * b], box_[2 * b + 1], H.n, H.d));
       }
     }
-    std::sort(live_.begin(), live_.end());  // block order, as the scan finds them
+    // Block order, as the scan finds them (a pass over a byte per block, not a sort).
+    for (hs_uint b = 0; b < nb; ++b)
+      if (mark_[b]) live_.push_back(b);
     used_index_ = true;
     return live_;
   }

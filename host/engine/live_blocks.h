@@ -42,6 +42,7 @@ class LiveBlocks {
   bool has_index_ = false, has_last_ = false, used_index_ = false;
   std::vector<hs_uint> order_;
   std::vector<float> low_, high_, chunk_high_;
+  std::vector<hs_uchar> mark_;  // per block: live (the index's answer, listed in block order)
   double reach_ = 0.0;  // a bound on |n.c| + r over the blocks
   std::size_t examined_ = 0;
 };

@@ -56,10 +56,17 @@ typedef struct {
  * into +0, so that the sign bit alone tells "above or on" (s >= 0) from "below". ---- */
 HS_INLINE float hs_vertex_side(hs_float4 x, hs_float4 n, float d) { return (hs_dot4(n, x) - d) + 0.0f; }
 
-/* The state bit of a signed value: 1 when s >= 0 (sign bit clear). Integer work rather than
- * a float compare and select, which PoCL's vectorizer turns into code four times slower. */
-HS_INLINE hs_uint hs_state(HS_GLOBAL const float* s, hs_int v) {
-  return (HS_AS_UINT(s[v]) >> 31) ^ 1u;
+/* The side value from a vertex's height h = n.x (hs_vertex_side with d = 0): the same bits as
+ * hs_vertex_side(x, n, d), since adding +0 changes only a -0 and (h - d) + 0 then rounds as
+ * (n.x - d) + 0 does. A run of slices with one normal computes the heights once. */
+HS_INLINE float hs_side_of_height(float h, float d) { return (h - d) + 0.0f; }
+
+/* The state bit of a vertex: 1 when its side value is >= 0 (sign bit clear), the side value
+ * being (a[v] - shift) + 0 where a holds the side values themselves (shift 0: unchanged) or the
+ * heights (shift d). Integer work rather than a float compare and select, which PoCL's
+ * vectorizer turns into code four times slower. */
+HS_INLINE hs_uint hs_state(HS_GLOBAL const float* a, hs_int v, float shift) {
+  return (HS_AS_UINT(hs_side_of_height(a[v], shift)) >> 31) ^ 1u;
 }
 
 /* ---- Step 2, one per tetrahedron: the case index of vertices a, b, c, d (labels 0..3).
@@ -74,8 +81,9 @@ HS_INLINE hs_uint hs_case_of(hs_int4 v, HS_GLOBAL const hs_float4* pos, hs_float
          (((HS_AS_UINT(s3) >> 31) ^ 1u) << 3);
 }
 
-#define HS_CASE_INDEX(s, a, b, c, d) \
-  (hs_state((s), (a)) | (hs_state((s), (b)) << 1) | (hs_state((s), (c)) << 2) | (hs_state((s), (d)) << 3))
+#define HS_CASE_INDEX(s, shift, a, b, c, d)                                                  \
+  (hs_state((s), (a), (shift)) | (hs_state((s), (b), (shift)) << 1) | (hs_state((s), (c), (shift)) << 2) | \
+   (hs_state((s), (d), (shift)) << 3))
 
 /* ---- Culling, one per block of tetrahedra: a block whose vertices' bounding box lies
  * wholly on one side of H (with a margin far above float rounding of s) holds no active
@@ -93,12 +101,12 @@ HS_INLINE hs_uint hs_block_straddles(hs_float4 lo, hs_float4 hi, hs_float4 n, fl
  * tetrahedron (cases[t]), and the block's counts: x triangles, y active tetrahedra, z surface
  * vertices (owned crossed edges), w tetrahedra classified. A sub-block whose box lies wholly
  * on one side of H is not classified: its cases are 0 (no triangles). The side values come
- * from s (the pass over every vertex) or, with at_positions, from the positions on the spot
- * (the same bits: hs_case_of). ---- */
+ * from s with shift (the pass over every vertex: shift 0; the heights of the normal: shift d)
+ * or, with at_positions, from the positions on the spot (the same bits: hs_case_of). ---- */
 HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const hs_float4* sub_box, hs_plane H,
                                      hs_uint at_positions, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const float* s,
-                                     HS_GLOBAL const hs_float4* pos, HS_GLOBAL const hs_uchar* owner_mask,
-                                     HS_GLOBAL hs_uchar* cases) {
+                                     float shift, HS_GLOBAL const hs_float4* pos,
+                                     HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL hs_uchar* cases) {
   hs_uint tri = 0u, act = 0u, vert = 0u, seen = 0u;
   for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK) {
     const hs_uint se = sb + HS_SUB_BLOCK < end ? sb + HS_SUB_BLOCK : end;
@@ -110,7 +118,7 @@ HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const
     seen += se - sb;
     for (hs_uint t = sb; t < se; ++t) {
       const hs_int4 v = tets[t];
-      const hs_uint c = at_positions ? hs_case_of(v, pos, H.n, H.d) : HS_CASE_INDEX(s, v.x, v.y, v.z, v.w);
+      const hs_uint c = at_positions ? hs_case_of(v, pos, H.n, H.d) : HS_CASE_INDEX(s, shift, v.x, v.y, v.z, v.w);
       cases[t] = (hs_uchar)c;
       /* Branch-free: whether a tetrahedron is cut is a coin toss to the branch predictor. */
       tri += HS_CASE_TRIANGLES[c];
@@ -188,6 +196,7 @@ HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const h
 }
 
 HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
+                          HS_GLOBAL const float* heights, hs_uint use_heights,
                           HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode,
                           HS_GLOBAL hs_ring_slot* ring, HS_GLOBAL hs_float4* normal4, HS_GLOBAL hs_uint* vertex_owner,
                           HS_GLOBAL hs_float4* out_pos, HS_GLOBAL hs_float4* out_normal,
@@ -196,8 +205,20 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
   const hs_int4 v = tets[rec.tet];
   /* The four vertices once (not twice per crossed edge). */
   const hs_float4 x[4] = {pos[v.x], pos[v.y], pos[v.z], pos[v.w]};
-  const float sv[4] = {hs_vertex_side(x[0], H.n, H.d), hs_vertex_side(x[1], H.n, H.d), hs_vertex_side(x[2], H.n, H.d),
-                       hs_vertex_side(x[3], H.n, H.d)};
+  /* The side values from the normal's heights where they are kept (gathers instead of four
+   * dot products; the same bits). */
+  float sv[4];
+  if (use_heights) {
+    sv[0] = hs_side_of_height(heights[v.x], H.d);
+    sv[1] = hs_side_of_height(heights[v.y], H.d);
+    sv[2] = hs_side_of_height(heights[v.z], H.d);
+    sv[3] = hs_side_of_height(heights[v.w], H.d);
+  } else {
+    sv[0] = hs_vertex_side(x[0], H.n, H.d);
+    sv[1] = hs_vertex_side(x[1], H.n, H.d);
+    sv[2] = hs_vertex_side(x[2], H.n, H.d);
+    sv[3] = hs_vertex_side(x[3], H.n, H.d);
+  }
   hs_float4 q[6];
   const hs_uint crossed = HS_CASE_CROSSED[c];
   for (hs_uint e = 0u; e < 6u; ++e)
