@@ -1,5 +1,6 @@
-// The isosurface records of the suite (benchsuite/spec.h, IsoSpec): an imported mesh with a
-// field, both paths and VTK's contour filter on the same data in the same run.
+// The suite's VTK records: VTK's contour filter on each torus plane, and the isosurface records
+// (benchsuite/spec.h, IsoSpec): an imported mesh with a field, both paths and VTK on the same
+// data in the same run.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -78,6 +79,25 @@ std::string cached_vtu(const std::string& dir, const IsoSpec& spec, const std::f
   return path;
 }
 
+// VTK's record at `value`, timed as `measure` times a slice (a warm-up, then `repeat`), like
+// `like` (its mesh, plane, sizes) otherwise.
+Record vtk_record(VtkContour& vtk, double value, int repeat, int threads, const Record& like) {
+  std::int64_t triangles = vtk.contour(value);  // warm-up
+  const Timing t = time_repeated(repeat, [&] { triangles = vtk.contour(value); });
+  Record rv = like;
+  rv.backend = "vtk";
+  rv.device = "vtkContour3DLinearGrid (merged points, normals), " + VtkContour::backend();
+  rv.threads = threads;
+  rv.triangles = triangles;
+  rv.active = 0;
+  rv.median_ms = t.median_ms;
+  rv.min_ms = t.min_ms;
+  rv.max_ms = t.max_ms;
+  rv.stages.clear();
+  rv.peak_mib = peak_rss_mib();
+  return rv;
+}
+
 }  // namespace
 
 bool has_isosurface_records() { return true; }
@@ -93,23 +113,11 @@ bool vtk_plane_record(const TetComplex& c, const PlaneSpec& p, int repeat, int t
   }
   const std::vector<std::int64_t> tets(c.tet_vertices.begin(), c.tet_vertices.end());
   VtkContour vtk(points, tets, scalar);
-  std::int64_t triangles = vtk.contour(h.offset);  // warm-up
-  const Timing t = time_repeated(repeat, [&] { triangles = vtk.contour(h.offset); });
-  out = like;
-  out.backend = "vtk";
-  out.device = "vtkContour3DLinearGrid (merged points, normals), " + VtkContour::backend();
-  out.threads = threads;
-  out.triangles = triangles;
-  out.active = 0;
-  out.median_ms = t.median_ms;
-  out.min_ms = t.min_ms;
-  out.max_ms = t.max_ms;
+  out = vtk_record(vtk, h.offset, repeat, threads, like);
   out.read_bytes = 0;
   out.read_floor_ms = 0;
   out.ratio_to_serial = 0;
   out.ratio_to_vtk = 0;
-  out.stages.clear();
-  out.peak_mib = peak_rss_mib();
   return true;
 }
 
@@ -144,19 +152,7 @@ void run_isosurface_records(const SuiteOptions& o, SuiteResult& result) {
     ro.stages = stages_of(c, Backend::OpenCL, p);
     Record rs = measure(*serial, c, as_mesh, p, o.repeat, result.bandwidth_one, 1);
     rs.stages = stages_of(c, Backend::Serial, p);
-    std::int64_t triangles = vtk.contour(iso);  // warm-up
-    const Timing t = time_repeated(o.repeat, [&] { triangles = vtk.contour(iso); });
-    Record rv = rs;
-    rv.backend = "vtk";
-    rv.device = "vtkContour3DLinearGrid (merged points, normals), " + VtkContour::backend();
-    rv.threads = threads;
-    rv.triangles = triangles;
-    rv.active = 0;
-    rv.median_ms = t.median_ms;
-    rv.min_ms = t.min_ms;
-    rv.max_ms = t.max_ms;
-    rv.stages.clear();
-    rv.peak_mib = peak_rss_mib();
+    Record rv = vtk_record(vtk, iso, o.repeat, threads, rs);
     ro.ratio_to_serial = rs.median_ms / ro.median_ms;
     ro.ratio_to_vtk = rv.median_ms / ro.median_ms;
     rs.ratio_to_vtk = rv.median_ms / rs.median_ms;
