@@ -30,6 +30,7 @@ inline hs_plane to_plane(const Hyperplane& h) {
   p.e3 = h.e3;
   p.d = h.offset;
   p.flip = h.left_handed ? 1u : 0u;
+  p.axes = (h.e1 == glm::vec4(1, 0, 0, 0) && h.e2 == glm::vec4(0, 1, 0, 0) && h.e3 == glm::vec4(0, 0, 1, 0)) ? 1u : 0u;
   return p;
 }
 

@@ -20,6 +20,7 @@ typedef struct {
   HS_ALIGN16 hs_float4 e3;
   float d;
   hs_uint flip;
+  hs_uint axes; /* 1 when e1, e2, e3 are the x, y and z axes (n = +-w, the paper's slices) */
 } hs_plane;
 
 /* A crossed edge: its vertices in global id order (a < b) and where H cuts it,
@@ -59,8 +60,10 @@ HS_INLINE hs_float4 hs_edge_point_of(hs_int4 v, hs_uint e, const hs_float4* x, c
   return x[la] + (x[lb] - x[la]) * t;
 }
 
-/* Its coordinates in H's basis (w = 0). */
+/* Its coordinates in H's basis (w = 0). Along the axes they are x, y, z themselves: the dot
+ * products' values (but for the sign of a zero) without their twelve multiplications. */
 HS_INLINE hs_float4 hs_in_plane(hs_float4 p, hs_plane H) {
+  if (H.axes) return HS_F4(p.x, p.y, p.z, 0.0f);
   return HS_F4(hs_dot4(p, H.e1), hs_dot4(p, H.e2), hs_dot4(p, H.e3), 0.0f);
 }
 

@@ -51,10 +51,9 @@ HS_INLINE float hs_vertex_angle(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex
  * vertices are loaded anyway (the polygon step) and the router only blends:
  * hs_exact_direction gives (unit projection, weight), weight -1 where there is no projection;
  * hs_exact_blend mixes it with the polygon normal. */
-HS_INLINE hs_float4 hs_exact_direction(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 e1,
-                                       hs_float4 e2, hs_float4 e3) {
+HS_INLINE hs_float4 hs_exact_direction(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H) {
   const hs_float4 n4 = vertex_normal4[x.a] + (vertex_normal4[x.b] - vertex_normal4[x.a]) * x.t;
-  const hs_float4 proj = HS_F4(hs_dot4(n4, e1), hs_dot4(n4, e2), hs_dot4(n4, e3), 0.0f);
+  const hs_float4 proj = hs_in_plane(n4, H);
   const float len2 = hs_dot4(proj, proj), n42 = hs_dot4(n4, n4);
   if (!(len2 > 0.0f) || !(n42 > 0.0f)) return HS_F4(0.0f, 0.0f, 0.0f, -1.0f);
   const float sin_theta = HS_SQRT(len2 / n42);

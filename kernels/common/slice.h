@@ -247,7 +247,7 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
         out_normal[vid] = HS_F4(0.0f, 0.0f, 0.0f, theta);
         out_rgba[vid] = hs_angle_rgba(theta);
       }
-      if (hue_mode & HS_SHADE_EXACT) shade_aux[vid] = hs_exact_direction(cut, vertex_normal4, H.e1, H.e2, H.e3);
+      if (hue_mode & HS_SHADE_EXACT) shade_aux[vid] = hs_exact_direction(cut, vertex_normal4, H);
     }
     ++vid;
   }
