@@ -246,10 +246,19 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   int records = 0;
   std::map<std::string, std::map<std::string, nlohmann::json>> isosurfaces;  // isovalue -> backend -> record
   std::map<std::string, nlohmann::json> torus_vtk;                             // plane -> VTK's record
+  std::set<std::string> sweeps;                                                // backends of the sweep figures
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
     if (j.value("mesh", "") == "box") {
       isosurfaces[j["plane"].get<std::string>()][j["backend"].get<std::string>()] = j;
+      continue;
+    }
+    if (j.value("record", "") == "sweep") {
+      sweeps.insert(j["backend"].get<std::string>());
+      EXPECT_EQ(j["slices"], 100);
+      EXPECT_GT(j["sweep_ms"].get<double>(), 0.0);
+      EXPECT_GT(j["independent_ms"].get<double>(), 0.0);
+      EXPECT_NEAR(j["ratio"].get<double>(), j["independent_ms"].get<double>() / j["sweep_ms"].get<double>(), 1e-9);
       continue;
     }
     if (j["backend"] == "vtk") {
@@ -283,6 +292,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
     }
   }
   EXPECT_EQ(records, 6 + 6);  // 3 planes x 2 backends, then 3 planes x {1, 2} threads
+  EXPECT_EQ(sweeps, (std::set<std::string>{"opencl", "serial"}));
 #if HS_WITH_VTK
   // VTK's contour filter on the torus's planes, beside both paths: the same triangle count.
   ASSERT_EQ(torus_vtk.size(), 3u) << r.out;

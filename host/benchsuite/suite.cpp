@@ -213,10 +213,51 @@ double read_bandwidth(bool quick, unsigned threads) {
   return best;
 }
 
+nlohmann::ordered_json to_json(const SweepFigure& f) {
+  nlohmann::ordered_json j;
+  j["record"] = "sweep";
+  j["sites"] = f.sites;
+  j["tets"] = f.tets;
+  j["backend"] = f.backend;
+  j["slices"] = f.slices;
+  j["sweep_ms"] = f.sweep_ms;
+  j["independent_ms"] = f.independent_ms;
+  j["ratio"] = f.ratio;
+  return j;
+}
+
+namespace {
+
+SweepFigure measure_sweep(Engine& e, const TetComplex& c, const MeshSpec& m, int slices) {
+  const glm::dvec4 along(0, 0, 0, 1), other(1, 0, 0, 0);
+  auto offset = [&](int k) { return slices > 1 ? -7.0 + 14.0 * k / (slices - 1) : 0.0; };
+  Surface s;
+  SweepFigure f;
+  f.sites = m.sites;
+  f.tets = c.num_tets();
+  f.backend = e.backend();
+  f.slices = slices;
+  e.slice(Hyperplane::make(other, 0.0), s);
+  Stopwatch w;
+  for (int k = 0; k < slices; ++k) e.slice(Hyperplane::make(along, offset(k)), s);
+  f.sweep_ms = 1e3 * w.seconds();
+  for (int k = 0; k < slices; ++k) {
+    e.slice(Hyperplane::make(other, 0.0), s);
+    Stopwatch one;
+    e.slice(Hyperplane::make(along, offset(k)), s);
+    f.independent_ms += 1e3 * one.seconds();
+  }
+  f.ratio = f.sweep_ms > 0 ? f.independent_ms / f.sweep_ms : 0.0;
+  return f;
+}
+
+}  // namespace
+
 SuiteResult run_suite(const SuiteOptions& o) {
   SuiteResult result;
   int threads = 0;
-  for (const auto& m : meshes(o.quick)) {
+  const std::vector<MeshSpec> all = meshes(o.quick);
+  for (const auto& m : all) {
     const TetComplex c = cached_mesh(o.cache, m, o.progress);
     std::unique_ptr<Engine> serial = o.child_threads > 0 ? nullptr : make_engine(c, {Backend::Serial});
     auto opencl = make_engine(c, {Backend::OpenCL});
@@ -244,6 +285,10 @@ SuiteResult run_suite(const SuiteOptions& o) {
       if (vtk) ro.ratio_to_vtk = rv.median_ms / ro.median_ms;
       result.records.push_back(ro);
       if (vtk) result.records.push_back(rv);
+    }
+    if (o.child_threads == 0 && &m == &all.back()) {
+      if (o.progress) o.progress(std::to_string(m.sites) + " sites, a sweep of 100 offsets against independent slices");
+      for (Engine* e : {opencl.get(), serial.get()}) result.sweeps.push_back(measure_sweep(*e, c, m, 100));
     }
   }
   if (o.child_threads == 0) run_isosurface_records(o, result);

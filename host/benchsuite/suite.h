@@ -54,6 +54,18 @@ struct ImportFigure {
   std::vector<std::pair<std::string, double>> stages;  // name, seconds
 };
 
+// A sweep against independent slices, on one mesh and path: `slices` offsets from -7 to 7
+// along w in order (a run with one normal: the engine reuses its interval index and heights),
+// against the same slices each the first with its normal (a slice with another normal, untimed,
+// before each). Totals in ms; ratio = independent / sweep.
+struct SweepFigure {
+  std::int64_t sites = 0, tets = 0;
+  std::string backend;
+  int slices = 0;
+  double sweep_ms = 0, independent_ms = 0, ratio = 0;
+};
+nlohmann::ordered_json to_json(const SweepFigure& f);
+
 struct SuiteResult {
   double bandwidth = 0.0;              // bytes per second, read by as many threads as the OpenCL device has
   unsigned bandwidth_threads = 0;      // compute units
@@ -64,6 +76,7 @@ struct SuiteResult {
   // the import that made their complex. Empty without VTK.
   std::vector<Record> isosurfaces;
   ImportFigure import;
+  std::vector<SweepFigure> sweeps;     // the largest mesh, both paths
 };
 
 // Whether this build has the isosurface records (VTK).

@@ -70,6 +70,10 @@ void print_table(const bench::SuiteResult& r) {
       std::cout << ratio(x.ratio_to_serial) << "  " << std::setw(7) << ratio(x.ratio_to_vtk) << "\n";
     }
   }
+  for (const auto& f : r.sweeps)
+    std::cout << "sweep, " << f.sites << " sites, " << f.backend << ": " << f.slices << " offsets -7..7 along w in "
+              << std::setprecision(1) << f.sweep_ms << " ms, the same slices independently " << f.independent_ms
+              << " ms (" << std::setprecision(2) << f.ratio << "x)\n";
   std::cout << "OpenCL path by PoCL threads (POCL_MAX_PTHREAD_COUNT):\n";
   for (const auto& x : r.scaling)
     std::cout << "  " << x.sites << " sites, " << x.plane << ", " << x.threads << " thread(s): " << std::setprecision(3)
@@ -92,6 +96,7 @@ void run_bench(const BenchArgs& a) {
   for (const auto& x : r.records) print_json(bench::to_json(x));
   for (const auto& x : r.scaling) print_json(bench::to_json(x));
   for (const auto& x : r.isosurfaces) print_json(bench::to_json(x));
+  for (const auto& f : r.sweeps) print_json(bench::to_json(f));
 }
 
 }  // namespace
