@@ -10,7 +10,7 @@
 
 namespace hs {
 
-// Tetrahedra per block of the enumeration scan (one virtual processor of block_count and
+// Tetrahedra per block of the enumeration scan (one virtual processor of classify_count and
 // compact handles one block, in order, so slots come out in tetrahedron order).
 constexpr hs_uint kScanBlock = HS_SCAN_BLOCK;
 inline hs_uint scan_blocks(hs_uint tets) { return (tets + kScanBlock - 1) / kScanBlock; }

@@ -1,10 +1,10 @@
 // The OpenCL path: the Connection Machine emulated. The complex is uploaded once; each slice
 // runs the program of kernels/slice.cl over its virtual-processor sets, each kernel launched
 // through its generated typed signature (engine/vp.h, VpKernel):
-//   vertices:   s = n.x - d
-//   tetrahedra: classify
-//   blocks:     count, scan, compact  (enumerate the active set in tetrahedron order)
-//   active:     polygons, route (messages around edges by tnext), triangles
+//   vertices:   s = n.x - d  (or the normal's heights, kept for a run of slices with one normal)
+//   blocks:     classify and count, scan, compact  (enumerate the active set in tetrahedron order)
+//   active:     polygons, triangles
+//   surface vertices, four at a time: route (messages around edges by tnext)
 #include <algorithm>
 #include <chrono>
 #include <memory>
