@@ -290,6 +290,13 @@ TEST(Engine, IntervalIndexFindsTheSameLiveBlocks) {
   fresh.find(H);
   EXPECT_TRUE(fresh.used_index());
   EXPECT_LT(8 * fresh.examined(), big.block_box.size() / 2);
+  // A look ahead (Backend::Auto's) and the slice's own find are one slice, not two.
+  LiveBlocks ahead(big.block_box);
+  const std::vector<hs_uint> first = ahead.look_ahead(H);
+  EXPECT_EQ(ahead.find(H), first);
+  EXPECT_FALSE(ahead.used_index());
+  EXPECT_EQ(ahead.find(H), first);
+  EXPECT_TRUE(ahead.used_index());
   // From its second slice with one normal an engine also keeps that normal's heights n.x
   // (classification and side values by a subtraction): the same bits as a fresh engine.
   for (const Backend backend : {Backend::Serial, Backend::OpenCL}) {

@@ -9,7 +9,6 @@
 
 #include "engine/engine.h"
 #include "engine/engine_internal.h"
-#include "engine/live_blocks.h"
 #include "engine/resident.h"
 
 namespace hs {
@@ -20,19 +19,20 @@ class AutoEngine final : public Engine {
  public:
   AutoEngine(const TetComplex& c, const EngineOptions& o) {
     ResidentComplex r = make_resident(c, kScanBlock);
-    blocks_ = std::make_unique<LiveBlocks>(r.block_box);
+    // One culling for both paths: the slice's own find is answered from the one just made.
+    blocks_ = std::make_shared<LiveBlocks>(r.block_box);
     try {
-      opencl_ = make_opencl_engine(c, o, r);
+      opencl_ = make_opencl_engine(c, o, r, blocks_);
     } catch (const std::runtime_error&) {
       opencl_ = nullptr;  // no OpenCL platform or device: the sequential path alone
     }
-    serial_ = make_serial_engine(c, o, std::move(r));
+    serial_ = make_serial_engine(c, o, std::move(r), blocks_);
     folded_hue_ = serial_->folded_hue();
     last_ = opencl_ ? opencl_.get() : serial_.get();
   }
 
   void slice(const Hyperplane& h, Surface& out) override {
-    const std::size_t live_tets = blocks_->find(to_plane(h)).size() * std::size_t{kScanBlock};
+    const std::size_t live_tets = blocks_->look_ahead(to_plane(h)).size() * std::size_t{kScanBlock};
     last_ = (!opencl_ || live_tets < kAutoSerialBelow) ? serial_.get() : opencl_.get();
     last_->slice(h, out);
     stages_ = last_->last_stages();
@@ -57,7 +57,7 @@ class AutoEngine final : public Engine {
  private:
   Engine* whole() const { return opencl_ ? opencl_.get() : serial_.get(); }
   std::unique_ptr<Engine> opencl_, serial_;
-  std::unique_ptr<LiveBlocks> blocks_;
+  std::shared_ptr<LiveBlocks> blocks_;
   Engine* last_ = nullptr;
 };
 

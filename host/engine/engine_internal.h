@@ -6,6 +6,7 @@
 #include "common/slice.h"
 #include "engine/engine.h"
 #include "engine/hyperplane.h"
+#include "engine/live_blocks.h"
 #include "engine/resident.h"
 
 namespace hs {
@@ -21,6 +22,27 @@ inline hs_uint scan_blocks(hs_uint tets) { return (tets + kScanBlock - 1) / kSca
 // tetrahedron, measured here at about eight times a streamed vertex each (800k-site torus3:
 // 8.2 ms against 0.6 + 2.9 ms at w = 2.9, 0.3 ms saved at w = 6.6). Either gives the same bits.
 inline bool classify_on_the_spot(std::size_t live_tets, std::size_t vertices) { return 8 * live_tets < vertices; }
+
+// Where a slice's side values come from: the heights n.x the engine keeps for a repeated normal
+// (s = h - d), else the positions on the spot for a small live set, else the pass over every
+// vertex. All three give the same bits.
+struct SidePlan {
+  bool heights = false, at_positions = false, vertex_pass = false;
+};
+inline SidePlan plan_sides(bool repeated_normal, std::size_t live_tets, std::size_t vertices) {
+  SidePlan p;
+  p.heights = repeated_normal;
+  p.at_positions = !p.heights && classify_on_the_spot(live_tets, vertices);
+  p.vertex_pass = !p.heights && !p.at_positions;
+  return p;
+}
+
+// The normal whose heights an engine holds (none until a normal repeats).
+struct KeptHeights {
+  hs_float4 n{0, 0, 0, 0};
+  bool valid = false;
+  bool hold(hs_float4 normal) const { return valid && n == normal; }
+};
 
 inline hs_plane to_plane(const Hyperplane& h) {
   hs_plane p;
@@ -48,9 +70,12 @@ inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) 
 void host_vertex_links(const VertexStar& star, const hs_int4* tets, const hs_uint* glue, const float* height,
                        const hs_uint* vertices, std::size_t count, hs_uint* code);
 
-// The backends over a resident complex made by make_resident(c, kScanBlock).
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o, ResidentComplex r);
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r);
+// The backends over a resident complex made by make_resident(c, kScanBlock), culling with
+// `blocks` (shared by Backend::Auto's two paths, so a slice is culled once) or their own.
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o, ResidentComplex r,
+                                           std::shared_ptr<LiveBlocks> blocks = nullptr);
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r,
+                                           std::shared_ptr<LiveBlocks> blocks = nullptr);
 std::unique_ptr<Engine> make_auto_engine(const TetComplex& c, const EngineOptions& o);
 
 // Backend::Auto slices on the sequential path when the live blocks hold fewer tetrahedra

@@ -15,7 +15,6 @@
 #include "engine/engine.h"
 #include "engine/engine_internal.h"
 #include "engine/kernel_abi.h"
-#include "engine/live_blocks.h"
 #include "engine/resident.h"
 #include "engine/vp.h"
 #include "common/critical.h"
@@ -29,7 +28,8 @@ namespace {
 
 class OpenClEngine final : public Engine {
  public:
-  OpenClEngine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r)
+  OpenClEngine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r,
+               std::shared_ptr<LiveBlocks> blocks)
       : rt_(o.device, o.profile), profile_(o.profile), link_capacity_(std::clamp(o.link_capacity, 1, HS_LINK_CAPACITY)) {
     V_ = r.num_vertices();
     max_ring_ = r.max_ring;
@@ -44,7 +44,7 @@ class OpenClEngine final : public Engine {
     glue_.upload(ctx, r.glue.data(), r.glue.size());
     owner_.upload(ctx, r.owner_mask.data(), r.owner_mask.size());
     sub_box_.upload(ctx, r.sub_box.data(), r.sub_box.size());
-    blocks_ = std::make_unique<LiveBlocks>(r.block_box);
+    blocks_ = blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r.block_box);
     live_list_.reserve(ctx, nblocks_ + 1);
     cases_.reserve(ctx, T_);
     s_.reserve(ctx, V_);
@@ -103,27 +103,24 @@ class OpenClEngine final : public Engine {
     const VpSet live_blocks{L, 64};
     // A run of slices with one normal (the interval index is built for it) keeps the normal's
     // heights n.x: no pass over every vertex, and the side values by a subtraction.
-    const bool heights = blocks_->used_index();
-    if (heights && !(has_height_ && height_n_ == H.n)) {
+    const SidePlan sides = plan_sides(blocks_->used_index(), std::size_t(L) * kScanBlock, V_);
+    if (sides.heights && !kept_.hold(H.n)) {
       hs_plane H0 = H;
       H0.d = 0.0f;
       run(vertex_side_.bind(V_, pos_, H0, height_), VpSet{V_}, "heights");
-      height_n_ = H.n;
-      has_height_ = true;
+      kept_ = {H.n, true};
     }
-    const bool at_positions = !heights && classify_on_the_spot(std::size_t(L) * kScanBlock, V_);
-    const bool vertex_pass = !heights && !at_positions;
-    if (vertex_pass) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
-    run(classify_count_.bind(T_, L, live_list_, sub_box_, H, at_positions ? 1u : 0u, tets_, heights ? height_ : s_,
-                             heights ? H.d : 0.0f, pos_, owner_, cases_, sums_),
+    if (sides.vertex_pass) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
+    run(classify_count_.bind(T_, L, live_list_, sub_box_, H, sides.at_positions ? 1u : 0u, tets_,
+                             sides.heights ? height_ : s_, sides.heights ? H.d : 0.0f, pos_, owner_, cases_, sums_),
         live_blocks, "classify_count");
     // Enumerate: scan the live blocks' counts, then read the totals (16 bytes) to size the outputs.
     run(block_scan_.bind(L, sums_), one, "block_scan");
     hs_uint4 total;
     q.enqueueReadBuffer(sums_.buffer(), CL_TRUE, sizeof(hs_uint4) * L, sizeof(hs_uint4), &total);
     const hs_uint A = total.y, tris = total.x, verts = total.z;
-    traffic_ = {blocks_->examined(), std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), total.w, A, verts, tris, V_, T_,
-                vertex_pass};
+    traffic_ = {blocks_->examined(), std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), total.w, A, verts, tris,
+                V_, T_, sides.vertex_pass};
     reserve_active(A, verts);
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
     out_tri_tet_.reserve(rt_.context(), tris);
@@ -133,8 +130,8 @@ class OpenClEngine final : public Engine {
     const VpSet active{A};
     if (A > 0) {
       const hs_uint hue = hue_bits_;
-      run(polygons_.bind(A, active_, tets_, pos_, height_, heights ? 1u : 0u, vn4_, H, hue, glue_, slot_of_, ring_, normal4_, vertex_owner_, out_pos_,
-                         out_normal_, out_rgba_, shade_aux_),
+      run(polygons_.bind(A, active_, tets_, pos_, height_, sides.heights ? 1u : 0u, vn4_, H, hue, glue_, slot_of_, ring_,
+                         normal4_, vertex_owner_, out_pos_, out_normal_, out_rgba_, shade_aux_),
           active, "polygons");
       run(route_.bind(verts, vertex_owner_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
                       out_rgba_),
@@ -381,11 +378,10 @@ class OpenClEngine final : public Engine {
   Pvar<hs_int4> tets_;
   Pvar<hs_uint> glue_;
   Pvar<hs_uchar> owner_;
-  std::unique_ptr<LiveBlocks> blocks_;  // culling runs on the host
+  std::shared_ptr<LiveBlocks> blocks_;  // culling runs on the host
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
-  Pvar<float> s_, height_;  // side values; the heights n.x of normal height_n_
-  hs_float4 height_n_{0, 0, 0, 0};
-  bool has_height_ = false;
+  Pvar<float> s_, height_;  // side values; the heights n.x of normal kept_.n
+  KeptHeights kept_;
   Pvar<hs_uchar> cases_;
   Pvar<hs_int> slot_of_, active_tets_, edge_vertex_;
   Pvar<hs_uint4> sums_;
@@ -401,9 +397,10 @@ class OpenClEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r) {
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r,
+                                           std::shared_ptr<LiveBlocks> blocks) {
   try {
-    return std::make_unique<OpenClEngine>(c, o, r);
+    return std::make_unique<OpenClEngine>(c, o, r, std::move(blocks));
   } catch (const cl::Error& e) {
     throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) + ")");
   }

@@ -7,7 +7,6 @@
 #include "common/slice.h"
 #include "engine/engine.h"
 #include "engine/engine_internal.h"
-#include "engine/live_blocks.h"
 #include "engine/resident.h"
 
 namespace hs {
@@ -16,7 +15,10 @@ namespace {
 
 class SerialEngine final : public Engine {
  public:
-  SerialEngine(const TetComplex& c, const EngineOptions& o, ResidentComplex r) : r_(std::move(r)), profile_(o.profile) {
+  SerialEngine(const TetComplex& c, const EngineOptions& o, ResidentComplex r, std::shared_ptr<LiveBlocks> blocks)
+      : r_(std::move(r)),
+        blocks_(blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r_.block_box)),
+        profile_(o.profile) {
     cases_.resize(r_.num_tets());
     s_.resize(r_.num_vertices());
     slot_of_.resize(r_.num_tets());
@@ -30,38 +32,35 @@ class SerialEngine final : public Engine {
     const hs_uint T = r_.num_tets(), B = kScanBlock;
     stages_.clear();
     mark_ = std::chrono::steady_clock::now();
-    const std::vector<hs_uint>& live_list = blocks_.find(H);
+    const std::vector<hs_uint>& live_list = blocks_->find(H);
     const auto L = static_cast<hs_uint>(live_list.size());
     stage("cull_blocks");
     // A run of slices with one normal (the interval index is built for it) keeps the normal's
     // heights n.x: no pass over every vertex, and the side values by a subtraction.
-    const bool heights = blocks_.used_index();
-    if (heights && !(has_height_ && height_n_ == H.n)) {
+    const SidePlan sides = plan_sides(blocks_->used_index(), std::size_t(L) * B, r_.num_vertices());
+    if (sides.heights && !kept_.hold(H.n)) {
       height_.resize(r_.num_vertices());
       for (hs_uint v = 0; v < r_.num_vertices(); ++v) height_[v] = hs_vertex_side(r_.position[v], H.n, 0.0f);
-      height_n_ = H.n;
-      has_height_ = true;
+      kept_ = {H.n, true};
       stage("heights");
     }
-    const bool at_positions = !heights && classify_on_the_spot(std::size_t(L) * B, r_.num_vertices());
-    const bool vertex_pass = !heights && !at_positions;
-    if (vertex_pass) {
+    if (sides.vertex_pass) {
       for (hs_uint v = 0; v < r_.num_vertices(); ++v) s_[v] = hs_vertex_side(r_.position[v], H.n, H.d);
       stage("vertex_side");
     }
     for (hs_uint i = 0; i < L; ++i) {
       const hs_uint b = live_list[i];
-      sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), H, at_positions ? 1u : 0u,
-                                   r_.tets.data(), heights ? height_.data() : s_.data(), heights ? H.d : 0.0f,
-                                   r_.position.data(), r_.owner_mask.data(), cases_.data());
+      sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), H, sides.at_positions ? 1u : 0u,
+                                   r_.tets.data(), sides.heights ? height_.data() : s_.data(),
+                                   sides.heights ? H.d : 0.0f, r_.position.data(), r_.owner_mask.data(), cases_.data());
     }
     stage("classify_count");
     hs_scan_blocks(L, sums_.data());
     stage("block_scan");
     const hs_uint4 total = sums_[L];
     const hs_uint A = total.y;
-    traffic_ = {blocks_.examined(), std::min<std::size_t>(std::size_t(L) * B, T), total.w, A, total.z, total.x, r_.num_vertices(),
-                T, vertex_pass};
+    traffic_ = {blocks_->examined(), std::min<std::size_t>(std::size_t(L) * B, T), total.w, A, total.z, total.x,
+                r_.num_vertices(), T, sides.vertex_pass};
     out.active_tets.resize(A);
     active_.resize(A);
     ring_.resize(A);
@@ -82,8 +81,9 @@ class SerialEngine final : public Engine {
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
       const hs_active rec = active_[i];
-      hs_polygon(i, rec, r_.tets.data(), r_.position.data(), height_.data(), heights ? 1u : 0u, r_.vertex_normal4.data(), H, hue_bits_, ring_.data(),
-                 normal4_.data(), vertex_owner_.data(), out.position.data(), out.normal.data(), out.rgba.data(), shade_aux_.data());
+      hs_polygon(i, rec, r_.tets.data(), r_.position.data(), height_.data(), sides.heights ? 1u : 0u,
+                 r_.vertex_normal4.data(), H, hue_bits_, ring_.data(), normal4_.data(), vertex_owner_.data(),
+                 out.position.data(), out.normal.data(), out.rgba.data(), shade_aux_.data());
       hs_readdress(i, rec.tet, rec.code & 15u, r_.glue.data(), slot_of_.data(), ring_.data());
     }
     stage("polygons");
@@ -135,7 +135,7 @@ class SerialEngine final : public Engine {
 
  private:
   ResidentComplex r_;
-  LiveBlocks blocks_{r_.block_box};
+  std::shared_ptr<LiveBlocks> blocks_;
   VertexStar star_;  // built on the first vertex_links
   hs_uint hue_bits_ = 0;
   bool profile_;
@@ -146,9 +146,8 @@ class SerialEngine final : public Engine {
     stages_.push_back({name, std::chrono::duration<double, std::milli>(now - mark_).count()});
     mark_ = now;
   }
-  std::vector<float> s_, height_;  // side values; the heights n.x of normal height_n_
-  hs_float4 height_n_{0, 0, 0, 0};
-  bool has_height_ = false;
+  std::vector<float> s_, height_;  // side values; the heights n.x of normal kept_.n
+  KeptHeights kept_;
   std::vector<hs_uchar> cases_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
@@ -160,8 +159,9 @@ class SerialEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o, ResidentComplex r) {
-  return std::make_unique<SerialEngine>(c, o, std::move(r));
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o, ResidentComplex r,
+                                           std::shared_ptr<LiveBlocks> blocks) {
+  return std::make_unique<SerialEngine>(c, o, std::move(r), std::move(blocks));
 }
 
 }  // namespace hs

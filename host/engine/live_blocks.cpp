@@ -53,12 +53,23 @@ void LiveBlocks::build_index(hs_float4 n) {
   has_index_ = true;
 }
 
+const std::vector<hs_uint>& LiveBlocks::look_ahead(const hs_plane& H) {
+  find(H);
+  ahead_ = true;
+  return live_;
+}
+
 const std::vector<hs_uint>& LiveBlocks::find(const hs_plane& H) {
   const auto nb = static_cast<hs_uint>(box_.size() / 2);
+  // The slice that look_ahead announced: its answer, already made.
+  const bool announced = ahead_ && same(last_n_, H.n) && last_d_ == H.d;
+  ahead_ = false;
+  if (announced) return live_;
   live_.clear();
   used_index_ = false;
   if (!(has_index_ && same(index_n_, H.n)) && has_last_ && same(last_n_, H.n)) build_index(H.n);
   last_n_ = H.n;
+  last_d_ = H.d;
   has_last_ = true;
   if (has_index_ && same(index_n_, H.n)) {
     // A block can straddle only if its interval, widened by more than hs_block_straddles'

@@ -25,6 +25,9 @@ class LiveBlocks {
 
   // The live blocks of H in increasing order. The reference stays valid until the next call.
   const std::vector<hs_uint>& find(const hs_plane& H);
+  // The same, for a slice about to be made (Backend::Auto looks before it picks a path): the
+  // slice's own find(H) that follows returns this answer without counting as another slice.
+  const std::vector<hs_uint>& look_ahead(const hs_plane& H);
 
   // Whether the last find used the interval index, and the block boxes (or index entries) it
   // examined.
@@ -39,7 +42,8 @@ class LiveBlocks {
   // each chunk's largest high end.
   static constexpr std::size_t kChunk = 32;
   hs_float4 index_n_{0, 0, 0, 0}, last_n_{0, 0, 0, 0};
-  bool has_index_ = false, has_last_ = false, used_index_ = false;
+  float last_d_ = 0.0f;
+  bool has_index_ = false, has_last_ = false, used_index_ = false, ahead_ = false;
   std::vector<hs_uint> order_;
   std::vector<float> low_, high_, chunk_high_;
   std::vector<hs_uchar> mark_;  // per block: live (the index's answer, listed in block order)
