@@ -67,6 +67,8 @@ __kernel void polygons(const uint A, __global const hs_active* active, __global 
                        __global float4* shade_aux) {
   const uint i = get_global_id(0);
   if (i < A) {
+    hs_polygon_prefetch(i, A, active, tets, glue, pos, heights, use_heights, vertex_normal4,
+                        hs_reads_vertex_normal4(hue_mode), slot_of);
     const hs_active rec = active[i];
     hs_polygon(i, rec, tets, pos, heights, use_heights, vertex_normal4, H, hue_mode, ring, normal4, vertex_owner, out_pos, out_normal, out_rgba,
                shade_aux);

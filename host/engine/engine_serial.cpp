@@ -80,6 +80,9 @@ class SerialEngine final : public Engine {
     }
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
+      hs_polygon_prefetch(i, A, active_.data(), r_.tets.data(), r_.glue.data(), r_.position.data(), height_.data(),
+                          sides.heights ? 1u : 0u, r_.vertex_normal4.data(), hs_reads_vertex_normal4(hue_bits_),
+                          slot_of_.data());
       const hs_active rec = active_[i];
       hs_polygon(i, rec, r_.tets.data(), r_.position.data(), height_.data(), sides.heights ? 1u : 0u,
                  r_.vertex_normal4.data(), H, hue_bits_, ring_.data(), normal4_.data(), vertex_owner_.data(),

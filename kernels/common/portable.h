@@ -29,6 +29,13 @@ typedef uint4 hs_uint4;
 #define HS_FABS(x) fabs(x)
 #define HS_AS_UINT(x) as_uint(x)
 #define HS_CLZ(x) clz(x)
+/* PoCL's prefetch() is empty on the CPU; its compiler, Clang, has the builtin. */
+#if defined(__clang__) && (defined(__x86_64__) || defined(__aarch64__))
+#define HS_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define HS_PREFETCH(p) prefetch((p), 1)
+#endif
+#define HS_ALWAYS_INLINE static inline __attribute__((always_inline))
 #define HS_ALIGN16 /* float4 is 16-byte aligned in OpenCL C already */
 #else
 #include <cmath>
@@ -60,6 +67,12 @@ inline std::uint32_t hs_as_uint(float x) {
 #define HS_AS_UINT(x) hs_as_uint(x)
 /* Leading zero bits of a nonzero 32-bit value. */
 #define HS_CLZ(x) ((hs_uint)__builtin_clz(x))
+/* A hint to bring p's cache line in: no effect on results. */
+#define HS_PREFETCH(p) __builtin_prefetch(p)
+/* For a function whose only effects are prefetches: GCC deems such a function pure and drops
+ * the call as dead before it would inline it (measured: no prefetch left), unless it is
+ * inlined first. */
+#define HS_ALWAYS_INLINE __attribute__((always_inline)) inline
 /* glm::vec4 is 4-byte aligned; a struct shared with OpenCL C must align its float4 members as
  * the device does (host/engine/kernel_abi.h checks the sizes). */
 #define HS_ALIGN16 alignas(16)

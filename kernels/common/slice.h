@@ -195,6 +195,57 @@ HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const h
   }
 }
 
+/* Prefetch for the polygon step of slot i (one per active slot, before hs_polygon): what
+ * slot i + HS_AHEAD_FAR will gather first (its tetrahedron and gluings) and what slot
+ * i + HS_AHEAD_NEAR gathers next (its vertices' positions and heights, its neighbours' slots),
+ * (and vertex 4-normals, where the paper's hue or the exact shading reads them), whose
+ * tetrahedron and gluings the far prefetch brought in. Active tetrahedra are a sparse
+ * subset of the resident arrays, so each of these gathers is a cache miss the hardware's
+ * prefetcher cannot predict; issued ahead, several are in flight while slot i computes
+ * (measured on the sequential path: polygons 9.5 -> 7.2 ms at 800k, w = 2.9). */
+/* Whether a slice with these hue bits reads the vertex 4-normals (the paper's hue, the exact
+ * shading). */
+HS_INLINE hs_uint hs_reads_vertex_normal4(hs_uint hue_mode) {
+  return ((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_VERTEX || (hue_mode & HS_SHADE_EXACT)) ? 1u : 0u;
+}
+#define HS_AHEAD_FAR 16u
+#define HS_AHEAD_NEAR 8u
+HS_ALWAYS_INLINE void hs_polygon_prefetch(hs_uint i, hs_uint A, HS_GLOBAL const hs_active* active,
+                                          HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_uint* glue,
+                                          HS_GLOBAL const hs_float4* pos, HS_GLOBAL const float* heights,
+                                          hs_uint use_heights, HS_GLOBAL const hs_float4* vertex_normal4,
+                                          hs_uint use_normal4, HS_GLOBAL const hs_int* slot_of){
+  if (i + HS_AHEAD_FAR < A) {
+    const hs_int t = active[i + HS_AHEAD_FAR].tet;
+    HS_PREFETCH(tets + t);
+    HS_PREFETCH(glue + 4u * (hs_uint)t);
+  }
+  if (i + HS_AHEAD_NEAR < A) {
+    const hs_int t = active[i + HS_AHEAD_NEAR].tet;
+    for (hs_uint f = 0u; f < 4u; ++f) {
+      const hs_uint word = glue[4u * (hs_uint)t + f];
+      if (word != HS_GLUE_BOUNDARY) HS_PREFETCH(slot_of + (word >> 5));
+    }
+    const hs_int4 v = tets[t];
+    HS_PREFETCH(pos + v.x);
+    HS_PREFETCH(pos + v.y);
+    HS_PREFETCH(pos + v.z);
+    HS_PREFETCH(pos + v.w);
+    if (use_heights) {
+      HS_PREFETCH(heights + v.x);
+      HS_PREFETCH(heights + v.y);
+      HS_PREFETCH(heights + v.z);
+      HS_PREFETCH(heights + v.w);
+    }
+    if (use_normal4) {
+      HS_PREFETCH(vertex_normal4 + v.x);
+      HS_PREFETCH(vertex_normal4 + v.y);
+      HS_PREFETCH(vertex_normal4 + v.z);
+      HS_PREFETCH(vertex_normal4 + v.w);
+    }
+  }
+}
+
 HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
                           HS_GLOBAL const float* heights, hs_uint use_heights,
                           HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode,
