@@ -214,7 +214,7 @@ HS_ALWAYS_INLINE void hs_polygon_prefetch(hs_uint i, hs_uint A, HS_GLOBAL const 
                                           HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_uint* glue,
                                           HS_GLOBAL const hs_float4* pos, HS_GLOBAL const float* heights,
                                           hs_uint use_heights, HS_GLOBAL const hs_float4* vertex_normal4,
-                                          hs_uint use_normal4, HS_GLOBAL const hs_int* slot_of){
+                                          hs_uint use_normal4, HS_GLOBAL const hs_int* slot_of) {
   if (i + HS_AHEAD_FAR < A) {
     const hs_int t = active[i + HS_AHEAD_FAR].tet;
     HS_PREFETCH(tets + t);
