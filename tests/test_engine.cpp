@@ -583,6 +583,32 @@ TEST(Graph3, SectionsAreTheClippedSpheresWithTheirBoundaryOnTheBox) {
   }
 }
 
+// The polygon step's derived tables against the masks they are derived from: a wrong entry
+// would drop or repeat an edge point of some case.
+TEST(SliceTables, CrossedEdgeListsAndLowestBitsFollowTheMasks) {
+  for (hs_uint c = 0; c < 16; ++c) {
+    const hs_uint mask = HS_CASE_CROSSED[c];
+    ASSERT_EQ(HS_CASE_NCROSSED[c], hs_popcount6(mask)) << "case " << c;
+    EXPECT_EQ(HS_CASE_NCROSSED[c], HS_CASE_TRIANGLES[c] == 0 ? 0u : HS_CASE_TRIANGLES[c] + 2u) << "case " << c;
+    hs_uint listed = 0, last = 0;
+    for (hs_uint k = 0; k < HS_CASE_NCROSSED[c]; ++k) {
+      const hs_uint e = HS_CASE_CROSSED_LIST[c][k];
+      EXPECT_TRUE((mask >> e) & 1u) << "case " << c << " lists edge " << e;
+      if (k > 0) {
+        EXPECT_GT(e, last) << "case " << c;
+      }
+      listed |= 1u << e;
+      last = e;
+    }
+    EXPECT_EQ(listed, mask) << "case " << c;
+  }
+  for (hs_uint m = 1; m < 64; ++m) {
+    const hs_uint e = hs_lowest_bit(m);
+    EXPECT_TRUE((m >> e) & 1u) << m;
+    EXPECT_EQ(m & ((1u << e) - 1u), 0u) << m;
+  }
+}
+
 TEST(Engine, BadHyperplanesAreRefused) {
   EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), std::invalid_argument);
   EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 1.0), std::invalid_argument);

@@ -270,10 +270,14 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
     sv[2] = hs_vertex_side(x[2], H.n, H.d);
     sv[3] = hs_vertex_side(x[3], H.n, H.d);
   }
+  /* Only the crossed edges' points, listed per case: a loop over all six edges testing each
+   * was one unpredictable branch per edge. */
   hs_float4 q[6];
-  const hs_uint crossed = HS_CASE_CROSSED[c];
-  for (hs_uint e = 0u; e < 6u; ++e)
-    q[e] = ((crossed >> e) & 1u) ? hs_in_plane(hs_edge_point_of(v, e, x, sv), H) : HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
+  const hs_uint ncrossed = HS_CASE_NCROSSED[c];
+  for (hs_uint k = 0u; k < ncrossed; ++k) {
+    const hs_uint e = HS_CASE_CROSSED_LIST[c][k];
+    q[e] = hs_in_plane(hs_edge_point_of(v, e, x, sv), H);
+  }
   hs_float4 sum = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
   for (hs_uint k = 0u; k < HS_CASE_TRIANGLES[c]; ++k) {
     const hs_float4 q0 = q[HS_CASE_EDGES[c][3u * k]];
@@ -287,8 +291,8 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
   const hs_uint mode = hue_mode & HS_HUE_MODE_MASK;
   if (mode == HS_HUE_ROUTED) normal4[slot] = hs_tet_normal4(x[0], x[1], x[2], x[3]);
   hs_uint vid = rec.first_vertex;
-  for (hs_uint e = 0u; e < 6u; ++e) {
-    if (!((owned >> e) & 1u)) continue;
+  for (hs_uint rest = owned; rest != 0u; rest &= rest - 1u) {
+    const hs_uint e = hs_lowest_bit(rest);
     vertex_owner[vid] = (slot << 3) | e;
     out_pos[vid] = q[e];
     if (mode == HS_HUE_VERTEX || (hue_mode & HS_SHADE_EXACT)) {
