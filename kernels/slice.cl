@@ -23,12 +23,12 @@ __kernel void classify_count(const uint T, const uint nlive, __global const uint
                              __global const float4* sub_box, const hs_plane H, const uint at_positions,
                              __global const int4* tets, __global const float* s, const float shift,
                              __global const float4* pos, __global const uchar* owner_mask, __global uchar* cases,
-                             __global uint4* sums) {
+                             __global uint* cut_mask, __global uint4* sums) {
   const uint i = get_global_id(0);
   if (i < nlive) {
     const uint b = live_list[i];
     sums[i] = hs_classify_block(b * HS_SCAN_BLOCK, min(T, (b + 1) * HS_SCAN_BLOCK), sub_box, H, at_positions, tets, s,
-                                shift, pos, owner_mask, cases);
+                                shift, pos, owner_mask, cases, cut_mask);
   }
 }
 
@@ -42,13 +42,14 @@ __kernel void block_scan(const uint nblocks, __global uint4* sums) {
  * of its active tetrahedra in order: active[slot] (tetrahedron, case and owned edges, first
  * triangle and surface vertex), active_tets[slot], slot_of[t]. Global size: nlive, padded. */
 __kernel void compact(const uint T, const uint block, const uint nlive, __global const uint* live_list,
-                      __global const uchar* cases, __global const uchar* owner_mask,
+                      __global const uint* cut_mask, __global const uchar* cases, __global const uchar* owner_mask,
                       __global const uint4* sums, __global hs_active* active, __global int* active_tets,
                       __global int* slot_of) {
   const uint i = get_global_id(0);
   if (i < nlive) {
     const uint b = live_list[i];
-    hs_compact_block(b * block, min(T, (b + 1) * block), sums[i], cases, owner_mask, active, active_tets, slot_of);
+    hs_compact_block(b * block, min(T, (b + 1) * block), sums[i], cut_mask, cases, owner_mask, active, active_tets,
+                     slot_of);
   }
 }
 

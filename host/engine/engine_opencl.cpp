@@ -47,6 +47,7 @@ class OpenClEngine final : public Engine {
     blocks_ = blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r.block_box);
     live_list_.reserve(ctx, nblocks_ + 1);
     cases_.reserve(ctx, T_);
+    cut_mask_.reserve(ctx, (T_ + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK);
     s_.reserve(ctx, V_);
     height_.reserve(ctx, V_);
     slot_of_.reserve(ctx, T_);
@@ -112,7 +113,8 @@ class OpenClEngine final : public Engine {
     }
     if (sides.vertex_pass) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
     run(classify_count_.bind(T_, L, live_list_, sub_box_, H, sides.at_positions ? 1u : 0u, tets_,
-                             sides.heights ? height_ : s_, sides.heights ? H.d : 0.0f, pos_, owner_, cases_, sums_),
+                             sides.heights ? height_ : s_, sides.heights ? H.d : 0.0f, pos_, owner_, cases_, cut_mask_,
+                             sums_),
         live_blocks, "classify_count");
     // Enumerate: scan the live blocks' counts, then read the totals (16 bytes) to size the outputs.
     run(block_scan_.bind(L, sums_), one, "block_scan");
@@ -125,7 +127,8 @@ class OpenClEngine final : public Engine {
     out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
     out_tri_tet_.reserve(rt_.context(), tris);
 
-    run(compact_.bind(T_, kScanBlock, L, live_list_, cases_, owner_, sums_, active_, active_tets_, slot_of_),
+    run(compact_.bind(T_, kScanBlock, L, live_list_, cut_mask_, cases_, owner_, sums_, active_, active_tets_,
+                      slot_of_),
         live_blocks, "compact");
     const VpSet active{A};
     if (A > 0) {
@@ -383,6 +386,7 @@ class OpenClEngine final : public Engine {
   Pvar<float> s_, height_;  // side values; the heights n.x of normal kept_.n
   KeptHeights kept_;
   Pvar<hs_uchar> cases_;
+  Pvar<hs_uint> cut_mask_;
   Pvar<hs_int> slot_of_, active_tets_, edge_vertex_;
   Pvar<hs_uint4> sums_;
   Pvar<hs_uint> live_list_, vertex_owner_;

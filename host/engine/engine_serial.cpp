@@ -20,6 +20,7 @@ class SerialEngine final : public Engine {
         blocks_(blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r_.block_box)),
         profile_(o.profile) {
     cases_.resize(r_.num_tets());
+    cut_mask_.resize((r_.num_tets() + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK);
     s_.resize(r_.num_vertices());
     slot_of_.resize(r_.num_tets());
     sums_.resize(scan_blocks(r_.num_tets()) + 1);
@@ -52,7 +53,8 @@ class SerialEngine final : public Engine {
       const hs_uint b = live_list[i];
       sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), H, sides.at_positions ? 1u : 0u,
                                    r_.tets.data(), sides.heights ? height_.data() : s_.data(),
-                                   sides.heights ? H.d : 0.0f, r_.position.data(), r_.owner_mask.data(), cases_.data());
+                                   sides.heights ? H.d : 0.0f, r_.position.data(), r_.owner_mask.data(), cases_.data(),
+                                   cut_mask_.data());
     }
     stage("classify_count");
     hs_scan_blocks(L, sums_.data());
@@ -75,7 +77,7 @@ class SerialEngine final : public Engine {
     out.triangle_tet.resize(total.x);
     for (hs_uint i = 0; i < L; ++i) {
       const hs_uint b = live_list[i];
-      hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[i], cases_.data(), r_.owner_mask.data(),
+      hs_compact_block(b * B, std::min(T, (b + 1) * B), sums_[i], cut_mask_.data(), cases_.data(), r_.owner_mask.data(),
                        active_.data(), out.active_tets.data(), slot_of_.data());
     }
     stage("compact");
@@ -152,6 +154,7 @@ class SerialEngine final : public Engine {
   std::vector<float> s_, height_;  // side values; the heights n.x of normal kept_.n
   KeptHeights kept_;
   std::vector<hs_uchar> cases_;
+  std::vector<hs_uint> cut_mask_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
   std::vector<hs_uint> vertex_owner_;

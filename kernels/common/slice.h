@@ -98,33 +98,39 @@ HS_INLINE hs_uint hs_block_straddles(hs_float4 lo, hs_float4 hi, hs_float4 n, fl
 }
 
 /* ---- Steps 2 and 3a, one per live block of tetrahedra [first, end): the case index of each
- * tetrahedron (cases[t]), and the block's counts: x triangles, y active tetrahedra, z surface
- * vertices (owned crossed edges), w tetrahedra classified. A sub-block whose box lies wholly
- * on one side of H is not classified: its cases are 0 (no triangles). The side values come
+ * tetrahedron of its straddling sub-blocks (cases[t]), which of them are cut (bit t - 32 k of
+ * cut_mask[k] for sub-block k), and the block's counts: x triangles, y active tetrahedra, z
+ * surface vertices (owned crossed edges), w tetrahedra classified. A sub-block whose box lies
+ * wholly on one side of H is not classified: its cut mask is 0 and its cases are not written. The side values come
  * from s with shift (the pass over every vertex: shift 0; the heights of the normal: shift d)
  * or, with at_positions, from the positions on the spot (the same bits: hs_case_of). ---- */
 HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const hs_float4* sub_box, hs_plane H,
                                      hs_uint at_positions, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const float* s,
                                      float shift, HS_GLOBAL const hs_float4* pos,
-                                     HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL hs_uchar* cases) {
+                                     HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL hs_uchar* cases,
+                                     HS_GLOBAL hs_uint* cut_mask) {
   hs_uint tri = 0u, act = 0u, vert = 0u, seen = 0u;
   for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK) {
     const hs_uint se = sb + HS_SUB_BLOCK < end ? sb + HS_SUB_BLOCK : end;
     const hs_uint k = sb / HS_SUB_BLOCK;
     if (!hs_block_straddles(sub_box[2u * k], sub_box[2u * k + 1u], H.n, H.d)) {
-      for (hs_uint t = sb; t < se; ++t) cases[t] = 0u;
+      cut_mask[k] = 0u;
       continue;
     }
     seen += se - sb;
+    hs_uint cut = 0u;
     for (hs_uint t = sb; t < se; ++t) {
       const hs_int4 v = tets[t];
       const hs_uint c = at_positions ? hs_case_of(v, pos, H.n, H.d) : HS_CASE_INDEX(s, shift, v.x, v.y, v.z, v.w);
       cases[t] = (hs_uchar)c;
       /* Branch-free: whether a tetrahedron is cut is a coin toss to the branch predictor. */
+      const hs_uint is_cut = HS_CASE_TRIANGLES[c] ? 1u : 0u;
       tri += HS_CASE_TRIANGLES[c];
-      act += HS_CASE_TRIANGLES[c] ? 1u : 0u;
+      act += is_cut;
+      cut |= is_cut << (t - sb);
       vert += hs_popcount6(HS_CASE_CROSSED[c] & owner_mask[t]);
     }
+    cut_mask[k] = cut;
   }
   hs_uint4 r;
   r.x = tri; r.y = act; r.z = vert; r.w = seen;
@@ -146,16 +152,18 @@ HS_INLINE void hs_scan_blocks(hs_uint nblocks, HS_GLOBAL hs_uint4* sums) {
 /* Slots of the block's active tetrahedra, in tetrahedron order: active[slot] (the record the
  * later steps read instead of the resident per-tetrahedron arrays), active_tets[slot] = t,
  * slot_of[t] = slot. */
-HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base,
+HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base, HS_GLOBAL const hs_uint* cut_mask,
                                 HS_GLOBAL const hs_uchar* cases, HS_GLOBAL const hs_uchar* owner_mask,
                                 HS_GLOBAL hs_active* active, HS_GLOBAL hs_int* active_tets,
                                 HS_GLOBAL hs_int* slot_of) {
   hs_uint tri = base.x, slot = base.y, vert = base.z;
-  /* A branch on whether t is cut: writing at every tetrahedron and advancing only at cut ones
-   * was measured slower here. */
-  for (hs_uint t = first; t < end; ++t) {
+  /* The cut tetrahedra by the set bits of each sub-block's cut mask, lowest first: no test at
+   * every tetrahedron (whether one is cut is a coin toss to the branch predictor), and
+   * writing at every tetrahedron while advancing only at cut ones was measured slower. */
+  for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK)
+    for (hs_uint rest = cut_mask[sb / HS_SUB_BLOCK]; rest != 0u; rest &= rest - 1u) {
+    const hs_uint t = sb + (31u - HS_CLZ(rest & (0u - rest)));
     const hs_uint c = cases[t];
-    if (!HS_CASE_TRIANGLES[c]) continue;
     const hs_uint owned = HS_CASE_CROSSED[c] & owner_mask[t];
     hs_active r;
     r.tet = (hs_int)t;
@@ -168,7 +176,7 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base,
     tri += HS_CASE_TRIANGLES[c];
     vert += hs_popcount6(owned);
     ++slot;
-  }
+    }
 }
 
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
