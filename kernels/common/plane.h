@@ -32,11 +32,21 @@ typedef struct {
   float t;
 } hs_edge_cut;
 
-/* The labels of local edge e in global vertex order: la | lb << 2. */
+/* The labels of local edge e in global vertex order: la | lb << 2. The order of two vertex
+ * ids is a coin toss to a branch predictor, so the swap must not be a branch: Clang (the
+ * kernels) makes the select a conditional move, GCC (the sequential path) made it a branch,
+ * a mispredicted one per edge point in two (measured), so the host swaps by masks instead
+ * (which Clang compiles slower than its select: measured too). Both give the same labels. */
 HS_INLINE hs_uint hs_edge_labels(hs_int4 v, hs_uint e) {
   const hs_int ids[4] = {v.x, v.y, v.z, v.w};
   const hs_uint la = HS_EDGE_END[e][0], lb = HS_EDGE_END[e][1];
+#ifdef __OPENCL_VERSION__
   return ids[lb] < ids[la] ? lb | (la << 2) : la | (lb << 2);
+#else
+  const hs_uint swap = 0u - (hs_uint)(ids[lb] < ids[la] ? 1u : 0u);
+  const hs_uint x = (la ^ lb) & swap;
+  return (la ^ x) | ((lb ^ x) << 2);
+#endif
 }
 
 /* Local edge e of a tetrahedron with vertex ids v and side values sv by label (loaded once by
