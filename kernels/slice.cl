@@ -16,8 +16,9 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const hs_pla
 /* One work-item per live block i < nlive (block b = live_list[i]): hs_classify_block. Reads
  * sub_box, and of the tetrahedra of the block's straddling sub-blocks tets, owner_mask and s[V]
  * with shift (the side values after vertex_side, shift 0, or the normal's heights, shift d)
- * or, with at_positions (small live sets), pos[V]; writes cases[t] of every tetrahedron of the
- * block and sums[i] = (triangles, active tetrahedra, surface vertices, tetrahedra classified).
+ * or, with at_positions (small live sets), pos[V]; writes cases[t] of the tetrahedra of its
+ * straddling sub-blocks, cut_mask[k] of every sub-block k of the block, and sums[i] =
+ * (triangles, active tetrahedra, surface vertices, tetrahedra classified).
  * Global size: nlive, padded. */
 __kernel void classify_count(const uint T, const uint nlive, __global const uint* live_list,
                              __global const float4* sub_box, const hs_plane H, const uint at_positions,
@@ -38,7 +39,8 @@ __kernel void block_scan(const uint nblocks, __global uint4* sums) {
   if (get_global_id(0) == 0) hs_scan_blocks(nblocks, sums);
 }
 
-/* One work-item per live block i < nlive. Reads cases, owner_mask, sums[i]; writes the slots
+/* One work-item per live block i < nlive. Reads the cut masks of its sub-blocks, and cases and
+ * owner_mask of its cut tetrahedra, and sums[i]; writes the slots
  * of its active tetrahedra in order: active[slot] (tetrahedron, case and owned edges, first
  * triangle and surface vertex), active_tets[slot], slot_of[t]. Global size: nlive, padded. */
 __kernel void compact(const uint T, const uint block, const uint nlive, __global const uint* live_list,

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -602,10 +603,15 @@ TEST(SliceTables, CrossedEdgeListsAndLowestBitsFollowTheMasks) {
     }
     EXPECT_EQ(listed, mask) << "case " << c;
   }
-  for (hs_uint m = 1; m < 64; ++m) {
+  // Every 6-bit mask (owned edges) and 32-bit ones (cut masks of sub-blocks) up to bit 31.
+  std::vector<hs_uint> masks;
+  for (hs_uint m = 1; m < 64; ++m) masks.push_back(m);
+  for (hs_uint b = 0; b < 32; ++b) masks.insert(masks.end(), {1u << b, 0xFFFFFFFFu << b, (1u << b) | 0x80000000u});
+  for (const hs_uint m : masks) {
     const hs_uint e = hs_lowest_bit(m);
+    ASSERT_LT(e, 32u) << m;
     EXPECT_TRUE((m >> e) & 1u) << m;
-    EXPECT_EQ(m & ((1u << e) - 1u), 0u) << m;
+    EXPECT_EQ(e == 0 ? 0u : m & ((1u << e) - 1u), 0u) << m;
   }
 }
 

@@ -101,9 +101,10 @@ HS_INLINE hs_uint hs_block_straddles(hs_float4 lo, hs_float4 hi, hs_float4 n, fl
  * tetrahedron of its straddling sub-blocks (cases[t]), which of them are cut (bit t - 32 k of
  * cut_mask[k] for sub-block k), and the block's counts: x triangles, y active tetrahedra, z
  * surface vertices (owned crossed edges), w tetrahedra classified. A sub-block whose box lies
- * wholly on one side of H is not classified: its cut mask is 0 and its cases are not written. The side values come
- * from s with shift (the pass over every vertex: shift 0; the heights of the normal: shift d)
- * or, with at_positions, from the positions on the spot (the same bits: hs_case_of). ---- */
+ * wholly on one side of H is not classified: its cut mask is 0 and its cases are not written.
+ * The side values come from s with shift (the pass over every vertex: shift 0; the heights of
+ * the normal: shift d) or, with at_positions, from the positions on the spot (the same bits:
+ * hs_case_of). ---- */
 HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const hs_float4* sub_box, hs_plane H,
                                      hs_uint at_positions, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const float* s,
                                      float shift, HS_GLOBAL const hs_float4* pos,
@@ -160,23 +161,24 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base, HS_GL
   /* The cut tetrahedra by the set bits of each sub-block's cut mask, lowest first: no test at
    * every tetrahedron (whether one is cut is a coin toss to the branch predictor), and
    * writing at every tetrahedron while advancing only at cut ones was measured slower. */
-  for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK)
+  for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK) {
     for (hs_uint rest = cut_mask[sb / HS_SUB_BLOCK]; rest != 0u; rest &= rest - 1u) {
-    const hs_uint t = sb + (31u - HS_CLZ(rest & (0u - rest)));
-    const hs_uint c = cases[t];
-    const hs_uint owned = HS_CASE_CROSSED[c] & owner_mask[t];
-    hs_active r;
-    r.tet = (hs_int)t;
-    r.code = c | (owned << 4);
-    r.first_triangle = tri;
-    r.first_vertex = vert;
-    active[slot] = r;
-    active_tets[slot] = (hs_int)t;
-    slot_of[t] = (hs_int)slot;
-    tri += HS_CASE_TRIANGLES[c];
-    vert += hs_popcount6(owned);
-    ++slot;
+      const hs_uint t = sb + hs_lowest_bit(rest);
+      const hs_uint c = cases[t];
+      const hs_uint owned = HS_CASE_CROSSED[c] & owner_mask[t];
+      hs_active r;
+      r.tet = (hs_int)t;
+      r.code = c | (owned << 4);
+      r.first_triangle = tri;
+      r.first_vertex = vert;
+      active[slot] = r;
+      active_tets[slot] = (hs_int)t;
+      slot_of[t] = (hs_int)slot;
+      tri += HS_CASE_TRIANGLES[c];
+      vert += hs_popcount6(owned);
+      ++slot;
     }
+  }
 }
 
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
@@ -203,19 +205,20 @@ HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const h
   }
 }
 
-/* Prefetch for the polygon step of slot i (one per active slot, before hs_polygon): what
- * slot i + HS_AHEAD_FAR will gather first (its tetrahedron and gluings) and what slot
- * i + HS_AHEAD_NEAR gathers next (its vertices' positions and heights, its neighbours' slots),
- * (and vertex 4-normals, where the paper's hue or the exact shading reads them), whose
- * tetrahedron and gluings the far prefetch brought in. Active tetrahedra are a sparse
- * subset of the resident arrays, so each of these gathers is a cache miss the hardware's
- * prefetcher cannot predict; issued ahead, several are in flight while slot i computes
- * (measured on the sequential path: polygons 9.5 -> 7.2 ms at 800k, w = 2.9). */
 /* Whether a slice with these hue bits reads the vertex 4-normals (the paper's hue, the exact
  * shading). */
 HS_INLINE hs_uint hs_reads_vertex_normal4(hs_uint hue_mode) {
   return ((hue_mode & HS_HUE_MODE_MASK) == HS_HUE_VERTEX || (hue_mode & HS_SHADE_EXACT)) ? 1u : 0u;
 }
+
+/* Prefetch for the polygon step of slot i (one per active slot, before hs_polygon): what
+ * slot i + HS_AHEAD_FAR will gather first (its tetrahedron and gluings), and what slot
+ * i + HS_AHEAD_NEAR gathers next, now that the far prefetch has brought its tetrahedron and
+ * gluings in: its vertices' positions, heights (use_heights) and 4-normals (use_normal4), and
+ * its neighbours' slots. Active tetrahedra are a sparse subset of the resident arrays, so
+ * each of these gathers is a cache miss the hardware's prefetcher cannot predict; issued
+ * ahead, several are in flight while slot i computes (measured: polygons 9.5 -> 7.2 ms
+ * sequential, 3.9 -> 2.9 ms OpenCL at 800k, w = 2.9). */
 #define HS_AHEAD_FAR 16u
 #define HS_AHEAD_NEAR 8u
 HS_ALWAYS_INLINE void hs_polygon_prefetch(hs_uint i, hs_uint A, HS_GLOBAL const hs_active* active,

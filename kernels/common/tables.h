@@ -37,11 +37,8 @@ HS_CONSTANT hs_uchar HS_CASE_NCROSSED[16] = {0, 3, 3, 4, 3, 4, 4, 3, 3, 4, 4, 3,
 HS_CONSTANT hs_uchar HS_CASE_CROSSED_LIST[16][4] = {
     {0, 0, 0, 0}, {0, 1, 2, 0}, {0, 3, 4, 0}, {1, 2, 3, 4}, {1, 3, 5, 0}, {0, 2, 3, 5}, {0, 1, 4, 5}, {2, 4, 5, 0},
     {2, 4, 5, 0}, {0, 1, 4, 5}, {0, 2, 3, 5}, {1, 3, 5, 0}, {1, 2, 3, 4}, {0, 3, 4, 0}, {0, 1, 2, 0}, {0, 0, 0, 0}};
-/* The index of the lowest set bit of a nonzero mask below 2^6. */
-HS_CONSTANT hs_uchar HS_LOWEST_BIT6[64] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0, 4, 0, 1, 0, 2, 0,
-                                          1, 0, 3, 0, 1, 0, 2, 0, 1, 0, 5, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0,
-                                          2, 0, 1, 0, 4, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
-HS_INLINE hs_uint hs_lowest_bit(hs_uint m) { return HS_LOWEST_BIT6[m & 63u]; }
+/* The index of the lowest set bit of a nonzero 32-bit mask. */
+HS_INLINE hs_uint hs_lowest_bit(hs_uint m) { return 31u - HS_CLZ(m & (0u - m)); }
 
 HS_CONSTANT hs_uchar HS_POPCOUNT6[64] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 1, 2, 2, 3, 2, 3,
                                          3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4,
