@@ -81,16 +81,16 @@ __kernel void polygons(const uint A, __global const hs_active* active, __global 
 
 /* One work-item per group i of HS_ROUTE_LANES consecutive surface vertices of the NV: the
  * router (hs_route). Reads only the slice's compact arrays: vertex_owner, ring (the rings, on
- * slots), normal4 (routed hue), shade_aux; writes edge_vertex of every slot on the rings and
+ * the A slots), normal4 (routed hue), shade_aux; writes edge_vertex of every slot on the rings and
  * finishes the surface vertices (out_normal, and out_rgba where the hue is routed).
  * Global size: ceil(NV / HS_ROUTE_LANES), padded. */
-__kernel void route(const uint NV, __global const uint* vertex_owner, __global const hs_ring_slot* ring,
+__kernel void route(const uint NV, const uint A, __global const uint* vertex_owner, __global const hs_ring_slot* ring,
                     __global const float4* normal4, const hs_plane H, const uint hue_mode, const uint max_ring,
                     __global const float4* shade_aux, __global int* edge_vertex, __global float4* out_normal,
                     __global uint* out_rgba) {
   const uint first = get_global_id(0) * HS_ROUTE_LANES;
   if (first < NV)
-    hs_route(first, min(NV, first + HS_ROUTE_LANES), vertex_owner, ring, normal4, H, hue_mode, max_ring, shade_aux,
+    hs_route(first, min(NV, first + HS_ROUTE_LANES), A, vertex_owner, ring, normal4, H, hue_mode, max_ring, shade_aux,
              edge_vertex, out_normal, out_rgba);
 }
 

@@ -615,6 +615,27 @@ TEST(SliceTables, CrossedEdgeListsAndLowestBitsFollowTheMasks) {
   }
 }
 
+// The ring walk's tables are cell_tuple.h's tnext and labels, tabulated on permutation
+// indices: every entry against the functions they stand for.
+TEST(Ring, TablesTabulateTnext) {
+  for (hs_uint l = 0; l < 24; ++l) {
+    const hs_uint labels = HS_PERM_BY_INDEX[l];
+    ASSERT_EQ(hs_perm_index(labels), l);
+    for (hs_uint g = 0; g < 24; ++g)
+      EXPECT_EQ(HS_TNEXT_BY_INDEX[l][g], hs_perm_index(hs_tnext_labels(labels, HS_PERM_BY_INDEX[g])))
+          << "labels " << l << ", gluing " << g;
+    EXPECT_EQ(HS_LABELS_FACET[l], hs_perm_image(labels, 3u)) << l;
+    EXPECT_EQ(HS_LABELS_EDGE[l], HS_EDGE_OF[hs_perm_image(labels, 0u)][hs_perm_image(labels, 1u)]) << l;
+    const hs_uint swapped = hs_perm_make(hs_perm_image(labels, 0u), hs_perm_image(labels, 1u),
+                                         hs_perm_image(labels, 3u), hs_perm_image(labels, 2u));
+    EXPECT_EQ(l ^ 1u, hs_perm_index(swapped)) << l;  // p2 and p3 swapped
+  }
+  for (hs_uint e = 0; e < 6; ++e) {
+    EXPECT_EQ(HS_EDGE_TUPLE_INDEX[e], hs_perm_index(HS_EDGE_TUPLE[e])) << e;
+    EXPECT_EQ(HS_LABELS_EDGE[HS_EDGE_TUPLE_INDEX[e]], e) << e;
+  }
+}
+
 TEST(Engine, BadHyperplanesAreRefused) {
   EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), std::invalid_argument);
   EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 1.0), std::invalid_argument);

@@ -136,7 +136,7 @@ class OpenClEngine final : public Engine {
       run(polygons_.bind(A, active_, tets_, pos_, height_, sides.heights ? 1u : 0u, vn4_, H, hue, glue_, slot_of_, ring_,
                          normal4_, vertex_owner_, out_pos_, out_normal_, out_rgba_, shade_aux_),
           active, "polygons");
-      run(route_.bind(verts, vertex_owner_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
+      run(route_.bind(verts, A, vertex_owner_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
                       out_rgba_),
           VpSet{(verts + HS_ROUTE_LANES - 1) / HS_ROUTE_LANES, 64}, "route");
       run(triangles_.bind(A, H.flip, active_, edge_vertex_, out_tri_, out_tri_tet_), active, "triangles");

@@ -93,7 +93,7 @@ class SerialEngine final : public Engine {
     }
     stage("polygons");
     for (hs_uint first = 0; first < total.z; first += HS_ROUTE_LANES)
-      hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), vertex_owner_.data(), ring_.data(), normal4_.data(), H,
+      hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), A, vertex_owner_.data(), ring_.data(), normal4_.data(), H,
                hue_bits_, r_.max_ring, shade_aux_.data(), edge_vertex_.data(), out.normal.data(), out.rgba.data());
     stage("route");
     for (hs_uint i = 0; i < A; ++i)

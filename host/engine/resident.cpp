@@ -60,10 +60,10 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
     for (hs_uint e = 0; e < 6; ++e) {
       if (seen[t] & (1u << e)) continue;
       r.owner_mask[t] |= static_cast<hs_uchar>(1u << e);
-      hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), HS_EDGE_TUPLE[e]);
+      hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
       hs_uint degree = 0;
       do {
-        seen[w.at.tet] |= static_cast<hs_uchar>(1u << hs_tuple_edge(w.at.perm));
+        seen[w.tet] |= static_cast<hs_uchar>(1u << hs_ring_edge(&w));
         if (++degree > 6 * static_cast<std::uint64_t>(T))
           throw std::logic_error("an edge ring longer than 6T: tnext is not a permutation of the flags");
       } while (hs_ring_step(&w, r.glue.data()));

@@ -332,7 +332,29 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
  * router's time was the wait for the next ring record). Each walk visits and sums exactly as
  * it would alone. ---- */
 #define HS_ROUTE_LANES 4u
-HS_INLINE void hs_route(hs_uint first, hs_uint end, HS_GLOBAL const hs_uint* vertex_owner,
+/* Prefetch for the router's group of owners at slots lo..hi: the ring records, 4-normals
+ * (routed hue) and edge-vertex rows of slots lo + HS_ROUTE_AHEAD .. hi + HS_ROUTE_AHEAD of the
+ * A. Owners come in slot order and a ring's other slots lie mostly a little after its owner
+ * (its first tetrahedron): half of the rings of a plate-4 slice span under 30 slots, 90 % under
+ * 700. So the walks read these arrays as a stream that moves forward with the owners, but in a
+ * jumbled order that the hardware's prefetcher does not follow, and this VM's last-level
+ * cache holds only a few MiB: each record's first touch was a miss to memory. Brought in a
+ * stream ahead of the walks (measured: route 3.8 -> 3.2 ms OpenCL, 7.1 -> 5.9 sequential at
+ * 800k, w = 2.9; 128, 512 and 1024 slots ahead were no better). */
+#define HS_ROUTE_AHEAD 256u
+HS_ALWAYS_INLINE void hs_route_prefetch(hs_uint lo, hs_uint hi, hs_uint A, HS_GLOBAL const hs_ring_slot* ring,
+                                        HS_GLOBAL const hs_float4* normal4, hs_uint routed,
+                                        HS_GLOBAL const hs_int* edge_vertex) {
+  lo += HS_ROUTE_AHEAD;
+  hi += HS_ROUTE_AHEAD;
+  if (hi >= A) hi = A - 1u;
+  if (lo > hi) return;
+  for (hs_uint p = lo & ~1u; p <= hi; p += 2u) HS_PREFETCH(ring + p);
+  if (routed)
+    for (hs_uint p = lo & ~3u; p <= hi; p += 4u) HS_PREFETCH(normal4 + p);
+  for (hs_uint b = (6u * lo) & ~15u; b <= 6u * hi + 5u; b += 16u) HS_PREFETCH(edge_vertex + b);
+}
+HS_INLINE void hs_route(hs_uint first, hs_uint end, hs_uint A, HS_GLOBAL const hs_uint* vertex_owner,
                         HS_GLOBAL const hs_ring_slot* ring, HS_GLOBAL const hs_float4* normal4, hs_plane H,
                         hs_uint hue_mode, hs_uint max_ring, HS_GLOBAL const hs_float4* shade_aux,
                         HS_GLOBAL hs_int* edge_vertex, HS_GLOBAL hs_float4* out_normal, HS_GLOBAL hs_uint* out_rgba) {
@@ -347,18 +369,19 @@ HS_INLINE void hs_route(hs_uint first, hs_uint end, HS_GLOBAL const hs_uint* ver
     sum_n[j] = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
     sum_n4[j] = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
     const hs_uint owner = j < n ? vertex_owner[first + j] : 0u;
-    w[j] = hs_ring_begin((hs_int)(owner >> 3), HS_EDGE_TUPLE[owner & 7u]);
+    w[j] = hs_ring_begin((hs_int)(owner >> 3), owner & 7u);
     if (j < n) alive |= 1u << j;
   }
+  hs_route_prefetch(vertex_owner[first] >> 3, vertex_owner[end - 1u] >> 3, A, ring, normal4, routed, edge_vertex);
   for (hs_uint step = 0u; step < max_ring && alive != 0u; ++step) {
     for (hs_uint j = 0u; j < HS_ROUTE_LANES; ++j) {
       if (!((alive >> j) & 1u)) continue;
-      const hs_int u = w[j].at.tet;
+      const hs_int u = w[j].tet;
       /* Aligned with the owner's orientation before summing (w.sign is -1 only past an odd
        * number of orientation-reversing gluings, which orientable complexes do not have). */
       sum_n[j] = sum_n[j] + ring[u].normal * w[j].sign;
       if (routed) sum_n4[j] = sum_n4[j] + normal4[u] * w[j].sign;
-      edge_vertex[6 * u + hs_tuple_edge(w[j].at.perm)] = (hs_int)(first + j);
+      edge_vertex[6 * u + hs_ring_edge(&w[j])] = (hs_int)(first + j);
       if (!hs_ring_step_in(&w[j], words, HS_RING_SLOT_WORDS)) alive &= ~(1u << j);
     }
   }
