@@ -73,6 +73,28 @@ TEST(BenchSuite, BandwidthProbeMeasuresSomething) {
   EXPECT_LT(one, 1e13);  // and less than 10 TB/s
 }
 
+// The latency probe's chain is one cycle through every line (else it would measure a smaller
+// working set than it names), for sizes with and without a remainder of a power of two.
+TEST(BenchSuite, LatencyProbeWalksOneCycleThroughEveryLine) {
+  for (const std::uint32_t n : {1u, 2u, 3u, 64u, 1000u, 4096u}) {
+    const std::vector<std::uint32_t> next = bench::random_cycle(n, 7);
+    ASSERT_EQ(next.size(), n);
+    std::vector<bool> seen(n, false);
+    std::uint32_t at = 0, steps = 0;
+    do {
+      ASSERT_LT(next[at], n);
+      ASSERT_FALSE(seen[at]) << "item " << at << " visited twice, n = " << n;
+      seen[at] = true;
+      at = next[at];
+      ++steps;
+    } while (at != 0 && steps <= n);
+    EXPECT_EQ(steps, n) << "the cycle from 0 misses items, n = " << n;
+  }
+  EXPECT_NE(bench::random_cycle(1000, 1), bench::random_cycle(1000, 2));  // the seed matters
+  EXPECT_GT(bench::load_latency_ns(4096, true), 0.0);
+  EXPECT_THROW(bench::load_latency_ns(32, true), std::invalid_argument);
+}
+
 TEST(BenchSuite, CachedMeshIsMeshedOnceThenLoaded) {
   const std::string dir = std::string(HS_TEST_TMP) + "/bench-cache";
   fs::remove_all(dir);

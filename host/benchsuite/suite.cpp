@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -213,6 +214,45 @@ double read_bandwidth(bool quick, unsigned threads) {
   return best;
 }
 
+std::vector<std::uint32_t> random_cycle(std::uint32_t n, std::uint64_t seed) {
+  std::vector<std::uint32_t> order(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+  std::mt19937_64 rng(seed);
+  // Sattolo: swapping each item only with an earlier one makes the permutation one cycle.
+  for (std::uint32_t i = n; i-- > 1;) std::swap(order[i], order[std::uniform_int_distribution<std::uint32_t>(0, i - 1)(rng)]);
+  return order;
+}
+
+double load_latency_ns(std::size_t bytes, bool quick, std::uint64_t seed) {
+  constexpr std::size_t kLine = 64, kWords = kLine / sizeof(std::uint64_t);
+  if (bytes < kLine) throw std::invalid_argument("load latency: a working set of at least one cache line");
+  const auto lines = static_cast<std::uint32_t>(bytes / kLine);
+  const std::vector<std::uint32_t> next = random_cycle(lines, seed);
+  // Word 0 of each line holds the offset of the next line's word 0.
+  std::vector<std::uint64_t> buf(std::size_t(lines) * kWords, 0);
+  for (std::uint32_t i = 0; i < lines; ++i) buf[std::size_t(i) * kWords] = std::uint64_t(next[i]) * kWords;
+  const std::size_t loads = quick ? (1u << 18) : (1u << 21);
+  std::uint64_t at = 0;
+  for (std::uint32_t i = 0; i < lines; ++i) at = buf[at];  // once round: every line touched
+  double best = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    Stopwatch w;
+    for (std::size_t i = 0; i < loads; ++i) at = buf[at];
+    const double ns = 1e9 * w.seconds() / double(loads);
+    best = pass == 0 ? ns : std::min(best, ns);
+  }
+  if (at >= buf.size()) throw std::logic_error("latency probe left its buffer");  // keeps the chain
+  return best;
+}
+
+nlohmann::ordered_json to_json(const LatencyFigure& f) {
+  nlohmann::ordered_json j;
+  j["record"] = "latency";
+  j["bytes"] = f.bytes;
+  j["ns_per_load"] = f.ns_per_load;
+  return j;
+}
+
 nlohmann::ordered_json to_json(const SweepFigure& f) {
   nlohmann::ordered_json j;
   j["record"] = "sweep";
@@ -268,6 +308,12 @@ SuiteResult run_suite(const SuiteOptions& o) {
       result.bandwidth_threads = static_cast<unsigned>(threads);
       result.bandwidth = read_bandwidth(o.quick, result.bandwidth_threads);
       result.bandwidth_one = read_bandwidth(o.quick, 1);
+      if (o.child_threads == 0) {
+        const std::vector<std::size_t> sizes =
+            o.quick ? std::vector<std::size_t>{256u << 10, 8u << 20}
+                    : std::vector<std::size_t>{256u << 10, 1u << 20, 4u << 20, 16u << 20, 64u << 20};
+        for (const std::size_t b : sizes) result.latency.push_back({b, load_latency_ns(b, o.quick)});
+      }
     }
     for (const auto& p : planes()) {
       if (o.progress) o.progress(std::to_string(m.sites) + " sites, " + p.name);

@@ -66,6 +66,13 @@ struct SweepFigure {
 };
 nlohmann::ordered_json to_json(const SweepFigure& f);
 
+// One dependent chain of loads over a working set of `bytes` (load_latency_ns).
+struct LatencyFigure {
+  std::size_t bytes = 0;
+  double ns_per_load = 0;
+};
+nlohmann::ordered_json to_json(const LatencyFigure& f);
+
 struct SuiteResult {
   double bandwidth = 0.0;              // bytes per second, read by as many threads as the OpenCL device has
   unsigned bandwidth_threads = 0;      // compute units
@@ -77,6 +84,7 @@ struct SuiteResult {
   std::vector<Record> isosurfaces;
   ImportFigure import;
   std::vector<SweepFigure> sweeps;     // the largest mesh, both paths
+  std::vector<LatencyFigure> latency;  // by working-set size, smallest first
 };
 
 // Whether this build has the isosurface records (VTK).
@@ -89,6 +97,16 @@ TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,
 // Read bandwidth of this machine: `threads` threads summing a 256 MiB buffer (64 MiB quick),
 // best of three passes, in bytes per second.
 double read_bandwidth(bool quick, unsigned threads);
+
+// A random cycle through n >= 1 items (Sattolo's algorithm): following next from any item
+// visits all n before it comes back.
+std::vector<std::uint32_t> random_cycle(std::uint32_t n, std::uint64_t seed);
+
+// Latency of one dependent chain of loads over a random cycle through the cache lines of a
+// buffer of `bytes` (at least one line): nanoseconds per load, best of two passes. What a
+// gather that no prefetcher predicts costs on this machine at that working-set size (the
+// slice's sparse gathers, the router's walks). Throws std::invalid_argument below 64 bytes.
+double load_latency_ns(std::size_t bytes, bool quick, std::uint64_t seed = 1);
 
 // Runs the suite. Throws std::runtime_error when a child's output cannot be read, and what
 // the engine and the mesher throw.

@@ -36,7 +36,14 @@ std::string self_executable() {
 void print_table(const bench::SuiteResult& r) {
   std::cout << "read bandwidth " << std::fixed << std::setprecision(1) << r.bandwidth * 1e-9 << " GB/s ("
             << r.bandwidth_threads << " threads, as the OpenCL device), " << r.bandwidth_one * 1e-9
-            << " GB/s (1 thread, the sequential records' floor)\n"
+            << " GB/s (1 thread, the sequential records' floor)\n";
+  if (!r.latency.empty()) {
+    std::cout << "load latency (one dependent chain over a random cycle of cache lines):";
+    for (const auto& l : r.latency)
+      std::cout << " " << std::setprecision(0) << double(l.bytes) / 1024.0 << " KiB " << std::setprecision(1)
+                << l.ns_per_load << " ns" << (&l == &r.latency.back() ? "\n" : ",");
+  }
+  std::cout
             << "sites    tets      plane    backend  cut     triangles  ms (min..max)         Mtets/s  floor ms  x floor"
                "  read MB  x read floor  vs serial  vs VTK\n";
   for (const auto& x : r.records) {
@@ -97,6 +104,7 @@ void run_bench(const BenchArgs& a) {
   for (const auto& x : r.scaling) print_json(bench::to_json(x));
   for (const auto& x : r.isosurfaces) print_json(bench::to_json(x));
   for (const auto& f : r.sweeps) print_json(bench::to_json(f));
+  for (const auto& l : r.latency) print_json(bench::to_json(l));
 }
 
 }  // namespace
