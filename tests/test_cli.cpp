@@ -247,6 +247,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   std::map<std::string, std::map<std::string, nlohmann::json>> isosurfaces;  // isovalue -> backend -> record
   std::map<std::string, nlohmann::json> torus_vtk;                             // plane -> VTK's record
   std::set<std::string> sweeps;                                                // backends of the sweep figures
+  std::vector<std::size_t> latency_bytes;                                      // the latency probe's sizes
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
     if (j.value("mesh", "") == "box") {
@@ -259,6 +260,11 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
       EXPECT_GT(j["sweep_ms"].get<double>(), 0.0);
       EXPECT_GT(j["independent_ms"].get<double>(), 0.0);
       EXPECT_NEAR(j["ratio"].get<double>(), j["independent_ms"].get<double>() / j["sweep_ms"].get<double>(), 1e-9);
+      continue;
+    }
+    if (j.value("record", "") == "latency") {
+      latency_bytes.push_back(j.at("bytes").get<std::size_t>());
+      EXPECT_GT(j.at("ns_per_load").get<double>(), 0.0) << line;
       continue;
     }
     if (j["backend"] == "vtk") {
@@ -293,6 +299,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   }
   EXPECT_EQ(records, 6 + 6);  // 3 planes x 2 backends, then 3 planes x {1, 2} threads
   EXPECT_EQ(sweeps, (std::set<std::string>{"opencl", "serial"}));
+  EXPECT_EQ(latency_bytes, (std::vector<std::size_t>{256u << 10, 8u << 20}));  // --quick's working sets
 #if HS_WITH_VTK
   // VTK's contour filter on the torus's planes, beside both paths: the same triangle count.
   ASSERT_EQ(torus_vtk.size(), 3u) << r.out;

@@ -111,7 +111,7 @@ void run_bench(const BenchArgs& a) {
 
 void add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Slicing throughput: the OpenCL path against the sequential path, the machine's bandwidth and (isosurfaces of an imported mesh) VTK");
+  CLI::App* cmd = app.add_subcommand("bench", "Slicing throughput: the OpenCL path against the sequential path, the machine's bandwidth and load latency, and (isosurfaces of an imported mesh) VTK");
   cmd->add_flag("--quick", a->quick, "the paper-size mesh only, few repetitions");
   cmd->add_flag("--json", a->json, "one JSON record per line (JSON Lines)");
   cmd->add_option("--cache", a->cache, "folder for the meshes (default: build/bench-cache)");
