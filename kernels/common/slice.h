@@ -330,7 +330,8 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
  * that the loads of several walks are in flight together: a walk is a chain of dependent
  * loads, and one walk after another left the processor waiting on each (measured: most of the
  * router's time was the wait for the next ring record). Each walk visits and sums exactly as
- * it would alone. ---- */
+ * it would alone. Before its walks a group prefetches what the walks of the groups after it
+ * will read (hs_route_prefetch; A is the number of active slots). ---- */
 #define HS_ROUTE_LANES 4u
 /* Prefetch for the router's group of owners at slots lo..hi: the ring records, 4-normals
  * (routed hue) and edge-vertex rows of slots lo + HS_ROUTE_AHEAD .. hi + HS_ROUTE_AHEAD of the
