@@ -95,6 +95,46 @@ TEST(BenchSuite, LatencyProbeWalksOneCycleThroughEveryLine) {
   EXPECT_THROW(bench::load_latency_ns(32, true), std::invalid_argument);
 }
 
+// The targets are read from the largest mesh's records and sweeps, with the bound's direction;
+// a ratio that was not measured (0) is no verdict, and other meshes' records do not count.
+TEST(BenchSuite, TargetsAreCheckedAgainstTheLargestMeshsRecords) {
+  bench::SuiteResult r;
+  auto record = [](std::int64_t sites, const char* plane, const char* backend, double ms, double to_vtk,
+                   double to_serial) {
+    bench::Record x;
+    x.sites = sites;
+    x.plane = plane;
+    x.backend = backend;
+    x.median_ms = ms;
+    x.ratio_to_vtk = to_vtk;
+    x.ratio_to_serial = to_serial;
+    return x;
+  };
+  r.records = {record(6500, "w=2.9", "opencl", 0.5, 9.0, 3.0),  // the paper's size: not a target's
+               record(bench::kTargetSites, "w=2.9", "opencl", 6.5, 5.0, 2.6),
+               record(bench::kTargetSites, "w=6.6", "serial", 0.45, 20.0, 0.0),
+               record(bench::kTargetSites, "oblique", "opencl", 12.0, 0.0, 1.5)};
+  bench::SweepFigure sweep;
+  sweep.sites = bench::kTargetSites;
+  sweep.backend = "serial";
+  sweep.ratio = 2.1;
+  r.sweeps = {sweep};
+  const std::vector<bench::TargetCheck> t = bench::check_targets(r);
+  ASSERT_EQ(t.size(), 5u);  // w=2.9 ms, VTK and serial ratios; w=6.6 serial ms; the serial sweep
+  EXPECT_DOUBLE_EQ(t[0].value, 6.5);
+  EXPECT_TRUE(t[0].met);   // 6.5 <= 7
+  EXPECT_DOUBLE_EQ(t[1].value, 5.0);
+  EXPECT_FALSE(t[1].met);  // 5.0 < 6
+  EXPECT_TRUE(t[2].met);   // 2.6 >= 2.5
+  EXPECT_EQ(t[3].spec.plane, "w=6.6");
+  EXPECT_FALSE(t[3].met);  // 0.45 > 0.4
+  EXPECT_EQ(t[4].spec.plane, "sweep");
+  EXPECT_TRUE(t[4].met);   // 2.1 >= 2
+  EXPECT_EQ(t[1].text(), "w=2.9 opencl VTK ms / ms 5.00 (>= 6.0): not met");
+  EXPECT_EQ(bench::to_json(t[4])["met"], true);
+  EXPECT_TRUE(bench::check_targets(bench::SuiteResult{}).empty());
+}
+
 TEST(BenchSuite, CachedMeshIsMeshedOnceThenLoaded) {
   const std::string dir = std::string(HS_TEST_TMP) + "/bench-cache";
   fs::remove_all(dir);

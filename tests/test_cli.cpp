@@ -262,6 +262,10 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
       EXPECT_NEAR(j["ratio"].get<double>(), j["independent_ms"].get<double>() / j["sweep_ms"].get<double>(), 1e-9);
       continue;
     }
+    if (j.value("record", "") == "target") {
+      ADD_FAILURE() << "a --quick run has no 800,000-site records to hold to the targets: " << line;
+      continue;
+    }
     if (j.value("record", "") == "latency") {
       latency_bytes.push_back(j.at("bytes").get<std::size_t>());
       EXPECT_GT(j.at("ns_per_load").get<double>(), 0.0) << line;

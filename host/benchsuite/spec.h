@@ -56,4 +56,25 @@ inline double isosurface_field(double x, double y, double z) {
 // A small isosurface, then two large ones.
 inline std::vector<double> isovalues() { return {-0.5, 0.25, 1.0}; }
 
+// The speed targets the project measures itself against (on the largest mesh, 800,000 sites;
+// `bench` prints each with its value in the run and whether it is met). A target bounds one
+// figure of one record: its median ms, its ratio to VTK's record or to the sequential one, or
+// a sweep's ratio (independent slices / sweep).
+struct TargetSpec {
+  enum class Figure { Ms, VtkRatio, SerialRatio, SweepRatio };
+  std::string plane;    // the record's plane ("sweep" for a sweep figure)
+  std::string backend;  // opencl or serial
+  Figure figure;
+  bool at_most;         // the figure must be <= bound (else >= bound)
+  double bound;
+};
+inline constexpr std::int64_t kTargetSites = 800000;
+inline std::vector<TargetSpec> targets() {
+  using F = TargetSpec::Figure;
+  return {{"w=2.9", "opencl", F::Ms, true, 7.0},           {"w=2.9", "opencl", F::VtkRatio, false, 6.0},
+          {"w=2.9", "opencl", F::SerialRatio, false, 2.5}, {"oblique", "opencl", F::VtkRatio, false, 5.0},
+          {"w=6.6", "opencl", F::Ms, true, 0.4},           {"w=6.6", "serial", F::Ms, true, 0.4},
+          {"sweep", "opencl", F::SweepRatio, false, 2.0},  {"sweep", "serial", F::SweepRatio, false, 2.0}};
+}
+
 }  // namespace hs::bench

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <memory>
 #include <random>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -251,6 +253,64 @@ nlohmann::ordered_json to_json(const LatencyFigure& f) {
   j["bytes"] = f.bytes;
   j["ns_per_load"] = f.ns_per_load;
   return j;
+}
+
+namespace {
+
+const char* figure_name(TargetSpec::Figure f) {
+  switch (f) {
+    case TargetSpec::Figure::Ms: return "ms";
+    case TargetSpec::Figure::VtkRatio: return "VTK ms / ms";
+    case TargetSpec::Figure::SerialRatio: return "sequential ms / ms";
+    case TargetSpec::Figure::SweepRatio: return "independent ms / sweep ms";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string TargetCheck::text() const {
+  std::ostringstream o;
+  o << spec.plane << " " << spec.backend << " " << figure_name(spec.figure) << " " << std::fixed
+    << std::setprecision(2) << value << " (" << (spec.at_most ? "<= " : ">= ") << std::setprecision(1) << spec.bound
+    << "): " << (met ? "met" : "not met");
+  return o.str();
+}
+
+nlohmann::ordered_json to_json(const TargetCheck& t) {
+  nlohmann::ordered_json j;
+  j["record"] = "target";
+  j["sites"] = kTargetSites;
+  j["plane"] = t.spec.plane;
+  j["backend"] = t.spec.backend;
+  j["figure"] = figure_name(t.spec.figure);
+  j["bound"] = t.spec.bound;
+  j["at_most"] = t.spec.at_most;
+  j["value"] = t.value;
+  j["met"] = t.met;
+  return j;
+}
+
+std::vector<TargetCheck> check_targets(const SuiteResult& r) {
+  std::vector<TargetCheck> out;
+  for (const TargetSpec& t : targets()) {
+    double value = 0;
+    bool found = false;
+    if (t.figure == TargetSpec::Figure::SweepRatio) {
+      for (const SweepFigure& f : r.sweeps)
+        if (f.sites == kTargetSites && f.backend == t.backend) value = f.ratio, found = true;
+    } else {
+      for (const Record& x : r.records) {
+        if (x.mesh != "torus3" || x.sites != kTargetSites || x.plane != t.plane || x.backend != t.backend) continue;
+        value = t.figure == TargetSpec::Figure::Ms          ? x.median_ms
+                : t.figure == TargetSpec::Figure::VtkRatio ? x.ratio_to_vtk
+                                                            : x.ratio_to_serial;
+        found = t.figure == TargetSpec::Figure::Ms || value > 0;  // a ratio of 0 was not measured
+      }
+    }
+    if (found) out.push_back({t, value, t.at_most ? value <= t.bound : value >= t.bound});
+  }
+  return out;
 }
 
 nlohmann::ordered_json to_json(const SweepFigure& f) {

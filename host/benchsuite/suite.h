@@ -87,6 +87,20 @@ struct SuiteResult {
   std::vector<LatencyFigure> latency;  // by working-set size, smallest first
 };
 
+// A target of the spec (benchsuite/spec.h, targets) against the run: the figure's value, and
+// whether it meets the bound.
+struct TargetCheck {
+  TargetSpec spec;
+  double value = 0;
+  bool met = false;
+  std::string text() const;  // "w=2.9 opencl ms 9.54 (<= 7): not met"
+};
+nlohmann::ordered_json to_json(const TargetCheck& t);
+
+// The spec's targets whose records are in the run (none in a --quick run, which has no
+// 800,000-site mesh), in the spec's order.
+std::vector<TargetCheck> check_targets(const SuiteResult& r);
+
 // Whether this build has the isosurface records (VTK).
 bool has_isosurface_records();
 

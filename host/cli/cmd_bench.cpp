@@ -85,6 +85,11 @@ void print_table(const bench::SuiteResult& r) {
   for (const auto& x : r.scaling)
     std::cout << "  " << x.sites << " sites, " << x.plane << ", " << x.threads << " thread(s): " << std::setprecision(3)
               << x.median_ms << " ms\n";
+  const std::vector<bench::TargetCheck> targets = bench::check_targets(r);
+  if (!targets.empty()) {
+    std::cout << "targets (" << bench::kTargetSites << " sites, this run):\n";
+    for (const auto& t : targets) std::cout << "  " << t.text() << "\n";
+  }
 }
 
 void run_bench(const BenchArgs& a) {
@@ -105,6 +110,7 @@ void run_bench(const BenchArgs& a) {
   for (const auto& x : r.isosurfaces) print_json(bench::to_json(x));
   for (const auto& f : r.sweeps) print_json(bench::to_json(f));
   for (const auto& l : r.latency) print_json(bench::to_json(l));
+  for (const auto& t : bench::check_targets(r)) print_json(bench::to_json(t));
 }
 
 }  // namespace
