@@ -135,6 +135,30 @@ TEST(BenchSuite, TargetsAreCheckedAgainstTheLargestMeshsRecords) {
   EXPECT_TRUE(bench::check_targets(bench::SuiteResult{}).empty());
 }
 
+// A scaling child's output is read back record by record; its other figures are skipped (a
+// target line once stopped the whole bench), and a broken line names its source.
+TEST(BenchSuite, ChildOutputIsReadAsSliceRecordsOnly) {
+  bench::Record x;
+  x.sites = 800000;
+  x.plane = "w=2.9";
+  x.backend = "opencl";
+  x.median_ms = 9.5;
+  bench::TargetCheck t;
+  t.spec = bench::targets()[0];
+  const std::string text = bench::to_json(x).dump() + "\n" + bench::to_json(t).dump() + "\n\n" +
+                           bench::to_json(bench::LatencyFigure{4096, 5.0}).dump() + "\n";
+  const std::vector<bench::Record> back = bench::records_from_json_lines(text, "a test");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].plane, "w=2.9");
+  EXPECT_DOUBLE_EQ(back[0].median_ms, 9.5);
+  try {
+    bench::records_from_json_lines("{\"sites\": 1}\n", "a test");
+    FAIL() << "an incomplete record was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a test"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BenchSuite, CachedMeshIsMeshedOnceThenLoaded) {
   const std::string dir = std::string(HS_TEST_TMP) + "/bench-cache";
   fs::remove_all(dir);

@@ -93,23 +93,29 @@ std::vector<Record> run_child(const SuiteOptions& o, int threads) {
   const int status = ::pclose(pipe);
   if (status != 0) throw std::runtime_error("bench: the thread-scaling child with " + std::to_string(threads) +
                                             " thread(s) failed (status " + std::to_string(status) + ")");
+  return records_from_json_lines(out, "the thread-scaling child's output");
+}
+
+}  // namespace
+
+std::vector<Record> records_from_json_lines(const std::string& text, const std::string& source) {
   std::vector<Record> records;
   std::size_t at = 0;
-  while (at < out.size()) {
-    const std::size_t end = std::min(out.find('\n', at), out.size());
-    const std::string line = out.substr(at, end - at);
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
     at = end + 1;
     if (line.empty()) continue;
     try {
-      records.push_back(record_from_json(nlohmann::json::parse(line)));
+      const nlohmann::json j = nlohmann::json::parse(line);
+      // The slice records; other figures (sweeps, latency, targets) carry a "record" key.
+      if (!j.contains("record")) records.push_back(record_from_json(j));
     } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error("bench: cannot read the thread-scaling child's record: " + std::string(e.what()));
+      throw std::runtime_error("bench: cannot read a record of " + source + ": " + std::string(e.what()));
     }
   }
   return records;
 }
-
-}  // namespace
 
 nlohmann::ordered_json to_json(const Record& r) {
   nlohmann::ordered_json j;

@@ -37,6 +37,11 @@ nlohmann::ordered_json to_json(const Record& r);
 // Throws nlohmann::json::exception when a field is missing or of the wrong type.
 Record record_from_json(const nlohmann::json& j);
 
+// The slice records of `bench --json` output (one JSON object per line), skipping the other
+// figures (sweeps, latency, targets: lines with a "record" key). Throws std::runtime_error
+// naming `source` and the JSON error for a line that is not a complete record.
+std::vector<Record> records_from_json_lines(const std::string& text, const std::string& source);
+
 struct SuiteOptions {
   bool quick = false;
   std::string cache;          // folder of the cached meshes

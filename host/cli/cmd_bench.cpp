@@ -110,7 +110,8 @@ void run_bench(const BenchArgs& a) {
   for (const auto& x : r.isosurfaces) print_json(bench::to_json(x));
   for (const auto& f : r.sweeps) print_json(bench::to_json(f));
   for (const auto& l : r.latency) print_json(bench::to_json(l));
-  for (const auto& t : bench::check_targets(r)) print_json(bench::to_json(t));
+  if (a.child_threads == 0)  // a scaling child's records are the parent's to judge
+    for (const auto& t : bench::check_targets(r)) print_json(bench::to_json(t));
 }
 
 }  // namespace
