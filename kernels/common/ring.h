@@ -23,9 +23,11 @@
 /* tnext on labels named by their permutation index (HS_PERM_BY_INDEX): HS_TNEXT_BY_INDEX[l][g]
  * is the index of hs_tnext_labels(HS_PERM_BY_INDEX[l], HS_PERM_BY_INDEX[g]), g being the
  * gluing word's permutation index. A walk step is then one table read instead of eight
- * two-bit extractions and a repack (measured: the router's steps were bound by that arithmetic,
- * not by its loads). A tabulation of cell_tuple.h's tnext, not a second definition: a test
- * (Ring.TablesTabulateTnext) checks every entry against hs_tnext_labels. */
+ * two-bit extractions and a repack (measured with the router's stream prefetch in place: route
+ * 3.9 -> 3.5 ms OpenCL, 7.8 -> 6.8 sequential at 800k, w = 2.9; without the prefetch the walks
+ * waited on memory and the table made no difference). A tabulation of cell_tuple.h's tnext,
+ * not a second definition: a test (Ring.TablesTabulateTnext) checks every entry against
+ * hs_tnext_labels. */
 HS_CONSTANT hs_uchar HS_TNEXT_BY_INDEX[24][24] = {
     {1, 0, 3, 2, 5, 4, 7, 6, 9, 8, 11, 10, 13, 12, 15, 14, 17, 16, 19, 18, 21, 20, 23, 22},
     {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23},
@@ -106,6 +108,7 @@ HS_INLINE hs_uint hs_ring_step_in(hs_ring_walk* w, HS_GLOBAL const hs_uint* word
   w->backward = 1u;
   w->tet = w->from_tet;
   w->labels = w->from_labels ^ 1u;
+  w->sign = 1.0f;
   word = words[stride * (hs_uint)w->tet + HS_LABELS_FACET[w->labels]];
   if (word == HS_GLUE_BOUNDARY) return 0u; /* the start is the whole path */
   w->tet = (hs_int)(word >> 5);
