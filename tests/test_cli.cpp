@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "benchsuite/spec.h"
 #include "cli_support.h"
 
 namespace {
@@ -303,7 +304,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   }
   EXPECT_EQ(records, 6 + 6);  // 3 planes x 2 backends, then 3 planes x {1, 2} threads
   EXPECT_EQ(sweeps, (std::set<std::string>{"opencl", "serial"}));
-  EXPECT_EQ(latency_bytes, (std::vector<std::size_t>{256u << 10, 8u << 20}));  // --quick's working sets
+  EXPECT_EQ(latency_bytes, hs::bench::latency_working_sets(true));  // --quick's working sets, smallest first
 #if HS_WITH_VTK
   // VTK's contour filter on the torus's planes, beside both paths: the same triangle count.
   ASSERT_EQ(torus_vtk.size(), 3u) << r.out;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -55,6 +56,13 @@ inline double isosurface_field(double x, double y, double z) {
 }
 // A small isosurface, then two large ones.
 inline std::vector<double> isovalues() { return {-0.5, 0.25, 1.0}; }
+
+// Working sets of the load-latency probe (bytes): inside the first caches, then past the few
+// MiB of last-level cache this kind of VM gets.
+inline std::vector<std::size_t> latency_working_sets(bool quick) {
+  if (quick) return {256u << 10, 8u << 20};
+  return {256u << 10, 1u << 20, 4u << 20, 16u << 20, 64u << 20};
+}
 
 // The speed targets the project measures itself against (on the largest mesh, 800,000 sites;
 // `bench` prints each with its value in the run and whether it is met). A target bounds one

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <memory>
 #include <random>
-#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -303,8 +303,11 @@ std::vector<TargetCheck> check_targets(const SuiteResult& r) {
     double value = 0;
     bool found = false;
     if (t.figure == TargetSpec::Figure::SweepRatio) {
-      for (const SweepFigure& f : r.sweeps)
-        if (f.sites == kTargetSites && f.backend == t.backend) value = f.ratio, found = true;
+      for (const SweepFigure& f : r.sweeps) {
+        if (f.sites != kTargetSites || f.backend != t.backend) continue;
+        value = f.ratio;
+        found = true;
+      }
     } else {
       for (const Record& x : r.records) {
         if (x.mesh != "torus3" || x.sites != kTargetSites || x.plane != t.plane || x.backend != t.backend) continue;
@@ -374,12 +377,8 @@ SuiteResult run_suite(const SuiteOptions& o) {
       result.bandwidth_threads = static_cast<unsigned>(threads);
       result.bandwidth = read_bandwidth(o.quick, result.bandwidth_threads);
       result.bandwidth_one = read_bandwidth(o.quick, 1);
-      if (o.child_threads == 0) {
-        const std::vector<std::size_t> sizes =
-            o.quick ? std::vector<std::size_t>{256u << 10, 8u << 20}
-                    : std::vector<std::size_t>{256u << 10, 1u << 20, 4u << 20, 16u << 20, 64u << 20};
-        for (const std::size_t b : sizes) result.latency.push_back({b, load_latency_ns(b, o.quick)});
-      }
+      if (o.child_threads == 0)
+        for (const std::size_t b : latency_working_sets(o.quick)) result.latency.push_back({b, load_latency_ns(b, o.quick)});
     }
     for (const auto& p : planes()) {
       if (o.progress) o.progress(std::to_string(m.sites) + " sites, " + p.name);

@@ -98,7 +98,7 @@ struct TargetCheck {
   TargetSpec spec;
   double value = 0;
   bool met = false;
-  std::string text() const;  // "w=2.9 opencl ms 9.54 (<= 7): not met"
+  std::string text() const;  // "w=2.9 opencl ms 9.54 (<= 7.0): not met"
 };
 nlohmann::ordered_json to_json(const TargetCheck& t);
 
