@@ -80,18 +80,28 @@ __kernel void polygons(const uint A, __global const hs_active* active, __global 
 }
 
 /* One work-item per group i of HS_ROUTE_LANES consecutive surface vertices of the NV: the
- * router (hs_route). Reads only the slice's compact arrays: vertex_owner, ring (the rings, on
- * the A slots), normal4 (routed hue), shade_aux; writes edge_vertex of every slot on the rings and
- * finishes the surface vertices (out_normal, and out_rgba where the hue is routed).
- * Global size: ceil(NV / HS_ROUTE_LANES), padded. */
+ * router's walks (hs_route). Reads only the slice's compact arrays: vertex_owner, ring (the
+ * rings, on the A slots), normal4 (routed hue); writes edge_vertex of every slot on the rings
+ * and the group's vertex_sum (summed polygon normals; the routed angle's cosine with H's normal
+ * n). Global size: ceil(NV / HS_ROUTE_LANES), padded. */
 __kernel void route(const uint NV, const uint A, __global const uint* vertex_owner, __global const hs_ring_slot* ring,
-                    __global const float4* normal4, const hs_plane H, const uint hue_mode, const uint max_ring,
-                    __global const float4* shade_aux, __global int* edge_vertex, __global float4* out_normal,
-                    __global uint* out_rgba) {
+                    __global const float4* normal4, const float4 n, const uint hue_mode, const uint max_ring,
+                    __global int* edge_vertex, __global float4* vertex_sum) {
   const uint first = get_global_id(0) * HS_ROUTE_LANES;
   if (first < NV)
-    hs_route(first, min(NV, first + HS_ROUTE_LANES), A, vertex_owner, ring, normal4, H, hue_mode, max_ring, shade_aux,
-             edge_vertex, out_normal, out_rgba);
+    hs_route(first, min(NV, first + HS_ROUTE_LANES), A, vertex_owner, ring, normal4, n, hue_mode, max_ring,
+             edge_vertex, vertex_sum);
+}
+
+/* One work-item per surface vertex v < NV: its finishing (hs_finish_vertex). Reads
+ * vertex_sum, shade_aux (exact shading) and out_normal's w (the paper's hue); writes
+ * out_normal[v] and (routed hue) out_rgba[v]. Global size: NV, padded. */
+__kernel void finish(const uint NV, const uint hue_mode, __global const float4* vertex_sum,
+                     __global const float4* shade_aux, __global float4* out_normal, __global uint* out_rgba) {
+  const uint v = get_global_id(0);
+  if (v < NV)
+    hs_finish_vertex(v, hue_mode, (__global const float*)vertex_sum, (__global const float*)shade_aux,
+                     (__global float*)out_normal, out_rgba);
 }
 
 /* One work-item per active slot i < A. Reads active[i] and edge_vertex; writes its triangles'

@@ -2,6 +2,7 @@
 // not use the kernels, routing against brute force, structured hyperplanes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -634,6 +635,28 @@ TEST(Ring, TablesTabulateTnext) {
     EXPECT_EQ(HS_EDGE_TUPLE_INDEX[e], hs_perm_index(HS_EDGE_TUPLE[e])) << e;
     EXPECT_EQ(HS_LABELS_EDGE[HS_EDGE_TUPLE_INDEX[e]], e) << e;
   }
+}
+
+// The router's arc cosine against the double-precision one over a dense grid of [-1, 1] and
+// the floats next to its ends, where acos is steepest: within its stated 1e-6 rad, exact at
+// the ends, and never increasing (neighbouring angles keep their order, so do the hues).
+TEST(Shade, ArcCosineWithinItsBound) {
+  std::vector<float> xs;
+  for (int i = -1000000; i <= 1000000; ++i) xs.push_back(float(i) / 1000000.0f);
+  for (float x = 1.0f, k = 0; k < 4096; ++k) xs.push_back(x = std::nextafter(x, 0.0f));
+  for (float x = -1.0f, k = 0; k < 4096; ++k) xs.push_back(x = std::nextafter(x, 0.0f));
+  std::sort(xs.begin(), xs.end());
+  double worst = 0.0;
+  float previous = HS_PI;
+  for (const float x : xs) {
+    const float a = hs_acos(x);
+    worst = std::max(worst, std::abs(double(a) - std::acos(double(x))));
+    ASSERT_LE(a, previous) << "at x = " << x;
+    previous = a;
+  }
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_EQ(hs_acos(1.0f), 0.0f);
+  EXPECT_EQ(hs_acos(-1.0f), HS_PI);
 }
 
 TEST(Engine, BadHyperplanesAreRefused) {

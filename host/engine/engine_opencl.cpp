@@ -60,6 +60,7 @@ class OpenClEngine final : public Engine {
     compact_ = decltype(compact_)(program_);
     polygons_ = decltype(polygons_)(program_);
     route_ = decltype(route_)(program_);
+    finish_ = decltype(finish_)(program_);
     triangles_ = decltype(triangles_)(program_);
   }
 
@@ -136,9 +137,9 @@ class OpenClEngine final : public Engine {
       run(polygons_.bind(A, active_, tets_, pos_, height_, sides.heights ? 1u : 0u, vn4_, H, hue, glue_, slot_of_, ring_,
                          normal4_, vertex_owner_, out_pos_, out_normal_, out_rgba_, shade_aux_),
           active, "polygons");
-      run(route_.bind(verts, A, vertex_owner_, ring_, normal4_, H, hue, max_ring_, shade_aux_, edge_vertex_, out_normal_,
-                      out_rgba_),
+      run(route_.bind(verts, A, vertex_owner_, ring_, normal4_, H.n, hue, max_ring_, edge_vertex_, vertex_sum_),
           VpSet{(verts + HS_ROUTE_LANES - 1) / HS_ROUTE_LANES, 64}, "route");
+      run(finish_.bind(verts, hue, vertex_sum_, shade_aux_, out_normal_, out_rgba_), VpSet{verts}, "finish");
       run(triangles_.bind(A, H.flip, active_, edge_vertex_, out_tri_, out_tri_tet_), active, "triangles");
     }
     out.active_tets.resize(A);
@@ -350,6 +351,7 @@ class OpenClEngine final : public Engine {
     out_rgba_.reserve(ctx, verts);
     shade_aux_.reserve(ctx, (hue_bits_ & HS_SHADE_EXACT) ? verts : 1);
     vertex_owner_.reserve(ctx, verts);
+    vertex_sum_.reserve(ctx, verts);
   }
 
   ClRuntime rt_;
@@ -364,6 +366,7 @@ class OpenClEngine final : public Engine {
   VpKernel<kernels::slice::compact> compact_;
   VpKernel<kernels::slice::polygons> polygons_;
   VpKernel<kernels::slice::route> route_;
+  VpKernel<kernels::slice::finish> finish_;
   VpKernel<kernels::slice::triangles> triangles_;
   // Critical points: the program, the vertex star and the per-query variables.
   int link_capacity_;
@@ -392,7 +395,7 @@ class OpenClEngine final : public Engine {
   Pvar<hs_uint> live_list_, vertex_owner_;
   Pvar<hs_active> active_;
   Pvar<hs_ring_slot> ring_;
-  Pvar<hs_float4> normal4_, shade_aux_;
+  Pvar<hs_float4> normal4_, shade_aux_, vertex_sum_;
   // The surface.
   Pvar<hs_float4> out_pos_, out_normal_;
   Pvar<hs_uint> out_rgba_, out_tri_;

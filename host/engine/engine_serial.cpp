@@ -13,6 +13,9 @@ namespace hs {
 
 namespace {
 
+// A float4 array as the floats the vertex finishing reads (4 per vertex; glm::vec4 is 4 floats).
+const float* floats(const std::vector<hs_float4>& v) { return reinterpret_cast<const float*>(v.data()); }
+
 class SerialEngine final : public Engine {
  public:
   SerialEngine(const TetComplex& c, const EngineOptions& o, ResidentComplex r, std::shared_ptr<LiveBlocks> blocks)
@@ -73,6 +76,7 @@ class SerialEngine final : public Engine {
     out.rgba.resize(total.z);
     if (hue_bits_ & HS_SHADE_EXACT) shade_aux_.resize(total.z);
     vertex_owner_.resize(total.z);
+    vertex_sum_.resize(total.z);
     out.triangles.resize(3 * static_cast<std::size_t>(total.x));
     out.triangle_tet.resize(total.x);
     for (hs_uint i = 0; i < L; ++i) {
@@ -93,9 +97,13 @@ class SerialEngine final : public Engine {
     }
     stage("polygons");
     for (hs_uint first = 0; first < total.z; first += HS_ROUTE_LANES)
-      hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), A, vertex_owner_.data(), ring_.data(), normal4_.data(), H,
-               hue_bits_, r_.max_ring, shade_aux_.data(), edge_vertex_.data(), out.normal.data(), out.rgba.data());
+      hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), A, vertex_owner_.data(), ring_.data(), normal4_.data(),
+               H.n, hue_bits_, r_.max_ring, edge_vertex_.data(), vertex_sum_.data());
     stage("route");
+    for (hs_uint v = 0; v < total.z; ++v)
+      hs_finish_vertex(v, hue_bits_, floats(vertex_sum_), floats(shade_aux_), reinterpret_cast<float*>(out.normal.data()),
+                       out.rgba.data());
+    stage("finish");
     for (hs_uint i = 0; i < A; ++i)
       hs_triangles(i, H.flip, active_.data(), edge_vertex_.data(), out.triangles.data(), out.triangle_tet.data());
     stage("triangles");
@@ -160,7 +168,7 @@ class SerialEngine final : public Engine {
   std::vector<hs_uint> vertex_owner_;
   std::vector<hs_active> active_;
   std::vector<hs_ring_slot> ring_;
-  std::vector<hs_float4> normal4_, shade_aux_;
+  std::vector<hs_float4> normal4_, shade_aux_, vertex_sum_;
 };
 
 }  // namespace

@@ -27,18 +27,40 @@ HS_INLINE float hs_shown_angle(float theta, hs_uint hue_mode) {
   return (hue_mode & HS_HUE_FOLD) ? HS_FMIN(theta, HS_PI - theta) : theta;
 }
 
-/* Routed mode: the angle between the summed 4-normals of the ring and n (pi/2 when the sum
- * vanishes). */
-HS_INLINE float hs_routed_angle(hs_float4 sum_n4, hs_float4 n) {
-  const float len2 = hs_dot4(sum_n4, sum_n4);
-  return len2 > 0.0f ? HS_ACOS(hs_clamp_unit(hs_dot4(sum_n4, n) * HS_RSQRT(len2))) : 0.5f * HS_PI;
+/* arccos of x in [-1, 1], within 1e-6 rad (the test Shade.ArcCosineWithinItsBound measures
+ * it): Abramowitz and Stegun 4.4.46, acos(a) = sqrt(1 - a) p(a) on [0, 1] with p of degree 7
+ * (error 2e-8 before float rounding), and acos(x) = pi - acos(-x) below 0. Straight-line
+ * arithmetic in place of the library's acos, which is a call on both paths (glibc's, and
+ * Sleef's on PoCL) that neither compiler inlines: it was a tenth of the router. */
+HS_INLINE float hs_acos(float x) {
+  const float a = HS_FABS(x);
+  float p = -0.0012624911f;
+  p = p * a + 0.0066700901f;
+  p = p * a - 0.0170881256f;
+  p = p * a + 0.0308918810f;
+  p = p * a - 0.0501743046f;
+  p = p * a + 0.0889789874f;
+  p = p * a - 0.2145988016f;
+  p = p * a + 1.5707963050f;
+  const float r = HS_SQRT(1.0f - a) * p;
+  return x < 0.0f ? HS_PI - r : r;
 }
+
+/* Routed mode, in two halves (the router's walk sums, its finishing takes the arc cosine):
+ * the cosine of the angle between the summed 4-normals of the ring and n, clamped to [-1, 1],
+ * or 2 when the sum vanishes; and the angle of such a cosine (pi/2 for 2). */
+HS_INLINE float hs_routed_cosine(hs_float4 sum_n4, hs_float4 n) {
+  const float len2 = hs_dot4(sum_n4, sum_n4);
+  return len2 > 0.0f ? hs_clamp_unit(hs_dot4(sum_n4, n) * HS_RSQRT(len2)) : 2.0f;
+}
+
+HS_INLINE float hs_routed_angle(float cosine) { return cosine > 1.0f ? 0.5f * HS_PI : hs_acos(cosine); }
 
 /* The paper's mode: the angles of the edge's two vertex 4-normals with n, interpolated to the
  * edge point (global vertex order, as the edge point itself). */
 HS_INLINE float hs_vertex_angle(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 n) {
-  const float ta = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[x.a], n)));
-  const float tb = HS_ACOS(hs_clamp_unit(hs_dot4(vertex_normal4[x.b], n)));
+  const float ta = hs_acos(hs_clamp_unit(hs_dot4(vertex_normal4[x.a], n)));
+  const float tb = hs_acos(hs_clamp_unit(hs_dot4(vertex_normal4[x.b], n)));
   return ta + (tb - ta) * x.t;
 }
 
@@ -61,20 +83,30 @@ HS_INLINE hs_float4 hs_exact_direction(hs_edge_cut x, HS_GLOBAL const hs_float4*
   return HS_F4(exact.x, exact.y, exact.z, HS_FMIN(1.0f, HS_FMAX(0.0f, (sin_theta - 0.15f) / 0.35f)));
 }
 
-HS_INLINE hs_float4 hs_exact_blend(hs_float4 polygon_normal, hs_float4 direction) {
-  const float w = direction.w;
-  if (w < 0.0f) return polygon_normal;
-  hs_float4 exact = HS_F4(direction.x, direction.y, direction.z, 0.0f);
-  if (hs_dot4(exact, polygon_normal) < 0.0f) exact = exact * -1.0f;
-  const hs_float4 blend = exact * w + polygon_normal * (1.0f - w);
-  const float b2 = hs_dot4(blend, blend);
-  return b2 > 0.0f ? blend * HS_RSQRT(b2) : polygon_normal;
+/* The blend of the unit polygon normal (x, y, z), in place, with the direction (dx, dy, dz,
+ * weight w) of hs_exact_direction: unchanged where w < 0 (no projection) or the blend
+ * vanishes. In scalars, as hs_routed_angle. */
+HS_INLINE void hs_exact_blend(float* x, float* y, float* z, float dx, float dy, float dz, float w) {
+  const float side = dx * *x + dy * *y + dz * *z < 0.0f ? -1.0f : 1.0f;
+  const float bx = dx * side * w + *x * (1.0f - w), by = dy * side * w + *y * (1.0f - w);
+  const float bz = dz * side * w + *z * (1.0f - w);
+  const float b2 = bx * bx + by * by + bz * bz;
+  const float r = HS_RSQRT(b2);
+  const int keep = w < 0.0f || !(b2 > 0.0f);
+  *x = keep ? *x : bx * r;
+  *y = keep ? *y : by * r;
+  *z = keep ? *z : bz * r;
 }
 
-/* The unit shading normal from the summed polygon normals ((0, 0, 1) when they cancel). */
-HS_INLINE hs_float4 hs_shading_normal(hs_float4 sum_n) {
-  const float n2 = hs_dot4(sum_n, sum_n);
-  return n2 > 0.0f ? sum_n * HS_RSQRT(n2) : HS_F4(0.0f, 0.0f, 1.0f, 0.0f);
+/* The unit shading normal from the summed polygon normals (x, y, z), in place ((0, 0, 1) when
+ * they cancel). In scalars, as hs_routed_angle. */
+HS_INLINE void hs_shading_normal(float* x, float* y, float* z) {
+  const float n2 = *x * *x + *y * *y + *z * *z;
+  const float r = HS_RSQRT(n2);
+  const int some = n2 > 0.0f;
+  *x = some ? *x * r : 0.0f;
+  *y = some ? *y * r : 0.0f;
+  *z = some ? *z * r : 1.0f;
 }
 
 #endif

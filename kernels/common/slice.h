@@ -324,9 +324,9 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
  * the edge's ring (common/ring.h, at most max_ring steps: the largest edge degree of the
  * complex, so no walk is ever cut short) over the ring records of step 4, summing the polygon
  * normals (and 4-normals, routed hue) of the tetrahedra it passes and leaving the surface
- * vertex id with each of them (edge_vertex[6 slot + local edge]); at the end it finishes the
- * surface vertex (common/shade.h): unit normal with the orientation angle in w, and the colour
- * where the hue is routed. The group's walks advance in lockstep, one step of each in turn, so
+ * vertex id with each of them (edge_vertex[6 slot + local edge]); at the end it leaves the
+ * sums for the vertex's finishing (step 5b): vertex_sum = (summed polygon normal, and in w
+ * the cosine of the routed angle with H's normal, hs_routed_cosine). The group's walks advance in lockstep, one step of each in turn, so
  * that the loads of several walks are in flight together: a walk is a chain of dependent
  * loads, and one walk after another left the processor waiting on each (measured: most of the
  * router's time was the wait for the next ring record). Each walk visits and sums exactly as
@@ -356,9 +356,9 @@ HS_ALWAYS_INLINE void hs_route_prefetch(hs_uint lo, hs_uint hi, hs_uint A, HS_GL
   for (hs_uint b = (6u * lo) & ~15u; b <= 6u * hi + 5u; b += 16u) HS_PREFETCH(edge_vertex + b);
 }
 HS_INLINE void hs_route(hs_uint first, hs_uint end, hs_uint A, HS_GLOBAL const hs_uint* vertex_owner,
-                        HS_GLOBAL const hs_ring_slot* ring, HS_GLOBAL const hs_float4* normal4, hs_plane H,
-                        hs_uint hue_mode, hs_uint max_ring, HS_GLOBAL const hs_float4* shade_aux,
-                        HS_GLOBAL hs_int* edge_vertex, HS_GLOBAL hs_float4* out_normal, HS_GLOBAL hs_uint* out_rgba) {
+                        HS_GLOBAL const hs_ring_slot* ring, HS_GLOBAL const hs_float4* normal4, hs_float4 normal,
+                        hs_uint hue_mode, hs_uint max_ring, HS_GLOBAL hs_int* edge_vertex,
+                        HS_GLOBAL hs_float4* vertex_sum) {
   const hs_uint routed = (hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED;
   /* The gluing words sit at the head of each 8-word ring record. */
   HS_GLOBAL const hs_uint* words = (HS_GLOBAL const hs_uint*)ring;
@@ -387,13 +387,34 @@ HS_INLINE void hs_route(hs_uint first, hs_uint end, hs_uint A, HS_GLOBAL const h
     }
   }
   for (hs_uint j = 0u; j < n; ++j) {
-    const hs_uint vid = first + j;
-    const float theta = routed ? hs_shown_angle(hs_routed_angle(sum_n4[j], H.n), hue_mode) : out_normal[vid].w;
-    const hs_float4 polygon_normal = hs_shading_normal(sum_n[j]);
-    const hs_float4 nrm = (hue_mode & HS_SHADE_EXACT) ? hs_exact_blend(polygon_normal, shade_aux[vid]) : polygon_normal;
-    out_normal[vid] = HS_F4(nrm.x, nrm.y, nrm.z, theta);
-    if (routed) out_rgba[vid] = hs_angle_rgba(theta);
+    const hs_float4 sum = sum_n[j];
+    vertex_sum[first + j] = HS_F4(sum.x, sum.y, sum.z, routed ? hs_routed_cosine(sum_n4[j], normal) : 0.0f);
   }
+}
+
+/* ---- Step 5b, one per surface vertex: its finishing (common/shade.h) from the router's
+ * vertex_sum (float4 arrays read as floats, 4 per vertex): the unit shading normal with the
+ * orientation angle in w, and the colour where the hue is routed (the paper's hue: the angle
+ * that the polygon step left in out_normal's w). A step of its own, apart from the walks, and
+ * in scalars: straight-line arithmetic over consecutive vertices, which a compiler can turn
+ * into vector code, where inside the walks' loop it could not. LLVM's loop vectorizer, which
+ * PoCL runs over a work-group's work-items, takes no float4 operation (nor a load from a
+ * struct argument that it cannot hoist): hence floats throughout (measured at 800k, w = 2.9:
+ * the finishing 0.85 -> 0.55 ms on the OpenCL path, in 16-wide vector code). ---- */
+HS_INLINE void hs_finish_vertex(hs_uint vid, hs_uint hue_mode, HS_GLOBAL const float* vertex_sum,
+                                HS_GLOBAL const float* shade_aux, HS_GLOBAL float* out_normal,
+                                HS_GLOBAL hs_uint* out_rgba) {
+  const hs_uint routed = (hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED, i = 4u * vid;
+  const float theta = routed ? hs_shown_angle(hs_routed_angle(vertex_sum[i + 3u]), hue_mode) : out_normal[i + 3u];
+  float x = vertex_sum[i], y = vertex_sum[i + 1u], z = vertex_sum[i + 2u];
+  hs_shading_normal(&x, &y, &z);
+  if (hue_mode & HS_SHADE_EXACT)
+    hs_exact_blend(&x, &y, &z, shade_aux[i], shade_aux[i + 1u], shade_aux[i + 2u], shade_aux[i + 3u]);
+  out_normal[i] = x;
+  out_normal[i + 1u] = y;
+  out_normal[i + 2u] = z;
+  out_normal[i + 3u] = theta;
+  if (routed) out_rgba[vid] = hs_angle_rgba(theta);
 }
 
 /* ---- Step 6, one per active tetrahedron: its triangles as surface vertex ids. ---- */
