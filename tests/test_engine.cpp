@@ -99,6 +99,31 @@ TEST_P(EngineOn, OpenClMatchesSequentialOnRandomHyperplanes) {
   }
 }
 
+// The OpenCL path writing the surface into the caller's vectors (zero copy, PoCL's CPU device)
+// against the same kernels' device buffers read back: the same bits, over slices that grow,
+// shrink and empty one reused Surface (each wrap must follow the vectors as they move).
+TEST(Engine, ZeroCopyOutputMatchesReadBack) {
+  const TetComplex& c = test::torus3(6500);
+  EngineOptions copying{Backend::OpenCL};
+  copying.zero_copy = false;
+  const auto direct = make_engine(c, {Backend::OpenCL});
+  const auto read_back = make_engine(c, copying);
+  Surface a, b;
+  const std::vector<double> offsets = {2.9, 6.2, -1.0, 40.0, 0.3, 5.5, 2.9};
+  for (const double d : offsets) {
+    const Hyperplane h = Hyperplane::make({0.1, -0.2, 0.3, 0.93}, d);
+    direct->slice(h, a);
+    read_back->slice(h, b);
+    EXPECT_EQ(a.active_tets, b.active_tets) << d;
+    EXPECT_EQ(a.triangles, b.triangles) << d;
+    EXPECT_EQ(a.triangle_tet, b.triangle_tet) << d;
+    EXPECT_EQ(a.position, b.position) << d;
+    EXPECT_EQ(a.normal, b.normal) << d;
+    EXPECT_EQ(a.rgba, b.rgba) << d;
+    EXPECT_EQ(a.num_triangles() == 0, d == 40.0) << d;
+  }
+}
+
 // Oracles that do not use the kernels: every output point is on H and on a crossed edge of
 // its tetrahedron; there is one output vertex per crossed edge; a generic section of a closed
 // complex is watertight and consistently oriented.

@@ -35,6 +35,10 @@ struct EngineOptions {
   int device = -1;  // index into list_opencl_devices(); -1: PoCL's CPU device, else the first
   HueMode hue = HueMode::Auto;
   bool profile = false;  // record per-stage times (OpenCL events; adds a little overhead)
+  // OpenCL on a CPU device: the kernels write the surface into the Surface's own vectors
+  // (CL_MEM_USE_HOST_PTR), no read-back; false, or on any other device: device buffers, read
+  // back after the slice. The results are the same (tests compare them).
+  bool zero_copy = true;
   // Link vertices one OpenCL work-item holds (at most HS_LINK_CAPACITY, kernels/common/
   // critical.h); vertices with larger links are finished on the host. Tests lower it.
   int link_capacity = 128;

@@ -30,7 +30,10 @@ class OpenClEngine final : public Engine {
  public:
   OpenClEngine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r,
                std::shared_ptr<LiveBlocks> blocks)
-      : rt_(o.device, o.profile), profile_(o.profile), link_capacity_(std::clamp(o.link_capacity, 1, HS_LINK_CAPACITY)) {
+      : rt_(o.device, o.profile),
+        profile_(o.profile),
+        zero_copy_(o.zero_copy && rt_.device().getInfo<CL_DEVICE_TYPE>() == CL_DEVICE_TYPE_CPU),
+        link_capacity_(std::clamp(o.link_capacity, 1, HS_LINK_CAPACITY)) {
     V_ = r.num_vertices();
     max_ring_ = r.max_ring;
     folded_hue_ = r.non_orientable;
@@ -125,8 +128,26 @@ class OpenClEngine final : public Engine {
     traffic_ = {blocks_->examined(), std::min<std::size_t>(std::size_t(L) * kScanBlock, T_), total.w, A, verts, tris,
                 V_, T_, sides.vertex_pass};
     reserve_active(A, verts);
-    out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
-    out_tri_tet_.reserve(rt_.context(), tris);
+    out.active_tets.resize(A);
+    out.position.resize(verts);
+    out.normal.resize(verts);
+    out.rgba.resize(verts);
+    out.triangles.resize(3 * static_cast<std::size_t>(tris));
+    out.triangle_tet.resize(tris);
+    if (zero_copy_) {
+      // The kernels write the surface where the caller reads it (the read-back of 5.5 MB was
+      // 0.3 ms of a plate-4 slice at 800k).
+      const cl::Context& ctx = rt_.context();
+      active_tets_.wrap(ctx, out.active_tets.data(), A);
+      out_pos_.wrap(ctx, out.position.data(), verts);
+      out_normal_.wrap(ctx, out.normal.data(), verts);
+      out_rgba_.wrap(ctx, out.rgba.data(), verts);
+      out_tri_.wrap(ctx, out.triangles.data(), out.triangles.size());
+      out_tri_tet_.wrap(ctx, out.triangle_tet.data(), tris);
+    } else {
+      out_tri_.reserve(rt_.context(), 3 * static_cast<std::size_t>(tris));
+      out_tri_tet_.reserve(rt_.context(), tris);
+    }
 
     run(compact_.bind(T_, kScanBlock, L, live_list_, cut_mask_, cases_, owner_, sums_, active_, active_tets_,
                       slot_of_),
@@ -142,18 +163,12 @@ class OpenClEngine final : public Engine {
       run(finish_.bind(verts, hue, vertex_sum_, shade_aux_, out_normal_, out_rgba_), VpSet{verts}, "finish");
       run(triangles_.bind(A, H.flip, active_, edge_vertex_, out_tri_, out_tri_tet_), active, "triangles");
     }
-    out.active_tets.resize(A);
-    out.position.resize(verts);
-    out.normal.resize(verts);
-    out.rgba.resize(verts);
-    out.triangles.resize(3 * static_cast<std::size_t>(tris));
-    out.triangle_tet.resize(tris);
-    read(active_tets_.buffer(), out.active_tets);
-    read(out_pos_.buffer(), out.position);
-    read(out_normal_.buffer(), out.normal);
-    read(out_rgba_.buffer(), out.rgba);
-    read(out_tri_.buffer(), out.triangles);
-    read(out_tri_tet_.buffer(), out.triangle_tet);
+    deliver(active_tets_.buffer(), out.active_tets);
+    deliver(out_pos_.buffer(), out.position);
+    deliver(out_normal_.buffer(), out.normal);
+    deliver(out_rgba_.buffer(), out.rgba);
+    deliver(out_tri_.buffer(), out.triangles);
+    deliver(out_tri_tet_.buffer(), out.triangle_tet);
     q.finish();
     for (auto& [name, ev] : events_)
       stages_.push_back({name, 1e-6 * double(ev.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
@@ -328,6 +343,17 @@ class OpenClEngine final : public Engine {
     rt_.queue().enqueueNDRangeKernel(k, cl::NullRange, set.global_range(), set.local_range(), nullptr,
                                      &events_.back().second);
   }
+  // The slice's result in b to the host vector v: read back, or with zero copy (b wraps v)
+  // mapped, so that the host sees what the kernels wrote there, and unmapped again.
+  template <class T>
+  void deliver(const cl::Buffer& b, std::vector<T>& v) {
+    if (!zero_copy_) return read(b, v);
+    if (v.empty()) return;
+    cl::Event* ev = nullptr;
+    if (profile_) ev = &events_.emplace_back("readback", cl::Event()).second;
+    void* p = rt_.queue().enqueueMapBuffer(b, CL_TRUE, CL_MAP_READ, 0, v.size() * sizeof(T), nullptr, ev);
+    rt_.queue().enqueueUnmapMemObject(b, p);
+  }
   template <class T>
   void read(const cl::Buffer& b, std::vector<T>& v) {
     if (v.empty()) return;
@@ -341,14 +367,16 @@ class OpenClEngine final : public Engine {
   void reserve_active(std::size_t active, std::size_t verts) {
     const cl::Context& ctx = rt_.context();
     active_.reserve(ctx, active);
-    active_tets_.reserve(ctx, active);
+    if (!zero_copy_) active_tets_.reserve(ctx, active);
     ring_.reserve(ctx, active);
     // Written and read only where the hue is routed; a placeholder otherwise.
     normal4_.reserve(ctx, (hue_bits_ & HS_HUE_MODE_MASK) == HS_HUE_ROUTED ? active : 1);
     edge_vertex_.reserve(ctx, 6 * active);
-    out_pos_.reserve(ctx, verts);
-    out_normal_.reserve(ctx, verts);
-    out_rgba_.reserve(ctx, verts);
+    if (!zero_copy_) {
+      out_pos_.reserve(ctx, verts);
+      out_normal_.reserve(ctx, verts);
+      out_rgba_.reserve(ctx, verts);
+    }
     shade_aux_.reserve(ctx, (hue_bits_ & HS_SHADE_EXACT) ? verts : 1);
     vertex_owner_.reserve(ctx, verts);
     vertex_sum_.reserve(ctx, verts);
@@ -357,6 +385,7 @@ class OpenClEngine final : public Engine {
   ClRuntime rt_;
   hs_uint hue_bits_ = 0;
   bool profile_;
+  bool zero_copy_;  // EngineOptions::zero_copy on a CPU device
   std::vector<std::pair<std::string, cl::Event>> events_;
   hs_uint V_ = 0, T_ = 0, nblocks_ = 0, max_ring_ = 0;
   cl::Program program_;
