@@ -351,7 +351,7 @@ class OpenClEngine final : public Engine {
     if (v.empty()) return;
     cl::Event* ev = nullptr;
     if (profile_) ev = &events_.emplace_back("readback", cl::Event()).second;
-    void* p = rt_.queue().enqueueMapBuffer(b, CL_TRUE, CL_MAP_READ, 0, v.size() * sizeof(T), nullptr, ev);
+    void* p = rt_.queue().enqueueMapBuffer(b, CL_FALSE, CL_MAP_READ, 0, v.size() * sizeof(T), nullptr, ev);
     rt_.queue().enqueueUnmapMemObject(b, p);
   }
   template <class T>
