@@ -628,6 +628,11 @@ TEST(SliceTables, CrossedEdgeListsAndLowestBitsFollowTheMasks) {
       last = e;
     }
     EXPECT_EQ(listed, mask) << "case " << c;
+    // The triangle step's word: the count and every listed edge of the case's triangles.
+    const hs_uint word = HS_CASE_TRIANGLE_WORD[c];
+    ASSERT_EQ(word & 15u, HS_CASE_TRIANGLES[c]) << "case " << c;
+    for (hs_uint i = 0; i < 3 * HS_CASE_TRIANGLES[c]; ++i)
+      EXPECT_EQ(hs_word_edge(word, i), HS_CASE_EDGES[c][i]) << "case " << c << ", corner " << i;
   }
   // Every 6-bit mask (owned edges) and 32-bit ones (cut masks of sub-blocks) up to bit 31.
   std::vector<hs_uint> masks;

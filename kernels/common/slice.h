@@ -417,19 +417,25 @@ HS_INLINE void hs_finish_vertex(hs_uint vid, hs_uint hue_mode, HS_GLOBAL const f
   if (routed) out_rgba[vid] = hs_angle_rgba(theta);
 }
 
-/* ---- Step 6, one per active tetrahedron: its triangles as surface vertex ids. ---- */
+/* ---- Step 6, one per active tetrahedron: its triangles as surface vertex ids. Straight-line
+ * code over scalars (the record read as four words, the case's triangles from one table word,
+ * the second triangle's stores under a condition), so that PoCL's vectorizer makes vector code
+ * of it, as of the finishing (step 5b). ---- */
 HS_INLINE void hs_triangles(hs_uint slot, hs_uint flip, HS_GLOBAL const hs_active* active,
                             HS_GLOBAL const hs_int* edge_vertex, HS_GLOBAL hs_uint* out_triangles,
                             HS_GLOBAL hs_int* out_triangle_tet) {
-  const hs_active rec = active[slot];
-  const hs_uint c = rec.code & 15u;
-  const hs_uint first = rec.first_triangle;
-  for (hs_uint k = 0u; k < HS_CASE_TRIANGLES[c]; ++k) {
-    for (hs_uint j = 0u; j < 3u; ++j) {
-      const hs_uint corner = (flip && j > 0u) ? 3u - j : j;
-      out_triangles[3u * (first + k) + j] = (hs_uint)edge_vertex[6u * slot + HS_CASE_EDGES[c][3u * k + corner]];
-    }
-    out_triangle_tet[first + k] = rec.tet;
+  HS_GLOBAL const hs_uint* rec = (HS_GLOBAL const hs_uint*)active + 4u * slot;
+  const hs_uint tet = rec[0], word = HS_CASE_TRIANGLE_WORD[rec[1] & 15u], first = rec[2];
+  const hs_uint row = 6u * slot, one = 1u + flip, two = 2u - flip;
+  out_triangles[3u * first] = (hs_uint)edge_vertex[row + hs_word_edge(word, 0u)];
+  out_triangles[3u * first + 1u] = (hs_uint)edge_vertex[row + hs_word_edge(word, one)];
+  out_triangles[3u * first + 2u] = (hs_uint)edge_vertex[row + hs_word_edge(word, two)];
+  out_triangle_tet[first] = (hs_int)tet;
+  if ((word & 15u) == 2u) {
+    out_triangles[3u * first + 3u] = (hs_uint)edge_vertex[row + hs_word_edge(word, 3u)];
+    out_triangles[3u * first + 4u] = (hs_uint)edge_vertex[row + hs_word_edge(word, 3u + one)];
+    out_triangles[3u * first + 5u] = (hs_uint)edge_vertex[row + hs_word_edge(word, 3u + two)];
+    out_triangle_tet[first + 1u] = (hs_int)tet;
   }
 }
 

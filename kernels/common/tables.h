@@ -38,6 +38,15 @@ HS_CONSTANT hs_uchar HS_CASE_CROSSED_LIST[16][4] = {
     {0, 0, 0, 0}, {0, 1, 2, 0}, {0, 3, 4, 0}, {1, 2, 3, 4}, {1, 3, 5, 0}, {0, 2, 3, 5}, {0, 1, 4, 5}, {2, 4, 5, 0},
     {2, 4, 5, 0}, {0, 1, 4, 5}, {0, 2, 3, 5}, {1, 3, 5, 0}, {1, 2, 3, 4}, {0, 3, 4, 0}, {0, 1, 2, 0}, {0, 0, 0, 0}};
 /* The index of the lowest set bit of a nonzero 32-bit mask. */
+/* HS_CASE_TRIANGLES and HS_CASE_EDGES of a case in one word: the triangle count in bits 0-3,
+ * then the six local edges, four bits each (unused ones 0). A word table, not bytes: the
+ * triangle step reads it in vector code, which gathers words only. */
+HS_CONSTANT hs_uint HS_CASE_TRIANGLE_WORD[16] = {
+    0x0000000u, 0x0001021u, 0x0004031u, 0x4232132u, 0x0003151u, 0x3050252u, 0x4050152u, 0x0004251u,
+    0x0005241u, 0x5141042u, 0x5232032u, 0x0005131u, 0x3141242u, 0x0003041u, 0x0002011u, 0x0000000u};
+/* Local edge i (0..5) of the case's triangle list in such a word. */
+HS_INLINE hs_uint hs_word_edge(hs_uint word, hs_uint i) { return (word >> (4u + 4u * i)) & 15u; }
+
 HS_INLINE hs_uint hs_lowest_bit(hs_uint m) { return 31u - HS_CLZ(m & (0u - m)); }
 
 HS_CONSTANT hs_uchar HS_POPCOUNT6[64] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 1, 2, 2, 3, 2, 3,
