@@ -63,7 +63,7 @@ struct SliceTraffic {
 // ran, else of the classified tetrahedra's share of them; per active tetrahedron its record,
 // slot and list entry, vertex ids, gluings, ring record and edge vertices (112); per surface
 // vertex two 4-normals read (32), its position, normal, exact-normal direction and colour
-// written (52); per triangle 16.
+// written (52), the router's sums written and read by the finishing (32); per triangle 16.
 double slice_bytes_read(const SliceTraffic& t);
 
 // Milliseconds of one slice's stages, in order (empty unless EngineOptions::profile).
