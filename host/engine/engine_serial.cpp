@@ -100,9 +100,9 @@ class SerialEngine final : public Engine {
       hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), A, vertex_owner_.data(), ring_.data(), normal4_.data(),
                H.n, hue_bits_, r_.max_ring, edge_vertex_.data(), vertex_sum_.data());
     stage("route");
+    float* const normal = reinterpret_cast<float*>(out.normal.data());
     for (hs_uint v = 0; v < total.z; ++v)
-      hs_finish_vertex(v, hue_bits_, floats(vertex_sum_), floats(shade_aux_), reinterpret_cast<float*>(out.normal.data()),
-                       out.rgba.data());
+      hs_finish_vertex(v, hue_bits_, floats(vertex_sum_), floats(shade_aux_), normal, out.rgba.data());
     stage("finish");
     for (hs_uint i = 0; i < A; ++i)
       hs_triangles(i, H.flip, active_.data(), edge_vertex_.data(), out.triangles.data(), out.triangle_tet.data());

@@ -43,7 +43,8 @@ class Pvar {
   // Hands n elements of host memory at data to the device (CL_MEM_USE_HOST_PTR): on a device
   // that shares the host's memory (PoCL on the CPU) kernels then write there, and no read-back
   // copies the result. The memory must outlive the kernels that use the buffer, and the host
-  // reads it only after mapping it (map_for_host). A later reserve() makes a buffer of its own.
+  // reads it only after mapping the buffer (clEnqueueMapBuffer). A later reserve() makes a
+  // buffer of its own.
   void wrap(const cl::Context& ctx, T* data, std::size_t n) {
     capacity_ = 0;
     buffer_ = n > 0 ? cl::Buffer(ctx, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR, n * sizeof(T), data)

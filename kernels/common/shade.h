@@ -85,7 +85,7 @@ HS_INLINE hs_float4 hs_exact_direction(hs_edge_cut x, HS_GLOBAL const hs_float4*
 
 /* The blend of the unit polygon normal (x, y, z), in place, with the direction (dx, dy, dz,
  * weight w) of hs_exact_direction: unchanged where w < 0 (no projection) or the blend
- * vanishes. In scalars, as hs_routed_angle. */
+ * vanishes. In scalars, for the vector code of hs_finish_vertex. */
 HS_INLINE void hs_exact_blend(float* x, float* y, float* z, float dx, float dy, float dz, float w) {
   const float side = dx * *x + dy * *y + dz * *z < 0.0f ? -1.0f : 1.0f;
   const float bx = dx * side * w + *x * (1.0f - w), by = dy * side * w + *y * (1.0f - w);
@@ -99,7 +99,7 @@ HS_INLINE void hs_exact_blend(float* x, float* y, float* z, float dx, float dy, 
 }
 
 /* The unit shading normal from the summed polygon normals (x, y, z), in place ((0, 0, 1) when
- * they cancel). In scalars, as hs_routed_angle. */
+ * they cancel). In scalars, for the vector code of hs_finish_vertex. */
 HS_INLINE void hs_shading_normal(float* x, float* y, float* z) {
   const float n2 = *x * *x + *y * *y + *z * *z;
   const float r = HS_RSQRT(n2);

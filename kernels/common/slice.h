@@ -326,7 +326,8 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
  * normals (and 4-normals, routed hue) of the tetrahedra it passes and leaving the surface
  * vertex id with each of them (edge_vertex[6 slot + local edge]); at the end it leaves the
  * sums for the vertex's finishing (step 5b): vertex_sum = (summed polygon normal, and in w
- * the cosine of the routed angle with H's normal, hs_routed_cosine). The group's walks advance in lockstep, one step of each in turn, so
+ * the cosine of the routed angle with H's normal, hs_routed_cosine). The group's walks
+ * advance in lockstep, one step of each in turn, so
  * that the loads of several walks are in flight together: a walk is a chain of dependent
  * loads, and one walk after another left the processor waiting on each (measured: most of the
  * router's time was the wait for the next ring record). Each walk visits and sums exactly as
@@ -418,9 +419,10 @@ HS_INLINE void hs_finish_vertex(hs_uint vid, hs_uint hue_mode, HS_GLOBAL const f
 }
 
 /* ---- Step 6, one per active tetrahedron: its triangles as surface vertex ids. Straight-line
- * code over scalars (the record read as four words, the case's triangles from one table word,
- * the second triangle's stores under a condition), so that PoCL's vectorizer makes vector code
- * of it, as of the finishing (step 5b). ---- */
+ * code (the record read as four words, the case's triangles from one table word, the second
+ * triangle's stores under a condition) in place of loops over the case's triangles and
+ * corners: measured 0.50 -> 0.35 ms on PoCL at 800k, w = 2.9, sequential even. PoCL keeps it
+ * scalar; the straight line is the gain. ---- */
 HS_INLINE void hs_triangles(hs_uint slot, hs_uint flip, HS_GLOBAL const hs_active* active,
                             HS_GLOBAL const hs_int* edge_vertex, HS_GLOBAL hs_uint* out_triangles,
                             HS_GLOBAL hs_int* out_triangle_tet) {

@@ -39,8 +39,8 @@ HS_CONSTANT hs_uchar HS_CASE_CROSSED_LIST[16][4] = {
     {2, 4, 5, 0}, {0, 1, 4, 5}, {0, 2, 3, 5}, {1, 3, 5, 0}, {1, 2, 3, 4}, {0, 3, 4, 0}, {0, 1, 2, 0}, {0, 0, 0, 0}};
 /* The index of the lowest set bit of a nonzero 32-bit mask. */
 /* HS_CASE_TRIANGLES and HS_CASE_EDGES of a case in one word: the triangle count in bits 0-3,
- * then the six local edges, four bits each (unused ones 0). A word table, not bytes: the
- * triangle step reads it in vector code, which gathers words only. */
+ * then the six local edges, four bits each (unused ones 0). The triangle step's one load per
+ * case, in place of the count and six bytes. */
 HS_CONSTANT hs_uint HS_CASE_TRIANGLE_WORD[16] = {
     0x0000000u, 0x0001021u, 0x0004031u, 0x4232132u, 0x0003151u, 0x3050252u, 0x4050152u, 0x0004251u,
     0x0005241u, 0x5141042u, 0x5232032u, 0x0005131u, 0x3141242u, 0x0003041u, 0x0002011u, 0x0000000u};
