@@ -43,7 +43,7 @@ TEST(Cli, MeshThenInfoJsonReportsAClosedOrientableManifold) {
   EXPECT_EQ(j["boundary_facets"], 0);
   EXPECT_EQ(j["vertices"].get<long>() - j["edges"].get<long>() + j["facets"].get<long>() - j["tets"].get<long>(), 0);
   EXPECT_LE(j["edge_degree"]["min"].get<int>(), j["edge_degree"]["max"].get<int>());
-  EXPECT_LE(j["bytes_per_tet"].get<double>(), 40.0);
+  EXPECT_LE(j["bytes_per_tet"].get<double>(), 72.0);
   r = run("validate " + file);
   EXPECT_EQ(r.rc, 0) << r.err;
 }
@@ -284,7 +284,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
     EXPECT_LE(j["ms_min"].get<double>(), j["ms"].get<double>());
     EXPECT_LE(j["ms"].get<double>(), j["ms_max"].get<double>());
     EXPECT_GT(j["bandwidth_gb_s"].get<double>(), 0.0);
-    EXPECT_LE(j["bytes_per_tet"].get<double>(), 40.0);
+    EXPECT_LE(j["bytes_per_tet"].get<double>(), 72.0);
     // What a slice reads is a part of the resident complex (a small section a small part).
     const double resident = j["bytes_per_tet"].get<double>() * j["tets"].get<double>();
     EXPECT_GT(j["read_bytes"].get<double>(), 0.0);

@@ -16,8 +16,8 @@ double slice_bytes_read(const SliceTraffic& t) {
   const double vertex_share =
       t.vertex_pass ? double(t.vertices) : t.tets ? double(t.vertices) * double(t.classified) / double(t.tets) : 0.0;
   return 32.0 * double(t.blocks) + 2.0 * double(t.live_tets) + 17.0 * double(t.classified) + 16.0 * vertex_share +
-         (t.vertex_pass ? 4.0 * double(t.vertices) : 0.0) + 112.0 * double(t.active) +
-         116.0 * double(t.surface_vertices) + 16.0 * double(t.triangles);
+         (t.vertex_pass ? 4.0 * double(t.vertices) : 0.0) + 84.0 * double(t.active) +
+         160.0 * double(t.surface_vertices) + 16.0 * double(t.triangles);
 }
 
 std::vector<StageTime> merge_stages(const std::vector<StageTime>& stages) {

@@ -61,9 +61,11 @@ struct SliceTraffic {
 // sub-block boxes and its case (2); per classified tetrahedron its vertex ids and owner bits
 // (17); the positions of every vertex (16 each) and their side values (4) where the vertex pass
 // ran, else of the classified tetrahedra's share of them; per active tetrahedron its record,
-// slot and list entry, vertex ids, gluings, ring record and edge vertices (112); per surface
-// vertex two 4-normals read (32), its position, normal, exact-normal direction and colour
-// written (52), the router's sums written and read by the finishing (32); per triangle 16.
+// slot and list entry, vertex ids, edge base, polygon normal and edge vertices (84); per
+// surface vertex two 4-normals read (32), its position, normal, exact-normal direction and
+// colour written (52), the router's sums written and read by the finishing (32), its ring
+// bound (4) and its ring's members and their slots (8 each, counted as 5 members: 40); per
+// triangle 16.
 double slice_bytes_read(const SliceTraffic& t);
 
 // Milliseconds of one slice's stages, in order (empty unless EngineOptions::profile).

@@ -35,7 +35,6 @@ class OpenClEngine final : public Engine {
         zero_copy_(o.zero_copy && rt_.device().getInfo<CL_DEVICE_TYPE>() == CL_DEVICE_TYPE_CPU),
         link_capacity_(std::clamp(o.link_capacity, 1, HS_LINK_CAPACITY)) {
     V_ = r.num_vertices();
-    max_ring_ = r.max_ring;
     folded_hue_ = r.non_orientable;
     hue_bits_ = hue_bits(c, o.hue, r.non_orientable);
     T_ = r.num_tets();
@@ -46,6 +45,9 @@ class OpenClEngine final : public Engine {
     tets_.upload(ctx, r.tets.data(), r.tets.size());
     glue_.upload(ctx, r.glue.data(), r.glue.size());
     owner_.upload(ctx, r.owner_mask.data(), r.owner_mask.size());
+    edge_base_.upload(ctx, r.edge_base.data(), r.edge_base.size());
+    ring_begin_.upload(ctx, r.ring_begin.data(), r.ring_begin.size());
+    ring_member_.upload(ctx, r.ring_member.data(), r.ring_member.size());
     sub_box_.upload(ctx, r.sub_box.data(), r.sub_box.size());
     blocks_ = blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r.block_box);
     live_list_.reserve(ctx, nblocks_ + 1);
@@ -155,10 +157,12 @@ class OpenClEngine final : public Engine {
     const VpSet active{A};
     if (A > 0) {
       const hs_uint hue = hue_bits_;
-      run(polygons_.bind(A, active_, tets_, pos_, height_, sides.heights ? 1u : 0u, vn4_, H, hue, glue_, slot_of_, ring_,
-                         normal4_, vertex_owner_, out_pos_, out_normal_, out_rgba_, shade_aux_),
+      run(polygons_.bind(A, active_, tets_, pos_, height_, sides.heights ? 1u : 0u, vn4_, H, hue, edge_base_,
+                         ring_begin_, polygon_normal_, normal4_, vertex_owner_, vertex_ring_, out_pos_, out_normal_,
+                         shade_aux_),
           active, "polygons");
-      run(route_.bind(verts, A, vertex_owner_, ring_, normal4_, H.n, hue, max_ring_, edge_vertex_, vertex_sum_),
+      run(route_.bind(verts, A, vertex_owner_, vertex_ring_, ring_member_, slot_of_, polygon_normal_, normal4_, H.n,
+                      hue, edge_vertex_, vertex_sum_),
           VpSet{(verts + HS_ROUTE_LANES - 1) / HS_ROUTE_LANES, 64}, "route");
       run(finish_.bind(verts, hue, vertex_sum_, shade_aux_, out_normal_, out_rgba_), VpSet{verts}, "finish");
       run(triangles_.bind(A, H.flip, active_, edge_vertex_, out_tri_, out_tri_tet_), active, "triangles");
@@ -368,7 +372,7 @@ class OpenClEngine final : public Engine {
     const cl::Context& ctx = rt_.context();
     active_.reserve(ctx, active);
     if (!zero_copy_) active_tets_.reserve(ctx, active);
-    ring_.reserve(ctx, active);
+    polygon_normal_.reserve(ctx, active);
     // Written and read only where the hue is routed; a placeholder otherwise.
     normal4_.reserve(ctx, (hue_bits_ & HS_HUE_MODE_MASK) == HS_HUE_ROUTED ? active : 1);
     edge_vertex_.reserve(ctx, 6 * active);
@@ -379,6 +383,7 @@ class OpenClEngine final : public Engine {
     }
     shade_aux_.reserve(ctx, (hue_bits_ & HS_SHADE_EXACT) ? verts : 1);
     vertex_owner_.reserve(ctx, verts);
+    vertex_ring_.reserve(ctx, verts);
     vertex_sum_.reserve(ctx, verts);
   }
 
@@ -387,7 +392,7 @@ class OpenClEngine final : public Engine {
   bool profile_;
   bool zero_copy_;  // EngineOptions::zero_copy on a CPU device
   std::vector<std::pair<std::string, cl::Event>> events_;
-  hs_uint V_ = 0, T_ = 0, nblocks_ = 0, max_ring_ = 0;
+  hs_uint V_ = 0, T_ = 0, nblocks_ = 0;
   cl::Program program_;
   VpKernel<kernels::slice::vertex_side> vertex_side_;
   VpKernel<kernels::slice::classify_count> classify_count_;
@@ -411,7 +416,7 @@ class OpenClEngine final : public Engine {
   // The resident complex.
   Pvar<hs_float4> pos_, vn4_, sub_box_;
   Pvar<hs_int4> tets_;
-  Pvar<hs_uint> glue_;
+  Pvar<hs_uint> glue_, edge_base_, ring_begin_, ring_member_;
   Pvar<hs_uchar> owner_;
   std::shared_ptr<LiveBlocks> blocks_;  // culling runs on the host
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
@@ -421,10 +426,9 @@ class OpenClEngine final : public Engine {
   Pvar<hs_uint> cut_mask_;
   Pvar<hs_int> slot_of_, active_tets_, edge_vertex_;
   Pvar<hs_uint4> sums_;
-  Pvar<hs_uint> live_list_, vertex_owner_;
+  Pvar<hs_uint> live_list_, vertex_owner_, vertex_ring_;
   Pvar<hs_active> active_;
-  Pvar<hs_ring_slot> ring_;
-  Pvar<hs_float4> normal4_, shade_aux_, vertex_sum_;
+  Pvar<hs_float4> polygon_normal_, normal4_, shade_aux_, vertex_sum_;
   // The surface.
   Pvar<hs_float4> out_pos_, out_normal_;
   Pvar<hs_uint> out_rgba_, out_tri_;

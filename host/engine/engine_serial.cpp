@@ -68,7 +68,7 @@ class SerialEngine final : public Engine {
                 r_.num_vertices(), T, sides.vertex_pass};
     out.active_tets.resize(A);
     active_.resize(A);
-    ring_.resize(A);
+    polygon_normal_.resize(A);
     if ((hue_bits_ & HS_HUE_MODE_MASK) == HS_HUE_ROUTED) normal4_.resize(A);
     edge_vertex_.resize(6 * static_cast<std::size_t>(A));
     out.position.resize(total.z);
@@ -76,6 +76,7 @@ class SerialEngine final : public Engine {
     out.rgba.resize(total.z);
     if (hue_bits_ & HS_SHADE_EXACT) shade_aux_.resize(total.z);
     vertex_owner_.resize(total.z);
+    vertex_ring_.resize(total.z);
     vertex_sum_.resize(total.z);
     out.triangles.resize(3 * static_cast<std::size_t>(total.x));
     out.triangle_tet.resize(total.x);
@@ -86,19 +87,19 @@ class SerialEngine final : public Engine {
     }
     stage("compact");
     for (hs_uint i = 0; i < A; ++i) {
-      hs_polygon_prefetch(i, A, active_.data(), r_.tets.data(), r_.glue.data(), r_.position.data(), height_.data(),
-                          sides.heights ? 1u : 0u, r_.vertex_normal4.data(), hs_reads_vertex_normal4(hue_bits_),
-                          slot_of_.data());
-      const hs_active rec = active_[i];
-      hs_polygon(i, rec, r_.tets.data(), r_.position.data(), height_.data(), sides.heights ? 1u : 0u,
-                 r_.vertex_normal4.data(), H, hue_bits_, ring_.data(), normal4_.data(), vertex_owner_.data(),
-                 out.position.data(), out.normal.data(), out.rgba.data(), shade_aux_.data());
-      hs_readdress(i, rec.tet, rec.code & 15u, r_.glue.data(), slot_of_.data(), ring_.data());
+      hs_polygon_prefetch(i, A, active_.data(), r_.tets.data(), r_.edge_base.data(), r_.ring_begin.data(),
+                          r_.position.data(), height_.data(), sides.heights ? 1u : 0u, r_.vertex_normal4.data(),
+                          hs_reads_vertex_normal4(hue_bits_));
+      hs_polygon(i, active_[i], r_.tets.data(), r_.position.data(), height_.data(), sides.heights ? 1u : 0u,
+                 r_.vertex_normal4.data(), H, hue_bits_, r_.edge_base.data(), r_.ring_begin.data(),
+                 polygon_normal_.data(), normal4_.data(), vertex_owner_.data(), vertex_ring_.data(),
+                 out.position.data(), out.normal.data(), shade_aux_.data());
     }
     stage("polygons");
     for (hs_uint first = 0; first < total.z; first += HS_ROUTE_LANES)
-      hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), A, vertex_owner_.data(), ring_.data(), normal4_.data(),
-               H.n, hue_bits_, r_.max_ring, edge_vertex_.data(), vertex_sum_.data());
+      hs_route(first, std::min(total.z, first + HS_ROUTE_LANES), total.z, A, vertex_owner_.data(), vertex_ring_.data(),
+               r_.ring_member.data(), slot_of_.data(), polygon_normal_.data(), normal4_.data(), H.n, hue_bits_,
+               edge_vertex_.data(), vertex_sum_.data());
     stage("route");
     float* const normal = reinterpret_cast<float*>(out.normal.data());
     for (hs_uint v = 0; v < total.z; ++v)
@@ -165,9 +166,9 @@ class SerialEngine final : public Engine {
   std::vector<hs_uint> cut_mask_;
   std::vector<hs_int> slot_of_, edge_vertex_;
   std::vector<hs_uint4> sums_;
-  std::vector<hs_uint> vertex_owner_;
+  std::vector<hs_uint> vertex_owner_, vertex_ring_;
   std::vector<hs_active> active_;
-  std::vector<hs_ring_slot> ring_;
+  std::vector<hs_float4> polygon_normal_;
   std::vector<hs_float4> normal4_, shade_aux_, vertex_sum_;
 };
 

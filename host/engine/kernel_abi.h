@@ -25,11 +25,8 @@ static_assert(offsetof(hs_plane, e1) == 16 && offsetof(hs_plane, e3) == 48, "hs_
 static_assert(offsetof(hs_plane, d) == 64 && offsetof(hs_plane, flip) == 68 && offsetof(hs_plane, axes) == 72,
               "hs_plane offset, flip and axes");
 
-// The slice's compact records: four 32-bit words; four words then a float4 at 16.
+// The slice's compact records: four 32-bit words.
 static_assert(sizeof(hs_active) == 16 && offsetof(hs_active, first_vertex) == 12, "hs_active as OpenCL lays it out");
-static_assert(sizeof(hs_ring_slot) == 32 && alignof(hs_ring_slot) == 16 && offsetof(hs_ring_slot, normal) == 16,
-              "hs_ring_slot as OpenCL lays it out");
-static_assert(sizeof(hs_ring_slot) == HS_RING_SLOT_WORDS * sizeof(hs_uint), "ring records are HS_RING_SLOT_WORDS words");
 
 // The self-check's tree: one uint.
 static_assert(sizeof(hs_dp_tree) == 4, "hs_dp_tree as OpenCL lays it out");

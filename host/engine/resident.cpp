@@ -52,23 +52,32 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
   r.owner_mask.assign(T, 0);
   // Owners: the first (tetrahedron, local edge) of each ring in tetrahedron order. The walk
   // is tnext's orbit, a cycle since tnext permutes the flags of a complex that passed
-  // check_structure; its length is the edge's degree, and the longest gives the router its
-  // bound.
+  // check_structure; its length is the edge's degree. Its members, in walk order from the
+  // owner, are the ring's routing addresses.
   std::vector<hs_uchar> seen(T, 0);
-  r.max_ring = 0;
-  for (std::int64_t t = 0; t < T; ++t)
+  r.edge_base.resize(T);
+  r.ring_member.reserve(6 * static_cast<std::size_t>(T));
+  r.ring_begin.push_back(0);
+  for (std::int64_t t = 0; t < T; ++t) {
+    r.edge_base[t] = static_cast<hs_uint>(r.ring_begin.size() - 1);
     for (hs_uint e = 0; e < 6; ++e) {
       if (seen[t] & (1u << e)) continue;
       r.owner_mask[t] |= static_cast<hs_uchar>(1u << e);
       hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
       hs_uint degree = 0;
       do {
-        seen[w.tet] |= static_cast<hs_uchar>(1u << hs_ring_edge(&w));
+        const hs_uint edge = hs_ring_edge(&w);
+        seen[w.tet] |= static_cast<hs_uchar>(1u << edge);
+        r.ring_member.push_back(hs_ring_member(static_cast<hs_uint>(w.tet), edge, w.sign < 0.0f ? 1u : 0u));
         if (++degree > 6 * static_cast<std::uint64_t>(T))
           throw std::logic_error("an edge ring longer than 6T: tnext is not a permutation of the flags");
       } while (hs_ring_step(&w, r.glue.data()));
-      r.max_ring = std::max(r.max_ring, degree);
+      r.ring_member.back() |= HS_RING_LAST;
+      r.ring_begin.push_back(static_cast<hs_uint>(r.ring_member.size()));
     }
+  }
+  // Spare members for the router's prefetch, which reads HS_RING_PAD members of every ring.
+  r.ring_member.insert(r.ring_member.end(), HS_RING_PAD, HS_RING_LAST);
   // Boxes of the culling blocks (on the host) and of their sub-blocks (classification).
   auto boxes = [&](std::int64_t size, std::vector<hs_float4>& out) {
     const std::int64_t n = (T + size - 1) / size;
@@ -99,7 +108,10 @@ std::vector<std::uint32_t> pack_gluings(const TetComplex& c) {
 
 double device_bytes_per_tet(const TetComplex& c) {
   if (c.num_tets() == 0) return 0.0;
-  const double per_tet = 4 * sizeof(std::int32_t) + 4 * sizeof(std::uint32_t);
+  // Vertex ids, gluings, the edge base and six ring members per tetrahedron; the ring bounds
+  // per edge are about one per tetrahedron (an edge has five or six tetrahedra around it in a
+  // Delaunay mesh, a tetrahedron six edges), counted here as one.
+  const double per_tet = 4 * sizeof(std::int32_t) + 4 * sizeof(std::uint32_t) + 8 * sizeof(std::uint32_t);
   const double per_vertex = 2 * sizeof(glm::vec4);
   return per_tet + per_vertex * double(c.num_vertices()) / double(c.num_tets());
 }

@@ -19,7 +19,17 @@ struct ResidentComplex {
   std::vector<hs_uchar> owner_mask;       // bit e: this tetrahedron owns its local edge e
   std::vector<hs_float4> block_box;       // lo, hi of each scan block's vertices (culling)
   std::vector<hs_float4> sub_box;         // the same per HS_SUB_BLOCK tetrahedra (classification)
-  hs_uint max_ring = 0;                   // the largest edge degree: the router's bound
+  // The routing addresses (docs/DESIGN.md, "Message routing"): every edge's ring as tnext walks
+  // it from the edge's owner, found once here. Edges are numbered in owner order (tetrahedron,
+  // then local edge); the edges tetrahedron t owns are edge_base[t], edge_base[t] + 1, ...;
+  // edge g's ring is ring_member[ring_begin[g] .. ring_begin[g + 1]), each member
+  // hs_ring_member(tet, local edge, reversed) (kernels/common/slice.h), the owner first and the
+  // last marked HS_RING_LAST. Every (tetrahedron, local edge) is a member of one ring, so
+  // ring_member holds 6 T words, then HS_RING_PAD spare ones (the router's prefetch reads that
+  // many members of any ring).
+  std::vector<hs_uint> edge_base;         // per tetrahedron
+  std::vector<hs_uint> ring_begin;        // per edge, and one past the last
+  std::vector<hs_uint> ring_member;       // 6 T + HS_RING_PAD
   bool non_orientable = false;            // some gluing is even (validate: then not orientable)
 
   std::uint32_t num_vertices() const { return static_cast<std::uint32_t>(position.size()); }
@@ -28,7 +38,7 @@ struct ResidentComplex {
 
 // Flattens a complex for the engine. Edge owners are found by walking every edge ring with
 // tnext once: the owner is the ring's first (tetrahedron, local edge) in tetrahedron order,
-// and the longest ring bounds the router's walks. Throws std::invalid_argument for a complex
+// and the walks are kept as the routing addresses. Throws std::invalid_argument for a complex
 // that fails check_structure (complex/validate.h, naming the first problem) or has no vertex
 // 4-normals, std::length_error beyond 2^27 tetrahedra. Complexes with boundary are fine: the
 // rings of boundary edges are paths, walked end to end (kernels/common/ring.h).
@@ -52,8 +62,8 @@ VertexStar make_vertex_star(const std::vector<hs_int4>& tets, hs_uint num_vertic
 std::vector<std::uint32_t> pack_gluings(const TetComplex& c);
 
 // Bytes the engine keeps on the device per tetrahedron, vertices included: tet_vertices
-// (int4) and packed gluings (uint4) per tetrahedron, position and normal4 (float4 each) per
-// vertex.
+// (int4), packed gluings (uint4), the edge base and six ring members per tetrahedron, the ring
+// bounds (counted as one per tetrahedron), position and normal4 (float4 each) per vertex.
 double device_bytes_per_tet(const TetComplex& c);
 
 }  // namespace hs
