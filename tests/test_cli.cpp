@@ -261,6 +261,11 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
       EXPECT_GT(j["sweep_ms"].get<double>(), 0.0);
       EXPECT_GT(j["independent_ms"].get<double>(), 0.0);
       EXPECT_NEAR(j["ratio"].get<double>(), j["independent_ms"].get<double>() / j["sweep_ms"].get<double>(), 1e-9);
+      // Every cut tetrahedron is counted once among the distinct ones and once per offset
+      // that cuts it among the pairs; the paper-size torus is cut all over between -7 and 7.
+      EXPECT_GT(j["distinct_cut_tets"].get<long>(), j["tets"].get<long>() / 2) << line;
+      EXPECT_LE(j["distinct_cut_tets"].get<long>(), j["tets"].get<long>()) << line;
+      EXPECT_GE(j["pairs"].get<long>(), j["distinct_cut_tets"].get<long>()) << line;
       continue;
     }
     if (j.value("record", "") == "target") {

@@ -332,6 +332,8 @@ nlohmann::ordered_json to_json(const SweepFigure& f) {
   j["sweep_ms"] = f.sweep_ms;
   j["independent_ms"] = f.independent_ms;
   j["ratio"] = f.ratio;
+  j["pairs"] = f.pairs;
+  j["distinct_cut_tets"] = f.distinct;
   return j;
 }
 
@@ -350,11 +352,17 @@ SweepFigure measure_sweep(Engine& e, const TetComplex& c, const MeshSpec& m, int
   Stopwatch w;
   for (int k = 0; k < slices; ++k) e.slice(Hyperplane::make(along, offset(k)), s);
   f.sweep_ms = 1e3 * w.seconds();
+  std::vector<bool> cut(static_cast<std::size_t>(c.num_tets()), false);
   for (int k = 0; k < slices; ++k) {
     e.slice(Hyperplane::make(other, 0.0), s);
     Stopwatch one;
     e.slice(Hyperplane::make(along, offset(k)), s);
     f.independent_ms += 1e3 * one.seconds();
+    f.pairs += static_cast<std::int64_t>(s.active_tets.size());
+    for (const hs_int t : s.active_tets) {
+      f.distinct += cut[t] ? 0 : 1;
+      cut[t] = true;
+    }
   }
   f.ratio = f.sweep_ms > 0 ? f.independent_ms / f.sweep_ms : 0.0;
   return f;

@@ -62,12 +62,17 @@ struct ImportFigure {
 // A sweep against independent slices, on one mesh and path: `slices` offsets from -7 to 7
 // along w in order (a run with one normal: the engine reuses its interval index and heights),
 // against the same slices each the first with its normal (a slice with another normal, untimed,
-// before each). Totals in ms; ratio = independent / sweep.
+// before each). Totals in ms; ratio = independent / sweep. What reuse between offsets could
+// share at most: pairs, the cut (tetrahedron, offset) pairs summed over the sweep, against
+// distinct, the tetrahedra cut by at least one offset; pairs / distinct bounds what doing each
+// cut tetrahedron's work once for all its offsets would save of that work (each pair's own
+// edge points, vertices and triangles are distinct outputs and cannot be shared at all).
 struct SweepFigure {
   std::int64_t sites = 0, tets = 0;
   std::string backend;
   int slices = 0;
   double sweep_ms = 0, independent_ms = 0, ratio = 0;
+  std::int64_t pairs = 0, distinct = 0;
 };
 nlohmann::ordered_json to_json(const SweepFigure& f);
 

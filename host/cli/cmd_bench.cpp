@@ -80,7 +80,9 @@ void print_table(const bench::SuiteResult& r) {
   for (const auto& f : r.sweeps)
     std::cout << "sweep, " << f.sites << " sites, " << f.backend << ": " << f.slices << " offsets -7..7 along w in "
               << std::setprecision(1) << f.sweep_ms << " ms, the same slices independently " << f.independent_ms
-              << " ms (" << std::setprecision(2) << f.ratio << "x)\n";
+              << " ms (" << std::setprecision(2) << f.ratio << "x); " << f.pairs << " cut (tetrahedron, offset) pairs over "
+              << f.distinct << " cut tetrahedra, "
+              << (f.distinct > 0 ? double(f.pairs) / double(f.distinct) : 0.0) << " offsets per cut tetrahedron\n";
   std::cout << "OpenCL path by PoCL threads (POCL_MAX_PTHREAD_COUNT):\n";
   for (const auto& x : r.scaling)
     std::cout << "  " << x.sites << " sites, " << x.plane << ", " << x.threads << " thread(s): " << std::setprecision(3)
