@@ -47,7 +47,7 @@ target_link_libraries(hyperslice_perf PRIVATE hs_warnings)
 if(HS_WITH_VTK)
   add_library(hyperslice_vtkpeer STATIC vtkpeer/contour.cpp)
   target_include_directories(hyperslice_vtkpeer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice_vtkpeer PUBLIC hs_glm PRIVATE VTK::CommonCore VTK::CommonDataModel
+  target_link_libraries(hyperslice_vtkpeer PUBLIC hs_glm PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
                         VTK::FiltersCore hs_warnings)
 endif()
 

@@ -119,8 +119,11 @@ TEST(BenchSuite, TargetsAreCheckedAgainstTheLargestMeshsRecords) {
   sweep.backend = "serial";
   sweep.ratio = 2.1;
   r.sweeps = {sweep};
+  r.records[2].ratio_to_vtk_tree = 0.8;  // slower than VTK with its scalar tree
   const std::vector<bench::TargetCheck> t = bench::check_targets(r);
-  ASSERT_EQ(t.size(), 5u);  // w=2.9 ms, VTK and serial ratios; w=6.6 serial ms; the serial sweep
+  // w=2.9 ms, VTK and serial ratios; w=6.6 serial ms; the serial sweep; w=6.6 serial against
+  // VTK's scalar tree
+  ASSERT_EQ(t.size(), 6u);
   EXPECT_DOUBLE_EQ(t[0].value, 6.5);
   EXPECT_TRUE(t[0].met);   // 6.5 <= 7
   EXPECT_DOUBLE_EQ(t[1].value, 5.0);
@@ -132,6 +135,9 @@ TEST(BenchSuite, TargetsAreCheckedAgainstTheLargestMeshsRecords) {
   EXPECT_TRUE(t[4].met);   // 2.1 >= 2
   EXPECT_EQ(t[1].text(), "w=2.9 opencl VTK ms / ms 5.00 (>= 6.0): not met");
   EXPECT_EQ(bench::to_json(t[4])["met"], true);
+  EXPECT_EQ(t[5].spec.plane, "w=6.6");
+  EXPECT_FALSE(t[5].met);  // 0.8 < 1
+  EXPECT_EQ(t[5].text(), "w=6.6 serial VTK scalar tree ms / ms 0.80 (>= 1.0): not met");
   EXPECT_TRUE(bench::check_targets(bench::SuiteResult{}).empty());
 }
 

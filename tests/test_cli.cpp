@@ -247,6 +247,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   int records = 0;
   std::map<std::string, std::map<std::string, nlohmann::json>> isosurfaces;  // isovalue -> backend -> record
   std::map<std::string, nlohmann::json> torus_vtk;                             // plane -> VTK's record
+  std::map<std::string, nlohmann::json> torus_vtk_tree;                        // plane -> VTK's with its scalar tree
   std::set<std::string> sweeps;                                                // backends of the sweep figures
   std::vector<std::size_t> latency_bytes;                                      // the latency probe's sizes
   while (std::getline(in, line)) {
@@ -279,6 +280,12 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
     }
     if (j["backend"] == "vtk") {
       EXPECT_TRUE(torus_vtk.emplace(j["plane"].get<std::string>(), j).second) << "twice: " << line;
+      continue;
+    }
+    if (j["backend"] == "vtk-tree") {
+      EXPECT_EQ(j["plane"], "w=6.6") << line;  // the small section, what the tree is for
+      EXPECT_GT(j["index_build_ms"].get<double>(), 0.0) << line;
+      EXPECT_TRUE(torus_vtk_tree.emplace(j["plane"].get<std::string>(), j).second) << "twice: " << line;
       continue;
     }
     for (const char* k : {"sites", "tets", "plane", "active_tets", "triangles", "backend", "device", "threads", "ms",
@@ -317,6 +324,11 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
     EXPECT_EQ(v["triangles"], main_run.at(plane + "/opencl")["triangles"]) << plane;
     EXPECT_TRUE(main_run.at(plane + "/opencl").contains("speedup_vs_vtk")) << plane;
   }
+  // With its scalar tree VTK visits fewer cells and finds the same section.
+  ASSERT_EQ(torus_vtk_tree.size(), 1u) << r.out;
+  EXPECT_EQ(torus_vtk_tree.at("w=6.6")["triangles"], torus_vtk.at("w=6.6")["triangles"]);
+  for (const char* b : {"/opencl", "/serial"})
+    EXPECT_GT(main_run.at(std::string("w=6.6") + b).value("speedup_vs_vtk_tree", 0.0), 0.0) << b;
   // The isosurfaces of the imported box: both paths and VTK at each isovalue, with VTK's
   // triangle count equal to ours (the oracle, here in the benchmark too).
   ASSERT_EQ(isosurfaces.size(), 3u) << r.out;

@@ -16,7 +16,7 @@
 namespace hs::bench {
 bool has_isosurface_records() { return false; }
 void run_isosurface_records(const SuiteOptions&, SuiteResult&) {}
-bool vtk_plane_record(const TetComplex&, const PlaneSpec&, int, int, const Record&, Record&) { return false; }
+bool vtk_plane_record(const TetComplex&, const PlaneSpec&, int, int, const Record&, Record&, Record*) { return false; }
 }  // namespace hs::bench
 
 #else
@@ -102,7 +102,8 @@ Record vtk_record(VtkContour& vtk, double value, int repeat, int threads, const 
 
 bool has_isosurface_records() { return true; }
 
-bool vtk_plane_record(const TetComplex& c, const PlaneSpec& p, int repeat, int threads, const Record& like, Record& out) {
+bool vtk_plane_record(const TetComplex& c, const PlaneSpec& p, int repeat, int threads, const Record& like, Record& out,
+                      Record* tree) {
   const Hyperplane h = Hyperplane::make(p.normal, p.offset);
   std::vector<glm::dvec3> points(c.num_vertices());
   std::vector<double> scalar(c.num_vertices());
@@ -118,6 +119,16 @@ bool vtk_plane_record(const TetComplex& c, const PlaneSpec& p, int repeat, int t
   out.read_floor_ms = 0;
   out.ratio_to_serial = 0;
   out.ratio_to_vtk = 0;
+  if (tree) {
+    vtk.use_scalar_tree();
+    Stopwatch build;
+    vtk.contour(h.offset);  // builds the tree
+    const double build_ms = 1e3 * build.seconds();
+    *tree = vtk_record(vtk, h.offset, repeat, threads, out);
+    tree->backend = "vtk-tree";
+    tree->device = "vtkContour3DLinearGrid with vtkSpanSpace (merged points, normals), " + VtkContour::backend();
+    tree->index_build_ms = build_ms;
+  }
   return true;
 }
 

@@ -67,9 +67,9 @@ inline std::vector<std::size_t> latency_working_sets(bool quick) {
 // The speed targets the project measures itself against (on the largest mesh, 800,000 sites;
 // `bench` prints each with its value in the run and whether it is met). A target bounds one
 // figure of one record: its median ms, its ratio to VTK's record or to the sequential one, or
-// a sweep's ratio (independent slices / sweep).
+// a sweep's ratio (independent slices / sweep), or its ratio to VTK with its scalar tree.
 struct TargetSpec {
-  enum class Figure { Ms, VtkRatio, SerialRatio, SweepRatio };
+  enum class Figure { Ms, VtkRatio, SerialRatio, SweepRatio, VtkTreeRatio };
   std::string plane;    // the record's plane ("sweep" for a sweep figure)
   std::string backend;  // opencl or serial
   Figure figure;
@@ -82,7 +82,8 @@ inline std::vector<TargetSpec> targets() {
   return {{"w=2.9", "opencl", F::Ms, true, 7.0},           {"w=2.9", "opencl", F::VtkRatio, false, 6.0},
           {"w=2.9", "opencl", F::SerialRatio, false, 2.5}, {"oblique", "opencl", F::VtkRatio, false, 5.0},
           {"w=6.6", "opencl", F::Ms, true, 0.4},           {"w=6.6", "serial", F::Ms, true, 0.4},
-          {"sweep", "opencl", F::SweepRatio, false, 2.0},  {"sweep", "serial", F::SweepRatio, false, 2.0}};
+          {"sweep", "opencl", F::SweepRatio, false, 2.0},  {"sweep", "serial", F::SweepRatio, false, 2.0},
+          {"w=6.6", "opencl", F::VtkTreeRatio, false, 1.0}, {"w=6.6", "serial", F::VtkTreeRatio, false, 1.0}};
 }
 
 }  // namespace hs::bench

@@ -144,6 +144,8 @@ nlohmann::ordered_json to_json(const Record& r) {
   j["peak_mib"] = r.peak_mib;
   if (r.ratio_to_serial > 0) j["speedup_vs_serial"] = r.ratio_to_serial;
   if (r.ratio_to_vtk > 0) j["speedup_vs_vtk"] = r.ratio_to_vtk;
+  if (r.ratio_to_vtk_tree > 0) j["speedup_vs_vtk_tree"] = r.ratio_to_vtk_tree;
+  if (r.index_build_ms > 0) j["index_build_ms"] = r.index_build_ms;
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (const auto& s : r.stages) stages[s.name] = s.ms;
   j["stages_ms"] = stages;
@@ -173,6 +175,8 @@ Record record_from_json(const nlohmann::json& j) {
   r.peak_mib = j.at("peak_mib").get<double>();
   if (j.contains("speedup_vs_serial")) r.ratio_to_serial = j.at("speedup_vs_serial").get<double>();
   if (j.contains("speedup_vs_vtk")) r.ratio_to_vtk = j.at("speedup_vs_vtk").get<double>();
+  if (j.contains("speedup_vs_vtk_tree")) r.ratio_to_vtk_tree = j.at("speedup_vs_vtk_tree").get<double>();
+  if (j.contains("index_build_ms")) r.index_build_ms = j.at("index_build_ms").get<double>();
   for (const auto& [name, ms] : j.at("stages_ms").items()) r.stages.push_back({name, ms.get<double>()});
   return r;
 }
@@ -269,6 +273,7 @@ const char* figure_name(TargetSpec::Figure f) {
     case TargetSpec::Figure::VtkRatio: return "VTK ms / ms";
     case TargetSpec::Figure::SerialRatio: return "sequential ms / ms";
     case TargetSpec::Figure::SweepRatio: return "independent ms / sweep ms";
+    case TargetSpec::Figure::VtkTreeRatio: return "VTK scalar tree ms / ms";
   }
   return "";
 }
@@ -311,9 +316,10 @@ std::vector<TargetCheck> check_targets(const SuiteResult& r) {
     } else {
       for (const Record& x : r.records) {
         if (x.mesh != "torus3" || x.sites != kTargetSites || x.plane != t.plane || x.backend != t.backend) continue;
-        value = t.figure == TargetSpec::Figure::Ms          ? x.median_ms
-                : t.figure == TargetSpec::Figure::VtkRatio ? x.ratio_to_vtk
-                                                            : x.ratio_to_serial;
+        value = t.figure == TargetSpec::Figure::Ms             ? x.median_ms
+                : t.figure == TargetSpec::Figure::VtkRatio     ? x.ratio_to_vtk
+                : t.figure == TargetSpec::Figure::VtkTreeRatio ? x.ratio_to_vtk_tree
+                                                               : x.ratio_to_serial;
         found = t.figure == TargetSpec::Figure::Ms || value > 0;  // a ratio of 0 was not measured
       }
     }
@@ -392,18 +398,23 @@ SuiteResult run_suite(const SuiteOptions& o) {
       if (o.progress) o.progress(std::to_string(m.sites) + " sites, " + p.name);
       Record ro = measure(*opencl, c, m, p, o.repeat, result.bandwidth, threads);
       ro.stages = stages_of(c, Backend::OpenCL, p);
-      Record rv;
-      const bool vtk = serial && vtk_plane_record(c, p, o.repeat, threads, ro, rv);
+      Record rv, rt;
+      // VTK's scalar tree where a section is small, which is what the tree is for.
+      const bool tree = p.name == "w=6.6";
+      const bool vtk = serial && vtk_plane_record(c, p, o.repeat, threads, ro, rv, tree ? &rt : nullptr);
       if (serial) {
         Record rs = measure(*serial, c, m, p, o.repeat, result.bandwidth_one, 1);
         rs.stages = stages_of(c, Backend::Serial, p);
         ro.ratio_to_serial = rs.median_ms / ro.median_ms;
         if (vtk) rs.ratio_to_vtk = rv.median_ms / rs.median_ms;
+        if (vtk && tree) rs.ratio_to_vtk_tree = rt.median_ms / rs.median_ms;
         result.records.push_back(rs);
       }
       if (vtk) ro.ratio_to_vtk = rv.median_ms / ro.median_ms;
+      if (vtk && tree) ro.ratio_to_vtk_tree = rt.median_ms / ro.median_ms;
       result.records.push_back(ro);
       if (vtk) result.records.push_back(rv);
+      if (vtk && tree) result.records.push_back(rt);
     }
     if (o.child_threads == 0 && &m == &all.back()) {
       if (o.progress) o.progress(std::to_string(m.sites) + " sites, a sweep of 100 offsets against independent slices");

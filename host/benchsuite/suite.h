@@ -29,6 +29,9 @@ struct Record {
   double read_bytes = 0, read_floor_ms = 0;
   double ratio_to_serial = 0;  // serial ms / this ms (same process); 0 when not measured
   double ratio_to_vtk = 0;     // VTK's ms / this ms (same process); 0 when not measured
+  // VTK with its scalar tree (record "vtk-tree", small sections): its ms / this ms, and for
+  // that record the first contour's ms, which builds the tree.
+  double ratio_to_vtk_tree = 0, index_build_ms = 0;
   std::vector<StageTime> stages;
 };
 

@@ -14,7 +14,8 @@ std::vector<StageTime> stages_of(const TetComplex& c, Backend b, const PlaneSpec
 // VTK's record for one plane of a torus3 mesh, like `like` (its mesh, sizes): vtkContour3DLinearGrid
 // (merged points, normals) on the complex's points in H's coordinates with s = n.x as point
 // data, contoured at d, timed as `measure` times a slice. False without VTK.
-bool vtk_plane_record(const TetComplex& c, const PlaneSpec& p, int repeat, int threads, const Record& like, Record& out);
+bool vtk_plane_record(const TetComplex& c, const PlaneSpec& p, int repeat, int threads, const Record& like, Record& out,
+                      Record* tree = nullptr);
 // Appends the isosurface records and the import figure to `result` (nothing without VTK).
 void run_isosurface_records(const SuiteOptions& o, SuiteResult& result);
 

@@ -56,6 +56,8 @@ void print_table(const bench::SuiteResult& r) {
     std::ostringstream serial, vtk;
     if (x.ratio_to_serial > 0) serial << std::fixed << std::setprecision(2) << x.ratio_to_serial << "x";
     if (x.ratio_to_vtk > 0) vtk << std::fixed << std::setprecision(2) << x.ratio_to_vtk << "x";
+    if (x.ratio_to_vtk_tree > 0) vtk << std::fixed << std::setprecision(2) << " (" << x.ratio_to_vtk_tree << "x tree)";
+    if (x.index_build_ms > 0) vtk << "tree built in " << std::fixed << std::setprecision(0) << x.index_build_ms << " ms";
     std::cout << std::left << std::setw(11) << serial.str() << vtk.str() << std::right << "\n";
   }
   if (!r.isosurfaces.empty()) {

@@ -13,6 +13,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
+#include <vtkSpanSpace.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -21,6 +22,7 @@ namespace hs {
 struct VtkContour::Impl {
   vtkNew<vtkUnstructuredGrid> grid;
   vtkNew<vtkContour3DLinearGrid> filter;
+  vtkNew<vtkSpanSpace> tree;
 };
 
 VtkContour::VtkContour(const std::vector<glm::dvec3>& points, const std::vector<std::int64_t>& tets,
@@ -64,6 +66,12 @@ VtkContour::VtkContour(const std::vector<glm::dvec3>& points, const std::vector<
 }
 
 VtkContour::~VtkContour() = default;
+
+void VtkContour::use_scalar_tree() {
+  impl_->filter->SetScalarTree(impl_->tree);
+  impl_->filter->UseScalarTreeOn();
+  impl_->filter->Modified();
+}
 
 std::int64_t VtkContour::contour(double value) {
   impl_->filter->SetValue(0, value);

@@ -26,6 +26,10 @@ class VtkContour {
 
   // Runs the filter at `value` (merged points, normals on). Returns the triangle count.
   std::int64_t contour(double value);
+  // From the next contour on, the filter visits only the cells that a scalar tree (VTK's
+  // vtkSpanSpace) names for the value, the tree being built on that first contour and kept
+  // while the data is unchanged: VTK's answer to many isovalues on one field.
+  void use_scalar_tree();
   // The last contour's points and triangles (three point ids each).
   std::vector<glm::dvec3> points() const;
   std::vector<std::int64_t> triangles() const;
