@@ -13,22 +13,34 @@ __kernel void vertex_side(const uint V, __global const float4* pos, const hs_pla
   if (v < V) s[v] = hs_vertex_side(pos[v], H.n, H.d);
 }
 
+/* One work-item per sub-block k < nsub of HS_SUB_BLOCK tetrahedra (of the T), once per kept
+ * normal: hs_height_range. Reads tets and heights[V]; writes sub_range[2 k], sub_range[2 k + 1].
+ * Global size: nsub, padded. */
+__kernel void height_range(const uint nsub, const uint T, __global const int4* tets, __global const float* heights,
+                           __global float* sub_range) {
+  const uint k = get_global_id(0);
+  if (k < nsub) hs_height_range(k, T, tets, heights, sub_range);
+}
+
 /* One work-item per live block i < nlive (block b = live_list[i]): hs_classify_block. Reads
- * sub_box, and of the tetrahedra of the block's straddling sub-blocks tets, owner_mask and s[V]
+ * sub_box (or, with use_range, sub_range), and of the tetrahedra of the block's straddling
+ * sub-blocks tets, owner_mask and s[V]
  * with shift (the side values after vertex_side, shift 0, or the normal's heights, shift d)
  * or, with at_positions (small live sets), pos[V]; writes cases[t] of the tetrahedra of its
  * straddling sub-blocks, cut_mask[k] of every sub-block k of the block, and sums[i] =
  * (triangles, active tetrahedra, surface vertices, tetrahedra classified).
  * Global size: nlive, padded. */
 __kernel void classify_count(const uint T, const uint nlive, __global const uint* live_list,
-                             __global const float4* sub_box, const hs_plane H, const uint at_positions,
+                             __global const float4* sub_box, __global const float* sub_range, const uint use_range,
+                             const hs_plane H, const uint at_positions,
                              __global const int4* tets, __global const float* s, const float shift,
                              __global const float4* pos, __global const uchar* owner_mask, __global uchar* cases,
                              __global uint* cut_mask, __global uint4* sums) {
   const uint i = get_global_id(0);
   if (i < nlive) {
     const uint b = live_list[i];
-    sums[i] = hs_classify_block(b * HS_SCAN_BLOCK, min(T, (b + 1) * HS_SCAN_BLOCK), sub_box, H, at_positions, tets, s,
+    sums[i] = hs_classify_block(b * HS_SCAN_BLOCK, min(T, (b + 1) * HS_SCAN_BLOCK), sub_box, sub_range, use_range, H,
+                                at_positions, tets, s,
                                 shift, pos, owner_mask, cases, cut_mask);
   }
 }

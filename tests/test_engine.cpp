@@ -325,18 +325,27 @@ TEST(Engine, IntervalIndexFindsTheSameLiveBlocks) {
   EXPECT_EQ(ahead.find(H), first);
   EXPECT_TRUE(ahead.used_index());
   // From its second slice with one normal an engine also keeps that normal's heights n.x
-  // (classification and side values by a subtraction): the same bits as a fresh engine.
+  // (classification and side values by a subtraction, sub-blocks skipped by their range of
+  // heights): the same bits as a fresh engine, and on the oblique normal, where the boxes'
+  // bound is loose, fewer tetrahedra classified.
   for (const Backend backend : {Backend::Serial, Backend::OpenCL}) {
     auto swept = make_engine(c, {backend});
     Surface a, b;
+    std::size_t kept_classified = 0, fresh_classified = 0;
     for (const glm::dvec4 n : {glm::dvec4(0, 0, 0, 1), glm::dvec4(0.3, -0.5, 0.2, 0.78)})
       for (const double w : {-6.8, -6.0, 0.1, 2.9, 6.6, 7.5}) {
         swept->slice(Hyperplane::make(n, w), a);
-        make_engine(c, {backend})->slice(Hyperplane::make(n, w), b);
+        auto once = make_engine(c, {backend});
+        once->slice(Hyperplane::make(n, w), b);
         ASSERT_EQ(a.triangles, b.triangles) << w;
         ASSERT_EQ(a.position, b.position) << w;
         ASSERT_EQ(a.normal, b.normal) << w;
+        if (n.x != 0 && w > -6.0) {  // the normal's second slice on
+          kept_classified += swept->last_traffic().classified;
+          fresh_classified += once->last_traffic().classified;
+        }
       }
+    EXPECT_LT(kept_classified, fresh_classified) << swept->backend();
   }
 }
 

@@ -55,11 +55,13 @@ class OpenClEngine final : public Engine {
     cut_mask_.reserve(ctx, (T_ + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK);
     s_.reserve(ctx, V_);
     height_.reserve(ctx, V_);
+    sub_range_.reserve(ctx, 2 * static_cast<std::size_t>((T_ + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK));
     slot_of_.reserve(ctx, T_);
     sums_.reserve(ctx, nblocks_ + 1);
     reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
     program_ = rt_.build(kernels::slice::source, "kernels/slice.cl", "-cl-std=CL1.2");
     vertex_side_ = decltype(vertex_side_)(program_);
+    height_range_ = decltype(height_range_)(program_);
     classify_count_ = decltype(classify_count_)(program_);
     block_scan_ = decltype(block_scan_)(program_);
     compact_ = decltype(compact_)(program_);
@@ -115,10 +117,13 @@ class OpenClEngine final : public Engine {
       hs_plane H0 = H;
       H0.d = 0.0f;
       run(vertex_side_.bind(V_, pos_, H0, height_), VpSet{V_}, "heights");
+      const hs_uint nsub = (T_ + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK;
+      run(height_range_.bind(nsub, T_, tets_, height_, sub_range_), VpSet{nsub}, "heights");
       kept_ = {H.n, true};
     }
     if (sides.vertex_pass) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");
-    run(classify_count_.bind(T_, L, live_list_, sub_box_, H, sides.at_positions ? 1u : 0u, tets_,
+    run(classify_count_.bind(T_, L, live_list_, sub_box_, sub_range_, sides.heights ? 1u : 0u, H,
+                             sides.at_positions ? 1u : 0u, tets_,
                              sides.heights ? height_ : s_, sides.heights ? H.d : 0.0f, pos_, owner_, cases_, cut_mask_,
                              sums_),
         live_blocks, "classify_count");
@@ -395,6 +400,7 @@ class OpenClEngine final : public Engine {
   hs_uint V_ = 0, T_ = 0, nblocks_ = 0;
   cl::Program program_;
   VpKernel<kernels::slice::vertex_side> vertex_side_;
+  VpKernel<kernels::slice::height_range> height_range_;
   VpKernel<kernels::slice::classify_count> classify_count_;
   VpKernel<kernels::slice::block_scan> block_scan_;
   VpKernel<kernels::slice::compact> compact_;
@@ -420,7 +426,8 @@ class OpenClEngine final : public Engine {
   Pvar<hs_uchar> owner_;
   std::shared_ptr<LiveBlocks> blocks_;  // culling runs on the host
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
-  Pvar<float> s_, height_;  // side values; the heights n.x of normal kept_.n
+  // Side values; the heights n.x of normal kept_.n and each sub-block's range of them.
+  Pvar<float> s_, height_, sub_range_;
   KeptHeights kept_;
   Pvar<hs_uchar> cases_;
   Pvar<hs_uint> cut_mask_;

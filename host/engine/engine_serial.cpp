@@ -23,7 +23,8 @@ class SerialEngine final : public Engine {
         blocks_(blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r_.block_box)),
         profile_(o.profile) {
     cases_.resize(r_.num_tets());
-    cut_mask_.resize((r_.num_tets() + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK);
+    nsub_ = (r_.num_tets() + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK;
+    cut_mask_.resize(nsub_);
     s_.resize(r_.num_vertices());
     slot_of_.resize(r_.num_tets());
     sums_.resize(scan_blocks(r_.num_tets()) + 1);
@@ -45,6 +46,8 @@ class SerialEngine final : public Engine {
     if (sides.heights && !kept_.hold(H.n)) {
       height_.resize(r_.num_vertices());
       for (hs_uint v = 0; v < r_.num_vertices(); ++v) height_[v] = hs_vertex_side(r_.position[v], H.n, 0.0f);
+      sub_range_.resize(2 * static_cast<std::size_t>(nsub_));
+      for (hs_uint k = 0; k < nsub_; ++k) hs_height_range(k, T, r_.tets.data(), height_.data(), sub_range_.data());
       kept_ = {H.n, true};
       stage("heights");
     }
@@ -54,7 +57,8 @@ class SerialEngine final : public Engine {
     }
     for (hs_uint i = 0; i < L; ++i) {
       const hs_uint b = live_list[i];
-      sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), H, sides.at_positions ? 1u : 0u,
+      sums_[i] = hs_classify_block(b * B, std::min(T, (b + 1) * B), r_.sub_box.data(), sub_range_.data(),
+                                   sides.heights ? 1u : 0u, H, sides.at_positions ? 1u : 0u,
                                    r_.tets.data(), sides.heights ? height_.data() : s_.data(),
                                    sides.heights ? H.d : 0.0f, r_.position.data(), r_.owner_mask.data(), cases_.data(),
                                    cut_mask_.data());
@@ -160,7 +164,9 @@ class SerialEngine final : public Engine {
     stages_.push_back({name, std::chrono::duration<double, std::milli>(now - mark_).count()});
     mark_ = now;
   }
-  std::vector<float> s_, height_;  // side values; the heights n.x of normal kept_.n
+  // Side values; the heights n.x of normal kept_.n and each sub-block's range of them.
+  std::vector<float> s_, height_, sub_range_;
+  hs_uint nsub_ = 0;
   KeptHeights kept_;
   std::vector<hs_uchar> cases_;
   std::vector<hs_uint> cut_mask_;

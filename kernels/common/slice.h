@@ -99,15 +99,41 @@ HS_INLINE hs_uint hs_block_straddles(hs_float4 lo, hs_float4 hi, hs_float4 n, fl
   return (m - r > margin || m + r < -margin) ? 0u : 1u;
 }
 
+/* ---- Step 1b, one per sub-block k of HS_SUB_BLOCK tetrahedra (of the T), once per kept
+ * normal: the lowest and highest height of its tetrahedra's vertices, sub_range[2 k] and
+ * sub_range[2 k + 1]. A vertex's state is monotone in its height (h - d rounds monotonically),
+ * so a sub-block whose lowest and highest heights have one state holds no cut tetrahedron:
+ * the exact test, where the box's is a bound (loose for an oblique normal, the box's extent
+ * along it summing its four half-widths). ---- */
+HS_INLINE void hs_height_range(hs_uint k, hs_uint T, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const float* heights,
+                               HS_GLOBAL float* sub_range) {
+  const hs_uint first = k * HS_SUB_BLOCK, end = first + HS_SUB_BLOCK < T ? first + HS_SUB_BLOCK : T;
+  float lo = heights[tets[first].x], hi = lo;
+  for (hs_uint t = first; t < end; ++t) {
+    const hs_int4 v = tets[t];
+    const float a = heights[v.x], b = heights[v.y], c = heights[v.z], d = heights[v.w];
+    lo = HS_FMIN(lo, HS_FMIN(HS_FMIN(a, b), HS_FMIN(c, d)));
+    hi = HS_FMAX(hi, HS_FMAX(HS_FMAX(a, b), HS_FMAX(c, d)));
+  }
+  sub_range[2u * k] = lo;
+  sub_range[2u * k + 1u] = hi;
+}
+
+/* Whether heights lo <= hi have one state for offset d: no tetrahedron between them is cut. */
+HS_INLINE hs_uint hs_range_one_side(float lo, float hi, float d) {
+  return (HS_AS_UINT(hs_side_of_height(lo, d)) >> 31) == (HS_AS_UINT(hs_side_of_height(hi, d)) >> 31) ? 1u : 0u;
+}
+
 /* ---- Steps 2 and 3a, one per live block of tetrahedra [first, end): the case index of each
  * tetrahedron of its straddling sub-blocks (cases[t]), which of them are cut (bit t - 32 k of
  * cut_mask[k] for sub-block k), and the block's counts: x triangles, y active tetrahedra, z
  * surface vertices (owned crossed edges), w tetrahedra classified. A sub-block whose box lies
- * wholly on one side of H is not classified: its cut mask is 0 and its cases are not written.
- * The side values come from s with shift (the pass over every vertex: shift 0; the heights of
- * the normal: shift d) or, with at_positions, from the positions on the spot (the same bits:
- * hs_case_of). ---- */
-HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const hs_float4* sub_box, hs_plane H,
+ * wholly on one side of H (with use_range, whose heights' range sub_range has one state) is not
+ * classified: its cut mask is 0 and its cases are not written. The side values come from s
+ * with shift (the pass over every vertex: shift 0; the heights of the normal: shift d) or, with
+ * at_positions, from the positions on the spot (the same bits: hs_case_of). ---- */
+HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const hs_float4* sub_box,
+                                     HS_GLOBAL const float* sub_range, hs_uint use_range, hs_plane H,
                                      hs_uint at_positions, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const float* s,
                                      float shift, HS_GLOBAL const hs_float4* pos,
                                      HS_GLOBAL const hs_uchar* owner_mask, HS_GLOBAL hs_uchar* cases,
@@ -116,7 +142,8 @@ HS_INLINE hs_uint4 hs_classify_block(hs_uint first, hs_uint end, HS_GLOBAL const
   for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK) {
     const hs_uint se = sb + HS_SUB_BLOCK < end ? sb + HS_SUB_BLOCK : end;
     const hs_uint k = sb / HS_SUB_BLOCK;
-    if (!hs_block_straddles(sub_box[2u * k], sub_box[2u * k + 1u], H.n, H.d)) {
+    if (use_range ? hs_range_one_side(sub_range[2u * k], sub_range[2u * k + 1u], H.d)
+                  : !hs_block_straddles(sub_box[2u * k], sub_box[2u * k + 1u], H.n, H.d)) {
       cut_mask[k] = 0u;
       continue;
     }
