@@ -15,6 +15,8 @@ namespace hs {
 // compact handles one block, in order, so slots come out in tetrahedron order).
 constexpr hs_uint kScanBlock = HS_SCAN_BLOCK;
 inline hs_uint scan_blocks(hs_uint tets) { return (tets + kScanBlock - 1) / kScanBlock; }
+// Sub-blocks of HS_SUB_BLOCK tetrahedra (the classification's cut masks and height ranges).
+inline hs_uint sub_blocks(hs_uint tets) { return (tets + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK; }
 
 // Whether a slice classifies its live blocks from side values computed on the spot (a small
 // live set) rather than after a pass over every vertex (vertex_side): the pass streams V

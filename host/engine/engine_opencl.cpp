@@ -52,10 +52,10 @@ class OpenClEngine final : public Engine {
     blocks_ = blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r.block_box);
     live_list_.reserve(ctx, nblocks_ + 1);
     cases_.reserve(ctx, T_);
-    cut_mask_.reserve(ctx, (T_ + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK);
+    cut_mask_.reserve(ctx, sub_blocks(T_));
     s_.reserve(ctx, V_);
     height_.reserve(ctx, V_);
-    sub_range_.reserve(ctx, 2 * static_cast<std::size_t>((T_ + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK));
+    sub_range_.reserve(ctx, 2 * static_cast<std::size_t>(sub_blocks(T_)));
     slot_of_.reserve(ctx, T_);
     sums_.reserve(ctx, nblocks_ + 1);
     reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
@@ -117,8 +117,7 @@ class OpenClEngine final : public Engine {
       hs_plane H0 = H;
       H0.d = 0.0f;
       run(vertex_side_.bind(V_, pos_, H0, height_), VpSet{V_}, "heights");
-      const hs_uint nsub = (T_ + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK;
-      run(height_range_.bind(nsub, T_, tets_, height_, sub_range_), VpSet{nsub}, "heights");
+      run(height_range_.bind(sub_blocks(T_), T_, tets_, height_, sub_range_), VpSet{sub_blocks(T_)}, "heights");
       kept_ = {H.n, true};
     }
     if (sides.vertex_pass) run(vertex_side_.bind(V_, pos_, H, s_), VpSet{V_}, "vertex_side");

@@ -23,8 +23,7 @@ class SerialEngine final : public Engine {
         blocks_(blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(r_.block_box)),
         profile_(o.profile) {
     cases_.resize(r_.num_tets());
-    nsub_ = (r_.num_tets() + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK;
-    cut_mask_.resize(nsub_);
+    cut_mask_.resize(sub_blocks(r_.num_tets()));
     s_.resize(r_.num_vertices());
     slot_of_.resize(r_.num_tets());
     sums_.resize(scan_blocks(r_.num_tets()) + 1);
@@ -46,8 +45,9 @@ class SerialEngine final : public Engine {
     if (sides.heights && !kept_.hold(H.n)) {
       height_.resize(r_.num_vertices());
       for (hs_uint v = 0; v < r_.num_vertices(); ++v) height_[v] = hs_vertex_side(r_.position[v], H.n, 0.0f);
-      sub_range_.resize(2 * static_cast<std::size_t>(nsub_));
-      for (hs_uint k = 0; k < nsub_; ++k) hs_height_range(k, T, r_.tets.data(), height_.data(), sub_range_.data());
+      const hs_uint nsub = sub_blocks(T);
+      sub_range_.resize(2 * static_cast<std::size_t>(nsub));
+      for (hs_uint k = 0; k < nsub; ++k) hs_height_range(k, T, r_.tets.data(), height_.data(), sub_range_.data());
       kept_ = {H.n, true};
       stage("heights");
     }
@@ -166,7 +166,6 @@ class SerialEngine final : public Engine {
   }
   // Side values; the heights n.x of normal kept_.n and each sub-block's range of them.
   std::vector<float> s_, height_, sub_range_;
-  hs_uint nsub_ = 0;
   KeptHeights kept_;
   std::vector<hs_uchar> cases_;
   std::vector<hs_uint> cut_mask_;

@@ -63,12 +63,14 @@ HS_INLINE float hs_vertex_side(hs_float4 x, hs_float4 n, float d) { return (hs_d
  * (n.x - d) + 0 does. A run of slices with one normal computes the heights once. */
 HS_INLINE float hs_side_of_height(float h, float d) { return (h - d) + 0.0f; }
 
-/* The state bit of a vertex: 1 when its side value is >= 0 (sign bit clear), the side value
- * being (a[v] - shift) + 0 where a holds the side values themselves (shift 0: unchanged) or the
- * heights (shift d). Integer work rather than a float compare and select, which PoCL's
- * vectorizer turns into code four times slower. */
+/* The state bit of a side value s: 1 when s >= 0 (sign bit clear). Integer work rather than a
+ * float compare and select, which PoCL's vectorizer turns into code four times slower. */
+HS_INLINE hs_uint hs_state_of(float s) { return (HS_AS_UINT(s) >> 31) ^ 1u; }
+
+/* The state bit of vertex v, its side value being (a[v] - shift) + 0 where a holds the side
+ * values themselves (shift 0: unchanged) or the heights (shift d). */
 HS_INLINE hs_uint hs_state(HS_GLOBAL const float* a, hs_int v, float shift) {
-  return (HS_AS_UINT(hs_side_of_height(a[v], shift)) >> 31) ^ 1u;
+  return hs_state_of(hs_side_of_height(a[v], shift));
 }
 
 /* ---- Step 2, one per tetrahedron: the case index of vertices a, b, c, d (labels 0..3).
@@ -79,8 +81,7 @@ HS_INLINE hs_uint hs_state(HS_GLOBAL const float* a, hs_int v, float shift) {
 HS_INLINE hs_uint hs_case_of(hs_int4 v, HS_GLOBAL const hs_float4* pos, hs_float4 n, float d) {
   const float s0 = hs_vertex_side(pos[v.x], n, d), s1 = hs_vertex_side(pos[v.y], n, d);
   const float s2 = hs_vertex_side(pos[v.z], n, d), s3 = hs_vertex_side(pos[v.w], n, d);
-  return ((HS_AS_UINT(s0) >> 31) ^ 1u) | (((HS_AS_UINT(s1) >> 31) ^ 1u) << 1) | (((HS_AS_UINT(s2) >> 31) ^ 1u) << 2) |
-         (((HS_AS_UINT(s3) >> 31) ^ 1u) << 3);
+  return hs_state_of(s0) | (hs_state_of(s1) << 1) | (hs_state_of(s2) << 2) | (hs_state_of(s3) << 3);
 }
 
 #define HS_CASE_INDEX(s, shift, a, b, c, d)                                                  \
@@ -121,7 +122,7 @@ HS_INLINE void hs_height_range(hs_uint k, hs_uint T, HS_GLOBAL const hs_int4* te
 
 /* Whether heights lo <= hi have one state for offset d: no tetrahedron between them is cut. */
 HS_INLINE hs_uint hs_range_one_side(float lo, float hi, float d) {
-  return (HS_AS_UINT(hs_side_of_height(lo, d)) >> 31) == (HS_AS_UINT(hs_side_of_height(hi, d)) >> 31) ? 1u : 0u;
+  return hs_state_of(hs_side_of_height(lo, d)) == hs_state_of(hs_side_of_height(hi, d)) ? 1u : 0u;
 }
 
 /* ---- Steps 2 and 3a, one per live block of tetrahedra [first, end): the case index of each
