@@ -4,11 +4,13 @@ add_library(hyperslice_complex STATIC
   complex/atomic_file.cpp
   complex/cell_tuple.cpp
   complex/checksum.cpp
+  complex/child_process.cpp
   complex/complex_file.cpp
   complex/gluing.cpp
   complex/normals.cpp
   complex/perm.cpp
   complex/progress_ticker.cpp
+  complex/signal_cleanup.cpp
   complex/validate.cpp
   complex/vtk_xml.cpp
   complex/vtu_export.cpp
@@ -58,7 +60,7 @@ endif()
 if(HS_WITH_GMSH)
   # Gmsh's SDK runs in a process of its own, hyperslice-gmsh (import/gmsh_helper.cpp says why),
   # built beside the hyperslice program.
-  add_executable(hyperslice-gmsh import/gmsh_helper.cpp)
+  add_executable(hyperslice-gmsh import/gmsh_helper.cpp import/gmsh_sandbox.cpp)
   target_include_directories(hyperslice-gmsh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(hyperslice-gmsh PRIVATE Gmsh::gmsh hs_warnings)
   set_target_properties(hyperslice-gmsh PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/host")

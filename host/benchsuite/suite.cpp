@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "complex/child_process.h"
 #include "complex/complex_file.h"
 #include "engine/resident.h"
 #include "meshing/mesher.h"
@@ -81,18 +82,17 @@ namespace {
 // The OpenCL records of a child process with `threads` PoCL threads (PoCL reads
 // POCL_MAX_PTHREAD_COUNT once, at start-up), one JSON object per line.
 std::vector<Record> run_child(const SuiteOptions& o, int threads) {
-  const std::string cmd = "POCL_MAX_PTHREAD_COUNT=" + std::to_string(threads) + " '" + o.executable +
-                          "' bench --child-threads " + std::to_string(threads) + " --cache '" + o.cache +
-                          "' --repeat " + std::to_string(o.repeat) + (o.quick ? " --quick" : "");
-  std::FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("bench: cannot start the thread-scaling child");
-  std::string out;
-  char buf[8192];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  const int status = ::pclose(pipe);
-  if (status != 0) throw std::runtime_error("bench: the thread-scaling child with " + std::to_string(threads) +
-                                            " thread(s) failed (status " + std::to_string(status) + ")");
+  ChildSpec spec;
+  spec.program = o.executable;
+  spec.env = {"POCL_MAX_PTHREAD_COUNT=" + std::to_string(threads)};
+  spec.args = {"bench", "--child-threads", std::to_string(threads), "--cache", o.cache, "--repeat", std::to_string(o.repeat)};
+  if (o.quick) spec.args.push_back("--quick");
+  spec.capture_stdout = true;
+  spec.stderr_path = "-";
+  const ChildResult r = run_child(spec);
+  if (!r.ok()) throw std::runtime_error("bench: the thread-scaling child with " + std::to_string(threads) +
+                                        " thread(s) failed (" + r.describe(0) + ")");
+  const std::string& out = r.out;
   return records_from_json_lines(out, "the thread-scaling child's output");
 }
 

@@ -53,7 +53,7 @@ std::string counts_text(const std::map<std::string, std::int64_t>& m) {
 void run_import(const ImportArgs& a) {
   check_output_path(a.output);
   if (!a.vtu.empty()) check_output_path(a.vtu);
-  if (!a.vtu.empty() && a.vtu == a.output) throw std::invalid_argument("--vtu and -o name the same file");
+  if (!a.vtu.empty() && same_file(a.vtu, a.output)) throw std::invalid_argument("--vtu and -o name the same file");
   const VtuProjection projection = parse_vtu_projection(a.vtu_projection);
   ImportOptions o;
   o.field = a.field;

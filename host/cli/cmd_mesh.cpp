@@ -69,7 +69,7 @@ void run_mesh(const MeshArgs& a) {
   // Every output is checked before the work, so a typo in -o costs nothing.
   check_output_path(a.output);
   if (!a.vtu.empty()) check_output_path(a.vtu);
-  if (!a.vtu.empty() && a.vtu == a.output) throw std::invalid_argument("--vtu and -o name the same file");
+  if (!a.vtu.empty() && same_file(a.vtu, a.output)) throw std::invalid_argument("--vtu and -o name the same file");
   const VtuProjection projection = parse_vtu_projection(a.vtu_projection);
   TetComplex c;
   if (a.model == "sphere3") {

@@ -6,11 +6,15 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/options.h"
+#include "complex/signal_cleanup.h"
 
 int main(int argc, char** argv) {
   // A write past a file-size limit must fail with EFBIG (reported, temporary removed), not kill
   // the process and leave the temporary behind.
   std::signal(SIGXFSZ, SIG_IGN);
+  // SIGINT, SIGTERM, SIGHUP: the staged temporaries and scratch folders go, then the process.
+  hs::remove_registered_on_signals();
   CLI::App app{"hyperslice: makes 3-manifolds in R^4 visible by cutting them with hyperplanes"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hyperslice 0.1");
@@ -28,6 +32,7 @@ int main(int argc, char** argv) {
   hs::cli::add_demo_command(app);
   hs::cli::add_bench_command(app);
   hs::cli::add_view_command(app);
+  hs::cli::check_every_value(app);
   // --version answers on every subcommand too; an unknown first word is named (CLI11 alone
   // would say only that a subcommand is required).
   for (int i = 1; i < argc; ++i)
@@ -58,10 +63,10 @@ int main(int argc, char** argv) {
   } catch (const hs::cli::ExitStatus& e) {
     return e.code;  // the command has said what it had to say
   } catch (const CLI::ParseError& e) {
-    std::cerr << "hyperslice: " << e.what() << " (see hyperslice --help)\n";
+    std::cerr << "hyperslice: " << hs::cli::one_line(e.what()) << " (see hyperslice --help)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hyperslice: error: " << e.what() << "\n";
+    std::cerr << "hyperslice: error: " << hs::cli::one_line(e.what()) << "\n";
     return 1;
   }
   return 0;

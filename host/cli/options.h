@@ -44,6 +44,16 @@ CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue);
 // Prints one JSON value on a line of stdout (invalid UTF-8 in strings replaced, not fatal).
 void print_json(const nlohmann::ordered_json& j);
 
+// Checks every value of every option of `app` and its subcommands before it is converted (call
+// once every command is added): no value is empty (CLI11 would read "" as 0), a number is
+// finite (no nan, no inf), an integer is in range for 64 bits (CLI11 would clamp) and an
+// unsigned one not negative. The error names the option and the value.
+void check_every_value(CLI::App& app);
+
+// A message for one line of stderr: control characters escaped (\n, \x1b), every quoted
+// input ('...') longer than 200 characters cut to its first 200 with the count of the rest.
+std::string one_line(const std::string& message);
+
 // A line of progress on stderr: "[command] text".
 void progress_line(const std::string& command, const std::string& text);
 

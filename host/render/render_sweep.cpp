@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "complex/child_process.h"
 #include "render/section_picture.h"
 #include "topology/selfcheck.h"
 
@@ -15,7 +16,24 @@ namespace hs {
 
 namespace {
 
-bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+// ffmpeg makes one video of the frames: run in the frames' folder, so that the folder's name
+// (any bytes at all) is never part of an argument; written under a hidden name and renamed.
+bool make_video(const std::string& ffmpeg, const std::string& dir, const std::string& name,
+                const std::string& filter) {
+  const std::string staged = ".hs-" + name;
+  ChildSpec spec;
+  spec.program = ffmpeg;
+  spec.cwd = dir;
+  spec.args = {"-nostdin", "-y", "-loglevel", "error", "-framerate", "12", "-i", "frame_%04d.png"};
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".mp4") == 0) spec.args.insert(spec.args.end(), {"-pix_fmt", "yuv420p"});
+  spec.args.insert(spec.args.end(), {"-vf", filter, staged});
+  spec.timeout_s = 600;
+  const bool ok = run_child(spec).ok();
+  std::error_code ec;
+  if (ok) std::filesystem::rename(dir + "/" + staged, dir + "/" + name, ec);
+  if (!ok || ec) std::filesystem::remove(dir + "/" + staged, ec);
+  return ok && !ec;
+}
 
 std::vector<std::string> frame_names(std::size_t count) {
   std::vector<std::string> names;
@@ -91,18 +109,14 @@ void render_sections(const TetComplex& c, const RenderJob& job) {
   if (!sweep) return;
   const std::string dir = folder->file("");
   if (job.progress) job.progress("contact sheet -> " + dir + "sheet.png");
-  if (!have_ffmpeg()) {
+  const std::string ffmpeg = find_program("ffmpeg");
+  if (ffmpeg.empty()) {
     if (job.progress) job.progress("ffmpeg not installed: no MP4 or GIF (apt-get install ffmpeg)");
     return;
   }
-  const std::string in = "'" + dir + "frame_%04d.png'";
-  const int r1 = std::system(("ffmpeg -y -loglevel error -framerate 12 -i " + in +
-                              " -pix_fmt yuv420p -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' '" + dir + "sweep.mp4'")
-                                 .c_str());
-  const int r2 =
-      std::system(("ffmpeg -y -loglevel error -framerate 12 -i " + in + " -vf 'scale=iw/2:-1' '" + dir + "sweep.gif'")
-                      .c_str());
-  if (job.progress) job.progress(std::string("video: ") + (r1 == 0 ? "sweep.mp4 " : "") + (r2 == 0 ? "sweep.gif" : ""));
+  const bool r1 = make_video(ffmpeg, folder->path(), "sweep.mp4", "scale=trunc(iw/2)*2:trunc(ih/2)*2");
+  const bool r2 = make_video(ffmpeg, folder->path(), "sweep.gif", "scale=iw/2:-1");
+  if (job.progress) job.progress(std::string("video: ") + (r1 ? "sweep.mp4 " : "") + (r2 ? "sweep.gif" : ""));
 }
 
 }  // namespace hs

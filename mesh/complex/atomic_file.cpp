@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <streambuf>
 
 namespace hs {
 
@@ -45,6 +46,15 @@ Target resolve(const std::string& requested) {
   if (requested.empty()) throw FileError("(empty)", "no output path given");
   Target t;
   t.path = requested;
+  // A pipe or a terminal, however named (/dev/stdout is a link to /proc/self/fd/1, and that
+  // one to "pipe:[N]", which names no file): written through the name as given.
+  struct stat end {};
+  if (::stat(requested.c_str(), &end) == 0 && (S_ISFIFO(end.st_mode) || S_ISCHR(end.st_mode))) {
+    t.kind = Kind::Stream;
+    t.exists = true;
+    t.st = end;
+    return t;
+  }
   for (int hops = 0;; ++hops) {
     struct stat lst {};
     if (::lstat(t.path.c_str(), &lst) != 0) {
@@ -53,6 +63,15 @@ Target resolve(const std::string& requested) {
     }
     if (!S_ISLNK(lst.st_mode)) break;
     if (hops >= 32) throw FileError(requested, "too many levels of symbolic links");
+    // The kernel's protected_symlinks rule, which following links by readlink would bypass:
+    // in a sticky world-writable folder (/tmp), a link is followed only when its owner is
+    // the user or the folder's owner.
+    struct stat fst {};
+    const std::string link_folder = folder_of(t.path);
+    if (::stat(link_folder.c_str(), &fst) == 0 && (fst.st_mode & S_ISVTX) && (fst.st_mode & S_IWOTH) &&
+        lst.st_uid != ::geteuid() && lst.st_uid != fst.st_uid)
+      throw FileError(requested, "is a symbolic link of another user in the sticky world-writable folder " + link_folder +
+                                     ": not followed (the kernel's protected_symlinks rule)");
     char buf[PATH_MAX];
     const ssize_t n = ::readlink(t.path.c_str(), buf, sizeof buf - 1);
     if (n < 0) throw FileError(requested, "cannot read the symbolic link: " + why(errno));
@@ -83,12 +102,60 @@ Target resolve(const std::string& requested) {
   return t;
 }
 
+// What makes two targets the same file: the device and inode of an existing one, else the
+// real path of its folder and its name.
+std::string identity(const Target& t) {
+  if (t.exists) return "inode " + std::to_string(t.st.st_dev) + ":" + std::to_string(t.st.st_ino);
+  char real[PATH_MAX];
+  const std::string folder = ::realpath(t.folder.c_str(), real) ? std::string(real) : t.folder;
+  return "path " + folder + "/" + base_of(t.path);
+}
+
+// A file descriptor as an output stream (a FIFO opened without blocking).
+class FdBuffer : public std::streambuf {
+ public:
+  explicit FdBuffer(int fd) : fd_(fd) { setp(buf_, buf_ + sizeof buf_); }
+  ~FdBuffer() override { ::close(fd_); }
+  FdBuffer(const FdBuffer&) = delete;
+  FdBuffer& operator=(const FdBuffer&) = delete;
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (c != traits_type::eof()) {
+      *pptr() = static_cast<char>(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    const char* at = pbase();
+    while (at < pptr()) {
+      const ssize_t n = ::write(fd_, at, static_cast<std::size_t>(pptr() - at));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      at += n;
+    }
+    setp(buf_, buf_ + sizeof buf_);
+    return true;
+  }
+  int fd_;
+  char buf_[1 << 16];
+};
+
 // Runs the writer into an open stream and reports the first failure, naming `shown`.
-void run_writer(std::ofstream& f, const FileWriter& write, const std::string& shown) {
+void run_writer(std::ostream& f, const FileWriter& write, const std::string& shown) {
   errno = 0;
   write(f);
   f.flush();
   if (!f) throw FileError(shown, "write failed: " + (errno ? why(errno) : std::string("stream error")));
+}
+
+void run_writer(std::ofstream& f, const FileWriter& write, const std::string& shown) {
+  run_writer(static_cast<std::ostream&>(f), write, shown);
   f.close();
   if (!f) throw FileError(shown, "write failed on close: " + (errno ? why(errno) : std::string("stream error")));
 }
@@ -100,10 +167,11 @@ mode_t default_mode() {
 }
 
 // Writes a temporary beside the target with the target's permissions; returns its name.
-std::string write_temporary(const Target& t, const FileWriter& write, const std::string& shown) {
+std::string write_temporary(const Target& t, const FileWriter& write, const std::string& shown, RemoveOnSignal& guard) {
   std::string name = t.folder + "/.hs-XXXXXX";
   const int fd = ::mkstemp(name.data());
   if (fd < 0) throw FileError(shown, "cannot create a temporary file in " + t.folder + ": " + why(errno));
+  guard = RemoveOnSignal(name, false);
   const mode_t mode = t.exists ? (t.st.st_mode & 07777) : default_mode();
   bool ok = ::fchmod(fd, mode) == 0;
   if (t.exists && ::geteuid() == 0 && ::fchown(fd, t.st.st_uid, t.st.st_gid) != 0) ok = false;
@@ -121,9 +189,28 @@ std::string write_temporary(const Target& t, const FileWriter& write, const std:
   return name;
 }
 
+// A FIFO is opened without blocking, waited for up to kFifoReaderWait_s until a reader comes,
+// then written with blocking writes; a character device is opened as it is.
+constexpr double kFifoReaderWait_s = 10;
+
 void write_through(const Target& t, const FileWriter& write, const std::string& shown) {
-  std::ofstream f(t.path, std::ios::binary);
-  if (!f) throw FileError(shown, "cannot open for writing: " + why(errno));
+  if (!S_ISFIFO(t.st.st_mode)) {
+    std::ofstream f(t.path, std::ios::binary);
+    if (!f) throw FileError(shown, "cannot open for writing: " + why(errno));
+    return run_writer(f, write, shown);
+  }
+  int fd = -1;
+  for (int waited_ms = 0;; waited_ms += 50) {
+    fd = ::open(t.path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd >= 0) break;
+    if (errno != ENXIO) throw FileError(shown, "cannot open for writing: " + why(errno));
+    if (waited_ms >= kFifoReaderWait_s * 1000)
+      throw FileError(shown, "is a FIFO that nobody reads (waited " + std::to_string(static_cast<int>(kFifoReaderWait_s)) + " s)");
+    ::usleep(50'000);
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  FdBuffer buffer(fd);
+  std::ostream f(&buffer);
   run_writer(f, write, shown);
 }
 
@@ -138,14 +225,26 @@ void write_file_atomically(const std::string& path, const FileWriter& write) {
 }
 
 OutputSet::~OutputSet() {
-  for (const Staged& s : staged_) std::remove(s.temporary.c_str());
+  for (const Staged& s : staged_)
+    if (!s.temporary.empty()) std::remove(s.temporary.c_str());
 }
 
 void OutputSet::add(const std::string& path, const FileWriter& write) {
   const Target t = resolve(path);
-  if (t.kind == Kind::Stream) return write_through(t, write, path);
-  staged_.push_back({write_temporary(t, write, path), t.path, path});
+  const std::string id = identity(t);
+  for (const Staged& s : staged_)
+    if (s.identity == id) throw FileError(path, "is the same file as the output " + s.shown + ": name two different files");
+  if (t.kind == Kind::Stream) {
+    // Kept, so that a second output into the same pipe is refused too.
+    staged_.push_back({"", t.path, path, id, {}});
+    return write_through(t, write, path);
+  }
+  Staged s{"", t.path, path, id, {}};
+  s.temporary = write_temporary(t, write, path, s.guard);
+  staged_.push_back(std::move(s));
 }
+
+bool same_file(const std::string& a, const std::string& b) { return identity(resolve(a)) == identity(resolve(b)); }
 
 void write_output(const std::string& path, const FileWriter& write, OutputSet* set) {
   if (set) set->add(path, write);
@@ -155,7 +254,7 @@ void write_output(const std::string& path, const FileWriter& write, OutputSet* s
 void OutputSet::commit() {
   while (!staged_.empty()) {
     const Staged& s = staged_.front();
-    if (std::rename(s.temporary.c_str(), s.target.c_str()) != 0)
+    if (!s.temporary.empty() && std::rename(s.temporary.c_str(), s.target.c_str()) != 0)
       throw FileError(s.shown, "cannot rename the temporary file into place: " + why(errno));
     staged_.erase(staged_.begin());
   }

@@ -7,12 +7,16 @@
 //    renamed over PATH; an existing file keeps its permissions (and owner, where we may set
 //    it), a new one gets 0666 less the umask;
 //  - a regular file without any write permission bit: refused ("read-only");
-//  - a character device or a FIFO (/dev/null, a pipe): written through, never replaced;
+//  - a character device or a FIFO (/dev/null, a pipe, /dev/stdout): written through, never
+//    replaced; a FIFO nobody reads is refused after 10 s instead of blocking;
+//  - a symbolic link in a sticky world-writable folder (/tmp) whose owner is neither the
+//    user nor the folder's owner: refused (the kernel's protected_symlinks rule);
+//  - two outputs of one OutputSet that are the same file: refused;
 //  - a directory, a block device or a socket: refused;
 //  - a folder that does not exist or cannot be written: refused (folders are never created
 //    here; OutputFolder makes the one folder of a multi-file output).
 // A write error (disk full, file-size limit) is reported as FileError and the temporary is
-// removed. The temporary's name is short (".hs-XXXXXX" beside the target), so it never makes
+// removed; so is it when SIGINT, SIGTERM or SIGHUP stops the run (signal_cleanup.h). The temporary's name is short (".hs-XXXXXX" beside the target), so it never makes
 // a valid name too long.
 #pragma once
 
@@ -21,6 +25,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "complex/signal_cleanup.h"
 
 namespace hs {
 
@@ -36,6 +42,11 @@ using FileWriter = std::function<void(std::ostream&)>;
 // Checks that PATH may be written by the rules above, without writing. Throws FileError
 // naming PATH and the reason.
 void check_output_path(const std::string& path);
+
+// Whether A and B, checked by the rules above, are one file (the same device and inode, or
+// for files still to be made the same real folder and name). Throws FileError as
+// check_output_path does.
+bool same_file(const std::string& a, const std::string& b);
 
 // Writes one file by the rules above. Throws FileError.
 void write_file_atomically(const std::string& path, const FileWriter& write);
@@ -58,7 +69,9 @@ class OutputSet {
 
  private:
   struct Staged {
-    std::string temporary, target, shown;
+    std::string temporary;  // "" for a pipe or device written through
+    std::string target, shown, identity;
+    RemoveOnSignal guard;   // the temporary, removed should a signal stop the run
   };
   std::vector<Staged> staged_;
 };
@@ -80,6 +93,8 @@ class OutputFolder {
   void keep() { keep_ = true; }
   // "DIR/" + name.
   std::string file(const std::string& name) const { return prefix_ + name; }
+  // DIR, without a trailing '/'.
+  const std::string& path() const { return dir_; }
 
  private:
   std::string dir_, prefix_;

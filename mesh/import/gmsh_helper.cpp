@@ -28,6 +28,7 @@
 #include <gmsh.h>
 
 #include "import/gmsh_part.h"
+#include "import/gmsh_sandbox.h"
 
 namespace {
 
@@ -48,6 +49,10 @@ void quiet() {
 
 void read_mesh(const std::string& path, const std::string& out_path) {
   quiet();
+  // hyperslice sends only files with an MSH header (import/gmsh_reader.cpp); should another
+  // reach Gmsh's script parser, it can start no program.
+  const std::string why = hs::detail::forbid_new_programs();
+  if (!why.empty()) throw std::string("cannot confine Gmsh: " + why);
   gmsh::open(path);
   std::vector<std::size_t> node_tags;
   std::vector<double> coord, parametric;
@@ -170,6 +175,14 @@ int main(int argc, char** argv) {
     std::cout << "hyperslice-gmsh: Gmsh's SDK in a process of its own, run by hyperslice (import of .msh, gmsh-part)\n"
                  "usage: hyperslice-gmsh read MESH.msh OUT | part OUT.msh SIZE VERSION BINARY\n";
     return 0;
+  }
+  if (mode == "read" && argc == 4) {
+    // The answer and our stderr live in hyperslice's scratch folder: removed should we be
+    // stopped, or hyperslice die.
+    const std::string out = argv[3];
+    const std::string folder = out.substr(0, out.find_last_of('/') == std::string::npos ? 0 : out.find_last_of('/'));
+    if (folder.find("hyperslice-gmsh-") != std::string::npos)
+      hs::detail::die_with_parent_removing(out, folder + "/stderr", folder);
   }
   try {
     if (mode == "read" && argc == 4) read_mesh(argv[2], argv[3]);

@@ -22,7 +22,7 @@ void make_gmsh_part(const std::string& path, const GmshPartOptions& o) {
   std::ostringstream size;
   size.precision(17);
   size << o.size;
-  detail::run_gmsh_helper({"part", made, size.str(), std::to_string(o.msh_version), o.binary ? "1" : "0"});
+  detail::run_gmsh_helper({"part", made, size.str(), std::to_string(o.msh_version), o.binary ? "1" : "0"}, scratch);
   std::ifstream in(made, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throw std::runtime_error("Gmsh wrote no mesh");

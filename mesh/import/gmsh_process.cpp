@@ -1,8 +1,5 @@
 #include "import/gmsh_process.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,7 +10,7 @@
 #include <iterator>
 #include <stdexcept>
 
-extern char** environ;
+#include "complex/child_process.h"
 
 namespace hs::detail {
 
@@ -40,6 +37,7 @@ ScratchFolder::ScratchFolder() {
   std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/hyperslice-gmsh-XXXXXX";
   if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a scratch folder: " + std::string(std::strerror(errno)));
   path_ = pattern;
+  folder_guard_ = RemoveOnSignal(path_, true);
 }
 
 ScratchFolder::~ScratchFolder() {
@@ -47,38 +45,44 @@ ScratchFolder::~ScratchFolder() {
   std::filesystem::remove_all(path_, ec);
 }
 
-void run_gmsh_helper(const std::vector<std::string>& args) {
+std::string ScratchFolder::file(const std::string& name) {
+  const std::string path = path_ + "/" + name;
+  file_guards_.emplace_back(path, false);
+  return path;
+}
+
+double gmsh_helper_timeout_s() {
+  const char* v = std::getenv("HS_GMSH_TIMEOUT_S");
+  if (v && *v) {
+    char* end = nullptr;
+    const double s = std::strtod(v, &end);
+    if (*end == 0 && s > 0 && s < 1e7) return s;
+  }
+  return 600;
+}
+
+void run_gmsh_helper(const std::vector<std::string>& args, ScratchFolder& scratch) {
   const std::string helper = helper_path();
   if (helper.empty())
     throw std::runtime_error(
         "Gmsh is not available: hyperslice-gmsh (built with -DHS_WITH_GMSH=ON and Debian's libgmsh-dev) is missing");
-  ScratchFolder scratch;
-  const std::string err = scratch.file("stderr");
-  std::vector<std::string> argv_text{helper};
-  argv_text.insert(argv_text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, helper.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw std::runtime_error("cannot run " + helper + ": " + std::strerror(spawned));
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
-  std::ifstream f(err);
+  ChildSpec spec;
+  spec.program = helper;
+  spec.args = args;
+  spec.stderr_path = scratch.file("stderr");
+  spec.timeout_s = gmsh_helper_timeout_s();
+  const ChildResult r = run_child(spec);
+  if (r.ok()) return;
+  if (r.timed_out)
+    throw std::runtime_error("Gmsh ran past its time limit (" + r.describe(spec.timeout_s) + "; HS_GMSH_TIMEOUT_S sets it)");
+  std::ifstream f(spec.stderr_path);
   std::string message((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   // Gmsh's last complaint is the one that stopped it.
   while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
   const auto nl = message.find_last_of('\n');
   if (nl != std::string::npos) message = message.substr(nl + 1);
-  if (WIFSIGNALED(status)) message = "Gmsh crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
-  throw std::runtime_error("Gmsh: " + (message.empty() ? std::string("failed") : message));
+  if (!r.exited) message = "Gmsh crashed (" + r.describe(0) + ")";
+  throw std::runtime_error("Gmsh: " + (message.empty() ? std::string("failed (") + r.describe(0) + ")" : message));
 }
 
 }  // namespace hs::detail

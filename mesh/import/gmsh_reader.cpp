@@ -61,16 +61,37 @@ class Answer {
 
 }  // namespace
 
+std::string msh_header_problem(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return "cannot open for reading";
+  char head[64] = {};
+  f.read(head, sizeof head);
+  const std::string text(head, static_cast<std::size_t>(f.gcount()));
+  // Gmsh parses a .msh that is not MSH as a .geo script, whose SystemCall runs a shell
+  // command: only a file that starts as MSH does (after blank space) reaches Gmsh.
+  std::size_t at = 0;
+  while (at < text.size() && (text[at] == ' ' || text[at] == '\t' || text[at] == '\r' || text[at] == '\n')) ++at;
+  for (const std::string tag : {"$MeshFormat", "$NOD"}) {
+    const std::size_t end = at + tag.size();
+    if (text.compare(at, tag.size(), tag) == 0 && end < text.size() && (text[end] == '\n' || text[end] == '\r'))
+      return "";
+  }
+  return "not an MSH file: it must begin with $MeshFormat (or the legacy $NOD); only MSH meshes are read, never Gmsh "
+         "scripts (.geo)";
+}
+
 TetMesh read_gmsh_mesh(const std::string& path) {
   if (!built_with_gmsh())
     throw FileError(path, "this hyperslice was built without Gmsh: rebuild with -DHS_WITH_GMSH=ON (Debian libgmsh-dev) to read .msh");
+  const std::string header = msh_header_problem(path);
+  if (!header.empty()) throw FileError(path, header);
   TetMesh m;
   m.file = path;
   m.format = "Gmsh .msh";
   try {
     detail::ScratchFolder scratch;
     const std::string answer_path = scratch.file("mesh.bin");
-    detail::run_gmsh_helper({"read", path, answer_path});
+    detail::run_gmsh_helper({"read", path, answer_path}, scratch);
     Answer a(answer_path);
     if (!a.starts_with_magic()) throw std::runtime_error("Gmsh's answer is not in the expected layout");
     a.skip(8);

@@ -49,6 +49,11 @@ TetMesh read_tet_mesh(const std::string& path);
 TetMesh read_vtk_mesh(const std::string& path);
 TetMesh read_gmsh_mesh(const std::string& path);
 
+// "" when FILE begins as an MSH file ($MeshFormat, or the legacy $NOD, after blank space),
+// else why not. read_gmsh_mesh refuses anything else before Gmsh sees a byte: Gmsh would
+// parse it as a .geo script, a language that runs shell commands.
+std::string msh_header_problem(const std::string& path);
+
 // Whether this build reads each family of formats.
 bool built_with_vtk();
 bool built_with_gmsh();

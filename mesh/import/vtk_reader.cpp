@@ -2,6 +2,7 @@
 #include "import/tet_mesh.h"
 
 #include "complex/atomic_file.h"
+#include "meshing/memory_estimate.h"
 
 #ifndef HS_WITH_VTK
 
@@ -14,12 +15,16 @@ TetMesh read_vtk_mesh(const std::string& path) {
 
 #else
 
+#include <cstdlib>
+#include <fstream>
+
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkCellTypes.h>
 #include <vtkDataArray.h>
 #include <vtkGenericCell.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
@@ -52,22 +57,80 @@ std::string one_line(std::string s) {
   return s.empty() ? "unreadable" : s;
 }
 
+// Everything VTK says while a file is read is caught here and kept off stderr: its output
+// window (errors and warnings of every object, the reader's helpers included) and its logger
+// (loguru, which prints to stderr by itself). A reader is trusted only when both stay silent:
+// VTK reports a truncated file or a short array only as a warning, and its error code does
+// not see the logger.
 class QuietVtk {
  public:
-  QuietVtk() : previous_(vtkOutputWindow::GetInstance()) {
+  QuietVtk() : previous_(vtkOutputWindow::GetInstance()), stderr_verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
     previous_->Register(nullptr);
     vtkOutputWindow::SetInstance(window_);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    vtkLogger::AddCallback("hyperslice-import", &QuietVtk::on_log, this, vtkLogger::VERBOSITY_WARNING);
   }
   ~QuietVtk() {
+    vtkLogger::RemoveCallback("hyperslice-import");
+    vtkLogger::SetStderrVerbosity(stderr_verbosity_);
     vtkOutputWindow::SetInstance(previous_);
     previous_->UnRegister(nullptr);
   }
-  std::string text() const { return window_->GetOutput(); }
+  QuietVtk(const QuietVtk&) = delete;
+  QuietVtk& operator=(const QuietVtk&) = delete;
+  // What VTK said, the output window first; "" when nothing.
+  std::string text() const {
+    return window_->GetOutput() + logged_;
+  }
 
  private:
+  static void on_log(void* self, const vtkLogger::Message& m) {
+    if (m.message) static_cast<QuietVtk*>(self)->logged_ += std::string(m.message) + "\n";
+  }
   vtkOutputWindow* previous_;
+  vtkLogger::Verbosity stderr_verbosity_;
   vtkNew<vtkStringOutputWindow> window_;
+  std::string logged_;
 };
+
+// The size the file declares, read before VTK allocates it: NumberOfPoints and NumberOfCells
+// of each <Piece> (XML), or the counts of the POINTS and CELLS lines (legacy). A compressed
+// .vtu of a few hundred kilobytes can declare tens of millions of points.
+std::uint64_t declared_bytes(const std::string& path, bool xml) {
+  std::ifstream f(path, std::ios::binary);
+  std::string text(1 << 16, '\0');
+  f.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(f.gcount()));
+  auto number_after = [&](const std::string& key, std::size_t from) -> std::pair<double, std::size_t> {
+    const std::size_t at = text.find(key, from);
+    if (at == std::string::npos) return {0, std::string::npos};
+    return {std::strtod(text.c_str() + at + key.size(), nullptr), at + key.size()};
+  };
+  double points = 0, cells = 0;
+  // Each point costs VTK and the import a few copies of three doubles and its arrays; each
+  // cell its connectivity, offset and type, and the tetrahedron it becomes (bytes measured
+  // loosely high: the check is to refuse the absurd, not to pack the machine).
+  if (xml) {
+    for (std::size_t at = 0; at != std::string::npos;) {
+      auto [p, next] = number_after("NumberOfPoints=\"", at);
+      if (next == std::string::npos) break;
+      points += p;
+      auto [c, after] = number_after("NumberOfCells=\"", next);
+      cells += c;
+      at = after == std::string::npos ? next : after;
+    }
+  } else {
+    points = number_after("\nPOINTS ", 0).first;
+  }
+  return static_cast<std::uint64_t>(points * 200 + cells * 120);
+}
+
+void check_declared_size(const std::string& path, bool xml) {
+  const std::uint64_t needed = declared_bytes(path, xml), available = available_memory_bytes();
+  if (available > 0 && needed > available)
+    throw FileError(path, "declares a mesh that needs about " + std::to_string(needed >> 20) + " MiB; this machine has " +
+                              std::to_string(available >> 20) + " MiB available");
+}
 
 }  // namespace
 
@@ -86,20 +149,24 @@ TetMesh read_vtk_mesh(const std::string& path) {
   if (xml) {
     vtkNew<vtkXMLUnstructuredGridReader> r;
     if (!r->CanReadFile(path.c_str())) throw FileError(path, "not a VTK XML UnstructuredGrid file");
+    check_declared_size(path, true);
     r->AddObserver(vtkCommand::ErrorEvent, on_error);
+    r->AddObserver(vtkCommand::WarningEvent, on_error);
     r->SetFileName(path.c_str());
     r->Update();
-    if (!log.first.empty() || r->GetErrorCode() != 0 || !r->GetOutput())
+    if (!log.first.empty() || !quiet.text().empty() || r->GetErrorCode() != 0 || !r->GetOutput())
       throw FileError(path, "VTK: " + one_line(log.first.empty() ? quiet.text() : log.first));
     grid = r->GetOutput();
     m.format = "VTK XML UnstructuredGrid";
   } else {
     vtkNew<vtkUnstructuredGridReader> r;
     r->AddObserver(vtkCommand::ErrorEvent, on_error);
+    r->AddObserver(vtkCommand::WarningEvent, on_error);
     r->SetFileName(path.c_str());
     if (!r->IsFileUnstructuredGrid()) throw FileError(path, "not a VTK legacy UNSTRUCTURED_GRID file");
+    check_declared_size(path, false);
     r->Update();
-    if (!log.first.empty() || r->GetErrorCode() != 0 || !r->GetOutput())
+    if (!log.first.empty() || !quiet.text().empty() || r->GetErrorCode() != 0 || !r->GetOutput())
       throw FileError(path, "VTK: " + one_line(log.first.empty() ? quiet.text() : log.first));
     grid = r->GetOutput();
     m.format = "VTK legacy UNSTRUCTURED_GRID";

@@ -18,13 +18,37 @@ namespace hs {
 
 namespace {
 
-// One formula over named variables. Variables live in a map whose addresses are stable.
+// The position of an assignment operator (=, +=, -=, *=, /=) in a formula, or npos; the
+// comparisons ==, !=, <=, >= are not assignments.
+std::size_t assignment_at(const std::string& text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '=') continue;
+    const char before = i > 0 ? text[i - 1] : ' ', after = i + 1 < text.size() ? text[i + 1] : ' ';
+    if (after == '=') {
+      ++i;  // "==": skip both
+      continue;
+    }
+    if (before == '!' || before == '<' || before == '>') continue;
+    return i > 0 && (before == '+' || before == '-' || before == '*' || before == '/') ? i - 1 : i;
+  }
+  return std::string::npos;
+}
+
+// One formula: an expression only. The parameters are constants to the parser; the only
+// variables are `variables` (the axes), which live in a map whose addresses are stable. An
+// assignment (muparser's '=' would change a parameter after its require had passed) and a
+// comma list ("1,2", of which muparser keeps the last) are refused.
 class Formula {
  public:
   Formula(const std::string& path, const std::string& key, const std::string& text,
-          std::map<std::string, double>& variables)
+          const std::map<std::string, double>& constants, std::map<std::string, double>& variables)
       : path_(path), key_(key), text_(text) {
+    const std::size_t eq = assignment_at(text);
+    if (eq != std::string::npos)
+      throw FileError(path, key + ": '" + text + "': an assignment at position " + std::to_string(eq) +
+                                " (a formula is an expression only; compare with ==)");
     try {
+      for (const auto& [name, value] : constants) parser_.DefineConst(name, value);
       for (auto& [name, value] : variables) parser_.DefineVar(name, &value);
       parser_.SetExpr(text);
       parser_.Eval();  // parses now, so that every error is reported at load
@@ -33,6 +57,9 @@ class Formula {
       throw FileError(path, key + ": '" + text + "': " + msg +
                                 (msg.find("position") == std::string::npos ? " (at position " + std::to_string(e.GetPos()) + ")" : ""));
     }
+    if (parser_.GetNumResults() != 1)
+      throw FileError(path, key + ": '" + text + "': a list of " + std::to_string(parser_.GetNumResults()) +
+                                " expressions (a formula is one expression)");
   }
   double eval() const {
     try {
@@ -52,10 +79,10 @@ class DescribedImmersion final : public Immersion {
  public:
   DescribedImmersion(const std::string& path, const std::map<std::string, double>& params,
                      const std::vector<std::string>& axes, const std::vector<std::pair<std::string, std::string>>& comps)
-      : variables_(params) {
+      : params_(params) {
     for (const std::string& a : axes) variables_[a] = 0.0;
     for (const std::string& a : axes) axis_.push_back(&variables_.at(a));
-    for (const auto& [key, text] : comps) comp_.push_back(std::make_unique<Formula>(path, key, text, variables_));
+    for (const auto& [key, text] : comps) comp_.push_back(std::make_unique<Formula>(path, key, text, params_, variables_));
   }
   glm::dvec4 eval(const glm::dvec3& p) const override {
     for (int k = 0; k < 3; ++k) *axis_[k] = p[k];
@@ -63,7 +90,8 @@ class DescribedImmersion final : public Immersion {
   }
 
  private:
-  mutable std::map<std::string, double> variables_;
+  std::map<std::string, double> params_;
+  mutable std::map<std::string, double> variables_;  // the axes
   std::vector<double*> axis_;
   std::vector<std::unique_ptr<Formula>> comp_;
 };
@@ -87,10 +115,11 @@ std::string required_string(const std::string& path, const std::string& key, con
 
 // A number, or a formula of the parameters.
 double number_or_formula(const std::string& path, const std::string& key, const toml::node& n,
-                         std::map<std::string, double>& params) {
+                         const std::map<std::string, double>& params) {
   if (n.is_integer()) return double(**n.as_integer());
   if (n.is_floating_point()) return **n.as_floating_point();
-  if (n.is_string()) return Formula(path, key, std::string(**n.as_string()), params).eval();
+  std::map<std::string, double> none;
+  if (n.is_string()) return Formula(path, key, std::string(**n.as_string()), params, none).eval();
   throw FileError(path, key + ": must be a number or a formula (" + where(n.source()) + ")");
 }
 
@@ -130,8 +159,10 @@ Model load_model_description(const std::string& path, const std::map<std::string
     for (const auto& [k, v] : *n->as_table()) {
       const std::string cond(k.str()), key = "require.\"" + cond + "\"";
       if (!v.is_string()) throw FileError(path, key + ": the message must be a string");
-      if (Formula(path, key, cond, params).eval() == 0.0)
-        throw FileError(path, key + ": " + std::string(**v.as_string()));
+      std::map<std::string, double> none;
+      const double value = Formula(path, key, cond, params, none).eval();
+      // True is a finite non-zero value: NaN (sqrt(-1) > 0) is not true.
+      if (!(std::isfinite(value) && value != 0.0)) throw FileError(path, key + ": " + std::string(**v.as_string()));
     }
   }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -91,10 +92,26 @@ void PolyhedralModel::check() const {
                                   std::to_string(pr.b) + " does not match their corners");
 }
 
+namespace {
+
+// The shortest decimal that reads back as v exactly (4 stays "4", 4.0000001 is not rounded).
+std::string round_trip(double v) {
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::ostringstream s;
+    s << std::setprecision(digits) << v;
+    if (std::stod(s.str()) == v) return s.str();
+  }
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
+}  // namespace
+
 std::string Model::describe() const {
   std::ostringstream s;
   s << name;
-  for (const auto& [k, v] : params) s << ' ' << k << '=' << v;
+  for (const auto& [k, v] : params) s << ' ' << k << '=' << round_trip(v);
   return s.str();
 }
 
