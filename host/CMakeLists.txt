@@ -55,7 +55,7 @@ endif()
 # self-check (double points and the curves they leave in a section).
 add_library(hyperslice_topology STATIC topology/selfcheck.cpp topology/timeline.cpp)
 target_include_directories(hyperslice_topology PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hs_warnings)
+target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hyperslice_mesh hs_warnings)
 
 add_library(hyperslice_benchsuite STATIC benchsuite/isosurfaces.cpp benchsuite/suite.cpp)
 target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

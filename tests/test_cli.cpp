@@ -134,7 +134,7 @@ TEST(Cli, BadInputGetsOneClearLineAndNoFile) {
   r = run("mesh --sites 40 -q -o " + file);
   EXPECT_NE(r.rc, 0);
   EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("too coarse"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("too few for this box"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(file));
 
   r = run("frobnicate");

@@ -1,6 +1,5 @@
 #include "cl/runtime.h"
 
-#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,18 +53,25 @@ ClRuntime::ClRuntime(int index, bool profiling) {
   queue_ = cl::CommandQueue(context_, device_, profiling ? CL_QUEUE_PROFILING_ENABLE : 0);
 }
 
+std::string first_build_error(const std::string& log) {
+  // The compiler's first complaint is the one to fix; the rest often follows from it. The
+  // program's source is never echoed (it is ours, and 750 lines).
+  std::istringstream in(log);
+  std::string line, first;
+  while (std::getline(in, line)) {
+    if (first.empty() && !line.empty()) first = line;
+    if (line.find("error") != std::string::npos) return line;
+  }
+  return first.empty() ? "(no build log)" : first;
+}
+
 cl::Program ClRuntime::build(const char* source, const std::string& name, const std::string& options) const {
   cl::Program program(context_, std::string(source));
   try {
     program.build({device_}, options.c_str());
   } catch (const cl::Error&) {
     const std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device_);
-    std::istringstream in(source);
-    std::string line;
-    int n = 0;
-    std::cerr << "OpenCL build of " << name << " failed on " << description_ << ":\n" << log << "\nsource:\n";
-    while (std::getline(in, line)) std::cerr << ++n << ": " << line << "\n";
-    throw std::runtime_error("OpenCL build of " + name + " failed: " + log.substr(0, 400));
+    throw std::runtime_error("OpenCL build of " + name + " failed on " + description_ + ": " + first_build_error(log));
   }
   return program;
 }

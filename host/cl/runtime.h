@@ -28,8 +28,8 @@ class ClRuntime {
   cl::CommandQueue& queue() { return queue_; }
   const std::string& description() const { return description_; }
 
-  // Builds `source` for this device. On failure throws std::runtime_error with the build log,
-  // after printing the log and the numbered source to stderr.
+  // Builds `source` for this device. On failure throws std::runtime_error with one line: the
+  // device and the build log's first error (first_build_error); nothing is printed.
   cl::Program build(const char* source, const std::string& name, const std::string& options = "") const;
 
  private:
@@ -38,5 +38,8 @@ class ClRuntime {
   cl::CommandQueue queue_;
   std::string description_;
 };
+
+// The first line of an OpenCL build log that names an error, else its first line.
+std::string first_build_error(const std::string& log);
 
 }  // namespace hs

@@ -1,5 +1,6 @@
 // hyperslice selfcheck: whether the complex's image crosses itself, and where.
 #include <iomanip>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -21,6 +22,7 @@ struct SelfCheckArgs {
   std::string file, output;
   EngineOptions engine;
   bool json = false;
+  double max_pairs = kSelfCheckMaxPairs;
 };
 
 std::string fixed(double x, int digits) {
@@ -33,6 +35,11 @@ void run_selfcheck_command(const SelfCheckArgs& a) {
   if (a.file.empty()) throw std::invalid_argument("selfcheck: a complex FILE is required");
   if (!a.output.empty()) check_double_points_path(a.output);
   const TetComplex c = load_valid_complex(a.file);
+  if (!(a.max_pairs >= 1)) throw std::invalid_argument("--max-pairs must be at least 1");
+  const SelfCheckEstimate estimate = check_selfcheck_input(c, a.max_pairs);
+  if (!a.json)
+    progress_line("selfcheck", "about " + std::to_string(std::llround(estimate.candidate_pairs)) +
+                                   " candidate pairs (boxes overlapping in R^4) to test exactly");
   std::unique_ptr<Engine> engine = make_engine(c, a.engine);
   const SelfCheck s = run_selfcheck(*engine);
   if (!a.output.empty()) {
@@ -98,6 +105,9 @@ void add_selfcheck_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output,
                   "the double-point surface: .vtp, .ply or .obj (x, y, z of R^4; w as a point array in the .vtp)");
   cmd->add_flag("--json", a->json, "one JSON object: embedded, pairs, the double-point surface, times");
+  cmd->add_option("--max-pairs", a->max_pairs,
+                  "refuse a complex with more estimated candidate pairs than this (a dense image: quadratic work)")
+      ->capture_default_str();
   cmd->callback([a] { run_selfcheck_command(*a); });
 }
 

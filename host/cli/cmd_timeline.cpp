@@ -27,6 +27,7 @@ struct TimelineArgs {
   std::string file, output, normal = "0,0,0,1";
   EngineOptions engine;
   double min_persistence = TimelineOptions{}.min_persistence;
+  std::size_t max_slices = TimelineOptions{}.max_slices;
   bool json = false;
 };
 
@@ -102,6 +103,7 @@ void run_timeline(const TimelineArgs& a) {
   std::unique_ptr<Engine> engine = make_engine(c, a.engine);
   TimelineOptions options;
   options.min_persistence = a.min_persistence;
+  options.max_slices = a.max_slices;
   // Progress only for a long run: after two seconds, a line per tenth.
   const auto begun = std::chrono::steady_clock::now();
   std::size_t shown = 0;
@@ -178,9 +180,13 @@ void run_timeline(const TimelineArgs& a) {
     print_json(j);
     return;
   }
+  std::size_t sliced = 0;
+  for (std::size_t i = 1; i + 1 < tl.intervals.size(); ++i) sliced += tl.intervals[i].sliced;
   std::cout << "timeline of " << a.file << " along n = (" << a.normal << "), " << tl.backend << ": "
             << tl.critical.size() << " critical points (" << number(tl.critical_ms) << " ms), " << tl.events.size()
-            << " events; " << (tl.intervals.size() - 2) << " slices (" << number(tl.slices_ms) << " ms)\n";
+            << " events; " << sliced << " slices (" << number(tl.slices_ms) << " ms)"
+            << (sliced + 2 < tl.intervals.size() ? " of the intervals at least --min-persistence long (more events than --max-slices)" : "")
+            << "\n";
   std::cout << "  " << std::left << std::setw(26) << (quantity + " interval") << std::setw(7) << "parts" << std::setw(7)
             << "Euler" << std::setw(34) << "section" << "then\n";
   for (std::size_t k = 0; k < tl.merged.size(); ++k) {
@@ -213,6 +219,10 @@ void add_timeline_command(CLI::App& app) {
   add_backend_option(cmd, a->engine.backend);
   cmd->add_option("--min-persistence", a->min_persistence,
                   "cancel a blip (a section that reverts) shorter than this fraction of the height range; 0 keeps all")
+      ->capture_default_str();
+  cmd->add_option("--max-slices", a->max_slices,
+                  "with more events than this, slice only the intervals at least --min-persistence long (at most "
+                  "1/min-persistence + 1); 0: slice every interval")
       ->capture_default_str();
   cmd->add_option("-o,--output", a->output, "a picture of the timeline: .png or .svg");
   cmd->add_flag("--json", a->json, "one JSON object: critical points, events, the merged timeline");

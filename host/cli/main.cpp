@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // An output named as stdout itself (-o /dev/stdout, or the file stdout is redirected to):
+  // the data goes there, and the command's report to stderr, so the two never mix.
+  if (hs::cli::names_stdout(argc, argv)) std::cout.rdbuf(std::cerr.rdbuf());
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

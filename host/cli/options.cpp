@@ -1,5 +1,6 @@
 #include "cli/options.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -148,6 +149,16 @@ std::string one_line(const std::string& message) {
   constexpr std::size_t kLine = 2000;
   if (out.size() > kLine) out = out.substr(0, kLine) + "...(" + std::to_string(out.size() - kLine) + " more)";
   return out;
+}
+
+bool names_stdout(int argc, char** argv) {
+  struct stat out {};
+  if (::fstat(1, &out) != 0) return false;
+  for (int i = 2; i < argc; ++i) {
+    struct stat st {};
+    if (argv[i][0] != '-' && ::stat(argv[i], &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino) return true;
+  }
+  return false;
 }
 
 void progress_line(const std::string& command, const std::string& text) {

@@ -54,6 +54,10 @@ void check_every_value(CLI::App& app);
 // input ('...') longer than 200 characters cut to its first 200 with the count of the rest.
 std::string one_line(const std::string& message);
 
+// Whether an argument after the command names the file that stdout is (the same device and
+// inode: /dev/stdout, /proc/self/fd/1, or the file it is redirected to).
+bool names_stdout(int argc, char** argv);
+
 // A line of progress on stderr: "[command] text".
 void progress_line(const std::string& command, const std::string& text);
 

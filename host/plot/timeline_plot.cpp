@@ -154,6 +154,7 @@ class Painter {
     cairo_set_line_width(cr_, 2);
     bool first = true;
     for (const auto& in : tl_.intervals) {
+      if (!in.sliced) continue;  // a short interval a bounded timeline passed through: joined across
       const double x0 = clamp_x(in.lo), x1 = clamp_x(in.hi), v = y(value(in));
       if (first) cairo_move_to(cr_, x0, v);
       else cairo_line_to(cr_, x0, v);

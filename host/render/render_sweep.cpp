@@ -68,6 +68,7 @@ void render_sections(const TetComplex& c, const RenderJob& job) {
   if (job.camera) cam.set_view(*job.camera);
   std::optional<SelfCheck> check;
   if (job.crossings) {
+    check_selfcheck_input(c);
     if (job.progress) job.progress("self-check (double points of the complex)");
     check = run_selfcheck(*engine);
     if (job.progress)
@@ -75,7 +76,19 @@ void render_sections(const TetComplex& c, const RenderJob& job) {
                                      : "immersed: " + std::to_string(check->pairs.size()) + " pairs");
   }
   Surface s;
-  std::vector<Image> frames;
+  // The contact sheet is made as the frames come, from thumbnails of at most kSheetFrames of
+  // them, evenly spaced: a sweep's memory does not grow with its frames (each frame is on disk,
+  // staged, as soon as it is drawn), and the sheet stays a picture one can open.
+  const std::size_t N = job.offsets.size(), shown = std::min(N, kSheetFrames);
+  const int columns = static_cast<int>(std::min<std::size_t>(4, shown));
+  const int shrink = std::max(2, (columns * job.width + kSheetWidth - 1) / kSheetWidth);
+  auto on_sheet = [&](std::size_t k) {
+    if (shown <= 1) return k == 0;
+    for (std::size_t j = 0; j < shown; ++j)
+      if (j * (N - 1) / (shown - 1) == k) return true;
+    return false;
+  };
+  std::vector<Image> thumbnails;
   OutputSet outputs;  // the frames and the sheet land together, or none of them
   if (folder) folder->create();
   for (std::size_t k = 0; k < job.offsets.size(); ++k) {
@@ -100,10 +113,9 @@ void render_sections(const TetComplex& c, const RenderJob& job) {
     if (job.progress)
       job.progress(std::to_string(k + 1) + "/" + std::to_string(job.offsets.size()) + " offset " +
                    std::to_string(job.offsets[k]) + " -> " + path);
-    if (sweep) frames.push_back(std::move(img));
+    if (sweep && on_sheet(k)) thumbnails.push_back(contact_sheet({img}, 1, shrink));
   }
-  if (sweep) write_png(contact_sheet(frames, std::min<int>(4, static_cast<int>(frames.size())), 2),
-                      folder->file("sheet.png"), &outputs);
+  if (sweep) write_png(contact_sheet(thumbnails, columns, 1), folder->file("sheet.png"), &outputs);
   outputs.commit();
   if (folder) folder->keep();
   if (!sweep) return;

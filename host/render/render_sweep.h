@@ -2,6 +2,7 @@
 // where ffmpeg is installed, MP4 and GIF).
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -30,11 +31,18 @@ struct RenderJob {
   std::function<void(const std::string&)> progress;  // one line per picture; may be empty
 };
 
+// The contact sheet of a sweep: at most kSheetFrames frames, evenly spaced from the first to
+// the last, four to a row, each shrunk (by 2 at least) so that the sheet is at most
+// kSheetWidth pixels wide.
+inline constexpr std::size_t kSheetFrames = 16;
+inline constexpr int kSheetWidth = 2048;
+
 // Checks every output of the job without writing (the PNG's target, or the folder and the
 // frames and sheet already in it; complex/atomic_file.h's rules). Throws FileError.
 void check_render_outputs(const RenderJob& job);
 
-// Slices and renders every offset; writes frame_NNNN.png and sheet.png into a folder (made
+// Slices and renders every offset, keeping no frame in memory once written; writes
+// frame_NNNN.png and sheet.png into a folder (made
 // one level deep when missing; the frames and the sheet land together, or none of them), or
 // the one PNG; then, where ffmpeg is installed, sweep.mp4 and sweep.gif. Throws FileError,
 // std::invalid_argument and what the engine and the renderer throw.

@@ -6,12 +6,16 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "complex/union_find.h"
+#include "meshing/memory_estimate.h"
 
 namespace hs {
 
@@ -34,6 +38,59 @@ double triangle_area(const glm::vec4& p, const glm::vec4& q, const glm::vec4& r)
 }
 
 }  // namespace
+
+SelfCheckEstimate estimate_selfcheck(const TetComplex& c) {
+  SelfCheckEstimate e;
+  const std::int64_t T = c.num_tets();
+  if (T == 0) return e;
+  std::vector<glm::vec4> lo(static_cast<std::size_t>(T)), hi(static_cast<std::size_t>(T));
+  for (std::int64_t t = 0; t < T; ++t) {
+    const std::int32_t* v = &c.tet_vertices[4 * t];
+    glm::dvec4 p0 = c.position[v[0]], a = c.position[v[1]], b = c.position[v[2]], d = c.position[v[3]];
+    lo[t] = hi[t] = c.position[v[0]];
+    for (int k = 1; k < 4; ++k) lo[t] = glm::min(lo[t], c.position[v[k]]), hi[t] = glm::max(hi[t], c.position[v[k]]);
+    // The Gram determinant of the edge vectors: (6 volume)^2, zero when degenerate; against
+    // the cube of the longest edge's square, so the test does not depend on scale.
+    a -= p0, b -= p0, d -= p0;
+    const double aa = glm::dot(a, a), bb = glm::dot(b, b), dd = glm::dot(d, d), ab = glm::dot(a, b),
+                 ad = glm::dot(a, d), bd = glm::dot(b, d);
+    const double gram = aa * (bb * dd - bd * bd) - ab * (ab * dd - bd * ad) + ad * (ab * bd - bb * ad);
+    const double scale = std::max({aa, bb, dd});
+    if (!(gram > 1e-12 * scale * scale * scale)) ++e.degenerate;
+  }
+  // A fixed sample (every k-th tetrahedron), each against all: 256 T box tests.
+  const std::int64_t samples = std::min<std::int64_t>(T, 256), step = T / samples;
+  double overlaps = 0;
+  for (std::int64_t s = 0; s < samples; ++s) {
+    const std::int64_t a = s * step;
+    for (std::int64_t b = 0; b < T; ++b)
+      if (b != a && glm::all(glm::lessThanEqual(lo[a], hi[b])) && glm::all(glm::lessThanEqual(lo[b], hi[a]))) ++overlaps;
+  }
+  e.candidate_pairs = overlaps / static_cast<double>(samples) * static_cast<double>(T) / 2.0;
+  e.bytes = e.candidate_pairs * kSelfCheckBytesPerPair;
+  return e;
+}
+
+SelfCheckEstimate check_selfcheck_input(const TetComplex& c, double max_pairs) {
+  const SelfCheckEstimate e = estimate_selfcheck(c);
+  if (e.degenerate > 0)
+    throw std::invalid_argument("self-check: " + std::to_string(e.degenerate) + " of " + std::to_string(c.num_tets()) +
+                                " tetrahedra have no 3-volume in R^4 (their corners are affinely dependent): where the "
+                                "image is degenerate, embedded or immersed has no answer");
+  if (e.candidate_pairs > max_pairs)
+    throw std::invalid_argument("self-check: about " + std::to_string(std::llround(e.candidate_pairs)) +
+                                " candidate pairs of tetrahedra (boxes overlapping in R^4), beyond the bound of " +
+                                std::to_string(std::llround(max_pairs)) +
+                                " (--max-pairs): the image is dense, and the exact tests would take about " +
+                                std::to_string(std::llround(e.candidate_pairs * 2.5e-6)) + " s");
+  const double available = static_cast<double>(available_memory_bytes());
+  if (available > 0 && e.bytes > available)
+    throw std::invalid_argument("self-check: about " + std::to_string(std::llround(e.bytes / 1048576.0)) +
+                                " MiB for the double points of about " + std::to_string(std::llround(e.candidate_pairs)) +
+                                " candidate pairs; this machine has " + std::to_string(std::llround(available / 1048576.0)) +
+                                " MiB available");
+  return e;
+}
 
 SelfCheck run_selfcheck(Engine& engine) {
   SelfCheck out;

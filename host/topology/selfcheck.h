@@ -7,10 +7,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/vec4.hpp>
 
+#include "complex/complex.h"
 #include "engine/engine.h"
 #include "engine/hyperplane.h"
 #include "engine/surface.h"
@@ -42,6 +44,27 @@ struct SelfCheck {
 
   bool embedded() const { return pairs.empty(); }
 };
+
+// What a self-check of a complex would cost, estimated before it runs: the pairs of
+// tetrahedra whose boxes in R^4 overlap (the candidates the exact test would see, counted for
+// a fixed sample of 256 tetrahedra against all and scaled), and the bytes of the polygons if
+// every candidate met (each about kSelfCheckBytesPerPair).
+struct SelfCheckEstimate {
+  double candidate_pairs = 0.0;
+  double bytes = 0.0;
+  std::int64_t degenerate = 0;  // tetrahedra whose image has no 3-volume (corners affinely dependent)
+};
+inline constexpr double kSelfCheckBytesPerPair = 400.0;
+// The default bound on candidate pairs: about 25 s of exact tests on one core here.
+inline constexpr double kSelfCheckMaxPairs = 1e7;
+SelfCheckEstimate estimate_selfcheck(const TetComplex& c);
+
+// Refuses (std::invalid_argument, with the figures) a complex the self-check cannot answer
+// for: a tetrahedron with a degenerate image (the all-zero complex would be called
+// "embedded": nothing meets where nothing has volume), more than `max_pairs` estimated
+// candidate pairs (a dense immersion: quadratic work), or polygons beyond the memory this
+// machine has. Returns the estimate.
+SelfCheckEstimate check_selfcheck_input(const TetComplex& c, double max_pairs = kSelfCheckMaxPairs);
 
 // Runs the double-point search on the engine's path and welds the surface. Never throws for a
 // complex the engine holds; an empty complex is embedded.

@@ -126,50 +126,85 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
   tl.intervals[0].hi = tl.events[0].offset;
   tl.intervals[m].lo = top[m - 1];
   tl.intervals[m].hi = inf;
+  const double range = static_cast<double>(top.back()) - static_cast<double>(tl.events.front().offset);
+  const double tolerance = options.min_persistence * range;
+  for (std::size_t i = 1; i < m; ++i) {
+    tl.intervals[i].lo = top[i - 1];
+    tl.intervals[i].hi = tl.events[i].offset;
+  }
+  // Bounded: the long intervals only (their number is at most 1 / min_persistence + 1, as they
+  // do not overlap); the short ones lie between merged intervals and are passed through.
+  const bool bounded = options.max_slices > 0 && m > 1 && m - 1 > options.max_slices && tolerance > 0;
+  const auto interval_length = [&](std::size_t i) {
+    return static_cast<double>(tl.intervals[i].hi) - static_cast<double>(tl.intervals[i].lo);
+  };
+  std::size_t to_slice = 0;
+  for (std::size_t i = 1; i < m; ++i) {
+    tl.intervals[i].sliced = !bounded || interval_length(i) >= tolerance;
+    to_slice += tl.intervals[i].sliced;
+  }
   const auto slicing = Clock::now();
   Surface surface;
+  std::size_t done = 0;
   for (std::size_t i = 1; i < m; ++i) {
     TimelineInterval& in = tl.intervals[i];
-    in.lo = top[i - 1];
-    in.hi = tl.events[i].offset;
     float p = static_cast<float>(0.5 * (static_cast<double>(in.lo) + static_cast<double>(in.hi)));
     if (!(in.lo < p && p < in.hi)) p = std::nextafter(in.lo, inf);
     in.probe = p;
-    Hyperplane cut = tl.plane;
-    cut.offset = p;
-    engine.slice(cut, surface);
-    in.shape = section_shape(surface);
-    if (options.progress) options.progress(i, m - 1);
+    if (in.sliced) {
+      Hyperplane cut = tl.plane;
+      cut.offset = p;
+      engine.slice(cut, surface);
+      in.shape = section_shape(surface);
+      if (options.progress) options.progress(++done, to_slice);
+    } else {
+      in.shape.euler = tl.intervals[i - 1].shape.euler + tl.events[i - 1].predicted_euler_change;
+    }
   }
   tl.intervals[0].probe = tl.intervals[0].hi;
   tl.intervals[m].probe = tl.intervals[m].lo;
   tl.slices_ms = ms_since(slicing);
 
-  // Morse's bookkeeping, event by event.
+  // Morse's bookkeeping, event by event where both sides were sliced, else over the events
+  // between two sliced intervals together.
   for (std::size_t e = 0; e < m; ++e) {
     TimelineEvent& ev = tl.events[e];
     ev.measured_euler_change = tl.intervals[e + 1].shape.euler - tl.intervals[e].shape.euler;
-    if (ev.measured_euler_change != ev.predicted_euler_change)
+    if (tl.intervals[e].sliced && tl.intervals[e + 1].sliced && ev.measured_euler_change != ev.predicted_euler_change)
       tl.disagreements.push_back("at offset " + std::to_string(ev.offset) + ": the critical points predict a change of " +
                                  std::to_string(ev.predicted_euler_change) +
                                  " in the Euler characteristic, the sections on either side differ by " +
                                  std::to_string(ev.measured_euler_change));
   }
+  for (std::size_t a = 0, b = 1; b <= m; ++b) {
+    if (!tl.intervals[b].sliced) continue;
+    if (b > a + 1) {
+      std::int64_t predicted = 0;
+      for (std::size_t e = a; e < b; ++e) predicted += tl.events[e].predicted_euler_change;
+      const std::int64_t measured = tl.intervals[b].shape.euler - tl.intervals[a].shape.euler;
+      if (measured != predicted)
+        tl.disagreements.push_back("between offsets " + std::to_string(tl.events[a].offset) + " and " +
+                                   std::to_string(tl.events[b - 1].offset) + ": the critical points predict a change of " +
+                                   std::to_string(predicted) + " in the Euler characteristic, the sections differ by " +
+                                   std::to_string(measured));
+    }
+    a = b;
+  }
 
-  // Merge: runs of equal intervals; the long runs are what one sees, the short ones between
-  // two long runs a transition; two long runs with the same section and only a transition
-  // between are one (the transition cancels).
+  // Merge: runs of equal intervals (the sliced ones; an unsliced one is passed through); the
+  // long runs are what one sees, the short ones between two long runs a transition; two long
+  // runs with the same section and only a transition between are one (the transition
+  // cancels).
   std::vector<Run> runs;
   for (std::size_t i = 0; i <= m; ++i) {
+    if (!tl.intervals[i].sliced) continue;
     if (!runs.empty() && tl.intervals[runs.back().first].shape.same_as(tl.intervals[i].shape)) {
-      tl.events[i - 1].role = TimelineEvent::Role::Cancelled;
+      for (std::size_t e = runs.back().last; e < i; ++e) tl.events[e].role = TimelineEvent::Role::Cancelled;
       runs.back().last = i;
     } else {
       runs.push_back({i, i});
     }
   }
-  const double range = static_cast<double>(top.back()) - static_cast<double>(tl.events.front().offset);
-  const double tolerance = options.min_persistence * range;
   const auto length = [&](const Run& r) {
     return static_cast<double>(tl.intervals[r.last].hi) - static_cast<double>(tl.intervals[r.first].lo);
   };

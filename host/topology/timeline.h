@@ -48,6 +48,12 @@ struct TimelineEvent {
 struct TimelineInterval {
   float lo = 0.0f, hi = 0.0f;  // -inf and +inf at the two ends
   float probe = 0.0f;          // the offset sliced (strictly inside); unused at the two ends
+  // Whether the interval was sliced: every one, unless the events outnumber
+  // TimelineOptions::max_slices; then only those at least min_persistence long (an unsliced
+  // one is short, passed through on the way between two merged intervals). An unsliced
+  // interval's shape has its Euler characteristic (the sum of the critical points' changes
+  // below it) and no components.
+  bool sliced = true;
   SectionShape shape;
 };
 
@@ -90,6 +96,10 @@ struct TimelineOptions {
   // from one merged interval to the next (at the mesh's resolution a smooth critical point
   // often splits into several PL ones a few tetrahedra apart). 0 keeps every interval.
   double min_persistence = 0.01;
+  // The most slices a timeline takes: when the intervals between events outnumber it (a
+  // complex with noisy heights has thousands of critical points), only the intervals at least
+  // min_persistence long are sliced, at most 1 / min_persistence + 1 of them. 0: no bound.
+  std::size_t max_slices = 1000;
   // Called after each slice with (done, total).
   std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -100,7 +100,8 @@ void draw_timeline(const Timeline& tl, bool current, float offset) {
     dl->AddRectFilled(ImVec2(x(tl.merged[k].lo), p.y), ImVec2(x(tl.merged[k].hi), p.y + height),
                       k % 2 ? IM_COL32(70, 80, 110, 255) : IM_COL32(50, 55, 70, 255));
   for (const auto& in : tl.intervals)
-    dl->AddLine(ImVec2(x(in.lo), y(in.shape.euler)), ImVec2(x(in.hi), y(in.shape.euler)), IM_COL32(230, 230, 230, 255), 1.5f);
+    if (in.sliced)
+      dl->AddLine(ImVec2(x(in.lo), y(in.shape.euler)), ImVec2(x(in.hi), y(in.shape.euler)), IM_COL32(230, 230, 230, 255), 1.5f);
   dl->AddLine(ImVec2(x(offset), p.y), ImVec2(x(offset), p.y + height), IM_COL32(255, 200, 40, 255), 2.0f);
   ImGui::Dummy(ImVec2(width, height + 2));
   const std::size_t k = tl.merged_at(offset);

@@ -1,7 +1,7 @@
 // Child processes without a shell: every program hyperslice starts (ffmpeg, hyperslice-gmsh,
 // the bench's thread-scaling children) is started here, from an argument vector, by fork and
 // execve. No string is ever given to /bin/sh, so a file or folder name is only ever a name
-// (docs/DESIGN.md, "Trust boundaries"). A test (tests/test_cli_safety.cpp) scans the tree for
+// (docs/DESIGN.md, "Trust and safety"). A test (tests/test_cli_safety.cpp) scans the tree for
 // std::system and popen.
 //
 // A child dies with its parent (PR_SET_PDEATHSIG): killing hyperslice never leaves one running.

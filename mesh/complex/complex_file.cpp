@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "complex/atomic_file.h"
@@ -166,8 +167,13 @@ TetComplex parse_complex(const std::string& path, const char* data, std::size_t 
     at += h.field_name_bytes;
     std::memcpy(&c.field_scale, body + at, 8);
     at += 8;
-    if (!std::isfinite(c.field_scale) || c.field_scale == 0.0)
-      throw FileError(path, "field scale: " + std::to_string(c.field_scale) + ", must be finite and nonzero");
+    // A normal number whose inverse is finite (T = w / K): a subnormal K such as 5e-324
+    // would make every isovalue infinite.
+    if (!std::isnormal(c.field_scale) || !std::isfinite(1.0 / c.field_scale) || std::fabs(c.field_scale) > 1e30) {
+      std::ostringstream k;
+      k << c.field_scale;
+      throw FileError(path, "field scale: " + k.str() + ", must be a normal number of magnitude at most 1e30");
+    }
   }
   take(c.position, V);
   if (h.flags & kFlagParam) take(c.param, V);

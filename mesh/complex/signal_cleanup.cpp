@@ -11,9 +11,11 @@ namespace hs {
 
 namespace {
 
-// A fixed table the handler can walk without allocating: a sweep stages a few hundred
-// temporaries at most (its frames); past the table's end a path is simply not registered.
-constexpr int kSlots = 4096;
+// A fixed table the handler can walk without allocating: room for the frames of the longest
+// sweep (100,000) and more; past it a path is simply not registered. A cursor that goes round
+// finds a free slot at once when paths are released in about the order they came.
+constexpr int kSlots = 1 << 17;
+std::atomic<int> g_cursor{0};
 struct Slot {
   std::atomic<char*> path{nullptr};
   bool folder = false;
@@ -46,12 +48,15 @@ void remove_registered_on_signals() {
 RemoveOnSignal::RemoveOnSignal(const std::string& path, bool folder) {
   char* copy = ::strdup(path.c_str());
   if (!copy) return;
-  for (int k = 0; k < kSlots; ++k) {
+  const int start = g_cursor.load(std::memory_order_relaxed);
+  for (int i = 0; i < kSlots; ++i) {
+    const int k = (start + i) % kSlots;
     if (g_slots[k].path.load(std::memory_order_relaxed)) continue;
     g_slots[k].folder = folder;
     char* expected = nullptr;
     if (g_slots[k].path.compare_exchange_strong(expected, copy, std::memory_order_release)) {
       slot_ = k;
+      g_cursor.store((k + 1) % kSlots, std::memory_order_relaxed);
       return;
     }
   }

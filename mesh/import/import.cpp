@@ -106,6 +106,16 @@ TetComplex complex_from_mesh(const TetMesh& mesh, const ImportOptions& o, Import
   };
   if (graph) {
     const PointArray& f = need(o.field, 1, "--field");
+    // K times the field's range must be a normal single-precision number: below, every w
+    // would round to one value (every isosurface empty, T = w / K infinite).
+    double f_lo = std::numeric_limits<double>::infinity(), f_hi = -f_lo;
+    for (const std::int64_t p : used)
+      if (std::isfinite(f.values[p])) f_lo = std::min(f_lo, f.values[p]), f_hi = std::max(f_hi, f.values[p]);
+    const double spread = std::fabs(o.field_scale) * (f_hi - f_lo);
+    if (f_hi > f_lo && !(spread >= std::numeric_limits<float>::min() && spread <= std::numeric_limits<float>::max()))
+      throw std::invalid_argument("--field-scale " + number(o.field_scale) + ": K times the range of '" + o.field + "' (" +
+                                  number(f_hi - f_lo) + ") is " + number(spread) +
+                                  ", not a normal single-precision number: the heights w = K f would not be told apart");
     for (std::size_t k = 0; k < used.size(); ++k) {
       const std::int64_t p = used[k];
       const glm::dvec3& x = mesh.points[p];

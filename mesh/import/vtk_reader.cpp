@@ -15,6 +15,7 @@ TetMesh read_vtk_mesh(const std::string& path) {
 
 #else
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -94,9 +95,36 @@ class QuietVtk {
 };
 
 // The size the file declares, read before VTK allocates it: NumberOfPoints and NumberOfCells
-// of each <Piece> (XML), or the counts of the POINTS and CELLS lines (legacy). A compressed
-// .vtu of a few hundred kilobytes can declare tens of millions of points.
-std::uint64_t declared_bytes(const std::string& path, bool xml) {
+// of each <Piece> (XML), or the counts of the POINTS and CELLS lines (legacy; those of a
+// binary file are found where they stand in its first 64 KiB). A compressed .vtu of a few
+// hundred kilobytes can declare tens of millions of points.
+struct Declared {
+  double points = 0, cells = 0;
+};
+
+// The count on the first "CELLS n" line after `seen` (the text read so far), reading on from
+// `f`; -1 when there is none.
+double cells_line_count(std::ifstream& f, std::string seen) {
+  const std::string key = "\nCELLS ";
+  std::string chunk(1 << 20, '\0');
+  std::string window = seen.size() > 64 ? seen.substr(seen.size() - 64) : seen;
+  while (f) {
+    f.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    window.append(chunk.data(), static_cast<std::size_t>(f.gcount()));
+    const std::size_t at = window.find(key);
+    if (at != std::string::npos) {
+      // The number may straddle the chunk's end: read a little more.
+      char more[64] = {};
+      f.read(more, sizeof more - 1);
+      window.append(more, static_cast<std::size_t>(f.gcount()));
+      return std::strtod(window.c_str() + at + key.size(), nullptr);
+    }
+    window.erase(0, window.size() > 64 ? window.size() - 64 : 0);
+  }
+  return -1;
+}
+
+Declared declared_size(const std::string& path, bool xml) {
   std::ifstream f(path, std::ios::binary);
   std::string text(1 << 16, '\0');
   f.read(text.data(), static_cast<std::streamsize>(text.size()));
@@ -106,30 +134,44 @@ std::uint64_t declared_bytes(const std::string& path, bool xml) {
     if (at == std::string::npos) return {0, std::string::npos};
     return {std::strtod(text.c_str() + at + key.size(), nullptr), at + key.size()};
   };
-  double points = 0, cells = 0;
-  // Each point costs VTK and the import a few copies of three doubles and its arrays; each
-  // cell its connectivity, offset and type, and the tetrahedron it becomes (bytes measured
-  // loosely high: the check is to refuse the absurd, not to pack the machine).
+  Declared d;
   if (xml) {
-    for (std::size_t at = 0; at != std::string::npos;) {
-      auto [p, next] = number_after("NumberOfPoints=\"", at);
+    for (std::size_t at = 0;;) {
+      const auto [p, next] = number_after("NumberOfPoints=\"", at);
       if (next == std::string::npos) break;
-      points += p;
-      auto [c, after] = number_after("NumberOfCells=\"", next);
-      cells += c;
+      const auto [c, after] = number_after("NumberOfCells=\"", next);
+      d.points += p;
+      d.cells += c;
       at = after == std::string::npos ? next : after;
     }
   } else {
-    points = number_after("\nPOINTS ", 0).first;
+    d.points = number_after("\nPOINTS ", 0).first;
+    d.cells = number_after("\nCELLS ", 0).first;
+    // The CELLS line follows the points' data, which may be megabytes: looked for in the
+    // rest of the file, a chunk at a time (no more memory than the chunk).
+    if (text.find("\nCELLS ") == std::string::npos) d.cells = cells_line_count(f, text);
   }
-  return static_cast<std::uint64_t>(points * 200 + cells * 120);
+  return d;
 }
 
+// Refuses, before VTK reads it, a file that declares more than the machine can hold (each
+// point costs VTK and the import a few copies of three doubles and its arrays, about 200
+// bytes; each cell its connectivity, offset, type and the tetrahedron it becomes, about 120:
+// loosely high, to refuse the absurd), or more points than its cells could use (27 each, a
+// triquadratic hexahedron's, the most of VTK's fixed cells): unused points would only take
+// memory.
 void check_declared_size(const std::string& path, bool xml) {
-  const std::uint64_t needed = declared_bytes(path, xml), available = available_memory_bytes();
+  const Declared d = declared_size(path, xml);
+  if (!std::isfinite(d.points) || !std::isfinite(d.cells) || d.points < 0)
+    throw FileError(path, "the declared numbers of points and cells are not counts");
+  if (d.cells >= 0 && d.points > 27 * d.cells + 1024)
+    throw FileError(path, "declares " + std::to_string(std::llround(d.points)) + " points for " +
+                              std::to_string(std::llround(d.cells)) + " cells: more than its cells can use");
+  const double needed = d.points * 200 + d.cells * 120;
+  const double available = static_cast<double>(available_memory_bytes());
   if (available > 0 && needed > available)
-    throw FileError(path, "declares a mesh that needs about " + std::to_string(needed >> 20) + " MiB; this machine has " +
-                              std::to_string(available >> 20) + " MiB available");
+    throw FileError(path, "declares a mesh that needs about " + std::to_string(std::llround(needed / 1048576)) +
+                              " MiB; this machine has " + std::to_string(std::llround(available / 1048576)) + " MiB available");
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 #include "meshing/description.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -96,6 +100,9 @@ class DescribedImmersion final : public Immersion {
   std::vector<std::unique_ptr<Formula>> comp_;
 };
 
+// A description is a page of text; a megabyte is a mistake or an attack.
+constexpr long kMaxDescriptionBytes = 1 << 20;
+
 std::string where(const toml::source_region& r) {
   return "line " + std::to_string(r.begin.line) + ", column " + std::to_string(r.begin.column);
 }
@@ -126,6 +133,13 @@ double number_or_formula(const std::string& path, const std::string& key, const 
 }  // namespace
 
 Model load_model_description(const std::string& path, const std::map<std::string, double>& overrides) {
+  // Only a regular file of a sane size is read: a FIFO named *.toml would block for ever.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw FileError(path, "not a regular file");
+  if (st.st_size > kMaxDescriptionBytes)
+    throw FileError(path, std::to_string(st.st_size) + " bytes: a description file is at most " +
+                              std::to_string(kMaxDescriptionBytes) + " bytes");
   toml::table doc;
   try {
     doc = toml::parse_file(path);
@@ -207,6 +221,17 @@ Model load_model_description(const std::string& path, const std::map<std::string
       throw FileError(path, key + ": '" + faces[a] + "': expected \"periodic\", \"free\" or \"flip <other axis>\"");
     }
   }
+  // Two flipped pairs of faces (RP^2 x S^1's square: u's faces flip psi, psi's flip u or a
+  // third axis) identify the box's edges with themselves reversed around the corners, which
+  // the gluing of identified facets does not handle: named here, not left to fail later as
+  // "too coarse".
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b)
+      if (rules[a].kind == FaceRule::Flip && rules[b].kind == FaceRule::Flip)
+        throw FileError(path, "axis[" + std::to_string(a) + "].faces '" + faces[a] + "' and axis[" + std::to_string(b) +
+                                  "].faces '" + faces[b] +
+                                  "': two flipped pairs of faces (as in RP^2 x S^1) are not supported; one axis may "
+                                  "flip, the others periodic or free");
   m.domain = box_domain(lo, hi, rules);
 
   // The immersion.
@@ -259,7 +284,8 @@ std::vector<DescribedModel> list_model_descriptions(const std::string& folder) {
   std::error_code ec;
   std::vector<DescribedModel> out;
   for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
-    if (e.path().extension() != ".toml") continue;
+    std::error_code kind;
+    if (e.path().extension() != ".toml" || !e.is_regular_file(kind)) continue;  // a FIFO would block
     DescribedModel d{e.path().string(), ""};
     try {
       d.name = load_model_description(d.file).name;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -105,6 +106,7 @@ class SiteBuilder {
     // Sites per unit volume at p: opt.sites * sample(p) / integral(sample).
     density_scale_ = double(opt_.sites) / out_.field.integral();
     index_edges();
+    check_resolvable();
     add_corners();
     add_edge_sites();
     add_facet_sites();
@@ -162,6 +164,66 @@ class SiteBuilder {
       edge_root_[e] = r;
       edge_flip_[e] = p;
     }
+  }
+
+  // The sites the corners, edges and facets will take at this density, predicted by
+  // quadrature (no random numbers drawn, so the mesh of a seed is unchanged): on a thin box
+  // they alone can outnumber --sites many times over (a slab 1e-4 thick: 188,824 sites for
+  // 600), and below the spacing of the sites an axis cannot be resolved at all.
+  double predicted_boundary_sites() const {
+    double total = static_cast<double>(P_.corners.size());
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+      if (edge_root_[e] != static_cast<int>(e)) continue;  // counted once per class
+      const glm::dvec3 a = P_.corners[edges_[e].first], b = P_.corners[edges_[e].second];
+      const int steps = 64;
+      for (int k = 0; k < steps; ++k)
+        total += kEdgeFactor * std::cbrt(density(a + (b - a) * ((k + 0.5) / steps))) * glm::length(b - a) / steps;
+    }
+    for (std::size_t f = 0; f < P_.facets.size(); ++f) {
+      const std::vector<int>& c = P_.facets[f];
+      for (std::size_t k = 1; k + 1 < c.size(); ++k) {
+        const glm::dvec3 o = P_.corners[c[0]], u = P_.corners[c[k]] - o, v = P_.corners[c[k + 1]] - o;
+        const double area = 0.5 * glm::length(glm::cross(u, v));
+        const int n = 8;
+        double mean = 0.0;
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n; ++j) {
+            double s = (i + 0.5) / n, t = (j + 0.5) / n;
+            if (s + t > 1.0) s = 1.0 - s, t = 1.0 - t;
+            mean += std::pow(density(o + s * u + t * v), 2.0 / 3.0) / (n * n);
+          }
+        total += kFacetFactor * mean * area;
+      }
+    }
+    return total;
+  }
+
+  void check_resolvable() {
+    const double boundary = predicted_boundary_sites();
+    if (std::isfinite(boundary) && boundary <= static_cast<double>(opt_.sites)) return;
+    glm::dvec3 lo, hi;
+    P_.bounding_box(lo, hi);
+    const glm::dvec3 extent = hi - lo;
+    int thin = 0;
+    for (int k = 1; k < 3; ++k)
+      if (extent[k] < extent[thin]) thin = k;
+    // Boundary sites grow as sites^(2/3): the count at which they fit is sites * ratio^3.
+    const double ratio = boundary / static_cast<double>(opt_.sites);
+    const double needed = static_cast<double>(opt_.sites) * ratio * ratio * ratio;
+    const double longest = std::max({extent.x, extent.y, extent.z});
+    const bool thin_box = !(extent[thin] * 4 >= longest);
+    std::ostringstream msg;
+    msg << "--sites " << opt_.sites << " is too few for this box: its corners, edges and faces alone would take about ";
+    if (std::isfinite(boundary) && boundary < 1e15) msg << std::llround(boundary);
+    else msg << "infinitely many";
+    msg << " sites";
+    if (thin_box)
+      msg << " (axis " << thin << " spans " << extent[thin] << " of the longest " << longest
+          << ": too thin to resolve at this site count)";
+    msg << "; ";
+    if (std::isfinite(needed) && needed < 1e12) msg << "use --sites " << std::llround(std::ceil(needed)) << " or more";
+    if (thin_box) msg << (std::isfinite(needed) && needed < 1e12 ? ", or widen the axis" : "widen the axis");
+    throw std::invalid_argument(msg.str());
   }
 
   void add_corners() {
@@ -365,6 +427,7 @@ class SiteBuilder {
     glm::dvec3 lo, hi;
     P_.bounding_box(lo, hi);
     const double margin = 1e-6 * glm::length(hi - lo);
+    std::int64_t draws = 0;
     for (std::int64_t s = 0; s < want; ++s) {
       glm::dvec3 p;
       do {
@@ -373,6 +436,10 @@ class SiteBuilder {
             std::upper_bound(cdf.begin(), cdf.end(), r) - cdf.begin(), cdf.size() - 1);
         const std::size_t x = node % f.n, y = (node / f.n) % f.n, z = node / (std::size_t(f.n) * f.n);
         p = f.lo + f.cell * glm::dvec3(x + rng_.uniform(), y + rng_.uniform(), z + rng_.uniform());
+        // A site is found in a few draws when the box is resolvable (check_resolvable); a
+        // bound instead of a loop that could spin for ever.
+        if (++draws > 1000 * (want + 1))
+          throw std::invalid_argument("no site lands inside the box's margin: an axis is too thin to mesh");
       } while (P_.inside_distance(p) <= margin);
       add_point(p, new_class());
     }
