@@ -19,6 +19,7 @@ packages=(
   libvtk9-dev libgmsh-dev             # VTK (.vtu, .vtk, the contour oracle) and Gmsh (.msh)
   regina-normal-dev                   # Regina: export, isomorphism signatures, homology
   libglfw3-dev libimgui-dev           # the interactive viewer
+  ffmpeg                              # render --sweep's MP4 and GIF (optional at run time; tested)
   xvfb xauth                          # its tests run under a virtual X server
 )
 

@@ -18,6 +18,7 @@ if(HS_BUILD_TESTS)
     test_sites.cpp
     test_selfcheck.cpp
     test_timeline.cpp
+    test_untrusted_inputs.cpp
     test_validate.cpp
   )
   set(HS_TEST_LIBS hyperslice_io hyperslice_mesh hyperslice_benchsuite hyperslice_topology nlohmann_json::nlohmann_json)

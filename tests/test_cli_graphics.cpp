@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <regex>
 #include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
+#include "complex/child_process.h"
 #include "render/image.h"
 
 namespace {
@@ -42,6 +44,34 @@ TEST(Cli, RenderOneSectionAndASweep) {
   for (int y = 0; y < empty.height; ++y)
     for (int x = 0; x < empty.width; ++x) bright += empty.at(x, y)[0] > 200;
   EXPECT_GT(bright, 50);  // the caption
+}
+
+// A folder's name is only a name: quotes and shell syntax in it run nothing, and the video is
+// still made there (ffmpeg runs from an argument vector, in the folder). The contact sheet
+// holds at most 16 frames, whatever the sweep's length.
+TEST(Cli, RenderSweepIntoHostileFolderNamesRunsNothing) {
+  const std::string d = dir(), file = d + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  fs::remove(d + "/INJECTED");
+  for (const std::string name : {"r';touch INJECTED;'", "Bob's sweep", "$(touch INJECTED)", "100%d frames"}) {
+    const std::string folder = d + "/" + name;
+    fs::remove_all(folder);
+    const Result r = run("render '" + file + "' --sweep -0.5:0.5:20 --size 64x48 -q -o \"" +
+                             std::regex_replace(folder, std::regex("([$`\"\\\\])"), "\\$1") + "/\"",
+                         true, "cd '" + d + "' && ");
+    ASSERT_EQ(r.rc, 0) << name << ": " << r.err;
+    EXPECT_TRUE(fs::exists(folder + "/frame_0019.png")) << name;
+    const hs::Image sheet = hs::read_png(folder + "/sheet.png");
+    EXPECT_EQ(sheet.width, 4 * 32) << name;
+    EXPECT_EQ(sheet.height, 4 * 24) << name;
+    if (!hs::find_program("ffmpeg").empty()) {
+      EXPECT_GT(fs::file_size(folder + "/sweep.mp4"), 0u) << name;
+      EXPECT_GT(fs::file_size(folder + "/sweep.gif"), 0u) << name;
+    }
+    for (const auto& e : fs::directory_iterator(folder))
+      EXPECT_NE(e.path().filename().string().rfind(".hs-", 0), 0u) << name << ": " << e.path();
+  }
+  EXPECT_FALSE(fs::exists(d + "/INJECTED"));
 }
 
 TEST(Cli, RenderBadInput) {

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -55,6 +57,7 @@ namespace {
 
 using test::dir;
 using test::run;
+namespace fs = std::filesystem;
 
 // Fixed seed, overridable: HS_TEST_SEED.
 std::uint64_t seed() {
@@ -70,7 +73,8 @@ double diagonal(const std::vector<glm::dvec3>& p) {
 
 // Writes a grid by VTK's own writers (.vtu XML or .vtk legacy by the extension).
 void write_with_vtk(const std::string& path, const std::vector<glm::dvec3>& points, const std::vector<std::int64_t>& tets,
-                    const std::vector<PointArray>& arrays, const std::vector<std::pair<int, std::vector<vtkIdType>>>& extra = {}) {
+                    const std::vector<PointArray>& arrays, const std::vector<std::pair<int, std::vector<vtkIdType>>>& extra = {},
+                    bool ascii = false) {
   vtkNew<vtkUnstructuredGrid> g;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
@@ -99,7 +103,8 @@ void write_with_vtk(const std::string& path, const std::vector<glm::dvec3>& poin
     vtkNew<vtkUnstructuredGridWriter> w;
     w->SetFileName(path.c_str());
     w->SetInputData(g);
-    w->SetFileTypeToBinary();
+    if (ascii) w->SetFileTypeToASCII();
+    else w->SetFileTypeToBinary();
     ASSERT_EQ(w->Write(), 1) << path;
   }
 }
@@ -521,6 +526,74 @@ TEST(Import, DamagedFilesGetOneLineErrors) {
   EXPECT_EQ(error_of(d + "/good.vtu"), "accepted");
   EXPECT_NE(error_of(d + "/mesh.stl").find("unknown mesh format '.stl'"), std::string::npos);
   EXPECT_NE(error_of(d).find("not a regular file"), std::string::npos);
+}
+
+// A reader is trusted only when VTK says nothing: a truncated file (VTK only warns), a short
+// array (VTK leaves the rest uninitialized), a declared size far beyond the data.
+TEST(Import, TruncatedShortAndInflatedFilesAreRefused) {
+  const std::string d = dir();
+  auto error_of = [](const std::string& path) {
+    try {
+      read_tet_mesh(path);
+    } catch (const FileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  TetMesh box = tetgen_box_mesh(300, seed());
+  for (const bool ascii : {true, false}) {
+    const std::string good = d + (ascii ? "/ascii.vtk" : "/binary.vtk");
+    write_with_vtk(good, box.points, box.tets, {field_of(box.points, "F", box_field)}, {}, ascii);
+    ASSERT_EQ(error_of(good), "accepted");
+    const std::string bytes = test::slurp(good);
+    for (const double cut : {0.5, 0.9, 0.95, 0.97, 0.98, 0.99, 0.995, 0.999}) {
+      const std::string path = d + "/cut.vtk";
+      std::ofstream(path, std::ios::binary) << bytes.substr(0, static_cast<std::size_t>(cut * double(bytes.size())));
+      const std::string e = error_of(path);
+      EXPECT_NE(e, "accepted") << (ascii ? "ASCII" : "binary") << " cut at " << cut;
+      EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+  }
+  // Two values of a field for four points.
+  std::ofstream(d + "/short.vtk") << "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
+                                     "0 0 0\n1 0 0\n0 1 0\n0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n"
+                                     "POINT_DATA 4\nSCALARS T double 1\nLOOKUP_TABLE default\n1\n2\n";
+  EXPECT_NE(error_of(d + "/short.vtk"), "accepted");
+  // A .vtu that declares 40 million points for its few cells: refused before VTK allocates.
+  write_with_vtk(d + "/small.vtu", box.points, box.tets, {field_of(box.points, "F", box_field)});
+  std::string xml = test::slurp(d + "/small.vtu");
+  const std::size_t at = xml.find("NumberOfPoints=\"");
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, xml.find('"', at + 16) - at + 1, "NumberOfPoints=\"40000000\"");
+  std::ofstream(d + "/inflated.vtu") << xml;
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(error_of(d + "/inflated.vtu").find("more than its cells can use"), std::string::npos)
+      << error_of(d + "/inflated.vtu");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  // From the command line: one line, none of VTK's logger (no colour codes, no timestamps).
+  std::ofstream(d + "/cut.vtk", std::ios::binary) << test::slurp(d + "/ascii.vtk").substr(0, 1000);
+  const auto r = run("import " + d + "/cut.vtk --field F -q -o " + d + "/cut.hsc");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(test::lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("hyperslice: error: " + d + "/cut.vtk: ", 0), 0u) << r.err;
+}
+
+TEST(Import, AFieldScaleThatUnderflowsSinglePrecisionIsRefused) {
+  const std::string d = dir();
+  TetMesh box = tetgen_box_mesh(300, seed());
+  write_with_vtk(d + "/box.vtk", box.points, box.tets, {field_of(box.points, "F", box_field)});
+  fs::remove(d + "/k.hsc");
+  for (const std::string k : {"1e-300", "1e-45", "1e40"}) {
+    const auto r = run("import " + d + "/box.vtk --field F --field-scale " + k + " -q -o " + d + "/k.hsc");
+    EXPECT_EQ(r.rc, 1) << k;
+    EXPECT_EQ(test::lines(r.err), 1) << r.err;
+    EXPECT_TRUE(r.err.find("not a normal single-precision number") != std::string::npos ||
+                r.err.find("must be finite and nonzero") != std::string::npos)
+        << k << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(d + "/k.hsc"));
+  EXPECT_EQ(run("import " + d + "/box.vtk --field F --field-scale 1e-20 -q -o " + d + "/k.hsc").rc, 0);
 }
 
 #if HS_WITH_GMSH

@@ -286,6 +286,7 @@ void OutputFolder::create() {
   if (::mkdir(dir_.c_str(), 0777) != 0 && errno != EEXIST)
     throw FileError(dir_, std::string("cannot make the output folder: ") + std::strerror(errno));
   exists_ = created_ = true;
+  guard_ = RemoveOnSignal(dir_, true);
 }
 
 }  // namespace hs

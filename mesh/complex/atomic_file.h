@@ -90,7 +90,10 @@ class OutputFolder {
   OutputFolder& operator=(const OutputFolder&) = delete;
   // Throws FileError when the folder cannot be made.
   void create();
-  void keep() { keep_ = true; }
+  void keep() {
+    keep_ = true;
+    guard_.release();
+  }
   // "DIR/" + name.
   std::string file(const std::string& name) const { return prefix_ + name; }
   // DIR, without a trailing '/'.
@@ -99,6 +102,7 @@ class OutputFolder {
  private:
   std::string dir_, prefix_;
   bool exists_ = false, created_ = false, keep_ = false;
+  RemoveOnSignal guard_;  // a folder it made, removed (when empty) should a signal stop the run
 };
 
 // Into `set` when one is given (lands at its commit), else on its own.

@@ -215,7 +215,7 @@ class SiteBuilder {
     std::ostringstream msg;
     msg << "--sites " << opt_.sites << " is too few for this box: its corners, edges and faces alone would take about ";
     if (std::isfinite(boundary) && boundary < 1e15) msg << std::llround(boundary);
-    else msg << "infinitely many";
+    else msg << "more than 10^15";
     msg << " sites";
     if (thin_box)
       msg << " (axis " << thin << " spans " << extent[thin] << " of the longest " << longest
