@@ -44,27 +44,37 @@ target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex
 # "import/...".
 add_library(hyperslice_import STATIC
   import/gmsh_part.cpp
-  import/gmsh_process.cpp
   import/gmsh_reader.cpp
+  import/helper_process.cpp
   import/import.cpp
+  import/mesh_answer.cpp
   import/tet_mesh.cpp
   import/tetgen_box.cpp
   import/vtk_reader.cpp
 )
 target_include_directories(hyperslice_import PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_import PUBLIC hyperslice_mesh PRIVATE TetGen::tet hs_warnings)
+# The readers run in processes of their own (import/helper_process.h says why), built beside
+# the hyperslice program: hyperslice-vtk (VTK) and hyperslice-gmsh (Gmsh's SDK).
+target_compile_definitions(hyperslice_import PRIVATE HS_HELPER_DIR="${PROJECT_BINARY_DIR}/host")
 if(HS_WITH_VTK)
+  # VTK's side: the reader the helper runs (and the fuzz target checks in its own process).
+  add_library(hyperslice_vtkfile STATIC import/vtk_file.cpp)
+  target_include_directories(hyperslice_vtkfile PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hyperslice_vtkfile PUBLIC hyperslice_mesh PRIVATE VTK::CommonCore VTK::CommonDataModel
+                        VTK::CommonExecutionModel VTK::IOLegacy VTK::IOXML hs_warnings)
+  add_executable(hyperslice-vtk import/vtk_helper.cpp import/sandbox.cpp)
+  target_link_libraries(hyperslice-vtk PRIVATE hyperslice_vtkfile hs_warnings)
+  set_target_properties(hyperslice-vtk PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/host")
   target_compile_definitions(hyperslice_import PRIVATE HS_WITH_VTK)
-  target_link_libraries(hyperslice_import PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+  add_dependencies(hyperslice_import hyperslice-vtk)
 endif()
 if(HS_WITH_GMSH)
-  # Gmsh's SDK runs in a process of its own, hyperslice-gmsh (import/gmsh_helper.cpp says why),
-  # built beside the hyperslice program.
-  add_executable(hyperslice-gmsh import/gmsh_helper.cpp import/gmsh_sandbox.cpp)
+  add_executable(hyperslice-gmsh import/gmsh_helper.cpp import/sandbox.cpp)
   target_include_directories(hyperslice-gmsh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice-gmsh PRIVATE Gmsh::gmsh hs_warnings)
+  target_link_libraries(hyperslice-gmsh PRIVATE Gmsh::gmsh hs_glm hs_warnings)
   set_target_properties(hyperslice-gmsh PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/host")
-  target_compile_definitions(hyperslice_import PRIVATE HS_WITH_GMSH HS_GMSH_HELPER="$<TARGET_FILE:hyperslice-gmsh>")
+  target_compile_definitions(hyperslice_import PRIVATE HS_WITH_GMSH)
   add_dependencies(hyperslice_import hyperslice-gmsh)
 endif()
 

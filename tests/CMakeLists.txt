@@ -29,7 +29,7 @@ if(HS_BUILD_TESTS)
 
   if(HS_WITH_VTK)
     list(APPEND HS_TEST_SOURCES test_import.cpp)
-    list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+    list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkfile hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
   endif()
 
   if(HS_WITH_REGINA)
@@ -53,10 +53,20 @@ if(HS_BUILD_TESTS)
 
 endif()
 
-# The fuzz target (scripts/fuzz.sh): configure with clang, -DHS_FUZZ=ON and
-# -fsanitize=fuzzer-no-link in CMAKE_CXX_FLAGS.
+# The fuzz targets (scripts/fuzz.sh): configure with clang, -DHS_FUZZ=ON and
+# -fsanitize=fuzzer-no-link in CMAKE_CXX_FLAGS. complex: the .hsc loader; description: model
+# description files; import: .vtu, .vtk and .msh.
 if(HS_FUZZ)
   add_executable(hs_fuzz_complex fuzz/fuzz_complex.cpp)
   target_link_libraries(hs_fuzz_complex PRIVATE hyperslice_engine)
   target_link_options(hs_fuzz_complex PRIVATE -fsanitize=fuzzer)
+  add_executable(hs_fuzz_description fuzz/fuzz_description.cpp)
+  target_include_directories(hs_fuzz_description PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hs_fuzz_description PRIVATE hyperslice_mesh)
+  target_link_options(hs_fuzz_description PRIVATE -fsanitize=fuzzer)
+  add_executable(hs_fuzz_import fuzz/fuzz_import.cpp)
+  target_include_directories(hs_fuzz_import PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(hs_fuzz_import PRIVATE hyperslice_import hyperslice_vtkfile)
+  target_link_options(hs_fuzz_import PRIVATE -fsanitize=fuzzer)
+  add_dependencies(hs_fuzz_import hyperslice-vtk hyperslice-gmsh)
 endif()

@@ -38,7 +38,9 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#define HS_FUZZ_IMPORT
 #include "cli_support.h"
+#include "fuzz/untrusted_input.h"
 #include "test_support.h"
 #include "complex/atomic_file.h"
 #include "complex/complex_file.h"
@@ -577,6 +579,22 @@ TEST(Import, TruncatedShortAndInflatedFilesAreRefused) {
   EXPECT_EQ(test::lines(r.err), 1) << r.err;
   EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
   EXPECT_EQ(r.err.rfind("hyperslice: error: " + d + "/cut.vtk: ", 0), 0u) << r.err;
+}
+
+// What the import fuzzer found (tests/fuzz/regressions-import/), run as the fuzz target runs
+// it: each is refused in one line naming the file.
+TEST(Import, FuzzFindingsStayFixed) {
+  int inputs = 0;
+  for (const auto& e : fs::directory_iterator(std::string(HS_SOURCE_DIR) + "/tests/fuzz/regressions-import")) {
+    const std::string bytes = test::slurp(e.path().string());
+    const std::string refused =
+        fuzz::import_input(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), dir());
+    EXPECT_FALSE(refused.empty()) << e.path();
+    EXPECT_EQ(refused.find('\n'), std::string::npos) << refused;
+    EXPECT_EQ(refused.rfind(dir() + "/hs-fuzz-import-", 0), 0u) << refused;
+    ++inputs;
+  }
+  EXPECT_GE(inputs, 1);
 }
 
 TEST(Import, AFieldScaleThatUnderflowsSinglePrecisionIsRefused) {

@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "cl/runtime.h"
 #include "cli_support.h"
 #include "complex/atomic_file.h"
 #include "complex/child_process.h"
@@ -218,8 +219,27 @@ TEST(GmshWall, TheHelperCanStartNoProgramEvenOnAScript) {
   EXPECT_FALSE(fs::exists(d + "/proof2.txt"));
 }
 
+#endif
+
+#if HS_WITH_VTK
+TEST(Readers, AReaderPastItsTimeLimitIsStoppedAndNamed) {
+  const std::string d = dir();
+  std::ofstream(d + "/t.vtk") << "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n"
+                                 "0 0 0\n1 0 0\n0 1 0\n0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n"
+                                 "POINT_DATA 4\nSCALARS T double 1\nLOOKUP_TABLE default\n1\n2\n3\n4\n";
+  Result r = run("import " + d + "/t.vtk --field T -q -o " + d + "/t.hsc");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  r = run("import " + d + "/t.vtk --field T -q -o " + d + "/t2.hsc", true, "HS_READER_TIMEOUT_S=0.001 ");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("VTK ran past its time limit"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d + "/t2.hsc"));
+}
+#endif
+
+#if HS_WITH_GMSH
 TEST(GmshWall, TheHelperRemovesItsScratchFolderWhenStopped) {
-  const std::string d = dir(), scratch = d + "/hyperslice-gmsh-test";
+  const std::string d = dir(), scratch = d + "/hyperslice-reader-test";
   fs::create_directories(scratch);
   std::ofstream(d + "/loop.geo") << "For i In {1:1e15}\nEndFor\n";
   std::ofstream(scratch + "/stderr") << "";
@@ -330,6 +350,18 @@ TEST(Formulas, MessagesAreOneLineWithControlCharactersEscapedAndLongInputsCut) {
   EXPECT_EQ(lines(r.err), 1);
   EXPECT_LT(r.err.size(), 2500u) << r.err.substr(0, 400);
   EXPECT_NE(r.err.find("more)"), std::string::npos) << r.err.substr(0, 400);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 8. One line: a failed kernel build gives its first error, never the source.
+
+TEST(Messages, AKernelBuildFailureIsItsFirstError) {
+  const std::string log =
+      "<source>:1:1: warning: unused variable\n<source>:12:3: error: use of undeclared identifier 'x'\n"
+      "<source>:13:3: error: expected ';'\n2 errors generated.\n";
+  EXPECT_EQ(first_build_error(log), "<source>:12:3: error: use of undeclared identifier 'x'");
+  EXPECT_EQ(first_build_error("\nsomething odd happened\nand more\n"), "something odd happened");
+  EXPECT_EQ(first_build_error(""), "(no build log)");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -4,14 +4,13 @@
 // (tetgenmesh::...), which interpose on the TetGen hyperslice meshes with (a crash in
 // tetgenmesh::makepoint, seen here); loading it with RTLD_DEEPBIND instead breaks Gmsh's
 // std::regex (a bad_cast from copy-relocated locale ids, seen here). This program links Gmsh
-// and nothing of TetGen; hyperslice runs it and reads its answer (import/gmsh_reader.cpp).
+// and nothing of TetGen; hyperslice runs it and reads its answer (import/gmsh_reader.cpp). It
+// is confined as every reader is (import/helper_process.h, import/sandbox.h).
 //
-//   hyperslice-gmsh read MESH.msh OUT     the mesh as the binary layout below
+//   hyperslice-gmsh read MESH.msh OUT     the mesh in import/mesh_answer.h's layout (element
+//                                         tags as cell ids, node data's first step as arrays)
 //   hyperslice-gmsh part OUT.msh SIZE VERSION BINARY   make_gmsh_part's model, meshed
 //
-// OUT: "HSGMSH1\0"; u64 P, f64[3P] points; u64 T, i64[4T] point indices, i64[T] element tags;
-// u64 K, K x (u8 solid, u32 n, name[n], i64 count) cells that are not linear tetrahedra;
-// u64 A, A x (u32 n, name[n], i32 components, f64[P components]) node data (first step).
 // Errors: one line on stderr, exit status 1.
 #include <cmath>
 #include <cstdint>
@@ -28,18 +27,10 @@
 #include <gmsh.h>
 
 #include "import/gmsh_part.h"
-#include "import/gmsh_sandbox.h"
+#include "import/mesh_answer.h"
+#include "import/sandbox.h"
 
 namespace {
-
-template <class T>
-void put(std::ofstream& f, const T& v) {
-  f.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-void put_string(std::ofstream& f, const std::string& s) {
-  put(f, static_cast<std::uint32_t>(s.size()));
-  f.write(s.data(), static_cast<std::streamsize>(s.size()));
-}
 
 void quiet() {
   gmsh::initialize(0, nullptr, false);
@@ -96,23 +87,16 @@ void read_mesh(const std::string& path, const std::string& out_path) {
     gmsh::model::mesh::getElementProperties(type, name, dim, order, nodes, local, primary);
     others[{dim == 3 ? 1 : 0, name}] += static_cast<std::int64_t>(element_tags.size());
   }
-  std::ofstream f(out_path, std::ios::binary);
-  f.write("HSGMSH1", 8);
-  put(f, static_cast<std::uint64_t>(node_tags.size()));
-  f.write(reinterpret_cast<const char*>(coord.data()), static_cast<std::streamsize>(8 * coord.size()));
-  put(f, static_cast<std::uint64_t>(tags.size()));
-  f.write(reinterpret_cast<const char*>(tets.data()), static_cast<std::streamsize>(8 * tets.size()));
-  f.write(reinterpret_cast<const char*>(tags.data()), static_cast<std::streamsize>(8 * tags.size()));
-  put(f, static_cast<std::uint64_t>(others.size()));
-  for (const auto& [key, n] : others) {
-    put(f, static_cast<std::uint8_t>(key.first));
-    put_string(f, key.second);
-    put(f, n);
-  }
+  hs::TetMesh m;
+  m.format = "Gmsh .msh";
+  m.points.resize(node_tags.size());
+  for (std::size_t i = 0; i < node_tags.size(); ++i) m.points[i] = {coord[3 * i], coord[3 * i + 1], coord[3 * i + 2]};
+  m.tets = std::move(tets);
+  m.cell_ids = std::move(tags);
+  for (const auto& [key, n] : others) (key.first ? m.skipped_solids : m.ignored_lower_dim)[key.second] += n;
   // $NodeData blocks become views; the first step of each is a point array.
   std::vector<int> views;
   gmsh::view::getTags(views);
-  std::vector<std::pair<std::string, std::pair<int, std::vector<double>>>> arrays;
   for (int tag : views) {
     std::string name, data_type;
     gmsh::option::getString("View[" + std::to_string(gmsh::view::getIndex(tag)) + "].Name", name);
@@ -128,15 +112,9 @@ void read_mesh(const std::string& path, const std::string& out_path) {
       if (i < 0) throw std::string("$NodeData '" + name + "': node " + std::to_string(data_tags[k]) + " does not exist");
       for (int c = 0; c < components; ++c) values[i * components + c] = data[k * components + c];
     }
-    arrays.push_back({name, {components, std::move(values)}});
+    m.arrays.push_back({name, components, std::move(values)});
   }
-  put(f, static_cast<std::uint64_t>(arrays.size()));
-  for (const auto& [name, a] : arrays) {
-    put_string(f, name);
-    put(f, static_cast<std::int32_t>(a.first));
-    f.write(reinterpret_cast<const char*>(a.second.data()), static_cast<std::streamsize>(8 * a.second.size()));
-  }
-  if (!f) throw std::string("cannot write the answer");
+  if (!hs::detail::write_mesh_answer(m, out_path)) throw std::string("cannot write the answer");
 }
 
 void make_part(const std::string& out, double size, int version, bool binary) {
@@ -176,14 +154,9 @@ int main(int argc, char** argv) {
                  "usage: hyperslice-gmsh read MESH.msh OUT | part OUT.msh SIZE VERSION BINARY\n";
     return 0;
   }
-  if (mode == "read" && argc == 4) {
-    // The answer and our stderr live in hyperslice's scratch folder: removed should we be
-    // stopped, or hyperslice die.
-    const std::string out = argv[3];
-    const std::string folder = out.substr(0, out.find_last_of('/') == std::string::npos ? 0 : out.find_last_of('/'));
-    if (folder.find("hyperslice-gmsh-") != std::string::npos)
-      hs::detail::die_with_parent_removing(out, folder + "/stderr", folder);
-  }
+  // The answer and our stderr live in hyperslice's scratch folder: removed should we be
+  // stopped, or hyperslice die.
+  if (mode == "read" && argc == 4) hs::detail::remove_scratch_when_stopped(argv[3]);
   try {
     if (mode == "read" && argc == 4) read_mesh(argv[2], argv[3]);
     else if (mode == "part" && argc == 6) make_part(argv[2], std::atof(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]) != 0);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "complex/atomic_file.h"
-#include "import/gmsh_process.h"
+#include "import/helper_process.h"
 
 namespace hs {
 
@@ -22,7 +22,8 @@ void make_gmsh_part(const std::string& path, const GmshPartOptions& o) {
   std::ostringstream size;
   size.precision(17);
   size << o.size;
-  detail::run_gmsh_helper({"part", made, size.str(), std::to_string(o.msh_version), o.binary ? "1" : "0"}, scratch);
+  detail::run_helper("hyperslice-gmsh", {"part", made, size.str(), std::to_string(o.msh_version), o.binary ? "1" : "0"},
+                     scratch, "Gmsh");
   std::ifstream in(made, std::ios::binary);
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (bytes.empty()) throw std::runtime_error("Gmsh wrote no mesh");

@@ -1,4 +1,4 @@
-#include "import/gmsh_sandbox.h"
+#include "import/sandbox.h"
 
 #include <linux/audit.h>
 #include <linux/filter.h>
@@ -92,6 +92,15 @@ void die_with_parent_removing(const std::string& file_a, const std::string& file
   ::sigaction(SIGTERM, &sa, nullptr);
   ::sigaction(SIGINT, &sa, nullptr);
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+}
+
+void remove_scratch_when_stopped(const std::string& out) {
+  const std::size_t slash = out.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "" : out.substr(0, slash);
+  const std::size_t base = folder.find_last_of('/');
+  const std::string name = base == std::string::npos ? folder : folder.substr(base + 1);
+  if (name.rfind("hyperslice-reader-", 0) == 0) die_with_parent_removing(out, folder + "/stderr", folder);
+  else ::prctl(PR_SET_PDEATHSIG, SIGTERM);
 }
 
 }  // namespace hs::detail
