@@ -502,16 +502,18 @@ TEST(Import, MixedCellsAreReportedAndSkipped) {
   }
 }
 
+// What reading FILE says: "accepted", or the FileError's one line.
+std::string error_of(const std::string& path) {
+  try {
+    read_tet_mesh(path);
+  } catch (const FileError& e) {
+    return std::string(e.what());
+  }
+  return std::string("accepted");
+}
+
 TEST(Import, DamagedFilesGetOneLineErrors) {
   const std::string d = dir();
-  auto error_of = [](const std::string& path) {
-    try {
-      read_tet_mesh(path);
-    } catch (const FileError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   TetMesh box = tetgen_box_mesh(100, seed());
   write_with_vtk(d + "/good.vtu", box.points, box.tets, {field_of(box.points, "F", box_field)});
   const std::string good = test::slurp(d + "/good.vtu");
@@ -534,14 +536,6 @@ TEST(Import, DamagedFilesGetOneLineErrors) {
 // array (VTK leaves the rest uninitialized), a declared size far beyond the data.
 TEST(Import, TruncatedShortAndInflatedFilesAreRefused) {
   const std::string d = dir();
-  auto error_of = [](const std::string& path) {
-    try {
-      read_tet_mesh(path);
-    } catch (const FileError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   TetMesh box = tetgen_box_mesh(300, seed());
   for (const bool ascii : {true, false}) {
     const std::string good = d + (ascii ? "/ascii.vtk" : "/binary.vtk");

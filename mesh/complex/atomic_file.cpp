@@ -169,9 +169,13 @@ mode_t default_mode() {
 // Writes a temporary beside the target with the target's permissions; returns its name.
 std::string write_temporary(const Target& t, const FileWriter& write, const std::string& shown, RemoveOnSignal& guard) {
   std::string name = t.folder + "/.hs-XXXXXX";
-  const int fd = ::mkstemp(name.data());
+  int fd = -1;
+  {
+    const SignalsHeld held;  // made and registered, or neither, when a signal comes
+    fd = ::mkstemp(name.data());
+    if (fd >= 0) guard = RemoveOnSignal(name, false);
+  }
   if (fd < 0) throw FileError(shown, "cannot create a temporary file in " + t.folder + ": " + why(errno));
-  guard = RemoveOnSignal(name, false);
   const mode_t mode = t.exists ? (t.st.st_mode & 07777) : default_mode();
   bool ok = ::fchmod(fd, mode) == 0;
   if (t.exists && ::geteuid() == 0 && ::fchown(fd, t.st.st_uid, t.st.st_gid) != 0) ok = false;
@@ -283,10 +287,13 @@ OutputFolder::~OutputFolder() {
 
 void OutputFolder::create() {
   if (exists_) return;
-  if (::mkdir(dir_.c_str(), 0777) != 0 && errno != EEXIST)
-    throw FileError(dir_, std::string("cannot make the output folder: ") + std::strerror(errno));
+  {
+    const SignalsHeld held;
+    if (::mkdir(dir_.c_str(), 0777) != 0 && errno != EEXIST)
+      throw FileError(dir_, std::string("cannot make the output folder: ") + std::strerror(errno));
+    guard_ = RemoveOnSignal(dir_, true);
+  }
   exists_ = created_ = true;
-  guard_ = RemoveOnSignal(dir_, true);
 }
 
 }  // namespace hs

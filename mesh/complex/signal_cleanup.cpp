@@ -21,8 +21,12 @@ struct Slot {
   bool folder = false;
 };
 Slot g_slots[kSlots];
+// Set by the handler before it walks the table: a path registered on another thread while
+// the handler runs removes itself (the constructor checks), so none is missed.
+std::atomic<bool> g_stopping{false};
 
 void remove_all(int sig) {
+  g_stopping.store(true, std::memory_order_seq_cst);
   for (int pass = 0; pass < 2; ++pass)
     for (Slot& s : g_slots) {
       const char* p = s.path.load(std::memory_order_acquire);
@@ -54,9 +58,10 @@ RemoveOnSignal::RemoveOnSignal(const std::string& path, bool folder) {
     if (g_slots[k].path.load(std::memory_order_relaxed)) continue;
     g_slots[k].folder = folder;
     char* expected = nullptr;
-    if (g_slots[k].path.compare_exchange_strong(expected, copy, std::memory_order_release)) {
+    if (g_slots[k].path.compare_exchange_strong(expected, copy, std::memory_order_seq_cst)) {
       slot_ = k;
       g_cursor.store((k + 1) % kSlots, std::memory_order_relaxed);
+      if (g_stopping.load(std::memory_order_seq_cst)) folder ? ::rmdir(copy) : ::unlink(copy);
       return;
     }
   }
@@ -71,6 +76,15 @@ RemoveOnSignal& RemoveOnSignal::operator=(RemoveOnSignal&& o) noexcept {
   }
   return *this;
 }
+
+SignalsHeld::SignalsHeld() {
+  sigset_t block;
+  sigemptyset(&block);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+  ::pthread_sigmask(SIG_BLOCK, &block, &old_);
+}
+
+SignalsHeld::~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
 
 void RemoveOnSignal::release() {
   if (slot_ < 0) return;

@@ -4,6 +4,8 @@
 // process ends by the same signal (its exit status still says how it ended).
 #pragma once
 
+#include <signal.h>
+
 #include <string>
 
 namespace hs {
@@ -28,6 +30,20 @@ class RemoveOnSignal {
 
  private:
   int slot_ = -1;
+};
+
+// SIGINT, SIGTERM and SIGHUP held back on this thread while it lives (delivered when it
+// ends): around making a file and registering it, so that a signal between the two cannot
+// leave the file unregistered.
+class SignalsHeld {
+ public:
+  SignalsHeld();
+  ~SignalsHeld();
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t old_;
 };
 
 }  // namespace hs

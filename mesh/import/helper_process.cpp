@@ -36,6 +36,7 @@ std::string helper_path(const std::string& program) {
 ScratchFolder::ScratchFolder() {
   const char* tmp = std::getenv("TMPDIR");
   std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/hyperslice-reader-XXXXXX";
+  const SignalsHeld held;
   if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a scratch folder: " + std::string(std::strerror(errno)));
   path_ = pattern;
   folder_guard_ = RemoveOnSignal(path_, true);
