@@ -84,8 +84,12 @@ void run_selfcheck_command(const SelfCheckArgs& a) {
     std::cout << "  double points: " << s.surface.num_triangles() << " triangles in R^4, area " << fixed(s.area, 4)
               << ", " << s.topology.components << (s.topology.components == 1 ? " component" : " components")
               << ", Euler characteristic " << s.topology.euler;
+    // The first dozen surfaces by name; a dense image has tens of thousands (--json lists all).
     std::string names;
-    for (const auto& part : s.components) names += (names.empty() ? "" : ", ") + part.name();
+    constexpr std::size_t kNamed = 12;
+    for (std::size_t k = 0; k < s.components.size() && k < kNamed; ++k)
+      names += (names.empty() ? "" : ", ") + s.components[k].name();
+    if (s.components.size() > kNamed) names += ", ... (" + std::to_string(s.components.size() - kNamed) + " more)";
     if (!names.empty()) std::cout << " (" << names << ")";
     std::cout << "\n";
   }

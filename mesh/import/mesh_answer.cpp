@@ -2,7 +2,7 @@
 
 #include <cstring>
 #include <fstream>
-#include <iterator>
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -14,8 +14,13 @@ namespace {
 class Answer {
  public:
   explicit Answer(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    bytes_.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    // One read of the whole answer (a byte-wise stream iterator is ten times slower here).
+    std::ifstream f(path, std::ios::binary | std::ios::ate);
+    const std::streamoff size = f ? static_cast<std::streamoff>(f.tellg()) : 0;
+    bytes_.resize(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)));
+    f.seekg(0);
+    f.read(bytes_.data(), static_cast<std::streamsize>(bytes_.size()));
+    if (f.gcount() != static_cast<std::streamsize>(bytes_.size())) bytes_.clear();
   }
   template <class T>
   T get() {

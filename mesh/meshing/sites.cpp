@@ -213,8 +213,8 @@ class SiteBuilder {
     const double longest = std::max({extent.x, extent.y, extent.z});
     const bool thin_box = !(extent[thin] * 4 >= longest);
     std::ostringstream msg;
-    msg << "--sites " << opt_.sites << " is too few for this box: its corners, edges and faces alone would take about ";
-    if (std::isfinite(boundary) && boundary < 1e15) msg << std::llround(boundary);
+    msg << "--sites " << opt_.sites << " is too few for this box: its corners, edges and faces alone would take ";
+    if (std::isfinite(boundary) && boundary < 1e15) msg << "about " << std::llround(boundary);
     else msg << "more than 10^15";
     msg << " sites";
     if (thin_box)
