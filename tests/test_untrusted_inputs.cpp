@@ -206,6 +206,24 @@ TEST(GmshWall, AScriptNamedMshIsRefusedBeforeGmshSeesIt) {
   EXPECT_FALSE(fs::exists(d + "/x.hsc"));
 }
 
+TEST(GmshWall, DeclaredCountsBeyondTheFileAreRefusedBeforeGmshAllocates) {
+  // A hundred bytes declaring a billion nodes: Gmsh took 23 GB and 144 s before it gave up.
+  const std::string d = dir();
+  for (const std::string& body :
+       {std::string("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1000000000 1 1000000000\n3 1 0 1000000000\n1\n"),
+        std::string("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1000000000\n1 0 0 0\n"),
+        std::string("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n900000000\n"),
+        std::string("$NOD\n1000000000\n1 0 0 0\n")}) {
+    std::ofstream(d + "/huge.msh") << body;
+    const auto t0 = Clock::now();
+    const Result r = run("import " + d + "/huge.msh --field T -q -o " + d + "/huge.hsc", true, "timeout 60 ");
+    EXPECT_EQ(r.rc, 1) << body;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("more than the file's"), std::string::npos) << r.err;
+    EXPECT_LT(seconds_since(t0), 10.0);
+  }
+}
+
 TEST(GmshWall, TheHelperCanStartNoProgramEvenOnAScript) {
   // The second wall, without the first: the helper itself given a .geo script.
   const std::string d = dir();

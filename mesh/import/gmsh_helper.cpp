@@ -156,7 +156,10 @@ int main(int argc, char** argv) {
   }
   // The answer and our stderr live in hyperslice's scratch folder: removed should we be
   // stopped, or hyperslice die.
-  if (mode == "read" && argc == 4) hs::detail::remove_scratch_when_stopped(argv[3]);
+  if (mode == "read" && argc == 4) {
+    hs::detail::remove_scratch_when_stopped(argv[3]);
+    (void)hs::detail::limit_memory_to_available();  // best effort: Gmsh allocates what the file declares
+  }
   try {
     if (mode == "read" && argc == 4) read_mesh(argv[2], argv[3]);
     else if (mode == "part" && argc == 6) make_part(argv[2], std::atof(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]) != 0);

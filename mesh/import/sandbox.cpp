@@ -6,12 +6,15 @@
 #include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstddef>
 #include <cstring>
+#include <fstream>
 
 namespace hs::detail {
 
@@ -92,6 +95,29 @@ void die_with_parent_removing(const std::string& file_a, const std::string& file
   ::sigaction(SIGTERM, &sa, nullptr);
   ::sigaction(SIGINT, &sa, nullptr);
   ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+}
+
+std::string limit_memory_to_available() {
+#if defined(__SANITIZE_ADDRESS__)
+  return "";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return "";
+#endif
+#endif
+  std::ifstream f("/proc/meminfo");
+  std::string key, unit;
+  unsigned long long kib = 0, available = 0;
+  while (f >> key >> kib) {
+    std::getline(f, unit);
+    if (key == "MemAvailable:") available = kib * 1024;
+  }
+  if (available == 0) return "MemAvailable unknown";
+  // Half: hyperslice itself needs as much again for the answer it reads back.
+  const rlim_t bytes = static_cast<rlim_t>(std::max(available / 2, 1ull << 30));
+  const rlimit limit{bytes, bytes};
+  if (::setrlimit(RLIMIT_AS, &limit) != 0) return std::string("RLIMIT_AS: ") + std::strerror(errno);
+  return "";
 }
 
 void remove_scratch_when_stopped(const std::string& out) {

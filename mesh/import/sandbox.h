@@ -19,6 +19,12 @@ std::string forbid_new_programs();
 // the handler calls only unlink, rmdir and _exit.
 void die_with_parent_removing(const std::string& file_a, const std::string& file_b, const std::string& folder);
 
+// Bounds the helper's address space (RLIMIT_AS) by half the memory the machine has available
+// (at least 1 GiB): a file that declares a billion nodes makes the library's allocation fail in
+// the helper (reported in one line) instead of swapping the machine. Not under
+// AddressSanitizer, whose shadow memory is reserved address space. Returns "" or why not.
+std::string limit_memory_to_available();
+
 // die_with_parent_removing for a helper whose answer `out` lies in hyperslice's scratch
 // folder (a "hyperslice-reader-*" folder, import/helper_process.h): the answer, the helper's
 // stderr and the folder. Elsewhere (a helper run by hand) only the parent's death is asked for.

@@ -54,6 +54,12 @@ TetMesh read_gmsh_mesh(const std::string& path);
 // parse it as a .geo script, a language that runs shell commands.
 std::string msh_header_problem(const std::string& path);
 
+// "" when the counts of FILE's $Nodes and $Elements sections (MSH 1, 2 or 4, ASCII or binary)
+// fit the bytes it has and half the memory this machine has available, else why not:
+// checked before Gmsh, which allocates what a file declares (a 100-byte file declaring a
+// billion nodes took 23 GB).
+std::string msh_size_problem(const std::string& path);
+
 // Whether this build reads each family of formats.
 bool built_with_vtk();
 bool built_with_gmsh();

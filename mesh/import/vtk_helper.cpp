@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   }
   const std::string path = argv[2], out = argv[3];
   hs::detail::remove_scratch_when_stopped(out);
+  (void)hs::detail::limit_memory_to_available();  // best effort: the declared sizes are checked too
   const std::string why = hs::detail::forbid_new_programs();
   if (!why.empty()) {
     std::cerr << "cannot confine VTK: " << why << "\n";
