@@ -229,9 +229,27 @@ TEST(Cli, NoOpenClPlatformIsOneClearLine) {
   EXPECT_EQ(lines(err), 1) << err;
   EXPECT_NE(err.find("--backend serial"), std::string::npos) << err;
   // The default (auto) slices on the sequential path instead, and says so.
-  const int ok = std::system((env + " slice " + file + " --json >" + dir() + "/out 2>/dev/null").c_str());
+  const int ok = std::system((env + " slice " + file + " --json >" + dir() + "/out 2>" + dir() + "/note").c_str());
   EXPECT_EQ(WEXITSTATUS(ok), 0);
   EXPECT_EQ(nlohmann::json::parse(slurp(dir() + "/out"))["backend"], "serial");
+  const std::string note = slurp(dir() + "/note");
+  EXPECT_EQ(lines(note), 1) << note;
+  EXPECT_NE(note.find("runs on the sequential path"), std::string::npos) << note;
+}
+
+// --backend auto falls back to the sequential path only when there is no device at all: a
+// device that was asked for and does not exist is an error, whatever the backend.
+TEST(Cli, AMissingDeviceIsAnErrorUnderEveryBackend) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  for (const std::string backend : {"", " --backend auto", " --backend opencl"}) {
+    const Result r = run("slice " + file + " --device 9" + backend + " --json");
+    EXPECT_EQ(r.rc, 1) << backend << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--device 9: there are only"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  EXPECT_EQ(run("slice " + file + " --device 0 --json").rc, 0);
 }
 
 // `bench --quick` runs, and its records are complete and consistent (no timing is checked):

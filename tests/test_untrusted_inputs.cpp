@@ -380,6 +380,19 @@ TEST(Messages, AKernelBuildFailureIsItsFirstError) {
   EXPECT_EQ(first_build_error(log), "<source>:12:3: error: use of undeclared identifier 'x'");
   EXPECT_EQ(first_build_error("\nsomething odd happened\nand more\n"), "something odd happened");
   EXPECT_EQ(first_build_error(""), "(no build log)");
+  // A program that does not build, on the real device: one line naming the first error.
+  const ClRuntime runtime;
+  try {
+    runtime.build("kernel void broken(global int* x) { x[0] = undeclared_name; }", "broken");
+    ADD_FAILURE() << "a broken program built";
+  } catch (const NoOpenClDevice&) {
+    ADD_FAILURE() << "the build failure was taken for a missing device";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_NE(what.find("undeclared_name"), std::string::npos) << what;
+    EXPECT_LT(what.size(), 600u) << what;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -32,7 +32,7 @@ std::vector<ClDevice> enumerate_cl_devices() {
 ClRuntime::ClRuntime(int index, bool profiling) {
   const std::vector<ClDevice> all = enumerate_cl_devices();
   if (all.empty())
-    throw std::runtime_error("no OpenCL platform or device found (install pocl-opencl-icd, or use --backend serial)");
+    throw NoOpenClDevice("no OpenCL platform or device found (install pocl-opencl-icd, or use --backend serial)");
   std::size_t pick = 0;
   if (index >= 0) {
     if (static_cast<std::size_t>(index) >= all.size())

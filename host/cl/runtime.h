@@ -2,6 +2,7 @@
 // (opencl.hpp's wrappers); no global state: an engine owns its runtime.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,15 @@ class ClRuntime {
   cl::Context context_;
   cl::CommandQueue queue_;
   std::string description_;
+};
+
+// No OpenCL platform or device at all (no ICD, or an ICD with no device): the one failure that
+// `--backend auto` answers by running on the sequential path. Every other OpenCL failure (a
+// --device that does not exist, a program that does not build) is a plain
+// std::runtime_error and stops the command.
+class NoOpenClDevice : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // The first line of an OpenCL build log that names an error, else its first line.

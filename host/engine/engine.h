@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ struct EngineOptions {
   // Link vertices one OpenCL work-item holds (at most HS_LINK_CAPACITY, kernels/common/
   // critical.h); vertices with larger links are finished on the host. Tests lower it.
   int link_capacity = 128;
+  // Told once when Backend::Auto finds no OpenCL device and runs on the sequential path alone
+  // (the reason, one line); empty: the line goes to stderr.
+  std::function<void(const std::string&)> notice = nullptr;
 };
 
 // What the last slice touched, for the benchmark's floor (benchsuite): the tetrahedra of the
@@ -107,9 +111,11 @@ class Engine {
   bool folded_hue_ = false;
 };
 
-// Uploads the complex. Throws std::runtime_error when OpenCL has no platform or device (the
-// message says so and suggests --backend serial), std::invalid_argument for a complex the
-// engine cannot hold.
+// Uploads the complex. Throws NoOpenClDevice (cl/runtime.h) when OpenCL has no platform or
+// device (the message says so and suggests --backend serial) on Backend::OpenCL;
+// Backend::Auto then runs on the sequential path and says so. Throws std::runtime_error for a
+// --device that does not exist or a program that does not build (on OpenCL and Auto alike),
+// std::invalid_argument for a complex the engine cannot hold.
 std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& options = {});
 
 // Stages with the same name (the several readbacks of one slice) summed into one, in order of

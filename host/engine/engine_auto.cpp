@@ -3,9 +3,13 @@
 // the OpenCL path's fixed cost would dominate, large ones on the OpenCL path. The two give the
 // same triangles in the same order, so which one ran changes only the time; backend() names it.
 // Whole-complex queries (vertex links, double points) run on the OpenCL path. Without an
-// OpenCL device every slice runs on the sequential path.
+// OpenCL device every slice runs on the sequential path (EngineOptions::notice says so); any
+// other OpenCL failure is an error.
+#include <iostream>
 #include <memory>
 #include <stdexcept>
+
+#include "cl/runtime.h"
 
 #include "engine/engine.h"
 #include "engine/engine_internal.h"
@@ -23,8 +27,13 @@ class AutoEngine final : public Engine {
     blocks_ = std::make_shared<LiveBlocks>(r.block_box);
     try {
       opencl_ = make_opencl_engine(c, o, r, blocks_);
-    } catch (const std::runtime_error&) {
-      opencl_ = nullptr;  // no OpenCL platform or device: the sequential path alone
+    } catch (const NoOpenClDevice& e) {
+      // No device at all: the sequential path alone, and said. A device that was asked for and
+      // does not exist, or a program that does not build, is an error (it propagates).
+      opencl_ = nullptr;
+      const std::string why = std::string(e.what()) + "; --backend auto runs on the sequential path";
+      if (o.notice) o.notice(why);
+      else std::cerr << "hyperslice: " << why << "\n";
     }
     serial_ = make_serial_engine(c, o, std::move(r), blocks_);
     folded_hue_ = serial_->folded_hue();
