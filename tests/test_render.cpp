@@ -89,7 +89,13 @@ TEST(Render, MatchesTheGoldenImageOnPinnedMesa) {
   cam.elevation = 30.0f;
   const Image img = small.render(sphere_section(0.3, 2), cam);
   const std::string golden = std::string(HS_SOURCE_DIR) + "/tests/golden/sphere3_level2_w0.3.png";
-  if (std::getenv("HS_UPDATE_GOLDEN")) write_png(img, golden);
+  if (std::getenv("HS_UPDATE_GOLDEN")) {
+    // A new picture beside the build, never compared with itself: copy it over the golden
+    // file by hand after looking at it.
+    const std::string fresh = std::string(HS_TEST_TMP) + "/sphere3_level2_w0.3.new.png";
+    write_png(img, fresh);
+    GTEST_SKIP() << "HS_UPDATE_GOLDEN: wrote " << fresh << "; look at it, then copy it to " << golden;
+  }
   const Image want = read_png(golden);
   ASSERT_EQ(want.width, img.width);
   ASSERT_EQ(want.height, img.height);

@@ -1,7 +1,7 @@
 // Double points of the resident complex (docs/DESIGN.md, "Self-intersections"): the pairs of
 // tetrahedra that share no vertex and whose images in R^4 meet, each with the convex polygon
 // where they meet. The candidate search runs one virtual processor per tetrahedron over a
-// uniform grid of the tetrahedra's boxes built here, the exact test one per candidate pair
+// tree of the tetrahedra's boxes built here, the exact test one per candidate pair
 // (kernels/common/double_point.h); Engine::double_pairs runs both on either path.
 #pragma once
 

@@ -18,7 +18,7 @@ struct ReginaSummary {
   bool orientable = false;
   bool closed = false;
   long tetrahedra = 0;
-  long simplified_tetrahedra = 0;  // after Regina's intelligentSimplify (the homology's input)
+  long simplified_tetrahedra = 0;  // after Regina's simplifyToLocalMinimum (the homology's input)
 };
 
 // Regina's reading of the complex; the isomorphism signature only with `isosig` (Regina
