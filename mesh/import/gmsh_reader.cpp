@@ -44,14 +44,15 @@ std::string msh_header_problem(const std::string& path) {
 
 namespace {
 
-// The offset just after the first line that is exactly `key` (at the file's start or after a
-// newline), searched a chunk at a time; -1 when there is none.
-std::int64_t offset_after_line(std::ifstream& f, const std::string& key) {
+// The offset just after the first line at or after `from` that is exactly `key` (at `from`
+// itself or after a newline), searched a chunk at a time; -1 when there is none. The sections
+// come in order, so each search starts where the one before ended: the file is read once.
+std::int64_t offset_after_line(std::ifstream& f, const std::string& key, std::int64_t from = 0) {
   f.clear();
-  f.seekg(0);
+  f.seekg(from);
   const std::string needle = "\n" + key;
   std::string window = "\n", chunk(1 << 20, '\0');
-  std::int64_t window_start = -1;  // the file offset of window[0] (a virtual newline before byte 0)
+  std::int64_t window_start = from - 1;  // the file offset of window[0] (a virtual newline before `from`)
   while (f) {
     f.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
     window.append(chunk.data(), static_cast<std::size_t>(f.gcount()));
@@ -108,10 +109,12 @@ std::string msh_size_problem(const std::string& path) {
   // ASCII, a tag and three doubles, a tag, in binary.
   const double node_bytes = binary ? 32 : 8, element_bytes = binary ? 8 : 4;
   double nodes = 0, elements = 0;
+  std::int64_t from = std::max<std::int64_t>(format, 0);
   for (const auto& [key, bytes, count] : {std::tuple<const char*, double, double*>{msh4 || format >= 0 ? "$Nodes" : "$NOD", node_bytes, &nodes},
                                           {msh4 || format >= 0 ? "$Elements" : "$ELM", element_bytes, &elements}}) {
-    const std::int64_t at = offset_after_line(f, key);
+    const std::int64_t at = offset_after_line(f, key, from);
     if (at < 0) continue;
+    from = at;
     const double n = section_count(f, at, msh4, binary != 0, data_size);
     if (!(n >= 0)) return std::string(key) + ": the count is not a number";
     if (n * bytes > size)

@@ -105,6 +105,8 @@ std::string limit_memory_to_available() {
   return "";
 #endif
 #endif
+  // MemAvailable read here, not by available_memory_bytes(): hyperslice-gmsh links nothing of
+  // hyperslice's libraries (import/gmsh_helper.cpp says why).
   std::ifstream f("/proc/meminfo");
   std::string key, unit;
   unsigned long long kib = 0, available = 0;
