@@ -1,13 +1,19 @@
-// Build helper: embed_kernel MAIN.cl INCLUDE_DIR OUTPUT.cpp SIGNATURES.h DEPFILE NAMESPACE
+// Build helper: embed_kernel MAIN.cl INCLUDE_DIR OUTPUT.cpp SIGNATURES.h HOST.cpp DEPFILE NAMESPACE
 //
-// From one OpenCL program it writes three files:
+// From one OpenCL program it writes four files:
 //  - OUTPUT.cpp, defining `const char* const hs::kernels::NAMESPACE::source`: the source of
 //    MAIN with each #include "..." expanded once (from INCLUDE_DIR, else the including file's
 //    folder) and #line directives, so a build log's line numbers point into the original files;
 //  - SIGNATURES.h, one struct per __kernel of MAIN with its name and its parameter list as a
 //    C++ function type over the shared host types (a __global const T* parameter becomes
-//    `const T*`, a __global T* `T*`, a value its type), which host/engine/vp.h turns into a
-//    typed launch: a change to a kernel's signature breaks the call sites at compile time;
+//    `const T*`, a __global T* `T*`, a value its type); its arguments by name, `args<Var>`, an
+//    aggregate of references with the kernel's parameter names in its order (a path's
+//    variables are Var<T>), filled with designated initializers, so that leaving one out,
+//    misspelling one or giving two in another order does not compile; and `run_on_host`, the
+//    kernel compiled as C++ run over work-items 0 .. global - 1 in order;
+//  - HOST.cpp, that C++ build: MAIN itself compiled with kernels/host_build/opencl_c.h, so the
+//    sequential path runs the very kernels of the OpenCL path, one work-item after another
+//    (host/engine/host_path.h);
 //  - DEPFILE, naming every file the expansion read, so that CMake rebuilds when any included
 //    header changes (no hand-kept list).
 #include <cctype>
@@ -110,7 +116,9 @@ std::string host_type(const std::string& t) {
 struct Kernel {
   std::string name;
   std::vector<std::string> params;  // host types
-  std::vector<std::string> names;   // parameter names, for the comment
+  std::vector<std::string> names;   // parameter names
+  std::vector<std::string> cl_types;  // the OpenCL C type, without qualifiers
+  std::vector<int> kinds;           // 0 a value, 1 a const buffer, 2 a buffer written
 };
 
 std::vector<Kernel> kernels_of(const std::string& text) {
@@ -139,6 +147,8 @@ std::vector<Kernel> kernels_of(const std::string& text) {
       if (type.empty() || w.empty()) throw std::runtime_error("cannot read a parameter of kernel " + k.name);
       if (pointer && !global) throw std::runtime_error("kernel " + k.name + ": pointer parameters must be __global");
       std::string h = host_type(type);
+      k.cl_types.push_back(h);
+      k.kinds.push_back(pointer ? (constant ? 1 : 2) : 0);
       if (pointer) h = (constant ? "const " : "") + h + "*";
       k.params.push_back(h);
       k.names.push_back(w.back());
@@ -162,13 +172,13 @@ void write_atomically(const std::string& path, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 7) {
-    std::cerr << "usage: embed_kernel MAIN.cl INCLUDE_DIR OUTPUT.cpp SIGNATURES.h DEPFILE NAMESPACE\n";
+  if (argc != 8) {
+    std::cerr << "usage: embed_kernel MAIN.cl INCLUDE_DIR OUTPUT.cpp SIGNATURES.h HOST.cpp DEPFILE NAMESPACE\n";
     return 2;
   }
   try {
     const std::string main_file = argv[1], include_dir = argv[2], output = argv[3], signatures = argv[4],
-                      depfile = argv[5], ns = argv[6];
+                      host_cpp = argv[5], depfile = argv[6], ns = argv[7];
     const std::string shown = main_file.substr(main_file.find_last_of('/') + 1);
     std::ostringstream src;
     std::vector<std::string> top_includes;
@@ -187,19 +197,49 @@ int main(int argc, char** argv) {
 
     std::ostringstream h;
     h << "// Generated from kernels/" << shown << " by cmake/embed_kernel.cpp; do not edit.\n"
-      << "// The program's source and, per __kernel, its name and parameter list over the host types\n"
-      << "// (launch them with hs::VpKernel, host/engine/vp.h).\n#pragma once\n\n";
+      << "// The program's source and, per __kernel, its name, its parameter list over the host types,\n"
+      << "// its arguments by name (args<Var>) and its C++ build (run_on_host): the one definition of\n"
+      << "// each step that every path launches (host/engine/cl_path.h, host/engine/host_path.h).\n"
+      << "#pragma once\n\n#include <cstddef>\n#include <tuple>\n\n";
     for (const auto& inc : top_includes) h << "#include \"" << inc << "\"\n";
     h << "\nnamespace hs::kernels::" << ns << " {\n\nextern const char* const source;\n";
     for (const Kernel& k : kernels) {
       h << "\n// " << k.name << "(";
       for (std::size_t i = 0; i < k.names.size(); ++i) h << (i ? ", " : "") << k.names[i];
       h << ")\nstruct " << k.name << " {\n  static constexpr const char* name = \"" << k.name
-        << "\";\n  using signature = void(";
+        << "\";\n  static constexpr const char* program = \"kernels/" << shown << "\";\n"
+        << "  static const char* program_source() { return source; }\n  using signature = void(";
       for (std::size_t i = 0; i < k.params.size(); ++i) h << (i ? ", " : "") << k.params[i];
+      h << ");\n  template <template <class> class Var>\n  struct args {\n";
+      for (std::size_t i = 0; i < k.params.size(); ++i) {
+        const std::string& t = k.cl_types[i];
+        h << "    " << (k.kinds[i] == 0 ? "const " + t + "&" : k.kinds[i] == 1 ? "const Var<" + t + ">&" : "Var<" + t + ">&")
+          << " " << k.names[i] << ";\n";
+      }
+      h << "    auto tie() const { return std::forward_as_tuple(";
+      for (std::size_t i = 0; i < k.names.size(); ++i) h << (i ? ", " : "") << k.names[i];
+      h << "); }\n  };\n  static void run_on_host(std::size_t global";
+      for (std::size_t i = 0; i < k.params.size(); ++i) h << ", " << k.params[i] << " " << k.names[i];
       h << ");\n};\n";
     }
     h << "\n}  // namespace hs::kernels::" << ns << "\n";
+
+    std::ostringstream host;
+    host << "// Generated from kernels/" << shown << " by cmake/embed_kernel.cpp; do not edit.\n"
+         << "// The program compiled as C++: each kernel's run_on_host runs its work-items in order.\n"
+         << "#include \"kernels/" << ns << "_signatures.h\"\n\n"
+         << "namespace hs::kernels::" << ns << "::work_item {\n#include \"host_build/opencl_c.h\"\n"
+         << "#include \"" << shown << "\"\n}  // namespace hs::kernels::" << ns << "::work_item\n\n"
+         << "namespace hs::kernels::" << ns << " {\n";
+    for (const Kernel& k : kernels) {
+      host << "\nvoid " << k.name << "::run_on_host(std::size_t global";
+      for (std::size_t i = 0; i < k.params.size(); ++i) host << ", " << k.params[i] << " " << k.names[i];
+      host << ") {\n  for (std::size_t g = 0; g < global; ++g) {\n    work_item::hs_global_id = g;\n    work_item::"
+           << k.name << "(";
+      for (std::size_t i = 0; i < k.names.size(); ++i) host << (i ? ", " : "") << k.names[i];
+      host << ");\n  }\n}\n";
+    }
+    host << "\n}  // namespace hs::kernels::" << ns << "\n";
 
     std::ostringstream dep;
     dep << output << ":";
@@ -208,6 +248,7 @@ int main(int argc, char** argv) {
 
     write_atomically(output, cpp.str());
     write_atomically(signatures, h.str());
+    write_atomically(host_cpp, host.str());
     write_atomically(depfile, dep.str());
   } catch (const std::exception& e) {
     std::cerr << "embed_kernel: " << argv[1] << ": " << e.what() << "\n";

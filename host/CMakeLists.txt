@@ -20,6 +20,7 @@ target_include_directories(hyperslice_cl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_cl PUBLIC OpenCL::OpenCL PRIVATE hs_warnings)
 
 add_library(hyperslice_engine STATIC
+  engine/cl_path.cpp
   engine/critical.cpp
   engine/double_points.cpp
   engine/engine.cpp
@@ -32,9 +33,13 @@ add_library(hyperslice_engine STATIC
   engine/surface.cpp
 )
 target_include_directories(hyperslice_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_engine PUBLIC hyperslice_complex hyperslice_cl PRIVATE hs_embedded_kernels hs_warnings)
-# The sequential path must round like the kernels (which turn FP_CONTRACT off).
+target_link_libraries(hyperslice_engine PUBLIC hyperslice_complex hyperslice_cl PRIVATE hs_embedded_kernels
+                      hs_kernels_on_host hs_warnings)
+# The sequential path must round like the kernels (which turn FP_CONTRACT off). C++20 for the
+# programs' launches by name (designated initializers, engine/vp_set.h); the rest of the tree is
+# C++17, as VTK 9.1's headers do not compile as C++20.
 target_compile_options(hyperslice_engine PRIVATE -ffp-contract=off)
+set_target_properties(hyperslice_engine PROPERTIES CXX_STANDARD 20)
 
 add_library(hyperslice_io STATIC io/surface_writers.cpp)
 target_include_directories(hyperslice_io PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

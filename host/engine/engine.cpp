@@ -1,6 +1,7 @@
 #include "engine/engine.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "engine/engine_internal.h"
 
@@ -8,8 +9,9 @@ namespace hs {
 
 std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& o) {
   if (o.backend == Backend::Auto) return make_auto_engine(c, o);
-  if (o.backend == Backend::Serial) return make_serial_engine(c, o, make_resident(c, kScanBlock));
-  return make_opencl_engine(c, o, make_resident(c, kScanBlock));
+  auto r = std::make_shared<const ResidentComplex>(make_resident(c, kScanBlock));
+  if (o.backend == Backend::Serial) return make_serial_engine(c, o, std::move(r));
+  return make_opencl_engine(c, o, std::move(r));
 }
 
 double slice_bytes_read(const SliceTraffic& t) {

@@ -22,9 +22,10 @@ namespace {
 class AutoEngine final : public Engine {
  public:
   AutoEngine(const TetComplex& c, const EngineOptions& o) {
-    ResidentComplex r = make_resident(c, kScanBlock);
-    // One culling for both paths: the slice's own find is answered from the one just made.
-    blocks_ = std::make_shared<LiveBlocks>(r.block_box);
+    // One host-resident complex and one culling for both paths: the slice's own find is
+    // answered from the one just made.
+    const auto r = std::make_shared<const ResidentComplex>(make_resident(c, kScanBlock));
+    blocks_ = std::make_shared<LiveBlocks>(r->block_box);
     try {
       opencl_ = make_opencl_engine(c, o, r, blocks_);
     } catch (const NoOpenClDevice& e) {
@@ -35,7 +36,7 @@ class AutoEngine final : public Engine {
       if (o.notice) o.notice(why);
       else std::cerr << "hyperslice: " << why << "\n";
     }
-    serial_ = make_serial_engine(c, o, std::move(r), blocks_);
+    serial_ = make_serial_engine(c, o, r, blocks_);
     folded_hue_ = serial_->folded_hue();
     last_ = opencl_ ? opencl_.get() : serial_.get();
   }

@@ -1,4 +1,4 @@
-// Pieces the two backends share.
+// Pieces the two paths and their programs share.
 #pragma once
 
 #include <memory>
@@ -72,11 +72,13 @@ inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) 
 void host_vertex_links(const VertexStar& star, const hs_int4* tets, const hs_uint* glue, const float* height,
                        const hs_uint* vertices, std::size_t count, hs_uint* code);
 
-// The backends over a resident complex made by make_resident(c, kScanBlock), culling with
-// `blocks` (shared by Backend::Auto's two paths, so a slice is culled once) or their own.
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o, ResidentComplex r,
+// The backends over one host-resident complex made by make_resident(c, kScanBlock), culling
+// with `blocks` (shared by Backend::Auto's two paths, so a slice is culled once) or their own.
+std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o,
+                                           std::shared_ptr<const ResidentComplex> r,
                                            std::shared_ptr<LiveBlocks> blocks = nullptr);
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o, const ResidentComplex& r,
+std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o,
+                                           std::shared_ptr<const ResidentComplex> r,
                                            std::shared_ptr<LiveBlocks> blocks = nullptr);
 std::unique_ptr<Engine> make_auto_engine(const TetComplex& c, const EngineOptions& o);
 

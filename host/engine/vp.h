@@ -1,11 +1,12 @@
 // The virtual-processor layer: the Connection Machine's vocabulary over OpenCL (docs/DESIGN.md,
 // "Virtual processors").
 //
-//   virtual processor set  -> VpSet: `count` work-items, padded to the local size
+//   virtual processor set  -> VpSet (engine/vp_set.h): `count` work-items, padded to the local size
 //   parallel variable      -> Pvar<T>: a device buffer, one element per virtual processor
 //   context (active set)   -> the slots of the active tetrahedra, enumerated by scan
 //   router send / get      -> kernels that gather or scatter through tnext-computed addresses
-//   a parallel program     -> VpKernel<Spec>: a kernel launched through its typed signature
+//   a parallel program     -> the kernels of a .cl file, each launched by name through its
+//                             generated arguments (engine/vp_set.h: launch; engine/cl_path.h)
 #pragma once
 
 #include <algorithm>
@@ -14,17 +15,9 @@
 #include <string>
 
 #include "cl/cl_config.h"
+#include "engine/vp_set.h"
 
 namespace hs {
-
-struct VpSet {
-  std::size_t count = 0;
-  // A power of two: PoCL runs a work-group on one thread, vectorized across its work-items;
-  // measured here, 64 to 4096 give the same times.
-  std::size_t local = 256;
-  cl::NDRange global_range() const { return cl::NDRange(std::max<std::size_t>(1, (count + local - 1) / local) * local); }
-  cl::NDRange local_range() const { return cl::NDRange(local); }
-};
 
 // A parallel variable: a device buffer of T with a capacity that only grows, so a sequence of
 // slices allocates once (and again only when a slice needs more than any before).
@@ -46,66 +39,24 @@ class Pvar {
   // reads it only after mapping the buffer (clEnqueueMapBuffer). A later reserve() makes a
   // buffer of its own.
   void wrap(const cl::Context& ctx, T* data, std::size_t n) {
-    capacity_ = 0;
-    buffer_ = n > 0 ? cl::Buffer(ctx, CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR, n * sizeof(T), data)
-                    : cl::Buffer(ctx, CL_MEM_READ_WRITE, sizeof(T));
+    wrap(ctx, data, n, CL_MEM_READ_WRITE);
+  }
+  // The same for memory the kernels only read (a resident array the host keeps): one copy for
+  // the host and a device that shares its memory.
+  void wrap_read_only(const cl::Context& ctx, const T* data, std::size_t n) {
+    wrap(ctx, const_cast<T*>(data), n, CL_MEM_READ_ONLY);
   }
   const cl::Buffer& buffer() const { return buffer_; }
   std::size_t capacity() const { return capacity_; }
 
  private:
+  void wrap(const cl::Context& ctx, T* data, std::size_t n, cl_mem_flags access) {
+    capacity_ = 0;
+    buffer_ = n > 0 ? cl::Buffer(ctx, access | CL_MEM_USE_HOST_PTR, n * sizeof(T), data)
+                    : cl::Buffer(ctx, access, sizeof(T));
+  }
   cl::Buffer buffer_;
   std::size_t capacity_ = 0;
-};
-
-// How one parameter of a generated kernel signature (kernels/NAME_signatures.h) is passed: a
-// `const T*` (a __global const buffer) as a const Pvar<T>&, a `T*` as a Pvar<T>&, a value as
-// itself.
-template <class T>
-struct VpArg {
-  using type = const T&;
-  static void set(cl::Kernel& k, cl_uint i, const T& v) { k.setArg(i, v); }
-};
-template <class T>
-struct VpArg<const T*> {
-  using type = const Pvar<T>&;
-  static void set(cl::Kernel& k, cl_uint i, const Pvar<T>& p) { k.setArg(i, p.buffer()); }
-};
-template <class T>
-struct VpArg<T*> {
-  using type = Pvar<T>&;
-  static void set(cl::Kernel& k, cl_uint i, Pvar<T>& p) { k.setArg(i, p.buffer()); }
-};
-
-// A kernel of a built program, bound by type: bind() takes exactly the kernel's parameters, in
-// its order, each as VpArg says, so a change to the kernel's signature in the .cl file breaks
-// every call site at compile time (the signature is generated from the source at build time).
-// Spec is a struct of the generated header: name and signature.
-template <class Spec, class Signature = typename Spec::signature>
-class VpKernel;
-
-template <class Spec, class... P>
-class VpKernel<Spec, void(P...)> {
- public:
-  VpKernel() = default;
-  // Throws std::logic_error if the built kernel's parameter count differs from the signature's
-  // (the program and the generated header come from different sources).
-  explicit VpKernel(const cl::Program& program) : kernel_(program, Spec::name) {
-    const cl_uint n = kernel_.getInfo<CL_KERNEL_NUM_ARGS>();
-    if (n != sizeof...(P))
-      throw std::logic_error(std::string("kernel ") + Spec::name + " takes " + std::to_string(n) +
-                             " arguments, its generated signature " + std::to_string(sizeof...(P)));
-  }
-  static constexpr const char* name() { return Spec::name; }
-  // Sets every argument; returns the kernel, ready to be enqueued.
-  cl::Kernel& bind(typename VpArg<P>::type... args) {
-    cl_uint i = 0;
-    (VpArg<P>::set(kernel_, i++, args), ...);
-    return kernel_;
-  }
-
- private:
-  cl::Kernel kernel_;
 };
 
 }  // namespace hs
