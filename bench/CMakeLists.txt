@@ -3,7 +3,7 @@
 #   build/bench/hs_bench_slice  slicing, both paths, on benchsuite/spec.h's meshes and hyperplanes
 # `hyperslice bench` is the one-command summary with the same spec (host/benchsuite).
 add_executable(hs_bench_mesh bench_mesh.cpp)
-target_link_libraries(hs_bench_mesh PRIVATE hyperslice_mesh hyperslice_perf benchmark::benchmark hs_warnings)
+target_link_libraries(hs_bench_mesh PRIVATE hyperslice_meshing hyperslice_perf benchmark::benchmark hs_warnings)
 
 add_executable(hs_bench_slice bench_slice.cpp)
 target_link_libraries(hs_bench_slice PRIVATE hyperslice_benchsuite hyperslice_topology benchmark::benchmark hs_warnings)

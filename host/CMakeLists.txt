@@ -17,7 +17,7 @@ find_package(OpenCL REQUIRED)
 
 add_library(hyperslice_cl STATIC cl/runtime.cpp)
 target_include_directories(hyperslice_cl PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_cl PUBLIC OpenCL::OpenCL PRIVATE hs_warnings)
+target_link_libraries(hyperslice_cl PUBLIC OpenCL::OpenCL hyperslice_files PRIVATE hs_warnings)
 
 add_library(hyperslice_engine STATIC
   engine/cl_path.cpp
@@ -47,7 +47,7 @@ target_link_libraries(hyperslice_io PUBLIC hyperslice_engine PRIVATE hs_warnings
 
 add_library(hyperslice_perf STATIC perf/memory.cpp)
 target_include_directories(hyperslice_perf PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_perf PUBLIC hyperslice_mesh PRIVATE hs_warnings)
+target_link_libraries(hyperslice_perf PUBLIC hyperslice_meshing PRIVATE hs_warnings)
 
 if(HS_WITH_VTK)
   add_library(hyperslice_vtkpeer STATIC vtkpeer/contour.cpp)
@@ -60,11 +60,11 @@ endif()
 # self-check (double points and the curves they leave in a section).
 add_library(hyperslice_topology STATIC topology/selfcheck.cpp topology/timeline.cpp)
 target_include_directories(hyperslice_topology PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hyperslice_mesh hs_warnings)
+target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hyperslice_meshing hs_warnings)
 
 add_library(hyperslice_benchsuite STATIC benchsuite/isosurfaces.cpp benchsuite/suite.cpp)
 target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_benchsuite PUBLIC hyperslice_engine hyperslice_mesh hyperslice_perf
+target_link_libraries(hyperslice_benchsuite PUBLIC hyperslice_engine hyperslice_meshing hyperslice_perf
                       nlohmann_json::nlohmann_json PRIVATE hs_warnings)
 if(HS_WITH_VTK)
   target_compile_definitions(hyperslice_benchsuite PRIVATE HS_WITH_VTK)
@@ -84,7 +84,7 @@ set(HS_CLI_SOURCES
   cli/cmd_timeline.cpp
   cli/cmd_selfcheck.cpp
 )
-set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_topology hyperslice_import hyperslice_io hyperslice_mesh hs_cli11 nlohmann_json::nlohmann_json)
+set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_topology hyperslice_import hyperslice_io hyperslice_meshing hs_cli11 nlohmann_json::nlohmann_json)
 
 if(HS_WITH_GRAPHICS)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
@@ -112,7 +112,7 @@ if(HS_WITH_GRAPHICS)
 
   add_library(hyperslice_demo STATIC demo/plates.cpp)
   target_include_directories(hyperslice_demo PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice_demo PUBLIC hyperslice_render hyperslice_mesh hyperslice_perf hyperslice_plot
+  target_link_libraries(hyperslice_demo PUBLIC hyperslice_render hyperslice_meshing hyperslice_perf hyperslice_plot
                         nlohmann_json::nlohmann_json PRIVATE hs_warnings)
 
   # The interactive viewer: GLFW window, Dear ImGui panel (Debian's libimgui-dev includes the

@@ -8,7 +8,7 @@
 //   // s.position, s.normal (w: orientation angle), s.rgba, s.triangles
 //   hs::write_surface(s, "plate4.ply");
 //
-// Link the CMake targets hyperslice_engine, hyperslice_io and (for meshing) hyperslice_mesh.
+// Link the CMake targets hyperslice_engine, hyperslice_io and (for meshing) hyperslice_meshing.
 // Errors are exceptions: hs::FileError for files, std::invalid_argument for bad input,
 // std::runtime_error for OpenCL or meshing failures.
 #pragma once

@@ -2,7 +2,7 @@
  * (docs/DESIGN.md, "The topology timeline"). The heights come from slice.cl's vertex_side
  * with offset 0, so they are the very values the slices compare; the host launches this
  * kernel through its typed signature (critical_signatures.h). */
-#include "common/critical.h"
+#include "common/lower_link.h"
 
 /* One work-item per vertex v < V. Reads star_begin[V + 1], star (its corners), tets, glue and
  * h[V]; writes code[v], the link code of v, with at most `capacity` (<= HS_LINK_CAPACITY) link

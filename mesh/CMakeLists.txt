@@ -1,28 +1,37 @@
+# mesh/files: the plumbing every module that reads, writes or runs something uses, and nothing
+# of the mathematics: the error root (hs::Error and its kinds), files that land whole or not at
+# all, checksums, progress lines, VTK XML writing, child processes without a shell, cleanup on
+# signals. Included as "files/...".
+add_library(hyperslice_files STATIC
+  files/atomic_file.cpp
+  files/checksum.cpp
+  files/child_process.cpp
+  files/progress_ticker.cpp
+  files/signal_cleanup.cpp
+  files/vtk_xml.cpp
+)
+target_include_directories(hyperslice_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_files PRIVATE hs_warnings)
+
 # mesh/complex: the core data type every module shares (permutations, TetComplex, cell-tuples,
-# gluing, validation, the .hsc file, VTU export, atomic file writing, checksums). No TetGen.
+# gluing, validation, the .hsc file, VTU export). No TetGen.
 add_library(hyperslice_complex STATIC
-  complex/atomic_file.cpp
   complex/cell_tuple.cpp
-  complex/checksum.cpp
-  complex/child_process.cpp
   complex/complex_file.cpp
   complex/gluing.cpp
   complex/normals.cpp
   complex/perm.cpp
-  complex/progress_ticker.cpp
-  complex/signal_cleanup.cpp
   complex/validate.cpp
-  complex/vtk_xml.cpp
   complex/vtu_export.cpp
 )
 # Included as "complex/...".
 target_include_directories(hyperslice_complex PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_complex PUBLIC hs_kernel_headers hs_glm PRIVATE hs_warnings)
+target_link_libraries(hyperslice_complex PUBLIC hyperslice_files hs_kernel_headers hs_glm PRIVATE hs_warnings)
 
 # mesh/meshing: the offline pipeline from a model to a complex (models, curvature, sites,
 # 2D Delaunay of identified facets, TetGen, gluing, renumbering, the 3-sphere). Included as
 # "meshing/...".
-add_library(hyperslice_mesh STATIC
+add_library(hyperslice_meshing STATIC
   meshing/curvature.cpp
   meshing/delaunay2d.cpp
   meshing/description.cpp
@@ -34,9 +43,9 @@ add_library(hyperslice_mesh STATIC
   meshing/sphere3.cpp
   meshing/stage_timer.cpp
 )
-target_include_directories(hyperslice_mesh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_definitions(hyperslice_mesh PRIVATE HS_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
-target_link_libraries(hyperslice_mesh PUBLIC hyperslice_complex
+target_include_directories(hyperslice_meshing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(hyperslice_meshing PRIVATE HS_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+target_link_libraries(hyperslice_meshing PUBLIC hyperslice_complex
                       PRIVATE TetGen::tet tomlplusplus::tomlplusplus muparser::muparser hs_warnings)
 
 # mesh/import: tetrahedral meshes with point fields from VTK (.vtu, .vtk) and Gmsh (.msh) files,
@@ -53,7 +62,7 @@ add_library(hyperslice_import STATIC
   import/vtk_reader.cpp
 )
 target_include_directories(hyperslice_import PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_import PUBLIC hyperslice_mesh PRIVATE TetGen::tet hs_warnings)
+target_link_libraries(hyperslice_import PUBLIC hyperslice_meshing PRIVATE TetGen::tet hs_warnings)
 # The readers run in processes of their own (import/helper_process.h says why), built beside
 # the hyperslice program: hyperslice-vtk (VTK) and hyperslice-gmsh (Gmsh's SDK).
 target_compile_definitions(hyperslice_import PRIVATE HS_HELPER_DIR="${PROJECT_BINARY_DIR}/host")
@@ -61,7 +70,7 @@ if(HS_WITH_VTK)
   # VTK's side: the reader the helper runs (and the fuzz target checks in its own process).
   add_library(hyperslice_vtkfile STATIC import/vtk_file.cpp)
   target_include_directories(hyperslice_vtkfile PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice_vtkfile PUBLIC hyperslice_mesh PRIVATE VTK::CommonCore VTK::CommonDataModel
+  target_link_libraries(hyperslice_vtkfile PUBLIC hyperslice_meshing PRIVATE VTK::CommonCore VTK::CommonDataModel
                         VTK::CommonExecutionModel VTK::IOLegacy VTK::IOXML hs_warnings)
   add_executable(hyperslice-vtk import/vtk_helper.cpp import/sandbox.cpp)
   target_link_libraries(hyperslice-vtk PRIVATE hyperslice_vtkfile hs_warnings)

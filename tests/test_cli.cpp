@@ -252,6 +252,25 @@ TEST(Cli, AMissingDeviceIsAnErrorUnderEveryBackend) {
   EXPECT_EQ(run("slice " + file + " --device 0 --json").rc, 0);
 }
 
+// A kernel program that does not build (broken here through HS_CL_BUILD_OPTIONS: -Werror makes
+// a redefined macro an error) stops the command with one line naming the build log's first
+// error, under the default --backend auto as under opencl: it is not taken for a missing device.
+TEST(Cli, ABrokenKernelIsAnErrorUnderEveryBackend) {
+  const std::string file = dir() + "/s.hsc";
+  ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
+  for (const std::string backend : {"", " --backend auto", " --backend opencl"}) {
+    const Result r = run("slice " + file + backend + " --json", true, "HS_CL_BUILD_OPTIONS='-Werror -DHS_SCAN_BLOCK=0' ");
+    EXPECT_EQ(r.rc, 1) << backend << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("OpenCL build of kernels/slice.cl failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+  // The sequential path builds nothing.
+  EXPECT_EQ(run("slice " + file + " --backend serial --json", true, "HS_CL_BUILD_OPTIONS='-Werror -DHS_SCAN_BLOCK=0' ").rc,
+            0);
+}
+
 // `bench --quick` runs, and its records are complete and consistent (no timing is checked):
 // the main run's serial and OpenCL records for every plane, then the thread-scaling children's
 // OpenCL records, one per plane with 1 thread and one per plane with 2.

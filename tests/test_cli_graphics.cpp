@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
-#include "complex/child_process.h"
+#include "files/child_process.h"
 #include "render/image.h"
 
 namespace {

@@ -10,7 +10,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "common/cell_tuple.h"
+#include "common/tnext.h"
 #include "common/slice.h"
 #include "test_support.h"
 #include "complex/cell_tuple.h"

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "complex/validate.h"
 #include "engine/engine.h"
 #include "meshing/description.h"

@@ -699,9 +699,9 @@ TEST(Shade, ArcCosineWithinItsBound) {
 }
 
 TEST(Engine, BadHyperplanesAreRefused) {
-  EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), std::invalid_argument);
-  EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 1.0), std::invalid_argument);
-  EXPECT_THROW(Hyperplane::make({0, 0, 0, 1}, INFINITY), std::invalid_argument);
+  EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), ArgumentError);
+  EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 1.0), ArgumentError);
+  EXPECT_THROW(Hyperplane::make({0, 0, 0, 1}, INFINITY), ArgumentError);
   const Hyperplane h = Hyperplane::make({0, 0, 0, 2}, 0.5);
   EXPECT_EQ(h.normal, glm::vec4(0, 0, 0, 1));
   EXPECT_EQ(h.e1, glm::vec4(1, 0, 0, 0));

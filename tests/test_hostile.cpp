@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "complex/checksum.h"
+#include "files/checksum.h"
 #include "complex/complex_file.h"
 #include "complex/gluing.h"
 #include "complex/normals.h"

@@ -42,7 +42,7 @@
 #include "cli_support.h"
 #include "fuzz/untrusted_input.h"
 #include "test_support.h"
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
 #include "complex/vtu_export.h"

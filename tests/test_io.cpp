@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "complex/checksum.h"
+#include "files/checksum.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
 #include "test_support.h"

@@ -5,7 +5,7 @@
 #include <mutex>
 #include <thread>
 
-#include "complex/progress_ticker.h"
+#include "files/progress_ticker.h"
 
 #include <cmath>
 #include <cstring>

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
-#include "common/critical.h"
+#include "common/lower_link.h"
 #include "engine/critical.h"
 #include "engine/engine.h"
 #include "meshing/description.h"
@@ -203,9 +203,9 @@ TEST(Timeline, SectionShapesNameTheSurfaces) {
 }
 
 TEST(Timeline, BadInput) {
-  EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 0.0), std::invalid_argument);
-  EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 0.0), std::invalid_argument);
-  EXPECT_THROW(Hyperplane::make({INFINITY, 0, 0, 1}, 0.0), std::invalid_argument);
+  EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 0.0), ArgumentError);
+  EXPECT_THROW(Hyperplane::make({NAN, 0, 0, 1}, 0.0), ArgumentError);
+  EXPECT_THROW(Hyperplane::make({INFINITY, 0, 0, 1}, 0.0), ArgumentError);
   TetComplex empty;
   empty.provenance = "empty";
   EXPECT_THROW(

@@ -22,14 +22,18 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "cl/runtime.h"
+#include "engine/engine.h"
+#include "engine/hyperplane.h"
+#include "complex/gluing.h"
 #include "cli_support.h"
-#include "complex/atomic_file.h"
-#include "complex/child_process.h"
+#include "files/atomic_file.h"
+#include "files/child_process.h"
 #include "complex/complex_file.h"
-#include "complex/signal_cleanup.h"
+#include "files/signal_cleanup.h"
 #include "meshing/description.h"
 #include "meshing/mesher.h"
 #include "test_support.h"
@@ -90,7 +94,7 @@ TEST(NoShell, NoSourceOfTheProgramStartsAShell) {
       if (ext != ".cpp" && ext != ".h" && ext != ".cl") continue;
       ++files;
       for (const std::string& hit : shell_calls(slurp(e.path().string())))
-        ADD_FAILURE() << e.path().string() << ":" << hit << " (start programs by argument vector: complex/child_process.h)";
+        ADD_FAILURE() << e.path().string() << ":" << hit << " (start programs by argument vector: files/child_process.h)";
     }
   EXPECT_GT(files, 100u);
 }
@@ -393,6 +397,40 @@ TEST(Messages, AKernelBuildFailureIsItsFirstError) {
     EXPECT_NE(what.find("undeclared_name"), std::string::npos) << what;
     EXPECT_LT(what.size(), 600u) << what;
   }
+}
+
+// One root, and each kind where its caller acts on it: a file that cannot be read, an output
+// that cannot be written, an argument out of range, a device that does not exist, a program
+// that does not build (none of them taken for a missing device).
+TEST(Messages, EveryErrorHasOneRootAndTheKindItsCallerActsOn) {
+  static_assert(std::is_base_of_v<Error, FileError> && std::is_base_of_v<FileError, OutputError>);
+  static_assert(std::is_base_of_v<Error, ArgumentError> && std::is_base_of_v<Error, DeviceError>);
+  static_assert(std::is_base_of_v<DeviceError, NoOpenClDevice> && std::is_base_of_v<Error, GluingError>);
+  static_assert(std::is_base_of_v<std::runtime_error, Error>);
+  const std::string missing = std::string(HS_TEST_TMP) + "/no-such-file.hsc";
+  EXPECT_THROW(load_complex(missing), FileError);
+  try {
+    load_complex(missing);
+  } catch (const OutputError&) {
+    ADD_FAILURE() << "reading a missing file is not an output error";
+  } catch (const FileError&) {
+  }
+  EXPECT_THROW(write_file_atomically(std::string(HS_TEST_TMP) + "/no-such-folder/x.txt", [](std::ostream& o) { o << "x"; }),
+               OutputError);
+  EXPECT_THROW(Hyperplane::make({0, 0, 0, 0}, 1.0), ArgumentError);
+  EngineOptions o;
+  o.backend = Backend::Auto;
+  o.device = 9;
+  try {
+    make_engine(test::torus3(600), o);
+    ADD_FAILURE() << "device 9 exists";
+  } catch (const NoOpenClDevice&) {
+    ADD_FAILURE() << "a device out of range was taken for no device at all";
+  } catch (const DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("--device 9"), std::string::npos) << e.what();
+  }
+  const ClRuntime runtime;
+  EXPECT_THROW(runtime.build("kernel void broken(global int* x) { x[0] = undeclared_name; }", "broken"), DeviceError);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "complex/child_process.h"
+#include "files/child_process.h"
 #include "complex/complex_file.h"
 #include "engine/resident.h"
 #include "meshing/mesher.h"

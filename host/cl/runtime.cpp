@@ -1,5 +1,11 @@
 #include "cl/runtime.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+
 #include <sstream>
 #include <stdexcept>
 
@@ -36,7 +42,7 @@ ClRuntime::ClRuntime(int index, bool profiling) {
   std::size_t pick = 0;
   if (index >= 0) {
     if (static_cast<std::size_t>(index) >= all.size())
-      throw std::runtime_error("--device " + std::to_string(index) + ": there are only " +
+      throw DeviceError("--device " + std::to_string(index) + ": there are only " +
                                std::to_string(all.size()) + " OpenCL devices (see --device list)");
     pick = static_cast<std::size_t>(index);
   } else {
@@ -65,13 +71,46 @@ std::string first_build_error(const std::string& log) {
   return first.empty() ? "(no build log)" : first;
 }
 
+namespace {
+
+// PoCL's compiler writes its diagnostic count ("1 error generated.") to the process's stderr;
+// the build log holds the diagnostics themselves, and the error names the first. So stderr
+// goes to /dev/null for the length of a build (and comes back however the build ends).
+class StderrSilenced {
+ public:
+  StderrSilenced() {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~StderrSilenced() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  StderrSilenced(const StderrSilenced&) = delete;
+  StderrSilenced& operator=(const StderrSilenced&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
+
 cl::Program ClRuntime::build(const char* source, const std::string& name, const std::string& options) const {
   cl::Program program(context_, std::string(source));
+  std::string all = options;
+  if (const char* extra = std::getenv("HS_CL_BUILD_OPTIONS")) all += std::string(" ") + extra;
   try {
-    program.build({device_}, options.c_str());
+    const StderrSilenced quiet;
+    program.build({device_}, all.c_str());
   } catch (const cl::Error&) {
     const std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device_);
-    throw std::runtime_error("OpenCL build of " + name + " failed on " + description_ + ": " + first_build_error(log));
+    throw DeviceError("OpenCL build of " + name + " failed on " + description_ + ": " + first_build_error(log));
   }
   return program;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cl/cl_config.h"
+#include "files/error.h"
 
 namespace hs {
 
@@ -22,15 +23,18 @@ std::vector<ClDevice> enumerate_cl_devices();
 class ClRuntime {
  public:
   // index < 0: PoCL's CPU device if there is one, else the first device. Throws
-  // std::runtime_error when there is no OpenCL device, or the index is out of range.
+  // NoOpenClDevice when there is no OpenCL device at all, DeviceError when the index is out
+  // of range (files/error.h).
   explicit ClRuntime(int index = -1, bool profiling = false);
   const cl::Context& context() const { return context_; }
   const cl::Device& device() const { return device_; }
   cl::CommandQueue& queue() { return queue_; }
   const std::string& description() const { return description_; }
 
-  // Builds `source` for this device. On failure throws std::runtime_error with one line: the
-  // device and the build log's first error (first_build_error); nothing is printed.
+  // Builds `source` for this device, with `options` and then those of the environment variable
+  // HS_CL_BUILD_OPTIONS (for tests that break a build on purpose). On failure throws
+  // DeviceError with one line: the device and the build log's first error
+  // (first_build_error); nothing is printed.
   cl::Program build(const char* source, const std::string& name, const std::string& options = "") const;
 
  private:
@@ -38,15 +42,6 @@ class ClRuntime {
   cl::Context context_;
   cl::CommandQueue queue_;
   std::string description_;
-};
-
-// No OpenCL platform or device at all (no ICD, or an ICD with no device): the one failure that
-// `--backend auto` answers by running on the sequential path. Every other OpenCL failure (a
-// --device that does not exist, a program that does not build) is a plain
-// std::runtime_error and stops the command.
-class NoOpenClDevice : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 // The first line of an OpenCL build log that names an error, else its first line.

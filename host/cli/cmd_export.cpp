@@ -7,9 +7,9 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "complex/complex_file.h"
-#include "complex/progress_ticker.h"
+#include "files/progress_ticker.h"
 #ifdef HS_WITH_REGINA
 #include "regina/regina_export.h"
 #endif

@@ -8,7 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "complex/progress_ticker.h"
+#include "files/progress_ticker.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
 #include "import/gmsh_part.h"

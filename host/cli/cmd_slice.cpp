@@ -12,7 +12,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "complex/complex_file.h"
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "engine/engine.h"
 #include "io/surface_writers.h"
 #include "topology/selfcheck.h"

@@ -7,7 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "complex/signal_cleanup.h"
+#include "files/signal_cleanup.h"
 
 int main(int argc, char** argv) {
   // A write past a file-size limit must fail with EFBIG (reported, temporary removed), not kill

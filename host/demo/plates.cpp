@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "complex/complex_file.h"
 #include "meshing/mesher.h"
 #include "perf/timing.h"

@@ -58,7 +58,7 @@ std::vector<StageTime> ClPath::stages() const {
 }
 
 void ClPath::fail(const cl::Error& e, const char* doing) const {
-  throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
+  throw DeviceError(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
                            ") while " + doing + " on " + rt_.description());
 }
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/critical.h"
+#include "common/lower_link.h"
 #include "engine/engine_internal.h"
 
 namespace hs {

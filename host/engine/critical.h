@@ -32,7 +32,7 @@ struct CriticalPoint {
   int euler_change = 0;
 };
 
-// Reads one link code (kernels/common/critical.h) of vertex v at height `offset`: nothing for a
+// Reads one link code (kernels/common/lower_link.h) of vertex v at height `offset`: nothing for a
 // regular vertex. Throws std::logic_error for an overflow code (the engine finishes those).
 std::optional<CriticalPoint> classify_link(std::uint32_t code, std::int32_t vertex, float offset);
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/critical.h"
+#include "common/lower_link.h"
 #include "engine/engine_internal.h"
 #include "engine/resident.h"
 #include "engine/resident_vars.h"

@@ -87,7 +87,7 @@ class Engine {
   // "opencl" or "serial": the path (Backend::Auto: the path of the last slice).
   virtual std::string backend() const = 0;
   // The lower-link code of every vertex for the height h.normal . x (h.offset is ignored) and
-  // the heights themselves, as the slicing steps compute them (kernels/common/critical.h; the
+  // the heights themselves, as the slicing steps compute them (kernels/common/lower_link.h; the
   // vertex star is built on the first call and kept resident). engine/critical.h decodes them.
   virtual void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) = 0;
   // The double points of the complex: every pair of tetrahedra that share no vertex and whose

@@ -66,7 +66,7 @@ inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) 
          (c.exact_normals ? HS_SHADE_EXACT : 0u);
 }
 
-// Link codes (kernels/common/critical.h) on the host, with scratch for the largest link: every
+// Link codes (kernels/common/lower_link.h) on the host, with scratch for the largest link: every
 // vertex on the sequential path, the vertices too large for a work-item on the OpenCL path.
 // code[k] is written for vertex vertices[k], or for vertex k when vertices is null.
 void host_vertex_links(const VertexStar& star, const hs_int4* tets, const hs_uint* glue, const float* height,

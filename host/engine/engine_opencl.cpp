@@ -18,7 +18,7 @@ std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOpti
     return std::make_unique<ProgramEngine<ClPath>>(c, o, std::move(r), std::move(blocks), o.device, o.profile,
                                                    o.zero_copy);
   } catch (const cl::Error& e) {
-    throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) + ")");
+    throw DeviceError(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) + ")");
   }
 }
 

@@ -1,5 +1,7 @@
 #include "engine/hyperplane.h"
 
+#include "files/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -13,15 +15,15 @@ namespace hs {
 
 Hyperplane Hyperplane::make(const glm::dvec4& normal, double offset) {
   for (int i = 0; i < 4; ++i)
-    if (!std::isfinite(normal[i])) throw std::invalid_argument("the hyperplane normal must be finite");
-  if (!std::isfinite(offset)) throw std::invalid_argument("the hyperplane offset must be finite");
+    if (!std::isfinite(normal[i])) throw ArgumentError("the hyperplane normal must be finite");
+  if (!std::isfinite(offset)) throw ArgumentError("the hyperplane offset must be finite");
   if (std::abs(offset) > 1e30)
-    throw std::invalid_argument("the hyperplane offset is beyond single precision (|d| <= 1e30)");
+    throw ArgumentError("the hyperplane offset is beyond single precision (|d| <= 1e30)");
   // Scaled by its largest component first, so that no square overflows or underflows: a
   // normal of 1e200 or 1e-200 is as good as any other.
   double big = 0.0;
   for (int i = 0; i < 4; ++i) big = std::max(big, std::abs(normal[i]));
-  if (!(big > 0.0)) throw std::invalid_argument("the hyperplane normal must not be zero");
+  if (!(big > 0.0)) throw ArgumentError("the hyperplane normal must not be zero");
   const glm::dvec4 scaled = normal / big;
   const glm::dvec4 n = scaled / glm::length(scaled);
   // Gram-Schmidt on the axes in order, leaving out the one most aligned with n.

@@ -6,6 +6,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "files/error.h"
+
 namespace hs {
 
 struct Hyperplane {
@@ -18,7 +20,7 @@ struct Hyperplane {
   // section faces the same geometric way whatever the basis.
   bool left_handed = false;
 
-  // Normalizes `normal` (without overflow, whatever its scale). Throws std::invalid_argument
+  // Normalizes `normal` (without overflow, whatever its scale). Throws ArgumentError (files/error.h)
   // for a zero or non-finite normal, or an offset that is not finite or beyond single
   // precision (|d| > 1e30).
   static Hyperplane make(const glm::dvec4& normal, double offset);

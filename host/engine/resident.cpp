@@ -6,7 +6,7 @@
 
 #include <glm/common.hpp>
 
-#include "common/cell_tuple.h"
+#include "common/tnext.h"
 #include "common/ring.h"
 #include "common/slice.h"
 #include "complex/validate.h"

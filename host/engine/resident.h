@@ -47,7 +47,7 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block);
 
 // The vertex star: the tetrahedra around each vertex, as corners 4t + label (the label of the
 // vertex in t), those of vertex v at corner[begin[v] .. begin[v + 1]) in increasing order. The
-// lower links of the timeline walk it (kernels/common/critical.h); 4 bytes per corner, so 16
+// lower links of the timeline walk it (kernels/common/lower_link.h); 4 bytes per corner, so 16
 // per tetrahedron, built by a counting sort on the first query and then kept resident.
 struct VertexStar {
   std::vector<hs_uint> begin;   // V + 1
@@ -57,7 +57,7 @@ struct VertexStar {
 VertexStar make_vertex_star(const std::vector<hs_int4>& tets, hs_uint num_vertices);
 
 // The device-resident form of the gluings: one word per facet, (neighbour << 5) | permutation
-// index, HS_GLUE_BOUNDARY on a boundary facet (kernels/common/cell_tuple.h). Throws
+// index, HS_GLUE_BOUNDARY on a boundary facet (kernels/common/tnext.h). Throws
 // std::length_error beyond 2^27 tetrahedra.
 std::vector<std::uint32_t> pack_gluings(const TetComplex& c);
 

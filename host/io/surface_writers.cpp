@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "complex/atomic_file.h"
-#include "complex/vtk_xml.h"
+#include "files/atomic_file.h"
+#include "files/vtk_xml.h"
 
 namespace hs {
 

@@ -1,5 +1,5 @@
 // Writers for cross-section surfaces, in the formats other tools read. Each writes by the rules
-// of complex/atomic_file.h (into `set` when given: several files that land together) and
+// of files/atomic_file.h (into `set` when given: several files that land together) and
 // throws FileError on failure.
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "engine/surface.h"
 
 namespace hs {

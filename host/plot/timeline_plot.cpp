@@ -10,7 +10,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "topology/timeline.h"
 
 namespace hs {
@@ -16,7 +16,7 @@ struct TimelinePlotLabels {
   double scale = 1.0;               // axis value = offset * scale (1 / K for a field's isovalues)
 };
 
-// Checks that PATH ends in .png or .svg and may be written (complex/atomic_file.h's rules).
+// Checks that PATH ends in .png or .svg and may be written (files/atomic_file.h's rules).
 // Throws std::invalid_argument or FileError.
 void check_timeline_plot_path(const std::string& path);
 

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "common/colour.h"
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 

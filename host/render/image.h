@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 
@@ -18,7 +18,7 @@ struct Image {
   const std::uint8_t* at(int x, int y) const { return &rgba[4 * (static_cast<std::size_t>(y) * width + x)]; }
 };
 
-// Writes a PNG (8-bit RGBA) by the rules of complex/atomic_file.h (into `set` when given).
+// Writes a PNG (8-bit RGBA) by the rules of files/atomic_file.h (into `set` when given).
 // Throws FileError.
 void write_png(const Image& img, const std::string& path, OutputSet* set = nullptr);
 // Reads a PNG into RGBA8. Throws FileError.

@@ -8,7 +8,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "complex/child_process.h"
+#include "files/child_process.h"
 #include "render/section_picture.h"
 #include "topology/selfcheck.h"
 

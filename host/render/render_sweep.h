@@ -38,7 +38,7 @@ inline constexpr std::size_t kSheetFrames = 16;
 inline constexpr int kSheetWidth = 2048;
 
 // Checks every output of the job without writing (the PNG's target, or the folder and the
-// frames and sheet already in it; complex/atomic_file.h's rules). Throws FileError.
+// frames and sheet already in it; files/atomic_file.h's rules). Throws FileError.
 void check_render_outputs(const RenderJob& job);
 
 // Slices and renders every offset, keeping no frame in memory once written; writes

@@ -17,7 +17,7 @@
 #ifndef HS_KERNELS_COMMON_RING_H
 #define HS_KERNELS_COMMON_RING_H
 
-#include "common/cell_tuple.h"
+#include "common/tnext.h"
 #include "common/tables.h"
 
 /* tnext on labels named by their permutation index (HS_PERM_BY_INDEX): HS_TNEXT_BY_INDEX[l][g]

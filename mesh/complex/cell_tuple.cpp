@@ -1,6 +1,6 @@
 #include "complex/cell_tuple.h"
 
-#include "common/cell_tuple.h"
+#include "common/tnext.h"
 #include "common/tables.h"
 
 namespace hs {

@@ -1,4 +1,4 @@
-// Cell-tuples on the host: the C++ face of kernels/common/cell_tuple.h (docs/DESIGN.md,
+// Cell-tuples on the host: the C++ face of kernels/common/tnext.h (docs/DESIGN.md,
 // "Cell-tuples and tnext").
 #pragma once
 

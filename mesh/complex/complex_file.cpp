@@ -9,8 +9,8 @@
 #include <sstream>
 #include <vector>
 
-#include "complex/atomic_file.h"
-#include "complex/checksum.h"
+#include "files/atomic_file.h"
+#include "files/checksum.h"
 
 namespace hs {
 

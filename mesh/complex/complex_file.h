@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <string>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "complex/complex.h"
 #include "complex/validate.h"
 
@@ -23,7 +23,7 @@ namespace hs {
 
 constexpr std::uint32_t kComplexFileVersion = 1;
 
-// Writes the file by the rules of complex/atomic_file.h (into `set` when given). Throws
+// Writes the file by the rules of files/atomic_file.h (into `set` when given). Throws
 // FileError when it cannot be written.
 void save_complex(const TetComplex& c, const std::string& path, OutputSet* set = nullptr);
 

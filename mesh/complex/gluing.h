@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "complex/complex.h"
+#include "files/error.h"
 
 namespace hs {
 
@@ -23,9 +24,9 @@ struct FacetKeyHash {
 FacetKey sorted_facet_key(std::int32_t a, std::int32_t b, std::int32_t c);
 
 // A gluing that cannot be made: `tet` is the tetrahedron (index into tet_points / 4) at fault.
-struct GluingError : std::runtime_error {
+struct GluingError : Error {
   enum Kind { NegativeId, RepeatedVertex, NonManifoldFacet };
-  GluingError(Kind k, const std::string& what, std::int64_t t) : std::runtime_error(what), kind(k), tet(t) {}
+  GluingError(Kind k, const std::string& what, std::int64_t t) : Error(what), kind(k), tet(t) {}
   Kind kind;
   std::int64_t tet;
 };

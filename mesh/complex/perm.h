@@ -1,6 +1,6 @@
 // Perm: a permutation of the four local labels of a tetrahedron, stored in one byte.
 //
-// A thin C++ face over kernels/common/perm.h, so the host and the kernels read the same bits.
+// A thin C++ face over kernels/common/perm_code.h, so the host and the kernels read the same bits.
 // Modelled on Regina's Perm<4>: value semantics, composition by operator*, exhaustive tests.
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "common/perm.h"
+#include "common/perm_code.h"
 
 namespace hs {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "complex/vtk_xml.h"
+#include "files/vtk_xml.h"
 
 namespace hs {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "complex/complex.h"
 
 namespace hs {
@@ -27,7 +27,7 @@ const char* vtu_projection_name(VtuProjection p);
 // Points by `projection`; point data "R4" (all four coordinates), "normal4" and "param" (a
 // model's point of P, where the complex has one: not sphere3, not imported meshes); cell data
 // "tet" (the tetrahedron id); field data "projection" (its name). Written by the rules of
-// complex/atomic_file.h (into `set` when given). Throws FileError.
+// files/atomic_file.h (into `set` when given). Throws FileError.
 void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set = nullptr,
                VtuProjection projection = VtuProjection::Xyz);
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "import/helper_process.h"
 
 namespace hs {

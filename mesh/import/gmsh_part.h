@@ -27,7 +27,7 @@ inline double gmsh_part_temperature(double x, double y, double z) {
 }
 
 // Meshes the part with Gmsh and writes it to PATH (.msh) with the field as $NodeData, by the
-// output rules of complex/atomic_file.h. Throws std::invalid_argument (options), FileError
+// output rules of files/atomic_file.h. Throws std::invalid_argument (options), FileError
 // (the output), std::runtime_error (Gmsh missing or failing, in one line). Gmsh runs in a
 // process of its own (import/gmsh_helper.cpp says why).
 void make_gmsh_part(const std::string& path, const GmshPartOptions& options = {});

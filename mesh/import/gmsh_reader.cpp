@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "import/helper_process.h"
 #include "import/mesh_answer.h"
 #include "import/tet_mesh.h"

@@ -10,7 +10,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "complex/child_process.h"
+#include "files/child_process.h"
 
 namespace hs::detail {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "complex/signal_cleanup.h"
+#include "files/signal_cleanup.h"
 
 namespace hs::detail {
 

@@ -10,7 +10,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "complex/gluing.h"
 #include "complex/normals.h"
 #include "meshing/spatial_order.h"

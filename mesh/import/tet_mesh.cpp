@@ -5,7 +5,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 

@@ -28,7 +28,7 @@
 #include <vtkUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "meshing/memory_estimate.h"
 
 namespace hs {

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "import/mesh_answer.h"
 #include "import/sandbox.h"
 #include "import/vtk_file.h"

@@ -2,7 +2,7 @@
 // import/helper_process.h says why a process; import/mesh_answer.h: its answer).
 #include <stdexcept>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "import/helper_process.h"
 #include "import/mesh_answer.h"
 #include "import/tet_mesh.h"

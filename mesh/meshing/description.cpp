@@ -16,7 +16,7 @@
 #include <muParser.h>
 #include <toml++/toml.h>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 

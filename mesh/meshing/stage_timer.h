@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "complex/progress_ticker.h"
+#include "files/progress_ticker.h"
 #include "meshing/mesher.h"
 
 namespace hs::detail {

@@ -5,7 +5,7 @@
 #include <regina-normal/packet/container.h>
 #include <regina-normal/triangulation/dim3.h>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 

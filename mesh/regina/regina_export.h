@@ -28,7 +28,7 @@ struct ReginaSummary {
 ReginaSummary regina_summary(const TetComplex& c, bool isosig);
 
 // Writes the triangulation as a Regina data file (compressed XML, .rga), labelled with the
-// complex's provenance, by complex/atomic_file.h's rules. Throws FileError.
+// complex's provenance, by files/atomic_file.h's rules. Throws FileError.
 void write_regina_file(const TetComplex& c, const std::string& path);
 
 }  // namespace hs

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "complex/checksum.h"
+#include "files/checksum.h"
 #include "complex/complex_file.h"
 #include "complex/validate.h"
 #include "engine/engine.h"

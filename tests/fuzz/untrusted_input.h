@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 #include "meshing/description.h"
 
 namespace hs::fuzz {

@@ -2,7 +2,7 @@
  * "Cell-tuples and tnext").
  *
  * A cell-tuple a = (t, p0, p1, p2, p3) names vertex p0, edge p0p1, facet p0p1p2 and
- * tetrahedron t. Here the labels are one permutation code (perm.h): p_k = image of k.
+ * tetrahedron t. Here the labels are one permutation code (perm_code.h): p_k = image of k.
  *
  * tnext moves to the next tetrahedron around edge p0p1 across facet p0p1p2:
  *   u = adj[t][p3], s = pmt[t][p3], tnext(a) = (u, s[p0], s[p1], s[p3], s[p2]).
@@ -15,10 +15,10 @@
  *    HS_GLUE_BOUNDARY on a boundary facet. Neighbour ids must be below 2^27.
  *
  * Valid in C++17 and OpenCL C. */
-#ifndef HS_KERNELS_COMMON_CELL_TUPLE_H
-#define HS_KERNELS_COMMON_CELL_TUPLE_H
+#ifndef HS_KERNELS_COMMON_TNEXT_H
+#define HS_KERNELS_COMMON_TNEXT_H
 
-#include "common/perm.h"
+#include "common/perm_code.h"
 
 typedef struct {
   hs_int tet;    /* tetrahedron id, -1 after stepping off a boundary facet */

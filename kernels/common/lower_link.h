@@ -18,10 +18,10 @@
  * counts (host/engine/critical.h).
  *
  * Valid in C++17 and OpenCL C. */
-#ifndef HS_KERNELS_COMMON_CRITICAL_H
-#define HS_KERNELS_COMMON_CRITICAL_H
+#ifndef HS_KERNELS_COMMON_LOWER_LINK_H
+#define HS_KERNELS_COMMON_LOWER_LINK_H
 
-#include "common/cell_tuple.h"
+#include "common/tnext.h"
 #include "common/portable.h"
 
 /* The link code of one vertex: a in bits 0-7, b in 8-15, m in 16-23, b_free in 24-29 (each

@@ -7,8 +7,8 @@
  * device-resident gluing word packs a neighbour id and a permutation index into 32 bits.
  *
  * Valid in C++17 and OpenCL C. */
-#ifndef HS_KERNELS_COMMON_PERM_H
-#define HS_KERNELS_COMMON_PERM_H
+#ifndef HS_KERNELS_COMMON_PERM_CODE_H
+#define HS_KERNELS_COMMON_PERM_CODE_H
 
 #include "common/portable.h"
 

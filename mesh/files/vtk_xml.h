@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 
@@ -28,7 +28,7 @@ class VtkXmlWriter {
   // data must stay alive until write(). type: "Float32", "Int32", "Int64", "UInt8". An empty
   // name writes no Name attribute.
   void array(const char* type, const std::string& name, int components, const void* data, std::uint64_t bytes);
-  // Writes the whole file by the rules of complex/atomic_file.h (into `set` when given).
+  // Writes the whole file by the rules of files/atomic_file.h (into `set` when given).
   // Throws FileError.
   void write(const std::string& path, OutputSet* set = nullptr) const;
 

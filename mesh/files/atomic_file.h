@@ -26,29 +26,23 @@
 #include <string>
 #include <vector>
 
-#include "complex/signal_cleanup.h"
+#include "files/error.h"
+#include "files/signal_cleanup.h"
 
 namespace hs {
 
-// An error about a file: what() is "FILE: problem", naming the field where there is one.
-class FileError : public std::runtime_error {
- public:
-  FileError(const std::string& path, const std::string& problem)
-      : std::runtime_error(path + ": " + problem) {}
-};
-
 using FileWriter = std::function<void(std::ostream&)>;
 
-// Checks that PATH may be written by the rules above, without writing. Throws FileError
+// Checks that PATH may be written by the rules above, without writing. Throws OutputError
 // naming PATH and the reason.
 void check_output_path(const std::string& path);
 
 // Whether A and B, checked by the rules above, are one file (the same device and inode, or
-// for files still to be made the same real folder and name). Throws FileError as
+// for files still to be made the same real folder and name). Throws OutputError as
 // check_output_path does.
 bool same_file(const std::string& a, const std::string& b);
 
-// Writes one file by the rules above. Throws FileError.
+// Writes one file by the rules above. Throws OutputError.
 void write_file_atomically(const std::string& path, const FileWriter& write);
 
 // Several outputs that land together or not at all: each add() checks its target and writes
@@ -62,9 +56,9 @@ class OutputSet {
   OutputSet& operator=(const OutputSet&) = delete;
   ~OutputSet();
 
-  // Throws FileError (the target breaks a rule, or the write fails).
+  // Throws OutputError (the target breaks a rule, or the write fails).
   void add(const std::string& path, const FileWriter& write);
-  // Throws FileError when a rename fails; the files renamed before it stay.
+  // Throws OutputError when a rename fails; the files renamed before it stay.
   void commit();
 
  private:
@@ -83,12 +77,12 @@ class OutputSet {
 // failed run leaves nothing new behind.
 class OutputFolder {
  public:
-  // Throws FileError naming the folder and the problem.
+  // Throws OutputError naming the folder and the problem.
   explicit OutputFolder(const std::string& dir);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
-  // Throws FileError when the folder cannot be made.
+  // Throws OutputError when the folder cannot be made.
   void create();
   void keep() {
     keep_ = true;

@@ -1,4 +1,4 @@
-#include "complex/checksum.h"
+#include "files/checksum.h"
 
 #include <cstring>
 

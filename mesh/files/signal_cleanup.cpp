@@ -1,4 +1,4 @@
-#include "complex/signal_cleanup.h"
+#include "files/signal_cleanup.h"
 
 #include <signal.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
-#include "complex/vtk_xml.h"
+#include "files/vtk_xml.h"
 
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 namespace hs {
 

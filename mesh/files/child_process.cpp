@@ -1,4 +1,4 @@
-#include "complex/child_process.h"
+#include "files/child_process.h"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,4 +1,4 @@
-#include "complex/atomic_file.h"
+#include "files/atomic_file.h"
 
 #include <fcntl.h>
 #include <limits.h>
@@ -43,7 +43,7 @@ std::string why(int err) { return std::strerror(err); }
 // Follows symbolic links (a dangling one names the file it will create), then applies the
 // rules of atomic_file.h.
 Target resolve(const std::string& requested) {
-  if (requested.empty()) throw FileError("(empty)", "no output path given");
+  if (requested.empty()) throw OutputError("(empty)", "no output path given");
   Target t;
   t.path = requested;
   // A pipe or a terminal, however named (/dev/stdout is a link to /proc/self/fd/1, and that
@@ -58,11 +58,11 @@ Target resolve(const std::string& requested) {
   for (int hops = 0;; ++hops) {
     struct stat lst {};
     if (::lstat(t.path.c_str(), &lst) != 0) {
-      if (errno != ENOENT) throw FileError(requested, "cannot inspect: " + why(errno));
+      if (errno != ENOENT) throw OutputError(requested, "cannot inspect: " + why(errno));
       break;  // absent: a new file
     }
     if (!S_ISLNK(lst.st_mode)) break;
-    if (hops >= 32) throw FileError(requested, "too many levels of symbolic links");
+    if (hops >= 32) throw OutputError(requested, "too many levels of symbolic links");
     // The kernel's protected_symlinks rule, which following links by readlink would bypass:
     // in a sticky world-writable folder (/tmp), a link is followed only when its owner is
     // the user or the folder's owner.
@@ -70,22 +70,22 @@ Target resolve(const std::string& requested) {
     const std::string link_folder = folder_of(t.path);
     if (::stat(link_folder.c_str(), &fst) == 0 && (fst.st_mode & S_ISVTX) && (fst.st_mode & S_IWOTH) &&
         lst.st_uid != ::geteuid() && lst.st_uid != fst.st_uid)
-      throw FileError(requested, "is a symbolic link of another user in the sticky world-writable folder " + link_folder +
+      throw OutputError(requested, "is a symbolic link of another user in the sticky world-writable folder " + link_folder +
                                      ": not followed (the kernel's protected_symlinks rule)");
     char buf[PATH_MAX];
     const ssize_t n = ::readlink(t.path.c_str(), buf, sizeof buf - 1);
-    if (n < 0) throw FileError(requested, "cannot read the symbolic link: " + why(errno));
+    if (n < 0) throw OutputError(requested, "cannot read the symbolic link: " + why(errno));
     buf[n] = 0;
     const std::string link(buf);
     t.path = link[0] == '/' ? link : folder_of(t.path) + "/" + link;
   }
   t.folder = folder_of(t.path);
   const std::string name = base_of(t.path);
-  if (name.empty() || name == "." || name == "..") throw FileError(requested, "not a file name");
-  if (name.size() > NAME_MAX) throw FileError(requested, "the file name is longer than " + std::to_string(NAME_MAX) + " bytes");
+  if (name.empty() || name == "." || name == "..") throw OutputError(requested, "not a file name");
+  if (name.size() > NAME_MAX) throw OutputError(requested, "the file name is longer than " + std::to_string(NAME_MAX) + " bytes");
   struct stat dst {};
-  if (::stat(t.folder.c_str(), &dst) != 0) throw FileError(requested, "the folder " + t.folder + " does not exist");
-  if (!S_ISDIR(dst.st_mode)) throw FileError(requested, t.folder + " is not a folder");
+  if (::stat(t.folder.c_str(), &dst) != 0) throw OutputError(requested, "the folder " + t.folder + " does not exist");
+  if (!S_ISDIR(dst.st_mode)) throw OutputError(requested, t.folder + " is not a folder");
   t.exists = ::stat(t.path.c_str(), &t.st) == 0;
   if (t.exists) {
     const mode_t m = t.st.st_mode;
@@ -93,12 +93,12 @@ Target resolve(const std::string& requested) {
       t.kind = Kind::Stream;
       return t;
     }
-    if (S_ISDIR(m)) throw FileError(requested, "is a directory");
-    if (!S_ISREG(m)) throw FileError(requested, "is not a regular file (a block device or a socket): not replaced");
+    if (S_ISDIR(m)) throw OutputError(requested, "is a directory");
+    if (!S_ISREG(m)) throw OutputError(requested, "is not a regular file (a block device or a socket): not replaced");
     if ((m & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0 || ::access(t.path.c_str(), W_OK) != 0)
-      throw FileError(requested, "is read-only: not replaced");
+      throw OutputError(requested, "is read-only: not replaced");
   }
-  if (::access(t.folder.c_str(), W_OK) != 0) throw FileError(requested, "the folder " + t.folder + " is not writable: " + why(errno));
+  if (::access(t.folder.c_str(), W_OK) != 0) throw OutputError(requested, "the folder " + t.folder + " is not writable: " + why(errno));
   return t;
 }
 
@@ -151,13 +151,13 @@ void run_writer(std::ostream& f, const FileWriter& write, const std::string& sho
   errno = 0;
   write(f);
   f.flush();
-  if (!f) throw FileError(shown, "write failed: " + (errno ? why(errno) : std::string("stream error")));
+  if (!f) throw OutputError(shown, "write failed: " + (errno ? why(errno) : std::string("stream error")));
 }
 
 void run_writer(std::ofstream& f, const FileWriter& write, const std::string& shown) {
   run_writer(static_cast<std::ostream&>(f), write, shown);
   f.close();
-  if (!f) throw FileError(shown, "write failed on close: " + (errno ? why(errno) : std::string("stream error")));
+  if (!f) throw OutputError(shown, "write failed on close: " + (errno ? why(errno) : std::string("stream error")));
 }
 
 mode_t default_mode() {
@@ -175,16 +175,16 @@ std::string write_temporary(const Target& t, const FileWriter& write, const std:
     fd = ::mkstemp(name.data());
     if (fd >= 0) guard = RemoveOnSignal(name, false);
   }
-  if (fd < 0) throw FileError(shown, "cannot create a temporary file in " + t.folder + ": " + why(errno));
+  if (fd < 0) throw OutputError(shown, "cannot create a temporary file in " + t.folder + ": " + why(errno));
   const mode_t mode = t.exists ? (t.st.st_mode & 07777) : default_mode();
   bool ok = ::fchmod(fd, mode) == 0;
   if (t.exists && ::geteuid() == 0 && ::fchown(fd, t.st.st_uid, t.st.st_gid) != 0) ok = false;
   const int err = errno;
   ::close(fd);
   try {
-    if (!ok) throw FileError(shown, "cannot set the permissions of the temporary file: " + why(err));
+    if (!ok) throw OutputError(shown, "cannot set the permissions of the temporary file: " + why(err));
     std::ofstream f(name, std::ios::binary | std::ios::trunc);
-    if (!f) throw FileError(shown, "cannot open the temporary file for writing: " + why(errno));
+    if (!f) throw OutputError(shown, "cannot open the temporary file for writing: " + why(errno));
     run_writer(f, write, shown);
   } catch (...) {
     std::remove(name.c_str());
@@ -200,16 +200,16 @@ constexpr double kFifoReaderWait_s = 10;
 void write_through(const Target& t, const FileWriter& write, const std::string& shown) {
   if (!S_ISFIFO(t.st.st_mode)) {
     std::ofstream f(t.path, std::ios::binary);
-    if (!f) throw FileError(shown, "cannot open for writing: " + why(errno));
+    if (!f) throw OutputError(shown, "cannot open for writing: " + why(errno));
     return run_writer(f, write, shown);
   }
   int fd = -1;
   for (int waited_ms = 0;; waited_ms += 50) {
     fd = ::open(t.path.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd >= 0) break;
-    if (errno != ENXIO) throw FileError(shown, "cannot open for writing: " + why(errno));
+    if (errno != ENXIO) throw OutputError(shown, "cannot open for writing: " + why(errno));
     if (waited_ms >= kFifoReaderWait_s * 1000)
-      throw FileError(shown, "is a FIFO that nobody reads (waited " + std::to_string(static_cast<int>(kFifoReaderWait_s)) + " s)");
+      throw OutputError(shown, "is a FIFO that nobody reads (waited " + std::to_string(static_cast<int>(kFifoReaderWait_s)) + " s)");
     ::usleep(50'000);
   }
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
@@ -237,7 +237,7 @@ void OutputSet::add(const std::string& path, const FileWriter& write) {
   const Target t = resolve(path);
   const std::string id = identity(t);
   for (const Staged& s : staged_)
-    if (s.identity == id) throw FileError(path, "is the same file as the output " + s.shown + ": name two different files");
+    if (s.identity == id) throw OutputError(path, "is the same file as the output " + s.shown + ": name two different files");
   if (t.kind == Kind::Stream) {
     // Kept, so that a second output into the same pipe is refused too.
     staged_.push_back({"", t.path, path, id, {}});
@@ -259,26 +259,26 @@ void OutputSet::commit() {
   while (!staged_.empty()) {
     const Staged& s = staged_.front();
     if (!s.temporary.empty() && std::rename(s.temporary.c_str(), s.target.c_str()) != 0)
-      throw FileError(s.shown, "cannot rename the temporary file into place: " + why(errno));
+      throw OutputError(s.shown, "cannot rename the temporary file into place: " + why(errno));
     staged_.erase(staged_.begin());
   }
 }
 
 OutputFolder::OutputFolder(const std::string& dir)
     : dir_(dir.size() > 1 && dir.back() == '/' ? dir.substr(0, dir.size() - 1) : dir), prefix_(dir_ + "/") {
-  if (dir_.empty()) throw FileError("(empty)", "no output folder given");
+  if (dir_.empty()) throw OutputError("(empty)", "no output folder given");
   struct stat st {};
   if (::stat(dir_.c_str(), &st) == 0) {
-    if (!S_ISDIR(st.st_mode)) throw FileError(dir, "exists and is not a folder");
-    if (::access(dir_.c_str(), W_OK) != 0) throw FileError(dir, "the output folder is not writable");
+    if (!S_ISDIR(st.st_mode)) throw OutputError(dir, "exists and is not a folder");
+    if (::access(dir_.c_str(), W_OK) != 0) throw OutputError(dir, "the output folder is not writable");
     exists_ = true;
     return;
   }
   const std::string parent = std::filesystem::path(dir_).parent_path().string();
   const std::string p = parent.empty() ? "." : parent;
   if (::stat(p.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw FileError(dir, "the folder " + p + " does not exist (output folders are made one level deep)");
-  if (::access(p.c_str(), W_OK) != 0) throw FileError(dir, "cannot make the output folder: " + p + " is not writable");
+    throw OutputError(dir, "the folder " + p + " does not exist (output folders are made one level deep)");
+  if (::access(p.c_str(), W_OK) != 0) throw OutputError(dir, "cannot make the output folder: " + p + " is not writable");
 }
 
 OutputFolder::~OutputFolder() {
@@ -290,7 +290,7 @@ void OutputFolder::create() {
   {
     const SignalsHeld held;
     if (::mkdir(dir_.c_str(), 0777) != 0 && errno != EEXIST)
-      throw FileError(dir_, std::string("cannot make the output folder: ") + std::strerror(errno));
+      throw OutputError(dir_, std::string("cannot make the output folder: ") + std::strerror(errno));
     guard_ = RemoveOnSignal(dir_, true);
   }
   exists_ = created_ = true;

@@ -1,4 +1,4 @@
-#include "complex/progress_ticker.h"
+#include "files/progress_ticker.h"
 
 #include <algorithm>
 #include <chrono>
