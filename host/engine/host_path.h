@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <tuple>
 #include <vector>
 
@@ -22,17 +23,23 @@ namespace hs {
 template <class T>
 class HostVar {
  public:
-  // At least n elements of its own (a view is let go).
+  // At least n elements of its own (a view is let go), capacity only growing as a Pvar's does.
+  // They are left uninitialized, as a device buffer is: the pages a slice never writes are
+  // never touched, so a reservation costs address space, not memory.
   void reserve(std::size_t n) {
-    if (own_.size() < n) own_.resize(n);
-    data_ = own_.data();
+    if (n > capacity_ || !own_) {
+      capacity_ = std::max<std::size_t>(n + n / 2, 64);
+      own_.reset(new T[capacity_]);
+    }
+    data_ = own_.get();
   }
   void view(const std::vector<T>& v) { data_ = const_cast<T*>(v.data()); }
   void wrap(std::vector<T>& v) { data_ = v.data(); }
   T* data() const { return data_; }
 
  private:
-  std::vector<T> own_;
+  std::unique_ptr<T[]> own_;
+  std::size_t capacity_ = 0;
   T* data_ = nullptr;
 };
 
