@@ -51,6 +51,14 @@ if(HS_BUILD_TESTS)
   gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")
 
+  # A launch with two arguments out of the kernel's order does not compile; in order, it does
+  # (tests/compile_fail/swapped_arguments.cpp). Runs the compiler on the generated signatures.
+  add_test(NAME ProgramLaunch.SwappedArgumentsDoNotCompile
+    COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}"
+            "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/swapped_arguments.cpp"
+            "-DINCLUDES=${PROJECT_SOURCE_DIR}/host;${PROJECT_SOURCE_DIR}/kernels;${PROJECT_BINARY_DIR}/kernels/include"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/expect_compile_failure.cmake")
+
 endif()
 
 # The fuzz targets (scripts/fuzz.sh): configure with clang, -DHS_FUZZ=ON and

@@ -22,23 +22,9 @@
 namespace hs {
 namespace {
 
-struct Case {
-  std::string name;
-  std::function<const TetComplex&()> get;
-};
+using Case = test::ZooCase;
+std::vector<Case> cases() { return test::zoo(); }
 
-std::vector<Case> cases() {
-  return {{"torus3_1000", [] { return std::cref(test::torus3(1000)); }},
-          {"torus3_2000", [] { return std::cref(test::torus3(2000)); }},
-          {"torus3_paper_6500", [] { return std::cref(test::torus3(6500)); }},
-          {"torus3_2000_seed7", [] { return std::cref(test::torus3(2000, test::seed() + 6)); }},
-          {"sphere3_level0", [] { return std::cref(test::sphere3(0)); }},
-          {"sphere3_level1", [] { return std::cref(test::sphere3(1)); }},
-          {"sphere3_level2", [] { return std::cref(test::sphere3(2)); }},
-          {"sphere3_level3", [] { return std::cref(test::sphere3(3)); }}};
-}
-
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 class EveryComplex : public ::testing::TestWithParam<Case> {};
 
@@ -46,22 +32,26 @@ std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   return (std::uint64_t(std::uint32_t(std::min(a, b))) << 32) | std::uint32_t(std::max(a, b));
 }
 
-TEST_P(EveryComplex, IsAClosedOrientedManifoldWithEulerZero) {
-  const TetComplex& c = GetParam().get();
+// The topology the model has: a manifold, closed or bounded, orientable (and then oriented,
+// as the mesher orients every tetrahedron) or not, with its Euler characteristic.
+TEST_P(EveryComplex, IsAManifoldWithTheTopologyOfItsModel) {
+  const Case& want = GetParam();
+  const TetComplex& c = want.get();
   const Validation v = validate(c);
   ASSERT_TRUE(v.ok) << v.error;
-  EXPECT_TRUE(v.topology.closed);
-  EXPECT_TRUE(v.topology.orientable);
-  EXPECT_TRUE(v.topology.oriented);
   EXPECT_TRUE(v.topology.manifold);
-  EXPECT_EQ(v.topology.euler, 0);
-  EXPECT_EQ(v.topology.boundary_facets, 0);
-  EXPECT_EQ(v.topology.facets, 2 * c.num_tets());
+  EXPECT_EQ(v.topology.closed, want.closed);
+  EXPECT_EQ(v.topology.orientable, want.orientable);
+  EXPECT_EQ(v.topology.oriented, want.orientable);
+  EXPECT_EQ(v.topology.euler, want.euler);
+  EXPECT_EQ(v.topology.boundary_facets == 0, want.closed);
+  EXPECT_EQ(2 * v.topology.facets, 4 * c.num_tets() + v.topology.boundary_facets);
 }
 
 // For every edge: the tnext walk closes after deg(e) steps (deg counted by brute force over
 // the tetrahedra's vertex pairs), visits only tetrahedra containing the edge, and the degrees
-// sum to 6T.
+// sum to 6T. Round an edge on the boundary the walk is a path: it reaches the boundary within
+// deg(e) steps, and there only (a bounded complex's interior edges close as the others do).
 TEST_P(EveryComplex, TnextWalksCloseAfterTheEdgeDegree) {
   const TetComplex& c = GetParam().get();
   const std::int64_t T = c.num_tets();
@@ -80,7 +70,11 @@ TEST_P(EveryComplex, TnextWalksCloseAfterTheEdgeDegree) {
       CellTuple x = start;
       for (int step = 1; step <= deg; ++step) {
         x = tnext(c, x);
-        ASSERT_GE(x.tet, 0);
+        if (x.tet < 0) {
+          ASSERT_FALSE(GetParam().closed) << "tet " << t << " edge " << e << ": a boundary in a closed complex";
+          x = start;  // a path: it ended at the boundary
+          break;
+        }
         ASSERT_EQ(c.vertex(x.tet, x.labels[0]), a) << "tet " << t << " edge " << e << " step " << step;
         ASSERT_EQ(c.vertex(x.tet, x.labels[1]), b);
         if (step < deg) {
@@ -99,11 +93,18 @@ TEST_P(EveryComplex, PaperTnextWithoutTheSwapReturnsAfterTwoSteps) {
     return CellTuple{c.neighbour(a.tet, a.labels[3]),
                      Perm(s[a.labels[0]], s[a.labels[1]], s[a.labels[2]], s[a.labels[3]])};
   };
+  int interior = 0;
   for (std::int64_t t = 0; t < std::min<std::int64_t>(c.num_tets(), 500); ++t) {
     const CellTuple a{static_cast<std::int32_t>(t), Perm()};
+    if (c.neighbour(a.tet, a.labels[3]) < 0) continue;  // facet p0p1p2 on the boundary: no step
+    ++interior;
     EXPECT_TRUE(paper_tnext(paper_tnext(a)) == a);
-    EXPECT_FALSE(tnext(c, tnext(c, a)) == a);  // every edge has degree >= 3
+    const CellTuple x = tnext(c, a);
+    if (x.tet >= 0) {
+      EXPECT_FALSE(tnext(c, x) == a);  // every interior edge has degree >= 3
+    }
   }
+  EXPECT_GT(interior, 0);
 }
 
 // The device form (packed gluing words) walks exactly like the host form, for all 24
@@ -117,7 +118,9 @@ TEST_P(EveryComplex, PackedGluingsWalkLikeAdjAndPmt) {
       const hs_cell_tuple packed = hs_tnext_glued(a, glue.data());
       const CellTuple host = tnext(c, CellTuple{a.tet, p});
       ASSERT_EQ(packed.tet, host.tet);
-      ASSERT_EQ(packed.perm, host.labels.code());
+      if (host.tet >= 0) {
+        ASSERT_EQ(packed.perm, host.labels.code());  // no labels across the boundary
+      }
     }
 }
 

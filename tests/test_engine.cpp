@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -70,18 +71,8 @@ void expect_same(const Surface& a, const Surface& b) {
   }
 }
 
-struct Case {
-  std::string name;
-  std::function<const TetComplex&()> get;
-};
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
-
-std::vector<Case> cases() {
-  return {{"torus3_2000", [] { return std::cref(test::torus3(2000)); }},
-          {"torus3_paper_6500", [] { return std::cref(test::torus3(6500)); }},
-          {"sphere3_level2", [] { return std::cref(test::sphere3(2)); }},
-          {"sphere3_level3", [] { return std::cref(test::sphere3(3)); }}};
-}
+using Case = test::ZooCase;
+std::vector<Case> cases() { return test::zoo(); }
 
 class EngineOn : public ::testing::TestWithParam<Case> {};
 
@@ -148,9 +139,15 @@ TEST_P(EngineOn, OutputLiesOnTheHyperplaneAndOnCrossedEdges) {
           if ((side[a] >= 0) != (side[b] >= 0)) crossed.insert({std::min(a, b), std::max(a, b)});
         }
     EXPECT_EQ(s.num_vertices(), crossed.size());
+    // A closed complex has closed sections, an oriented one oriented sections.
     const SurfaceTopology top = analyze(s);
-    EXPECT_TRUE(top.watertight);
-    EXPECT_TRUE(top.oriented);
+    if (GetParam().closed) {
+      EXPECT_TRUE(top.watertight);
+    }
+    if (GetParam().orientable) {
+      EXPECT_TRUE(top.oriented);
+    }
+    EXPECT_TRUE(top.orientable || !GetParam().orientable);
     for (std::size_t f = 0; f < s.num_triangles(); ++f) {
       const std::int32_t t = s.triangle_tet[f];
       for (int corner = 0; corner < 3; ++corner) {
@@ -175,9 +172,53 @@ TEST_P(EngineOn, OutputLiesOnTheHyperplaneAndOnCrossedEdges) {
 
 // The shading normal the router gathers around an edge equals the brute-force average of the
 // polygon normals of the tetrahedra whose polygon has that vertex; the routed hue likewise.
+// The orientation of each tetrahedron of `ring` (the tetrahedra round one edge, the owner first)
+// relative to the owner's, +1 or -1, by the vertex orders alone: across a shared facet two
+// tetrahedra are coherent when they induce opposite orientations on it. Independent of tnext
+// and of the engine's routing addresses.
+std::map<std::int32_t, int> orientations_round(const TetComplex& c, const std::vector<std::int32_t>& ring) {
+  // The facet opposite corner i of t, as its sorted vertex ids, and the orientation t induces
+  // on it: (-1)^i times the parity of sorting the other three.
+  const auto induced = [&](std::int32_t t, int i, std::array<std::int32_t, 3>& facet) {
+    int k = 0;
+    for (int j = 0; j < 4; ++j)
+      if (j != i) facet[k++] = c.vertex(t, j);
+    int parity = (i % 2) ? -1 : 1;
+    for (int x = 0; x < 3; ++x)
+      for (int y = x + 1; y < 3; ++y)
+        if (facet[x] > facet[y]) parity = -parity;
+    std::sort(facet.begin(), facet.end());
+    return parity;
+  };
+  std::map<std::array<std::int32_t, 3>, std::vector<std::pair<std::int32_t, int>>> by_facet;
+  for (const std::int32_t t : ring)
+    for (int i = 0; i < 4; ++i) {
+      std::array<std::int32_t, 3> f{};
+      const int o = induced(t, i, f);
+      by_facet[f].push_back({t, o});
+    }
+  std::map<std::int32_t, int> rel{{ring.front(), 1}};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& [f, sides] : by_facet) {
+      if (sides.size() != 2) continue;
+      const auto [t, ot] = sides[0];
+      const auto [u, ou] = sides[1];
+      const auto it = rel.find(t), iu = rel.find(u);
+      if (it != rel.end() && iu == rel.end()) rel[u] = it->second * (ot == -ou ? 1 : -1), grew = true;
+      if (iu != rel.end() && it == rel.end()) rel[t] = iu->second * (ot == -ou ? 1 : -1), grew = true;
+    }
+  }
+  return rel;
+}
+
 // The router's gathering itself: routed hue and polygon-normal shading (the normals of a
-// complex without exact 4-normals), against sums made here from the triangles.
+// complex without exact 4-normals), against sums made here from the triangles. On a
+// non-orientable complex the router orients each member by its ring (the reversed members);
+// here each tetrahedron is oriented against the owner by the vertex orders instead
+// (orientations_round), and the hue is compared folded.
 TEST_P(EngineOn, RoutedNormalsAndAnglesMatchBruteForce) {
+  const bool fold = !GetParam().orientable;
   TetComplex c = GetParam().get();
   c.exact_normals = false;
   auto serial = make_engine(c, {Backend::Serial, -1, HueMode::Routed});
@@ -194,20 +235,23 @@ TEST_P(EngineOn, RoutedNormalsAndAnglesMatchBruteForce) {
       poly[s.triangle_tet[f]] += glm::cross(b - a, q - a);
       for (int i = 0; i < 3; ++i) corners[s.triangle_tet[f]].insert(s.triangles[3 * f + i]);
     }
-    std::vector<glm::dvec3> sum(s.num_vertices(), glm::dvec3(0.0));
-    std::vector<glm::dvec4> sum4(s.num_vertices(), glm::dvec4(0.0));
-    for (const auto& [t, vs] : corners) {
-      const glm::dvec4 n4 = tet_normal4(glm::dvec4(c.position[c.vertex(t, 0)]), glm::dvec4(c.position[c.vertex(t, 1)]),
-                                        glm::dvec4(c.position[c.vertex(t, 2)]), glm::dvec4(c.position[c.vertex(t, 3)]));
-      for (std::uint32_t v : vs) {
-        sum[v] += poly[t];
-        sum4[v] += n4;
-      }
-    }
+    // Each surface vertex's tetrahedra, the first (the edge's owner: the lowest) first.
+    std::vector<std::vector<std::int32_t>> around(s.num_vertices());
+    for (const auto& [t, vs] : corners)
+      for (std::uint32_t v : vs) around[v].push_back(t);
     for (std::size_t v = 0; v < s.num_vertices(); ++v) {
-      const glm::dvec3 want = glm::normalize(sum[v]);
-      EXPECT_GT(glm::dot(want, glm::dvec3(s.normal[v])), 0.9999) << "vertex " << v;
-      const double theta = std::acos(std::clamp(glm::dot(glm::normalize(sum4[v]), glm::dvec4(h.normal)), -1.0, 1.0));
+      glm::dvec3 sum(0.0);
+      glm::dvec4 sum4(0.0);
+      const std::map<std::int32_t, int> turned = fold ? orientations_round(c, around[v]) : std::map<std::int32_t, int>{};
+      for (const std::int32_t t : around[v]) {
+        const double sign = fold ? turned.at(t) : 1.0;
+        sum += sign * poly[t];
+        sum4 += sign * tet_normal4(glm::dvec4(c.position[c.vertex(t, 0)]), glm::dvec4(c.position[c.vertex(t, 1)]),
+                                   glm::dvec4(c.position[c.vertex(t, 2)]), glm::dvec4(c.position[c.vertex(t, 3)]));
+      }
+      EXPECT_GT(glm::dot(glm::normalize(sum), glm::dvec3(s.normal[v])), 0.9999) << "vertex " << v;
+      double theta = std::acos(std::clamp(glm::dot(glm::normalize(sum4), glm::dvec4(h.normal)), -1.0, 1.0));
+      if (fold) theta = std::min(theta, M_PI - theta);
       EXPECT_NEAR(theta, s.normal[v].w, 2e-4) << "vertex " << v;
     }
   }

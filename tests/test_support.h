@@ -53,6 +53,9 @@ inline const TetComplex& klein3(std::int64_t sites, std::uint64_t s = seed()) {
   return cached_model("klein3", [] { return make_klein3(); }, sites, s);
 }
 
+inline const TetComplex& graph3(std::int64_t sites, std::uint64_t s = seed()) {
+  return cached_model("graph3", [] { return make_graph3(); }, sites, s);
+}
 inline const TetComplex& sphere3(int level) {
   static std::map<int, std::unique_ptr<TetComplex>> cache;
   auto& slot = cache[level];
@@ -82,6 +85,32 @@ inline void relabel(TetComplex& c, std::int64_t t, Perm q) {
     const int back = pmt[i][i];
     c.pmt[4 * u + back] = q * c.pmt[4 * u + back];
   }
+}
+
+// The zoo every parameterized test runs over: closed and orientable (torus3 at several sizes and
+// seeds, the 3-sphere at several levels), non-orientable (klein3) and bounded (graph3: a ball;
+// the thickened torus: T^2 x I). A test that assumes a closed or orientable complex says so
+// (TetComplex's own flags), so each branch of the engine, the routing and the parity meets one.
+struct ZooCase {
+  std::string name;
+  std::function<const TetComplex&()> get;
+  // What the mathematics says of it: closed (no boundary), orientable, Euler characteristic.
+  bool closed = true, orientable = true;
+  int euler = 0;
+};
+inline void PrintTo(const ZooCase& c, std::ostream* os) { *os << c.name; }
+inline std::vector<ZooCase> zoo() {
+  return {{"torus3_1000", [] { return std::cref(torus3(1000)); }},
+          {"torus3_2000", [] { return std::cref(torus3(2000)); }},
+          {"torus3_paper_6500", [] { return std::cref(torus3(6500)); }},
+          {"torus3_2000_seed7", [] { return std::cref(torus3(2000, seed() + 6)); }},
+          {"sphere3_level0", [] { return std::cref(sphere3(0)); }},
+          {"sphere3_level1", [] { return std::cref(sphere3(1)); }},
+          {"sphere3_level2", [] { return std::cref(sphere3(2)); }},
+          {"sphere3_level3", [] { return std::cref(sphere3(3)); }},
+          {"klein3_2000", [] { return std::cref(klein3(2000)); }, true, false, 0},  // K x S^1
+          {"graph3_2000", [] { return std::cref(graph3(2000)); }, false, true, 1},  // a ball
+          {"thick_torus_2000", [] { return std::cref(described("thick_torus.toml", 2000)); }, false, true, 0}};  // T^2 x I
 }
 
 }  // namespace hs::test

@@ -1,8 +1,8 @@
 /* One slice of a tet complex by the hyperplane n.x = d, step by step (docs/DESIGN.md,
  * "Cross-sections" and "Virtual processors"). Every step is a function over one virtual
- * processor (a vertex, a tetrahedron, an active tetrahedron or a block of tetrahedra); the
- * OpenCL kernels (kernels/slice.cl) and the sequential path (host/engine/engine_serial.cpp)
- * call the same functions, in the same order.
+ * processor (a vertex, a tetrahedron, an active tetrahedron or a block of tetrahedra), called
+ * by the kernels of kernels/slice.cl, which both paths run: the OpenCL path on the device, the
+ * sequential path compiled as C++ (host/engine/slice_program.h launches them, once for both).
  *
  * Conventions:
  *  - s(v) = n.x(v) - d; a vertex is "above or on" (state 1) when s >= 0; case index and edge

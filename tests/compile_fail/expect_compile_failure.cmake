@@ -1,0 +1,18 @@
+# cmake -DCXX=... -DSRC=... -DINCLUDES="a;b" -P expect_compile_failure.cmake
+# Passes when SRC compiles with -DHS_AS_WRITTEN and does not compile without it.
+set(flags -std=c++20 -fsyntax-only)
+foreach(dir ${INCLUDES})
+  list(APPEND flags "-I${dir}")
+endforeach()
+execute_process(COMMAND "${CXX}" ${flags} -DHS_AS_WRITTEN "${SRC}" RESULT_VARIABLE good ERROR_VARIABLE good_err)
+if(NOT good EQUAL 0)
+  message(FATAL_ERROR "the launch as written does not compile:\n${good_err}")
+endif()
+execute_process(COMMAND "${CXX}" ${flags} "${SRC}" RESULT_VARIABLE bad ERROR_VARIABLE bad_err)
+if(bad EQUAL 0)
+  message(FATAL_ERROR "the launch with two arguments swapped compiles")
+endif()
+if(NOT bad_err MATCHES "designator order")
+  message(FATAL_ERROR "the swapped launch fails for another reason:\n${bad_err}")
+endif()
+message(STATUS "swapped arguments are refused at compile time")
