@@ -1,5 +1,6 @@
-// The design document is in the repository, and every citation of it in the tree
-// (docs/DESIGN.md, "Section") names a section that exists.
+// The design document is in the repository, every citation of it in the tree
+// (docs/DESIGN.md, "Section") names a section that exists, and every file and test it cites
+// exists.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -71,6 +72,45 @@ TEST(DesignDoc, NothingCitesADesignDocumentOutsideTheRepository) {
   }
   const std::string readme = slurp(root / "README.md");
   EXPECT_FALSE(std::regex_search(readme, bare)) << "README.md cites a DESIGN.md that is not docs/DESIGN.md";
+}
+
+// Every file the design cites (`path.ext` in backquotes) exists: from the repository's root, or
+// from the folder of a module whose files it names by their own path (host/, mesh/, kernels/,
+// host/engine/). A name with NAME in it stands for a family of generated files.
+TEST(DesignDoc, EveryFileItCitesExists) {
+  const fs::path root(HS_SOURCE_DIR);
+  const std::string doc = slurp(root / "docs/DESIGN.md");
+  static const std::regex cited(R"re(`([A-Za-z0-9_./-]+\.(h|cpp|cl|md|sh|toml|cmake|txt))`)re");
+  int files = 0;
+  for (std::sregex_iterator it(doc.begin(), doc.end(), cited), end; it != end; ++it) {
+    const std::string path = (*it)[1];
+    if (path.find("NAME") != std::string::npos) continue;
+    ++files;
+    bool found = false;
+    for (const char* base : {"", "host/", "mesh/", "kernels/", "tests/", "host/engine/"})
+      found = found || fs::exists(root / (std::string(base) + path));
+    EXPECT_TRUE(found) << "docs/DESIGN.md cites `" << path << "`, which is not in the tree";
+  }
+  EXPECT_GE(files, 20);
+}
+
+// Every test the design cites (`Suite.Name`) is a test of the suite.
+TEST(DesignDoc, EveryTestItCitesExists) {
+  const fs::path root(HS_SOURCE_DIR);
+  const std::string doc = slurp(root / "docs/DESIGN.md");
+  std::string tests;
+  for (const auto& entry : fs::directory_iterator(root / "tests"))
+    if (entry.is_regular_file()) tests += slurp(entry.path());
+  static const std::regex cited(R"re(`([A-Z][A-Za-z0-9]+)\.([A-Z][A-Za-z0-9]+)`)re");
+  int names = 0;
+  for (std::sregex_iterator it(doc.begin(), doc.end(), cited), end; it != end; ++it) {
+    const std::string suite = (*it)[1], name = (*it)[2];
+    ++names;
+    const std::regex defined("TEST(_P|_F)?\\(\\s*" + suite + "\\s*,\\s*" + name + "\\s*\\)");
+    EXPECT_TRUE(std::regex_search(tests, defined) || tests.find(suite + "." + name) != std::string::npos)
+        << "docs/DESIGN.md cites the test " << suite << "." << name << ", which the suite does not have";
+  }
+  EXPECT_GE(names, 5);
 }
 
 }  // namespace
