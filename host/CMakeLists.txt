@@ -12,6 +12,7 @@
 #   demo        hyperslice_demo        the paper's Plates                    (graphics)
 #   viewer      hyperslice_viewer      the interactive window                (graphics)
 #   plot        hyperslice_plot        timeline pictures (Cairo: PNG, SVG)   (graphics)
+#   jobs        hyperslice_jobs        the commands' work as library calls (slice, timeline, info)
 #   cli         hyperslice             the command line: parse, call, print
 find_package(OpenCL REQUIRED)
 
@@ -72,6 +73,13 @@ if(HS_WITH_VTK)
                         VTK::CommonDataModel VTK::IOXML VTK::IOCore)
 endif()
 
+# The commands' work as library calls (the CLI parses, calls one, prints): slice, timeline and
+# info jobs, and the JSON and text of what they report.
+add_library(hyperslice_jobs STATIC jobs/slice_job.cpp)
+target_include_directories(hyperslice_jobs PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_jobs PUBLIC hyperslice_engine hyperslice_topology hyperslice_io
+                      nlohmann_json::nlohmann_json PRIVATE hs_warnings)
+
 set(HS_CLI_SOURCES
   cli/main.cpp
   cli/options.cpp
@@ -84,7 +92,7 @@ set(HS_CLI_SOURCES
   cli/cmd_timeline.cpp
   cli/cmd_selfcheck.cpp
 )
-set(HS_CLI_LIBS hyperslice_benchsuite hyperslice_topology hyperslice_import hyperslice_io hyperslice_meshing hs_cli11 nlohmann_json::nlohmann_json)
+set(HS_CLI_LIBS hyperslice_jobs hyperslice_benchsuite hyperslice_topology hyperslice_import hyperslice_io hyperslice_meshing hs_cli11 nlohmann_json::nlohmann_json)
 
 if(HS_WITH_GRAPHICS)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

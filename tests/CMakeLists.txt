@@ -14,6 +14,7 @@ if(HS_BUILD_TESTS)
     test_hostile.cpp
     test_writers.cpp
     test_io.cpp
+    test_jobs.cpp
     test_perm.cpp
     test_sites.cpp
     test_selfcheck.cpp
@@ -21,7 +22,7 @@ if(HS_BUILD_TESTS)
     test_untrusted_inputs.cpp
     test_validate.cpp
   )
-  set(HS_TEST_LIBS hyperslice_io hyperslice_meshing hyperslice_benchsuite hyperslice_topology nlohmann_json::nlohmann_json)
+  set(HS_TEST_LIBS hyperslice_jobs hyperslice_io hyperslice_meshing hyperslice_benchsuite hyperslice_topology nlohmann_json::nlohmann_json)
   if(HS_WITH_GRAPHICS)
     list(APPEND HS_TEST_SOURCES test_cli_graphics.cpp test_demo.cpp test_render.cpp)
     list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)

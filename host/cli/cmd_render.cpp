@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/graphics_options.h"
 #include "cli/options.h"
+#include "jobs/slice_job.h"
 #include "complex/complex_file.h"
 #include "demo/plates.h"
 #include "render/render_sweep.h"

@@ -191,12 +191,5 @@ std::vector<double> requested_offsets(double offset, const std::string& sweep, c
   return {offset};
 }
 
-std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values) {
-  if (!c.is_graph())
-    throw ArgumentError("--isovalues: " + file +
-                                " is not the graph of a field (made by 'hyperslice import --field'); use --sweep");
-  for (double& v : values) v *= c.field_scale;
-  return values;
-}
 
 }  // namespace hs::cli

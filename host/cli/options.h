@@ -31,11 +31,6 @@ std::vector<double> parse_sweep(const std::string& spec);
 std::vector<double> requested_offsets(double offset, const std::string& sweep, const std::string& isovalues,
                                       const glm::dvec4& normal);
 
-// --isovalues: the field values `values` of a graph complex (hyperslice import --field) as
-// offsets K f of the hyperplane w = K f. Throws std::invalid_argument when `c` (read from
-// `file`) is not a graph complex.
-std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values);
-
 // --backend auto|opencl|serial (default auto), parsed into `backend` by a CLI11 transformer.
 CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend);
 // --hue routed|vertex.

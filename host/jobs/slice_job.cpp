@@ -1,0 +1,220 @@
+#include "jobs/slice_job.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+#include "complex/complex_file.h"
+#include "files/atomic_file.h"
+#include "files/error.h"
+#include "io/surface_writers.h"
+
+namespace hs {
+
+namespace {
+
+// PATH for one section; PATH's stem with _NNNN for the k-th of a sweep.
+std::string numbered(const std::string& path, std::size_t k, std::size_t count) {
+  if (count == 1) return path;
+  const auto dot = path.find_last_of('.');
+  std::ostringstream s;
+  s << path.substr(0, dot) << '_' << std::setw(4) << std::setfill('0') << k << path.substr(dot);
+  return s.str();
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string vec_text(const glm::vec4& v) {
+  std::ostringstream text;
+  text.precision(9);
+  text << v.x << "," << v.y << "," << v.z << "," << v.w;
+  return text.str();
+}
+
+// What a section's file says of it: the complex, the hyperplane in full (the section's x, y, z
+// are along e1, e2, e3), the counts, and the crossings where the job has them.
+SectionLabels labels_of(const SectionReport& r, const std::string& provenance, const Hyperplane& h) {
+  SectionLabels labels;
+  labels.texts.push_back({"complex", provenance});
+  labels.texts.push_back({"normal", r.normal_text});
+  labels.numbers.push_back({"offset", r.offset});
+  labels.texts.push_back({"unit_normal", vec_text(h.normal)});
+  labels.texts.push_back({"e1", vec_text(h.e1)});
+  labels.texts.push_back({"e2", vec_text(h.e2)});
+  labels.texts.push_back({"e3", vec_text(h.e3)});
+  labels.numbers.push_back({"triangles", double(r.surface->num_triangles())});
+  labels.numbers.push_back({"vertices", double(r.surface->num_vertices())});
+  labels.numbers.push_back({"euler", double(r.topology.euler)});
+  labels.numbers.push_back({"components", double(r.topology.components)});
+  if (r.isovalue) {
+    labels.texts.push_back({"field", r.field});
+    labels.numbers.push_back({"isovalue", *r.isovalue});
+  }
+  if (r.embedded) {
+    labels.numbers.push_back({"self_intersection_curves", double(r.crossing.curves)});
+    labels.numbers.push_back({"self_intersection_length", r.crossing.length});
+    labels.numbers.push_back({"near_misses", double(r.near.size())});
+  }
+  return labels;
+}
+
+// Every output path of the job, checked (none written yet); the .pvd's path or "".
+std::vector<std::string> output_paths(const SliceJob& job, std::size_t count, std::string& pvd) {
+  std::vector<std::string> paths;
+  if (job.output.empty()) return paths;
+  for (std::size_t k = 0; k < count; ++k) {
+    paths.push_back(numbered(job.output, k, count));
+    check_surface_path(paths.back());
+  }
+  // A VTP sweep also gets a ParaView collection, OUT.pvd, timed by offset (or isovalue).
+  if (paths.size() > 1 && ends_with(job.output, ".vtp")) {
+    pvd = job.output.substr(0, job.output.size() - 4) + ".pvd";
+    check_output_path(pvd);
+  }
+  return paths;
+}
+
+}  // namespace
+
+std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values) {
+  if (!c.is_graph())
+    throw ArgumentError("--isovalues: " + file +
+                        " is not the graph of a field (made by 'hyperslice import --field'); use --sweep");
+  for (double& v : values) v *= c.field_scale;
+  return values;
+}
+
+void run_slice_job(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
+  if (job.offsets.empty()) throw ArgumentError("slice: no offset to cut at");
+  if (job.repeat < 1) throw ArgumentError("--repeat must be at least 1");
+  std::string pvd;
+  const std::vector<std::string> paths = output_paths(job, job.offsets.size(), pvd);
+  const TetComplex c = load_valid_complex(job.file);
+  const std::vector<double> offsets = job.isovalues ? isovalue_offsets(c, job.file, job.offsets) : job.offsets;
+  for (double d : offsets) Hyperplane::make(job.normal, d);  // refuses a bad hyperplane before slicing
+  OutputSet outputs;
+  std::vector<TimeStep> steps;
+  std::unique_ptr<Engine> engine = make_engine(c, job.engine);
+  std::optional<SelfCheck> check;  // the double points once, for every section of the run
+  if (job.crossings) check = run_selfcheck(*engine);
+  Surface s;
+  // One slice before timing: PoCL compiles each kernel's work-group function on first use.
+  engine->slice(Hyperplane::make(job.normal, offsets[0]), s);
+  const bool isosurface = c.is_graph() && job.normal == glm::dvec4(0, 0, 0, 1);
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const Hyperplane h = Hyperplane::make(job.normal, offsets[k]);
+    SectionReport r;
+    r.time = time_repeated(job.repeat, [&] { engine->slice(h, s); });
+    r.offset = offsets[k];
+    r.normal_text = job.normal_text;
+    if (isosurface) r.isovalue = offsets[k] / c.field_scale, r.field = c.field_name;
+    r.tets = static_cast<std::size_t>(c.num_tets());
+    r.surface = &s;
+    r.topology = analyze(s);
+    r.backend = engine->backend();
+    r.device = engine->device();
+    if (job.engine.profile) r.stages = engine->last_stages();
+    r.near_miss = job.near_miss;
+    if (check) {
+      r.embedded = check->embedded();
+      r.crossing = section_crossings(check->surface, h);
+      r.near = find_near_misses(s, job.near_miss, &r.crossing);
+    }
+    if (!paths.empty()) {
+      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr);
+      if (!pvd.empty())
+        steps.push_back({r.isovalue ? *r.isovalue : offsets[k], std::filesystem::path(paths[k]).filename().string()});
+    }
+    on_section(r);
+  }
+  if (!pvd.empty()) write_pvd(steps, pvd, &outputs);
+  outputs.commit();
+}
+
+nlohmann::ordered_json to_json(const SurfaceTopology& t) {
+  nlohmann::ordered_json j;
+  j["euler"] = t.euler;
+  j["components"] = t.components;
+  j["watertight"] = t.watertight;
+  j["boundary_edges"] = t.boundary_edges;
+  j["boundary_curves"] = t.boundary_curves;
+  j["oriented"] = t.oriented;
+  j["orientable"] = t.orientable;
+  return j;
+}
+
+nlohmann::ordered_json stages_json(const std::vector<StageTime>& stages) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& st : merge_stages(stages)) j[st.name] = st.ms;
+  return j;
+}
+
+nlohmann::ordered_json to_json(const SectionReport& r) {
+  nlohmann::ordered_json j;
+  j["offset"] = r.offset;
+  j["normal"] = r.normal_text;
+  if (r.isovalue) {
+    j["field"] = r.field;
+    j["isovalue"] = *r.isovalue;
+  }
+  j["tets"] = r.tets;
+  j["active_tets"] = r.surface->active_tets.size();
+  j["triangles"] = r.surface->num_triangles();
+  j["vertices"] = r.surface->num_vertices();
+  j.update(to_json(r.topology));
+  j["backend"] = r.backend;
+  j["device"] = r.device;
+  j["ms"] = r.time.median_ms;
+  j["ms_min"] = r.time.min_ms;
+  j["repeat"] = r.time.repeat;
+  if (r.embedded) {
+    j["embedded"] = *r.embedded;
+    j["self_intersection"] = {{"curves", r.crossing.curves},
+                              {"closed", r.crossing.closed},
+                              {"length", r.crossing.length},
+                              {"segments", r.crossing.lines.num_segments()},
+                              {"curve_lengths", r.crossing.curve_length}};
+    nlohmann::ordered_json places = nlohmann::ordered_json::array();
+    for (const NearMiss& m : r.near)
+      places.push_back({{"position", {m.position.x, m.position.y, m.position.z}},
+                        {"distance", m.distance},
+                        {"mesh_size", m.mesh_size},
+                        {"components", {m.component_a, m.component_b}}});
+    j["near_misses"] = {{"count", r.near.size()}, {"factor", r.near_miss}, {"places", places}};
+  }
+  if (!r.stages.empty()) j["stages_ms"] = stages_json(r.stages);
+  return j;
+}
+
+std::string describe(const SectionReport& r) {
+  const SurfaceTopology& top = r.topology;
+  std::ostringstream o;
+  if (r.isovalue) {
+    std::ostringstream v;
+    v << *r.isovalue;
+    o << r.field << " = " << v.str() << " (offset " << r.offset << ")";
+  } else {
+    o << "offset " << r.offset;
+  }
+  o << ": " << r.surface->active_tets.size() << " of " << r.tets << " tetrahedra cut, " << r.surface->num_triangles()
+    << " triangles, " << r.surface->num_vertices() << " vertices; Euler characteristic " << top.euler << ", "
+    << top.components << " components, "
+    << (top.watertight ? "watertight"
+        : top.manifold ? "with " + std::to_string(top.boundary_curves) + " boundary curves"
+                       : "not watertight")
+    << ", " << (top.oriented ? "oriented" : top.orientable ? "orientable" : "non-orientable") << "; " << std::fixed
+    << std::setprecision(3) << r.time.median_ms << " ms (" << r.backend << ")\n"
+    << std::defaultfloat;
+  if (r.embedded)
+    o << "  "
+      << (*r.embedded ? "the complex is embedded: no self-intersection"
+                      : "crosses itself along " + std::to_string(r.crossing.curves) + " curves (" +
+                            std::to_string(r.crossing.closed) + " closed), length " + std::to_string(r.crossing.length))
+      << "; " << r.near.size() << " near misses (components within " << r.near_miss << " mesh sizes)\n";
+  return o.str();
+}
+
+}  // namespace hs

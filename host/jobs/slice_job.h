@@ -1,0 +1,77 @@
+// `hyperslice slice` as a library call: cut a complex file by hyperplanes n.x = d, report each
+// section (topology, time, the self-intersection curves it meets) and write the surfaces.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
+
+#include "engine/engine.h"
+#include "engine/surface.h"
+#include "perf/timing.h"
+#include "topology/selfcheck.h"
+
+namespace hs {
+
+struct SliceJob {
+  std::string file;                 // a complex file (hyperslice mesh or import)
+  glm::dvec4 normal{0, 0, 0, 1};    // any scale; normalized by Hyperplane::make
+  std::string normal_text = "0,0,0,1";  // as the user wrote it (reports and file labels)
+  // The offsets d, or with `isovalues` the field values f of a graph complex (cut at d = K f).
+  std::vector<double> offsets{0.0};
+  bool isovalues = false;
+  std::string output;               // .ply, .obj or .vtp; numbered _NNNN for several offsets
+  EngineOptions engine;
+  int repeat = 1;                   // slices per offset; the report's time is their median
+  bool crossings = false;           // the self-check once, its curves cut with every section
+  double near_miss = kNearMissFactor;
+};
+
+// One section of a job, as reported.
+struct SectionReport {
+  double offset = 0.0;
+  std::string normal_text;
+  std::optional<double> isovalue;   // a graph complex cut along w: the field value
+  std::string field;
+  std::size_t tets = 0;             // of the complex
+  const Surface* surface = nullptr; // the section (valid during the callback)
+  SurfaceTopology topology;
+  std::string backend, device;
+  Timing time;
+  std::vector<StageTime> stages;    // EngineOptions::profile: the last slice's stages
+  // With SliceJob::crossings:
+  std::optional<bool> embedded;
+  CrossingCurves crossing;
+  std::vector<NearMiss> near;
+  double near_miss = kNearMissFactor;
+};
+
+// --isovalues: the field values `values` of a graph complex (hyperslice import --field) as
+// offsets K f of the hyperplane w = K f. Throws ArgumentError when `c` (read from `file`) is
+// not a graph complex.
+std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values);
+
+// Runs the job: checks every output before any work (a sweep's files, and for .vtp the
+// ParaView collection OUT.pvd, land together at the end or not at all), loads and validates
+// the complex, refuses a bad hyperplane before slicing, slices each offset `repeat` times after
+// one warm-up slice, and calls `on_section` for each section in order. Throws FileError for a
+// file that cannot be read or an output that cannot be written, ArgumentError for a bad
+// hyperplane or --isovalues on a complex that is not a field's graph, DeviceError from the
+// engine.
+void run_slice_job(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section);
+
+// The report as one JSON object (the slice command's --json line) and as text (its line, and a
+// second with the crossings).
+nlohmann::ordered_json to_json(const SectionReport& r);
+std::string describe(const SectionReport& r);
+
+// The JSON of a section's topology, shared by every report that has one.
+nlohmann::ordered_json to_json(const SurfaceTopology& t);
+// Merged per-stage milliseconds as one object, stage by stage.
+nlohmann::ordered_json stages_json(const std::vector<StageTime>& stages);
+
+}  // namespace hs

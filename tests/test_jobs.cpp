@@ -1,0 +1,79 @@
+// The commands' work as library calls (host/jobs): what they report, write and refuse.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "complex/complex_file.h"
+#include "files/error.h"
+#include "jobs/slice_job.h"
+#include "test_support.h"
+
+namespace hs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string job_dir(const std::string& name) {
+  const std::string d = std::string(HS_TEST_TMP) + "/jobs-" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// The 3-sphere cut by w = d, |d| < 1: each section is one round 2-sphere (Euler 2, watertight,
+// oriented), reported in the order asked, each file written, with the sweep's ParaView
+// collection; the reports say the same in JSON and in text.
+TEST(SliceJob, ReportsAndWritesEverySectionOfASweep) {
+  const std::string dir = job_dir("sweep");
+  SliceJob job;
+  job.file = dir + "/s.hsc";
+  save_complex(test::sphere3(2), job.file);
+  job.offsets = {-0.5, 0.0, 0.5};
+  job.output = dir + "/cut.vtp";
+  job.engine.backend = Backend::Serial;
+  std::vector<SectionReport> got;
+  std::vector<nlohmann::ordered_json> json;
+  run_slice_job(job, [&](const SectionReport& r) {
+    got.push_back(r);
+    json.push_back(to_json(r));
+    EXPECT_NE(describe(r).find("Euler characteristic 2, 1 components, watertight, oriented"), std::string::npos)
+        << describe(r);
+  });
+  ASSERT_EQ(got.size(), 3u);
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k].offset, job.offsets[k]);
+    EXPECT_EQ(got[k].topology.euler, 2);
+    EXPECT_EQ(got[k].topology.components, 1);
+    EXPECT_TRUE(got[k].topology.watertight);
+    EXPECT_TRUE(got[k].topology.oriented);
+    EXPECT_EQ(got[k].backend, "serial");
+    EXPECT_EQ(json[k]["euler"], 2);
+    EXPECT_EQ(json[k]["offset"], job.offsets[k]);
+    EXPECT_FALSE(json[k].contains("embedded"));  // no --crossings
+    EXPECT_TRUE(fs::exists(dir + "/cut_000" + std::to_string(k) + ".vtp"));
+  }
+  EXPECT_TRUE(fs::exists(dir + "/cut.pvd"));
+}
+
+// --isovalues on a complex that is not a field's graph is refused before anything is written;
+// so is a bad hyperplane, before any slice.
+TEST(SliceJob, RefusesIsovaluesOffAGraphAndABadHyperplaneBeforeWriting) {
+  const std::string dir = job_dir("refused");
+  SliceJob job;
+  job.file = dir + "/s.hsc";
+  save_complex(test::sphere3(1), job.file);
+  job.output = dir + "/cut.ply";
+  job.isovalues = true;
+  int sections = 0;
+  EXPECT_THROW(run_slice_job(job, [&](const SectionReport&) { ++sections; }), ArgumentError);
+  job.isovalues = false;
+  job.normal = {0, 0, 0, 0};
+  EXPECT_THROW(run_slice_job(job, [&](const SectionReport&) { ++sections; }), ArgumentError);
+  EXPECT_EQ(sections, 0);
+  EXPECT_FALSE(fs::exists(dir + "/cut.ply"));
+}
+
+}  // namespace
+}  // namespace hs
