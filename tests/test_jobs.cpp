@@ -8,6 +8,7 @@
 #include "complex/complex_file.h"
 #include "files/error.h"
 #include "jobs/slice_job.h"
+#include "jobs/timeline_job.h"
 #include "test_support.h"
 
 namespace hs {
@@ -73,6 +74,31 @@ TEST(SliceJob, RefusesIsovaluesOffAGraphAndABadHyperplaneBeforeWriting) {
   EXPECT_THROW(run_slice_job(job, [&](const SectionReport&) { ++sections; }), ArgumentError);
   EXPECT_EQ(sections, 0);
   EXPECT_FALSE(fs::exists(dir + "/cut.ply"));
+}
+
+// The 3-sphere swept along w: a minimum and a maximum (indices 0 and 3), and between them one
+// 2-sphere; Morse's bookkeeping holds; the JSON and the text say so.
+TEST(TimelineJob, TheThreeSphereHasTwoCriticalPointsAndASphereBetween) {
+  const std::string dir = job_dir("timeline");
+  TimelineJob job;
+  job.file = dir + "/s.hsc";
+  save_complex(test::sphere3(2), job.file);
+  job.engine.backend = Backend::Serial;
+  const TimelineReport r = run_timeline_job(job);
+  ASSERT_EQ(r.timeline.critical.size(), 2u);
+  EXPECT_EQ(r.timeline.critical.front().index, 0);
+  EXPECT_EQ(r.timeline.critical.back().index, 3);
+  ASSERT_EQ(r.timeline.merged.size(), 3u);
+  EXPECT_EQ(r.timeline.merged[1].shape.euler, 2);
+  EXPECT_EQ(r.timeline.merged[1].shape.components.size(), 1u);
+  EXPECT_TRUE(r.timeline.disagreements.empty());
+  const nlohmann::ordered_json j = to_json(r);
+  EXPECT_EQ(j["critical"].size(), 2u);
+  EXPECT_EQ(j["timeline"][1]["euler"], 2);
+  EXPECT_TRUE(j["bookkeeping"]["holds"]);
+  EXPECT_NE(describe(r).find("Morse's bookkeeping holds at every event"), std::string::npos) << describe(r);
+  job.options.min_persistence = 1.0;
+  EXPECT_THROW(run_timeline_job(job), ArgumentError);
 }
 
 }  // namespace
