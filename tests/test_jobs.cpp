@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "complex/complex_file.h"
 #include "files/error.h"
+#include "jobs/info_job.h"
 #include "jobs/slice_job.h"
 #include "jobs/timeline_job.h"
 #include "test_support.h"
@@ -99,6 +101,27 @@ TEST(TimelineJob, TheThreeSphereHasTwoCriticalPointsAndASphereBetween) {
   EXPECT_NE(describe(r).find("Morse's bookkeeping holds at every event"), std::string::npos) << describe(r);
   job.options.min_persistence = 1.0;
   EXPECT_THROW(run_timeline_job(job), ArgumentError);
+}
+
+// What info says of the Klein bottle times a circle: closed, non-orientable, with a loop of
+// tetrahedra that reverses orientation, valid; and of a file that is not a complex: FileError.
+TEST(InfoJob, SummarizesANonOrientableComplexAndRefusesAFileThatIsNotOne) {
+  const std::string dir = job_dir("info");
+  save_complex(test::klein3(2000), dir + "/k.hsc");
+  const ComplexSummary s = summarize_complex(dir + "/k.hsc");
+  EXPECT_TRUE(s.validation.ok) << s.validation.error;
+  const nlohmann::ordered_json j = to_json(s);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_EQ(j["orientable"], false);
+  EXPECT_GT(j["orientation_loop_length"].get<std::size_t>(), 1u);
+  EXPECT_EQ(j["euler"], 0);
+  EXPECT_EQ(j["valid"], true);
+  EXPECT_NE(describe(s).find("non-orientable"), std::string::npos) << describe(s);
+  EXPECT_NE(describe(s).find("orientation reverses around a loop of"), std::string::npos);
+  {
+    std::ofstream(dir + "/bad.hsc") << "not a complex";
+  }
+  EXPECT_THROW(summarize_complex(dir + "/bad.hsc"), FileError);
 }
 
 }  // namespace

@@ -1,0 +1,122 @@
+#include "jobs/info_job.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+
+#include "complex/complex_file.h"
+#include "engine/resident.h"
+
+namespace hs {
+
+ComplexSummary summarize_complex(const std::string& file, bool selfcheck, Backend backend) {
+  ComplexSummary s;
+  s.file = file;
+  s.complex = load_complex(file);
+  s.validation = validate(s.complex);
+  s.bytes_per_tet = device_bytes_per_tet(s.complex);
+  if (selfcheck && s.validation.ok) {
+    EngineOptions o;
+    o.backend = backend;
+    std::unique_ptr<Engine> engine = make_engine(s.complex, o);
+    s.check = run_selfcheck(*engine);
+  }
+  return s;
+}
+
+nlohmann::ordered_json to_json(const ComplexSummary& s) {
+  const TetComplex& c = s.complex;
+  const Topology& t = s.validation.topology;
+  nlohmann::ordered_json j;
+  j["file"] = s.file;
+  j["provenance"] = c.provenance;
+  j["vertices"] = t.vertices;
+  j["edges"] = t.edges;
+  j["facets"] = t.facets;
+  j["tets"] = t.tets;
+  j["euler"] = t.euler;
+  j["closed"] = t.closed;
+  j["orientable"] = t.orientable;
+  if (!t.orientable) {
+    // A loop of tetrahedra, each glued to the next (and the last to the first), around which
+    // orientation reverses; at most 64 of them listed.
+    j["orientation_loop_length"] = t.orientation_loop.size();
+    j["orientation_loop"] = std::vector<std::int64_t>(
+        t.orientation_loop.begin(), t.orientation_loop.begin() + std::min<std::size_t>(64, t.orientation_loop.size()));
+  }
+  j["oriented"] = t.oriented;
+  j["manifold"] = t.manifold;
+  j["boundary_facets"] = t.boundary_facets;
+  j["boundary_euler"] = t.boundary_euler;
+  j["edge_degree"] = {{"min", t.min_edge_degree}, {"mean", t.mean_edge_degree}, {"max", t.max_edge_degree}};
+  j["bytes_per_tet"] = s.bytes_per_tet;
+  j["has_param"] = c.has_param();
+  if (c.is_graph()) j["field"] = {{"name", c.field_name}, {"scale", c.field_scale}};
+  j["zero_normals"] = t.zero_normals;
+  if (s.check) {
+    j["embedded"] = s.check->embedded();
+    j["double_point_pairs"] = s.check->pairs.size();
+  }
+  j["valid"] = s.validation.ok;
+  j["error"] = s.validation.error;
+  return j;
+}
+
+std::string describe(const ComplexSummary& s) {
+  const TetComplex& c = s.complex;
+  const Validation& v = s.validation;
+  const Topology& t = v.topology;
+  std::ostringstream o;
+  o << s.file << ": " << c.provenance << "\n"
+    << "  vertices " << t.vertices << ", edges " << t.edges << ", facets " << t.facets << ", tetrahedra " << t.tets
+    << "\n"
+    << "  Euler characteristic " << t.euler << "; " << (t.closed ? "closed" : "with boundary") << " ("
+    << t.boundary_facets << " boundary facets"
+    << (t.closed ? std::string() : ", boundary Euler characteristic " + std::to_string(t.boundary_euler))
+    << "); " << (t.orientable ? "orientable" : "non-orientable") << ", "
+    << (t.oriented ? "consistently oriented" : "not consistently oriented") << "; "
+    << (t.manifold ? "a 3-manifold" : "not a 3-manifold") << "\n"
+    << "  edge degree min " << t.min_edge_degree << ", mean " << std::fixed << std::setprecision(3)
+    << t.mean_edge_degree << ", max " << t.max_edge_degree << "\n"
+    << "  device-resident " << std::setprecision(1) << s.bytes_per_tet << " bytes per tetrahedron\n"
+    << "  " << (v.ok ? "valid: every invariant holds" : "INVALID: " + v.error) << "\n";
+  if (!t.orientable) {
+    o << "  orientation reverses around a loop of " << t.orientation_loop.size() << " tetrahedra:";
+    for (std::size_t k = 0; k < std::min<std::size_t>(12, t.orientation_loop.size()); ++k)
+      o << " " << t.orientation_loop[k];
+    o << (t.orientation_loop.size() > 12 ? " ...\n" : "\n");
+  }
+  if (c.is_graph())
+    o << "  the graph of the field '" << c.field_name << "' scaled by " << std::defaultfloat << c.field_scale
+      << ": the isosurface " << c.field_name << " = f is the section w = " << c.field_scale << " f\n";
+  if (t.zero_normals > 0) o << "  " << t.zero_normals << " vertices have a zero-length 4-normal\n";
+  if (s.check)
+    o << "  "
+      << (s.check->embedded() ? "embedded in R^4 (no two tetrahedra without a common vertex meet)"
+                              : "immersed: " + std::to_string(s.check->pairs.size()) +
+                                    " pairs of tetrahedra meet (hyperslice selfcheck for the double points)")
+      << "\n";
+  return o.str();
+}
+
+nlohmann::ordered_json validation_json(const std::string& file, const Validation& v) {
+  nlohmann::ordered_json j;
+  j["file"] = file;
+  j["valid"] = v.ok;
+  j["error"] = v.error;
+  j["tet"] = v.tet;
+  j["facet"] = v.facet;
+  j["zero_normals"] = v.topology.zero_normals;
+  return j;
+}
+
+nlohmann::ordered_json unreadable_json(const std::string& file, const std::string& error) {
+  nlohmann::ordered_json j;
+  j["file"] = file;
+  j["valid"] = false;
+  j["error"] = error;
+  return j;
+}
+
+}  // namespace hs
