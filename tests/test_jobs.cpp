@@ -9,6 +9,7 @@
 #include "complex/complex_file.h"
 #include "files/error.h"
 #include "jobs/info_job.h"
+#include "jobs/mesh_job.h"
 #include "jobs/slice_job.h"
 #include "jobs/timeline_job.h"
 #include "test_support.h"
@@ -122,6 +123,30 @@ TEST(InfoJob, SummarizesANonOrientableComplexAndRefusesAFileThatIsNotOne) {
     std::ofstream(dir + "/bad.hsc") << "not a complex";
   }
   EXPECT_THROW(summarize_complex(dir + "/bad.hsc"), FileError);
+}
+
+// A mesh job writes the complex and its .vtu together, and reports the topology the file has;
+// a level the job refuses writes nothing.
+TEST(MeshJob, WritesTheComplexAndItsVtuTogetherOrNothing) {
+  const std::string dir = job_dir("mesh");
+  MeshJob job;
+  job.model = "sphere3";
+  job.level = 1;
+  job.output = dir + "/s.hsc";
+  job.vtu = dir + "/s.vtu";
+  const MeshResult r = run_mesh_job(job);
+  EXPECT_TRUE(r.report.topology.closed);
+  EXPECT_EQ(r.report.topology.euler, 0);
+  EXPECT_EQ(load_complex(job.output).num_tets(), r.complex.num_tets());
+  EXPECT_TRUE(fs::exists(job.vtu));
+  EXPECT_EQ(to_json(r)["tets"], r.complex.num_tets());
+  EXPECT_NE(describe(r).find("closed, orientable"), std::string::npos) << describe(r);
+  job.level = 7;
+  job.output = dir + "/t.hsc";
+  job.vtu = dir + "/t.vtu";
+  EXPECT_THROW(run_mesh_job(job), ArgumentError);
+  EXPECT_FALSE(fs::exists(job.output));
+  EXPECT_FALSE(fs::exists(job.vtu));
 }
 
 }  // namespace

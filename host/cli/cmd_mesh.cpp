@@ -1,22 +1,15 @@
 // hyperslice mesh: build a tet complex from a model and save it.
-#include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "complex/complex_file.h"
-#include "complex/vtu_export.h"
+#include "files/error.h"
+#include "jobs/mesh_job.h"
 #include "meshing/description.h"
-#include "meshing/memory_estimate.h"
-#include "meshing/mesher.h"
-#include "meshing/sphere3.h"
-#include "perf/memory.h"
-#include "perf/timing.h"
 
 namespace hs::cli {
 
@@ -39,7 +32,7 @@ std::map<std::string, double> parse_params(const std::vector<std::string>& items
   for (const auto& s : items) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument("--param '" + s + "': expected NAME=VALUE");
+      throw ArgumentError("--param '" + s + "': expected NAME=VALUE");
     std::size_t used = 0;
     double v = 0.0;
     try {
@@ -48,88 +41,28 @@ std::map<std::string, double> parse_params(const std::vector<std::string>& items
       used = 0;
     }
     if (used == 0 || used != s.size() - eq - 1)
-      throw std::invalid_argument("--param '" + s + "': '" + s.substr(eq + 1) + "' is not a number");
+      throw ArgumentError("--param '" + s + "': '" + s.substr(eq + 1) + "' is not a number");
     out[s.substr(0, eq)] = v;
   }
   return out;
 }
 
-// Refuses a request beyond what this machine can give, with the estimate.
-void check_memory(std::uint64_t needed, const std::string& what) {
-  const std::uint64_t available = available_memory_bytes();
-  if (available > 0 && needed > available)
-    throw std::invalid_argument(what + " needs about " + std::to_string(needed >> 20) + " MiB; this machine has " +
-                                std::to_string(available >> 20) + " MiB available");
-}
-
 void run_mesh(const MeshArgs& a) {
-  MeshReport report;
-  ProgressFn progress;
-  if (!a.quiet) progress = [](const std::string& line) { progress_line("mesh", line); };
-  // Every output is checked before the work, so a typo in -o costs nothing.
-  check_output_path(a.output);
-  if (!a.vtu.empty()) check_output_path(a.vtu);
-  if (!a.vtu.empty() && same_file(a.vtu, a.output)) throw std::invalid_argument("--vtu and -o name the same file");
-  const VtuProjection projection = parse_vtu_projection(a.vtu_projection);
-  TetComplex c;
-  if (a.model == "sphere3") {
-    if (!a.params.empty()) throw std::invalid_argument("sphere3 takes no --param (use --level)");
-    if (a.level < 0 || a.level > 6) throw std::invalid_argument("--level must be 0..6, got " + std::to_string(a.level));
-    check_memory(estimate_sphere3_bytes(a.level), "sphere3 at --level " + std::to_string(a.level));
-    c = make_sphere3(a.level, &report, progress);
-  } else {
-    const bool described = a.model.size() > 5 && a.model.substr(a.model.size() - 5) == ".toml";
-    Model m = described ? load_model_description(a.model, parse_params(a.params)) : make_model(a.model, parse_params(a.params));
-    SiteOptions o;
-    o.sites = a.sites;
-    o.seed = a.seed;
-    o.lattice = a.lattice;
-    if (a.curvature == "max") o.measure = CurvatureMeasure::MaxPrincipal;
-    else if (a.curvature == "gauss") o.measure = CurvatureMeasure::GaussKronecker;
-    else throw std::invalid_argument("--curvature must be max or gauss, got '" + a.curvature + "'");
-    check_memory(estimate_mesh_bytes(o), "meshing " + std::to_string(a.sites) + " sites (lattice " +
-                                             std::to_string(lattice_size(o)) + "^3)");
-    c = mesh_model(m, o, &report, progress);
-  }
-  if (progress) progress("save: " + a.output);
-  Stopwatch save_clock;
-  OutputSet outputs;  // the .hsc and the .vtu land together or not at all
-  save_complex(c, a.output, &outputs);
-  if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs, projection);
-  outputs.commit();
-  report.stages.push_back({"save", save_clock.seconds()});
-  const Topology& top = report.topology;
-  if (a.json) {
-    nlohmann::ordered_json j;
-    j["file"] = a.output;
-    j["provenance"] = c.provenance;
-    j["sites"] = report.sites;
-    j["steiner_points"] = report.steiner_points;
-    j["vertices"] = top.vertices;
-    j["tets"] = top.tets;
-    j["euler"] = top.euler;
-    j["closed"] = top.closed;
-    j["orientable"] = top.orientable;
-    j["seconds"] = report.total_seconds();
-    j["peak_rss_mib"] = peak_rss_mib();
-    nlohmann::ordered_json stages = nlohmann::ordered_json::object();
-    for (const auto& s : report.stages) stages[s.name] = s.seconds;
-    j["stages"] = stages;
-    print_json(j);
-    return;
-  }
-  std::cout << "meshed " << c.provenance << " -> " << a.output << "\n";
-  if (c.has_param())
-    std::cout << "  sites " << report.sites << " (corners " << report.corners << ", edges " << report.on_edges
-              << ", facets " << report.on_facets << ", interior " << report.interior << "), Steiner points "
-              << report.steiner_points << "\n";
-  std::cout << "  " << top.vertices << " vertices, " << top.edges << " edges, " << top.facets << " facets, "
-            << top.tets << " tetrahedra; Euler characteristic " << top.euler << "; "
-            << (top.closed ? "closed" : "with boundary") << ", " << (top.orientable ? "orientable" : "non-orientable")
-            << "\n  time";
-  for (const auto& s : report.stages) std::cout << " " << s.name << " " << std::fixed << std::setprecision(3) << s.seconds;
-  std::cout << " s; total " << report.total_seconds() << " s; peak memory " << std::setprecision(0)
-            << peak_rss_mib() << " MiB\n";
+  MeshJob job;
+  job.model = a.model;
+  job.sites = a.sites;
+  job.level = a.level;
+  job.seed = a.seed;
+  job.params = parse_params(a.params);
+  job.curvature = a.curvature;
+  job.lattice = a.lattice;
+  job.output = a.output;
+  job.vtu = a.vtu;
+  job.vtu_projection = a.vtu_projection;
+  if (!a.quiet) job.progress = [](const std::string& line) { progress_line("mesh", line); };
+  const MeshResult r = run_mesh_job(job);
+  if (a.json) print_json(to_json(r));
+  else std::cout << describe(r);
 }
 
 }  // namespace

@@ -1,0 +1,107 @@
+#include "jobs/mesh_job.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include "complex/complex_file.h"
+#include "complex/vtu_export.h"
+#include "files/atomic_file.h"
+#include "files/error.h"
+#include "meshing/description.h"
+#include "meshing/memory_estimate.h"
+#include "meshing/sphere3.h"
+#include "perf/memory.h"
+#include "perf/timing.h"
+
+namespace hs {
+
+namespace {
+
+// Refuses a request beyond what this machine can give, with the estimate.
+void check_memory(std::uint64_t needed, const std::string& what) {
+  const std::uint64_t available = available_memory_bytes();
+  if (available > 0 && needed > available)
+    throw ArgumentError(what + " needs about " + std::to_string(needed >> 20) + " MiB; this machine has " +
+                        std::to_string(available >> 20) + " MiB available");
+}
+
+TetComplex mesh_requested(const MeshJob& job, MeshReport& report) {
+  if (job.model == "sphere3") {
+    if (!job.params.empty()) throw ArgumentError("sphere3 takes no --param (use --level)");
+    if (job.level < 0 || job.level > 6) throw ArgumentError("--level must be 0..6, got " + std::to_string(job.level));
+    check_memory(estimate_sphere3_bytes(job.level), "sphere3 at --level " + std::to_string(job.level));
+    return make_sphere3(job.level, &report, job.progress);
+  }
+  const bool described = job.model.size() > 5 && job.model.substr(job.model.size() - 5) == ".toml";
+  const Model m = described ? load_model_description(job.model, job.params) : make_model(job.model, job.params);
+  SiteOptions o;
+  o.sites = job.sites;
+  o.seed = job.seed;
+  o.lattice = job.lattice;
+  if (job.curvature == "max") o.measure = CurvatureMeasure::MaxPrincipal;
+  else if (job.curvature == "gauss") o.measure = CurvatureMeasure::GaussKronecker;
+  else throw ArgumentError("--curvature must be max or gauss, got '" + job.curvature + "'");
+  check_memory(estimate_mesh_bytes(o), "meshing " + std::to_string(job.sites) + " sites (lattice " +
+                                           std::to_string(lattice_size(o)) + "^3)");
+  return mesh_model(m, o, &report, job.progress);
+}
+
+}  // namespace
+
+MeshResult run_mesh_job(const MeshJob& job) {
+  check_output_path(job.output);
+  if (!job.vtu.empty()) check_output_path(job.vtu);
+  if (!job.vtu.empty() && same_file(job.vtu, job.output)) throw ArgumentError("--vtu and -o name the same file");
+  const VtuProjection projection = parse_vtu_projection(job.vtu_projection);
+  MeshResult r;
+  r.file = job.output;
+  r.complex = mesh_requested(job, r.report);
+  if (job.progress) job.progress("save: " + job.output);
+  Stopwatch save_clock;
+  OutputSet outputs;  // the .hsc and the .vtu land together or not at all
+  save_complex(r.complex, job.output, &outputs);
+  if (!job.vtu.empty()) write_vtu(r.complex, job.vtu, &outputs, projection);
+  outputs.commit();
+  r.report.stages.push_back({"save", save_clock.seconds()});
+  r.peak_rss_mib = peak_rss_mib();
+  return r;
+}
+
+nlohmann::ordered_json to_json(const MeshResult& r) {
+  const Topology& top = r.report.topology;
+  nlohmann::ordered_json j;
+  j["file"] = r.file;
+  j["provenance"] = r.complex.provenance;
+  j["sites"] = r.report.sites;
+  j["steiner_points"] = r.report.steiner_points;
+  j["vertices"] = top.vertices;
+  j["tets"] = top.tets;
+  j["euler"] = top.euler;
+  j["closed"] = top.closed;
+  j["orientable"] = top.orientable;
+  j["seconds"] = r.report.total_seconds();
+  j["peak_rss_mib"] = r.peak_rss_mib;
+  nlohmann::ordered_json stages = nlohmann::ordered_json::object();
+  for (const auto& s : r.report.stages) stages[s.name] = s.seconds;
+  j["stages"] = stages;
+  return j;
+}
+
+std::string describe(const MeshResult& r) {
+  const MeshReport& report = r.report;
+  const Topology& top = report.topology;
+  std::ostringstream o;
+  o << "meshed " << r.complex.provenance << " -> " << r.file << "\n";
+  if (r.complex.has_param())
+    o << "  sites " << report.sites << " (corners " << report.corners << ", edges " << report.on_edges << ", facets "
+      << report.on_facets << ", interior " << report.interior << "), Steiner points " << report.steiner_points << "\n";
+  o << "  " << top.vertices << " vertices, " << top.edges << " edges, " << top.facets << " facets, " << top.tets
+    << " tetrahedra; Euler characteristic " << top.euler << "; " << (top.closed ? "closed" : "with boundary") << ", "
+    << (top.orientable ? "orientable" : "non-orientable") << "\n  time";
+  for (const auto& s : report.stages) o << " " << s.name << " " << std::fixed << std::setprecision(3) << s.seconds;
+  o << " s; total " << report.total_seconds() << " s; peak memory " << std::setprecision(0) << r.peak_rss_mib
+    << " MiB\n";
+  return o.str();
+}
+
+}  // namespace hs

@@ -1,0 +1,46 @@
+// `hyperslice mesh` as a library call: a model (built in, or a description file) triangulated
+// into a complex file, and what the meshing did.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "complex/complex.h"
+#include "meshing/mesher.h"
+
+namespace hs {
+
+struct MeshJob {
+  std::string model = "torus3";  // torus3, graph3, klein3, sphere3, or a FILE.toml
+  std::int64_t sites = 6500;
+  int level = 3;                 // sphere3
+  std::uint64_t seed = 1;
+  std::map<std::string, double> params;
+  std::string curvature = "max";  // max or gauss
+  int lattice = 0;
+  std::string output, vtu, vtu_projection = "xyz";
+  ProgressFn progress;            // a line at the start of each long step (and the save)
+};
+
+struct MeshResult {
+  std::string file;
+  TetComplex complex;
+  MeshReport report;
+  double peak_rss_mib = 0.0;
+};
+
+// Checks every output before the work (a typo in -o costs nothing), refuses a request beyond
+// the machine's memory with its estimate, meshes, and writes the .hsc (and the .vtu) together
+// or not at all. Throws ArgumentError for a bad option or a request too large, FileError for
+// an output that cannot be written or a description file that is wrong, and what the mesher
+// throws.
+MeshResult run_mesh_job(const MeshJob& job);
+
+// The mesh command's --json object and text.
+nlohmann::ordered_json to_json(const MeshResult& r);
+std::string describe(const MeshResult& r);
+
+}  // namespace hs
