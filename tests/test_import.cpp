@@ -49,6 +49,8 @@
 #include "engine/engine.h"
 #include "import/gmsh_part.h"
 #include "import/import.h"
+#include "jobs/import_job.h"
+#include "files/error.h"
 #include "import/tetgen_box.h"
 #include "meshing/mesher.h"
 #include "meshing/model.h"
@@ -480,6 +482,39 @@ TEST(Import, InvertedCellsAreReorientedAndUnsharedCoincidentPointsReported) {
   complex_from_mesh(two_tets(), f, &whole);
   EXPECT_EQ(whole.coincident_points, 0);
   EXPECT_EQ(whole.topology.boundary_facets, 6);
+}
+
+// The import as a library call (jobs/import_job.h): a box written by VTK, imported with its
+// field, lands as a graph complex (a ball: Euler 1, boundary) and its .vtu together; without a
+// field or 4-positions it is refused naming the file's arrays, and nothing is written.
+TEST(ImportJob, ImportsAFieldsGraphOrRefusesWithoutOneWritingNothing) {
+  const TetMesh box = tetgen_box_mesh(200, seed());
+  const std::string d = dir() + "/import-job";
+  fs::create_directories(d);
+  write_with_vtk(d + "/box.vtu", box.points, box.tets, {field_of(box.points, "F", box_field)});
+  ImportJob job;
+  job.file = d + "/box.vtu";
+  job.output = d + "/box.hsc";
+  job.vtu = d + "/box-out.vtu";
+  job.options.field = "F";
+  const ImportResult r = run_import_job(job);
+  EXPECT_TRUE(r.complex.is_graph());
+  EXPECT_EQ(r.report.topology.euler, 1);
+  EXPECT_FALSE(r.report.topology.closed);
+  EXPECT_TRUE(r.warning.empty());
+  EXPECT_TRUE(fs::exists(job.output) && fs::exists(job.vtu));
+  EXPECT_EQ(to_json(r)["field"]["name"], "F");
+  EXPECT_NE(describe(r).find("the graph of 'F'"), std::string::npos) << describe(r);
+  job.options.field.clear();
+  job.output = d + "/none.hsc";
+  job.vtu.clear();
+  try {
+    run_import_job(job);
+    ADD_FAILURE() << "imported without a field";
+  } catch (const ArgumentError& e) {
+    EXPECT_NE(std::string(e.what()).find("point arrays"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(job.output));
 }
 
 TEST(Import, MixedCellsAreReportedAndSkipped) {

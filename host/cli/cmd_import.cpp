@@ -8,12 +8,9 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
-#include "files/progress_ticker.h"
-#include "complex/complex_file.h"
-#include "complex/vtu_export.h"
+#include "files/error.h"
 #include "import/gmsh_part.h"
-#include "import/import.h"
-#include "perf/memory.h"
+#include "jobs/import_job.h"
 #include "perf/timing.h"
 
 namespace hs::cli {
@@ -32,110 +29,29 @@ std::vector<std::string> split_names(const std::string& text) {
   while (true) {
     const auto comma = text.find(',', at);
     out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-    if (out.back().empty()) throw std::invalid_argument("--position4 '" + text + "': an empty array name");
+    if (out.back().empty()) throw ArgumentError("--position4 '" + text + "': an empty array name");
     if (comma == std::string::npos) return out;
     at = comma + 1;
   }
 }
 
-nlohmann::ordered_json counts_json(const std::map<std::string, std::int64_t>& m) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const auto& [k, v] : m) j[k] = v;
-  return j;
-}
-
-std::string counts_text(const std::map<std::string, std::int64_t>& m) {
-  std::string s;
-  for (const auto& [k, v] : m) s += (s.empty() ? "" : ", ") + std::to_string(v) + " " + k;
-  return s;
-}
-
 void run_import(const ImportArgs& a) {
-  check_output_path(a.output);
-  if (!a.vtu.empty()) check_output_path(a.vtu);
-  if (!a.vtu.empty() && same_file(a.vtu, a.output)) throw std::invalid_argument("--vtu and -o name the same file");
-  const VtuProjection projection = parse_vtu_projection(a.vtu_projection);
-  ImportOptions o;
-  o.field = a.field;
-  o.field_scale = a.field_scale;
-  if (!a.position4.empty()) o.position4 = split_names(a.position4);
-  ImportProgress progress;
-  if (!a.quiet) progress = [](const std::string& line) { progress_line("import", line); };
-  if (progress) progress("read: " + a.file);
-  Stopwatch read_clock;
-  const TetMesh mesh = read_tet_mesh(a.file);
-  const double read_seconds = read_clock.seconds();
-  if (o.field.empty() && o.position4.empty())
-    throw std::invalid_argument("import: give --field NAME (the isosurfaces of a scalar field) or --position4 (an immersion); " +
-                                a.file + " has the point arrays " + mesh.array_names());
-  ImportReport report;
-  report.stages.push_back({"read", read_seconds});
-  TetComplex c;
-  {
-    // Its stages print a line each; between them a line a second with an estimate (measured
-    // here: about 1.3 microseconds per tetrahedron, 8.1 s for 5.7 million with the read).
-    ProgressTicker ticker(progress, "import", 1.3e-6 * double(mesh.num_tets()));
-    c = complex_from_mesh(mesh, o, &report, progress);
-  }
-  if (progress) progress("save: " + a.output);
-  Stopwatch save_clock;
-  OutputSet outputs;
-  save_complex(c, a.output, &outputs);
-  if (!a.vtu.empty()) write_vtu(c, a.vtu, &outputs, projection);
-  outputs.commit();
-  report.stages.push_back({"save", save_clock.seconds()});
-  double total = 0;
-  for (const auto& st : report.stages) total += st.seconds;
-  const Topology& t = report.topology;
+  ImportJob job;
+  job.file = a.file;
+  job.output = a.output;
+  job.vtu = a.vtu;
+  job.vtu_projection = a.vtu_projection;
+  job.options.field = a.field;
+  job.options.field_scale = a.field_scale;
+  if (!a.position4.empty()) job.options.position4 = split_names(a.position4);
+  if (!a.quiet) job.progress = [](const std::string& line) { progress_line("import", line); };
+  const ImportResult r = run_import_job(job);
   if (a.json) {
-    nlohmann::ordered_json j;
-    j["file"] = a.output;
-    j["input"] = a.file;
-    j["format"] = report.format;
-    j["provenance"] = c.provenance;
-    if (c.is_graph()) j["field"] = {{"name", c.field_name}, {"scale", c.field_scale}};
-    j["file_points"] = report.file_points;
-    j["file_tets"] = report.file_tets;
-    j["skipped_solids"] = counts_json(report.skipped_solids);
-    j["ignored_lower_dim"] = counts_json(report.ignored_lower_dim);
-    j["unused_points"] = report.unused_points;
-    j["coincident_points"] = report.coincident_points;
-    j["reoriented"] = report.reoriented;
-    j["vertices"] = t.vertices;
-    j["tets"] = t.tets;
-    j["euler"] = t.euler;
-    j["closed"] = t.closed;
-    j["boundary_euler"] = t.boundary_euler;
-    j["orientable"] = t.orientable;
-    j["seconds"] = total;
-    j["peak_rss_mib"] = peak_rss_mib();
-    nlohmann::ordered_json stages = nlohmann::ordered_json::object();
-    for (const auto& st : report.stages) stages[st.name] = st.seconds;
-    j["stages"] = stages;
-    print_json(j);
+    print_json(to_json(r));
     return;
   }
-  std::cout << "imported " << a.file << " (" << report.format << ") -> " << a.output << "\n";
-  if (c.is_graph())
-    std::cout << "  the graph of '" << c.field_name << "' scaled by " << c.field_scale << ": the isosurface "
-              << c.field_name << " = f is the section w = " << c.field_scale << " f\n";
-  std::cout << "  " << t.vertices << " vertices, " << t.tets << " tetrahedra; Euler characteristic " << t.euler << "; "
-            << (t.closed ? "closed" : "with boundary (Euler characteristic " + std::to_string(t.boundary_euler) + ")")
-            << ", " << (t.orientable ? "orientable" : "non-orientable") << "\n";
-  if (!report.skipped_solids.empty())
-    std::cout << "  skipped (not linear tetrahedra): " << counts_text(report.skipped_solids) << "\n";
-  if (!report.ignored_lower_dim.empty())
-    std::cout << "  ignored lower-dimensional cells: " << counts_text(report.ignored_lower_dim) << "\n";
-  if (report.unused_points > 0) std::cout << "  " << report.unused_points << " points of no tetrahedron dropped\n";
-  if (report.reoriented > 0) std::cout << "  " << report.reoriented << " tetrahedra reoriented\n";
-  if (report.coincident_points > 0)
-    std::cerr << "import: warning: " << report.coincident_points
-              << " points lie where another point lies without being it: the mesh is not conforming there "
-                 "(kept apart, not merged)\n";
-  std::cout << "  time";
-  for (const auto& st : report.stages) std::cout << " " << st.name << " " << std::fixed << std::setprecision(3) << st.seconds;
-  std::cout << " s; total " << total << " s; peak memory " << std::setprecision(0) << peak_rss_mib() << " MiB\n"
-            << std::defaultfloat;
+  if (!r.warning.empty()) std::cerr << "import: warning: " << r.warning << "\n";
+  std::cout << describe(r);
 }
 
 }  // namespace
