@@ -10,6 +10,7 @@
 #include "files/error.h"
 #include "jobs/info_job.h"
 #include "jobs/mesh_job.h"
+#include "jobs/selfcheck_job.h"
 #include "jobs/slice_job.h"
 #include "jobs/timeline_job.h"
 #include "test_support.h"
@@ -147,6 +148,25 @@ TEST(MeshJob, WritesTheComplexAndItsVtuTogetherOrNothing) {
   EXPECT_THROW(run_mesh_job(job), ArgumentError);
   EXPECT_FALSE(fs::exists(job.output));
   EXPECT_FALSE(fs::exists(job.vtu));
+}
+
+// The round 3-sphere is embedded: no pair meets, and the report says so; a bound below one pair
+// is refused before any search.
+TEST(SelfCheckJob, TheThreeSphereIsEmbedded) {
+  const std::string dir = job_dir("selfcheck");
+  SelfCheckJob job;
+  job.file = dir + "/s.hsc";
+  save_complex(test::sphere3(1), job.file);
+  job.engine.backend = Backend::Serial;
+  double estimated = -1;
+  job.estimate = [&](double pairs) { estimated = pairs; };
+  const SelfCheckResult r = run_selfcheck_job(job);
+  EXPECT_GE(estimated, 0.0);
+  EXPECT_TRUE(r.check.embedded());
+  EXPECT_EQ(to_json(r)["pairs"], 0);
+  EXPECT_EQ(describe(r).rfind(job.file + ": embedded", 0), 0u) << describe(r);
+  job.max_pairs = 0.5;
+  EXPECT_THROW(run_selfcheck_job(job), ArgumentError);
 }
 
 }  // namespace
