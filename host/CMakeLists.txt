@@ -63,7 +63,7 @@ add_library(hyperslice_topology STATIC topology/selfcheck.cpp topology/timeline.
 target_include_directories(hyperslice_topology PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hyperslice_meshing hs_warnings)
 
-add_library(hyperslice_benchsuite STATIC benchsuite/isosurfaces.cpp benchsuite/suite.cpp)
+add_library(hyperslice_benchsuite STATIC benchsuite/isosurfaces.cpp benchsuite/suite.cpp benchsuite/table.cpp)
 target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_benchsuite PUBLIC hyperslice_engine hyperslice_meshing hyperslice_perf
                       nlohmann_json::nlohmann_json PRIVATE hs_warnings)
@@ -75,7 +75,7 @@ endif()
 
 # The commands' work as library calls (the CLI parses, calls one, prints): slice, timeline and
 # info jobs, and the JSON and text of what they report.
-add_library(hyperslice_jobs STATIC jobs/import_job.cpp jobs/info_job.cpp jobs/mesh_job.cpp jobs/selfcheck_job.cpp jobs/slice_job.cpp jobs/timeline_job.cpp)
+add_library(hyperslice_jobs STATIC jobs/import_job.cpp jobs/info_job.cpp jobs/mesh_job.cpp jobs/requests.cpp jobs/selfcheck_job.cpp jobs/slice_job.cpp jobs/timeline_job.cpp)
 target_include_directories(hyperslice_jobs PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_jobs PUBLIC hyperslice_engine hyperslice_topology hyperslice_io hyperslice_meshing
                       hyperslice_import hyperslice_perf nlohmann_json::nlohmann_json PRIVATE hs_warnings)

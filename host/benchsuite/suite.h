@@ -139,4 +139,7 @@ double load_latency_ns(std::size_t bytes, bool quick, std::uint64_t seed = 1);
 // the engine and the mesher throw.
 SuiteResult run_suite(const SuiteOptions& o);
 
+// The results as the table `hyperslice bench` prints (benchsuite/table.cpp).
+std::string describe(const SuiteResult& r);
+
 }  // namespace hs::bench

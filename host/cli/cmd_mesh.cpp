@@ -27,25 +27,6 @@ struct MeshArgs {
   bool json = false, quiet = false;
 };
 
-std::map<std::string, double> parse_params(const std::vector<std::string>& items) {
-  std::map<std::string, double> out;
-  for (const auto& s : items) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw ArgumentError("--param '" + s + "': expected NAME=VALUE");
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(s.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != s.size() - eq - 1)
-      throw ArgumentError("--param '" + s + "': '" + s.substr(eq + 1) + "' is not a number");
-    out[s.substr(0, eq)] = v;
-  }
-  return out;
-}
 
 void run_mesh(const MeshArgs& a) {
   MeshJob job;
@@ -74,23 +55,9 @@ void add_models_command(CLI::App& app) {
   cmd->add_option("--folder", *folder, "folder of description files")->capture_default_str();
   cmd->add_flag("--json", *json, "one JSON object");
   cmd->callback([folder, json] {
-    const std::vector<std::pair<std::string, std::string>> builtin{
-        {"torus3", "the paper's 3-torus (parameters a, b)"},
-        {"graph3", "the graph of x^2 + y^2 + z^2 over [-1, 1]^3: a ball with boundary"},
-        {"klein3", "the Klein bottle x circle, spun: non-orientable (parameters r, a)"},
-        {"sphere3", "the unit 3-sphere, the 16-cell subdivided (--level)"}};
-    const std::vector<DescribedModel> files = list_model_descriptions(*folder);
-    if (*json) {
-      nlohmann::ordered_json j;
-      j["builtin"] = nlohmann::ordered_json::array();
-      for (const auto& [n, d] : builtin) j["builtin"].push_back({{"model", n}, {"about", d}});
-      j["files"] = nlohmann::ordered_json::array();
-      for (const auto& f : files) j["files"].push_back({{"file", f.file}, {"name", f.name}});
-      print_json(j);
-      return;
-    }
-    for (const auto& [n, d] : builtin) std::cout << "  --model " << n << "  " << d << "\n";
-    for (const auto& f : files) std::cout << "  --model " << f.file << "  " << f.name << "\n";
+    const ModelList models = list_models(*folder);
+    if (*json) print_json(to_json(models));
+    else std::cout << describe(models);
   });
 }
 

@@ -9,15 +9,9 @@
 #include "cli/options.h"
 #include "files/signal_cleanup.h"
 
-int main(int argc, char** argv) {
-  // A write past a file-size limit must fail with EFBIG (reported, temporary removed), not kill
-  // the process and leave the temporary behind.
-  std::signal(SIGXFSZ, SIG_IGN);
-  // SIGINT, SIGTERM, SIGHUP: the staged temporaries and scratch folders go, then the process.
-  hs::remove_registered_on_signals();
-  CLI::App app{"hyperslice: makes 3-manifolds in R^4 visible by cutting them with hyperplanes"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "hyperslice 0.1");
+namespace {
+
+void add_commands(CLI::App& app) {
   hs::cli::add_mesh_command(app);
   hs::cli::add_import_command(app);
   hs::cli::add_gmsh_part_command(app);
@@ -33,25 +27,42 @@ int main(int argc, char** argv) {
   hs::cli::add_bench_command(app);
   hs::cli::add_view_command(app);
   hs::cli::check_every_value(app);
-  // --version answers on every subcommand too; an unknown first word is named (CLI11 alone
-  // would say only that a subcommand is required).
+}
+
+// --version answers on every subcommand too; an unknown first word is named (CLI11 alone would
+// say only that a subcommand is required). Returns the exit status when the answer is given
+// here, else -1.
+int answer_before_parsing(const CLI::App& app, int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--version") {
       std::cout << "hyperslice 0.1\n";
       return 0;
     }
-  if (argc > 1 && argv[1][0] != '-') {
-    std::string known;
-    bool found = false;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      found = found || sub->get_name() == argv[1];
-      known += (known.empty() ? "" : ", ") + sub->get_name();
-    }
-    if (!found) {
-      std::cerr << "hyperslice: unknown command '" << argv[1] << "' (commands: " << known << "; see hyperslice --help)\n";
-      return 2;
-    }
+  if (argc <= 1 || argv[1][0] == '-') return -1;
+  std::string known;
+  bool found = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    found = found || sub->get_name() == argv[1];
+    known += (known.empty() ? "" : ", ") + sub->get_name();
   }
+  if (found) return -1;
+  std::cerr << "hyperslice: unknown command '" << argv[1] << "' (commands: " << known << "; see hyperslice --help)\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A write past a file-size limit must fail with EFBIG (reported, temporary removed), not kill
+  // the process and leave the temporary behind.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // SIGINT, SIGTERM, SIGHUP: the staged temporaries and scratch folders go, then the process.
+  hs::remove_registered_on_signals();
+  CLI::App app{"hyperslice: makes 3-manifolds in R^4 visible by cutting them with hyperplanes"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "hyperslice 0.1");
+  add_commands(app);
+  if (const int status = answer_before_parsing(app, argc, argv); status >= 0) return status;
   // An output named as stdout itself (-o /dev/stdout, or the file stdout is redirected to):
   // the data goes there, and the command's report to stderr, so the two never mix.
   if (hs::cli::names_stdout(argc, argv)) std::cout.rdbuf(std::cerr.rdbuf());

@@ -16,54 +16,6 @@
 
 namespace hs::cli {
 
-std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
-  std::vector<double> v;
-  if (text.empty() || text.back() == ',')
-    throw ArgumentError(option + " '" + text + "': an empty item (a trailing comma?)");
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(x))
-      throw ArgumentError(option + " '" + text + "': '" + item + "' is not a number");
-    v.push_back(x);
-  }
-  return v;
-}
-
-glm::dvec4 parse_normal(const std::string& text) {
-  const std::vector<double> v = parse_number_list(text, "--normal");
-  if (v.size() != 4) throw ArgumentError("--normal '" + text + "': expected four numbers n1,n2,n3,n4");
-  return {v[0], v[1], v[2], v[3]};
-}
-
-std::vector<double> parse_sweep(const std::string& spec) {
-  const auto a = spec.find(':'), b = a == std::string::npos ? a : spec.find(':', a + 1);
-  if (b == std::string::npos) throw ArgumentError("--sweep '" + spec + "': expected A:B:COUNT");
-  double lo = 0, hi = 0;
-  long count = 0;
-  try {
-    std::size_t u1 = 0, u2 = 0, u3 = 0;
-    lo = std::stod(spec.substr(0, a), &u1);
-    hi = std::stod(spec.substr(a + 1, b - a - 1), &u2);
-    count = std::stol(spec.substr(b + 1), &u3);
-    if (u1 != a || u2 != b - a - 1 || u3 != spec.size() - b - 1) throw ArgumentError("");
-  } catch (const std::exception&) {
-    throw ArgumentError("--sweep '" + spec + "': A and B must be numbers and COUNT an integer");
-  }
-  if (!std::isfinite(lo) || !std::isfinite(hi)) throw ArgumentError("--sweep '" + spec + "': A and B must be finite");
-  if (count < 1 || count > 100000) throw ArgumentError("--sweep '" + spec + "': COUNT must be 1..100000");
-  std::vector<double> out;
-  for (long k = 0; k < count; ++k) out.push_back(count == 1 ? lo : lo + (hi - lo) * double(k) / double(count - 1));
-  return out;
-}
-
 CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend) {
   static const std::map<std::string, Backend> names{
       {"auto", Backend::Auto}, {"opencl", Backend::OpenCL}, {"serial", Backend::Serial}};
@@ -182,14 +134,6 @@ void progress_line(const std::string& command, const std::string& text) {
   std::cerr << "[" << command << "] " << text << std::endl;
 }
 
-std::vector<double> requested_offsets(double offset, const std::string& sweep, const std::string& isovalues,
-                                      const glm::dvec4& normal) {
-  if (!isovalues.empty() && normal != glm::dvec4(0, 0, 0, 1))
-    throw ArgumentError("--isovalues cuts by w = K f: it takes the default --normal 0,0,0,1");
-  if (!sweep.empty()) return parse_sweep(sweep);
-  if (!isovalues.empty()) return parse_sweep(isovalues);
-  return {offset};
-}
 
 
 }  // namespace hs::cli

@@ -11,25 +11,9 @@
 
 #include "complex/complex.h"
 #include "engine/engine.h"
+#include "jobs/requests.h"
 
 namespace hs::cli {
-
-// "a,b,c" into numbers for the option `option` (for messages). Throws std::invalid_argument
-// naming the item that is not a finite number.
-std::vector<double> parse_number_list(const std::string& text, const std::string& option);
-
-// "n1,n2,n3,n4" for --normal. Throws std::invalid_argument naming the problem.
-glm::dvec4 parse_normal(const std::string& text);
-
-// "A:B:COUNT": COUNT offsets from A to B inclusive (COUNT 1: just A). Throws
-// std::invalid_argument naming the problem.
-std::vector<double> parse_sweep(const std::string& spec);
-
-// What --offset, --sweep or --isovalues ask for (the one given; isovalues still as field values,
-// before the complex is loaded). Throws std::invalid_argument for a bad A:B:COUNT, or
-// --isovalues with a normal other than the default (0, 0, 0, 1).
-std::vector<double> requested_offsets(double offset, const std::string& sweep, const std::string& isovalues,
-                                      const glm::dvec4& normal);
 
 // --backend auto|opencl|serial (default auto), parsed into `backend` by a CLI11 transformer.
 CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend);

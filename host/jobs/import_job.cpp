@@ -41,8 +41,9 @@ ImportResult run_import_job(const ImportJob& job) {
   const TetMesh mesh = read_tet_mesh(job.file);
   const double read_seconds = read_clock.seconds();
   if (job.options.field.empty() && job.options.position4.empty())
-    throw ArgumentError("import: give --field NAME (the isosurfaces of a scalar field) or --position4 (an immersion); " +
-                        job.file + " has the point arrays " + mesh.array_names());
+    throw ArgumentError(
+        "import: give --field NAME (the isosurfaces of a scalar field) or --position4 (an immersion); " + job.file +
+        " has the point arrays " + mesh.array_names());
   ImportResult r;
   r.file = job.output;
   r.input = job.file;

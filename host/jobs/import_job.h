@@ -2,10 +2,9 @@
 // a complex file, and what the import did.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "complex/complex.h"
 #include "import/import.h"
@@ -13,10 +12,10 @@
 namespace hs {
 
 struct ImportJob {
-  std::string file;                   // .vtu, .vtk or .msh
+  std::string file;  // .vtu, .vtk or .msh
   std::string output, vtu, vtu_projection = "xyz";
-  ImportOptions options;              // the field (and its scale) or the 4-positions
-  ImportProgress progress;            // a line per stage, and a line a second between them
+  ImportOptions options;    // the field (and its scale) or the 4-positions
+  ImportProgress progress;  // a line per stage, and a line a second between them
 };
 
 struct ImportResult {

@@ -73,8 +73,8 @@ std::string describe(const ComplexSummary& s) {
     << "\n"
     << "  Euler characteristic " << t.euler << "; " << (t.closed ? "closed" : "with boundary") << " ("
     << t.boundary_facets << " boundary facets"
-    << (t.closed ? std::string() : ", boundary Euler characteristic " + std::to_string(t.boundary_euler))
-    << "); " << (t.orientable ? "orientable" : "non-orientable") << ", "
+    << (t.closed ? std::string() : ", boundary Euler characteristic " + std::to_string(t.boundary_euler)) << "); "
+    << (t.orientable ? "orientable" : "non-orientable") << ", "
     << (t.oriented ? "consistently oriented" : "not consistently oriented") << "; "
     << (t.manifold ? "a 3-manifold" : "not a 3-manifold") << "\n"
     << "  edge degree min " << t.min_edge_degree << ", mean " << std::fixed << std::setprecision(3)

@@ -2,10 +2,9 @@
 // every invariant holds.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "complex/complex.h"
 #include "complex/validate.h"

@@ -38,11 +38,14 @@ TetComplex mesh_requested(const MeshJob& job, MeshReport& report) {
   o.sites = job.sites;
   o.seed = job.seed;
   o.lattice = job.lattice;
-  if (job.curvature == "max") o.measure = CurvatureMeasure::MaxPrincipal;
-  else if (job.curvature == "gauss") o.measure = CurvatureMeasure::GaussKronecker;
-  else throw ArgumentError("--curvature must be max or gauss, got '" + job.curvature + "'");
-  check_memory(estimate_mesh_bytes(o), "meshing " + std::to_string(job.sites) + " sites (lattice " +
-                                           std::to_string(lattice_size(o)) + "^3)");
+  if (job.curvature == "max")
+    o.measure = CurvatureMeasure::MaxPrincipal;
+  else if (job.curvature == "gauss")
+    o.measure = CurvatureMeasure::GaussKronecker;
+  else
+    throw ArgumentError("--curvature must be max or gauss, got '" + job.curvature + "'");
+  check_memory(estimate_mesh_bytes(o),
+               "meshing " + std::to_string(job.sites) + " sites (lattice " + std::to_string(lattice_size(o)) + "^3)");
   return mesh_model(m, o, &report, job.progress);
 }
 
@@ -101,6 +104,32 @@ std::string describe(const MeshResult& r) {
   for (const auto& s : report.stages) o << " " << s.name << " " << std::fixed << std::setprecision(3) << s.seconds;
   o << " s; total " << report.total_seconds() << " s; peak memory " << std::setprecision(0) << r.peak_rss_mib
     << " MiB\n";
+  return o.str();
+}
+
+ModelList list_models(const std::string& folder) {
+  ModelList m;
+  m.builtin = {{"torus3", "the paper's 3-torus (parameters a, b)"},
+               {"graph3", "the graph of x^2 + y^2 + z^2 over [-1, 1]^3: a ball with boundary"},
+               {"klein3", "the Klein bottle x circle, spun: non-orientable (parameters r, a)"},
+               {"sphere3", "the unit 3-sphere, the 16-cell subdivided (--level)"}};
+  for (const DescribedModel& f : list_model_descriptions(folder)) m.files.emplace_back(f.file, f.name);
+  return m;
+}
+
+nlohmann::ordered_json to_json(const ModelList& m) {
+  nlohmann::ordered_json j;
+  j["builtin"] = nlohmann::ordered_json::array();
+  for (const auto& [n, d] : m.builtin) j["builtin"].push_back({{"model", n}, {"about", d}});
+  j["files"] = nlohmann::ordered_json::array();
+  for (const auto& [f, n] : m.files) j["files"].push_back({{"file", f}, {"name", n}});
+  return j;
+}
+
+std::string describe(const ModelList& m) {
+  std::ostringstream o;
+  for (const auto& [n, d] : m.builtin) o << "  --model " << n << "  " << d << "\n";
+  for (const auto& [f, n] : m.files) o << "  --model " << f << "  " << n << "\n";
   return o.str();
 }
 

@@ -4,9 +4,10 @@
 
 #include <cstdint>
 #include <map>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "complex/complex.h"
 #include "meshing/mesher.h"
@@ -16,13 +17,13 @@ namespace hs {
 struct MeshJob {
   std::string model = "torus3";  // torus3, graph3, klein3, sphere3, or a FILE.toml
   std::int64_t sites = 6500;
-  int level = 3;                 // sphere3
+  int level = 3;  // sphere3
   std::uint64_t seed = 1;
   std::map<std::string, double> params;
   std::string curvature = "max";  // max or gauss
   int lattice = 0;
   std::string output, vtu, vtu_projection = "xyz";
-  ProgressFn progress;            // a line at the start of each long step (and the save)
+  ProgressFn progress;  // a line at the start of each long step (and the save)
 };
 
 struct MeshResult {
@@ -42,5 +43,15 @@ MeshResult run_mesh_job(const MeshJob& job);
 // The mesh command's --json object and text.
 nlohmann::ordered_json to_json(const MeshResult& r);
 std::string describe(const MeshResult& r);
+
+// The models `mesh --model` takes: the built-in ones and the description files of a folder
+// (the models command).
+struct ModelList {
+  std::vector<std::pair<std::string, std::string>> builtin;  // name, what it is
+  std::vector<std::pair<std::string, std::string>> files;    // path, the description's name
+};
+ModelList list_models(const std::string& folder);
+nlohmann::ordered_json to_json(const ModelList& m);
+std::string describe(const ModelList& m);
 
 }  // namespace hs

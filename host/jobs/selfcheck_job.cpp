@@ -57,8 +57,11 @@ nlohmann::ordered_json to_json(const SelfCheckResult& r) {
   j["pairs"] = s.pairs.size();
   nlohmann::ordered_json parts = nlohmann::ordered_json::array();
   for (const auto& part : s.components)
-    parts.push_back({{"surface", part.name()}, {"euler", part.euler}, {"orientable", part.orientable},
-                     {"boundary_curves", part.boundary_curves}, {"triangles", part.faces}});
+    parts.push_back({{"surface", part.name()},
+                     {"euler", part.euler},
+                     {"orientable", part.orientable},
+                     {"boundary_curves", part.boundary_curves},
+                     {"triangles", part.faces}});
   j["double_points"] = {{"triangles", s.surface.num_triangles()},
                         {"vertices", s.surface.position.size()},
                         {"components", s.topology.components},
@@ -67,7 +70,9 @@ nlohmann::ordered_json to_json(const SelfCheckResult& r) {
                         {"area", s.area},
                         {"surfaces", parts}};
   j["index_bytes"] = s.index_bytes;
-  j["ms"] = {{"index", s.index_ms}, {"search", s.search_ms}, {"weld", s.weld_ms},
+  j["ms"] = {{"index", s.index_ms},
+             {"search", s.search_ms},
+             {"weld", s.weld_ms},
              {"total", s.index_ms + s.search_ms + s.weld_ms}};
   if (!r.output.empty()) j["output"] = r.output;
   return j;

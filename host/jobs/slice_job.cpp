@@ -205,8 +205,11 @@ std::string describe(const SectionReport& r) {
     << (top.watertight ? "watertight"
         : top.manifold ? "with " + std::to_string(top.boundary_curves) + " boundary curves"
                        : "not watertight")
-    << ", " << (top.oriented ? "oriented" : top.orientable ? "orientable" : "non-orientable") << "; " << std::fixed
-    << std::setprecision(3) << r.time.median_ms << " ms (" << r.backend << ")\n"
+    << ", "
+    << (top.oriented     ? "oriented"
+        : top.orientable ? "orientable"
+                         : "non-orientable")
+    << "; " << std::fixed << std::setprecision(3) << r.time.median_ms << " ms (" << r.backend << ")\n"
     << std::defaultfloat;
   if (r.embedded)
     o << "  "

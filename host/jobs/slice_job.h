@@ -3,12 +3,11 @@
 #pragma once
 
 #include <functional>
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec4.hpp>
-#include <nlohmann/json.hpp>
 
 #include "engine/engine.h"
 #include "engine/surface.h"
@@ -18,16 +17,16 @@
 namespace hs {
 
 struct SliceJob {
-  std::string file;                 // a complex file (hyperslice mesh or import)
-  glm::dvec4 normal{0, 0, 0, 1};    // any scale; normalized by Hyperplane::make
+  std::string file;                     // a complex file (hyperslice mesh or import)
+  glm::dvec4 normal{0, 0, 0, 1};        // any scale; normalized by Hyperplane::make
   std::string normal_text = "0,0,0,1";  // as the user wrote it (reports and file labels)
   // The offsets d, or with `isovalues` the field values f of a graph complex (cut at d = K f).
   std::vector<double> offsets{0.0};
   bool isovalues = false;
-  std::string output;               // .ply, .obj or .vtp; numbered _NNNN for several offsets
+  std::string output;  // .ply, .obj or .vtp; numbered _NNNN for several offsets
   EngineOptions engine;
-  int repeat = 1;                   // slices per offset; the report's time is their median
-  bool crossings = false;           // the self-check once, its curves cut with every section
+  int repeat = 1;          // slices per offset; the report's time is their median
+  bool crossings = false;  // the self-check once, its curves cut with every section
   double near_miss = kNearMissFactor;
 };
 
@@ -35,14 +34,14 @@ struct SliceJob {
 struct SectionReport {
   double offset = 0.0;
   std::string normal_text;
-  std::optional<double> isovalue;   // a graph complex cut along w: the field value
+  std::optional<double> isovalue;  // a graph complex cut along w: the field value
   std::string field;
-  std::size_t tets = 0;             // of the complex
-  const Surface* surface = nullptr; // the section (valid during the callback)
+  std::size_t tets = 0;              // of the complex
+  const Surface* surface = nullptr;  // the section (valid during the callback)
   SurfaceTopology topology;
   std::string backend, device;
   Timing time;
-  std::vector<StageTime> stages;    // EngineOptions::profile: the last slice's stages
+  std::vector<StageTime> stages;  // EngineOptions::profile: the last slice's stages
   // With SliceJob::crossings:
   std::optional<bool> embedded;
   CrossingCurves crossing;

@@ -26,14 +26,17 @@ nlohmann::ordered_json json_number(double x) {
 }
 
 const char* role_name(TimelineEvent::Role r) {
-  return r == TimelineEvent::Role::Essential ? "essential" : r == TimelineEvent::Role::Transition ? "transition" : "cancelled";
+  return r == TimelineEvent::Role::Essential    ? "essential"
+         : r == TimelineEvent::Role::Transition ? "transition"
+                                                : "cancelled";
 }
 
 // "index 1 x2, index 2" for the critical points of events first .. last.
 std::string event_indices(const Timeline& tl, std::size_t first, std::size_t last) {
   std::map<int, int> count;
   for (std::size_t e = first; e <= last; ++e)
-    for (const std::size_t k : tl.events[e].critical) count[tl.critical[k].index] += std::max(1, tl.critical[k].multiplicity);
+    for (const std::size_t k : tl.events[e].critical)
+      count[tl.critical[k].index] += std::max(1, tl.critical[k].multiplicity);
   std::string out;
   for (const auto& [index, n] : count) {
     if (!out.empty()) out += ", ";
@@ -50,7 +53,8 @@ std::string then_text(const Timeline& tl, std::size_t k, const Value& value) {
   const MergedInterval& m = tl.merged[k];
   std::string out = event_indices(tl, m.first_event, m.last_event);
   if (m.last_event > m.first_event)
-    out += " in [" + number(value(tl.events[m.first_event].offset)) + ", " + number(value(tl.events[m.last_event].offset)) + "]";
+    out += " in [" + number(value(tl.events[m.first_event].offset)) + ", " +
+           number(value(tl.events[m.last_event].offset)) + "]";
   return out;
 }
 
@@ -62,8 +66,12 @@ nlohmann::ordered_json shape_json(const SectionShape& s) {
   j["section"] = s.describe();
   nlohmann::ordered_json parts = nlohmann::ordered_json::array();
   for (const auto& c : s.components)
-    parts.push_back({{"surface", c.name()}, {"orientable", c.orientable}, {"genus", c.genus},
-                     {"boundary_curves", c.boundary_curves}, {"euler", c.euler}, {"manifold", c.manifold}});
+    parts.push_back({{"surface", c.name()},
+                     {"orientable", c.orientable},
+                     {"genus", c.genus},
+                     {"boundary_curves", c.boundary_curves},
+                     {"euler", c.euler},
+                     {"manifold", c.manifold}});
   j["surfaces"] = parts;
   return j;
 }
@@ -90,9 +98,12 @@ nlohmann::ordered_json events_json(const Timeline& tl) {
     const TimelineEvent& e = tl.events[index];
     std::vector<std::int32_t> vertices;
     for (const std::size_t k : e.critical) vertices.push_back(tl.critical[k].vertex);
-    events.push_back({{"offset", e.offset}, {"vertices", vertices}, {"what", event_indices(tl, index, index)},
+    events.push_back({{"offset", e.offset},
+                      {"vertices", vertices},
+                      {"what", event_indices(tl, index, index)},
                       {"predicted_euler_change", e.predicted_euler_change},
-                      {"measured_euler_change", e.measured_euler_change}, {"role", role_name(e.role)}});
+                      {"measured_euler_change", e.measured_euler_change},
+                      {"role", role_name(e.role)}});
   }
   return events;
 }
@@ -153,8 +164,13 @@ nlohmann::ordered_json to_json(const TimelineReport& r) {
   j["device"] = r.device;
   nlohmann::ordered_json crit = nlohmann::ordered_json::array();
   for (const auto& p : tl.critical)
-    crit.push_back({{"vertex", p.vertex}, {"offset", p.offset}, {"index", p.index}, {"multiplicity", p.multiplicity},
-                    {"boundary", p.boundary}, {"lower_betti", p.lower_betti}, {"euler_change", p.euler_change}});
+    crit.push_back({{"vertex", p.vertex},
+                    {"offset", p.offset},
+                    {"index", p.index},
+                    {"multiplicity", p.multiplicity},
+                    {"boundary", p.boundary},
+                    {"lower_betti", p.lower_betti},
+                    {"euler_change", p.euler_change}});
   j["critical"] = crit;
   j["events"] = events_json(tl);
   j["timeline"] = merged_json(r);
@@ -178,13 +194,14 @@ std::string describe(const TimelineReport& r) {
             : "")
     << "\n";
   o << "  " << std::left << std::setw(26) << (quantity + " interval") << std::setw(7) << "parts" << std::setw(7)
-    << "Euler" << std::setw(34) << "section" << "then\n";
+    << "Euler" << std::setw(34) << "section"
+    << "then\n";
   for (std::size_t k = 0; k < tl.merged.size(); ++k) {
     const MergedInterval& m = tl.merged[k];
     const std::string interval =
         "(" + number(value(m.lo)) + ", " + number(value(m.hi)) + (k + 1 < tl.merged.size() ? "]" : ")");
-    o << "  " << std::setw(26) << interval << std::setw(7) << m.shape.components.size() << std::setw(7)
-      << m.shape.euler << std::setw(34) << m.shape.describe();
+    o << "  " << std::setw(26) << interval << std::setw(7) << m.shape.components.size() << std::setw(7) << m.shape.euler
+      << std::setw(34) << m.shape.describe();
     if (k + 1 < tl.merged.size()) o << then_text(tl, k, value);
     o << "\n";
   }

@@ -2,10 +2,9 @@
 // events they make and the merged timeline of sections between them.
 #pragma once
 
-#include <string>
-
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "engine/engine.h"
 #include "topology/timeline.h"
