@@ -6,6 +6,7 @@ add_library(hyperslice_files STATIC
   files/atomic_file.cpp
   files/checksum.cpp
   files/child_process.cpp
+  files/messages.cpp
   files/progress_ticker.cpp
   files/signal_cleanup.cpp
   files/vtk_xml.cpp
@@ -92,5 +93,5 @@ endif()
 if(HS_WITH_REGINA)
   add_library(hyperslice_regina STATIC regina/regina_export.cpp)
   target_include_directories(hyperslice_regina PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hyperslice_regina PUBLIC hyperslice_complex PRIVATE Regina::engine hs_warnings)
+  target_link_libraries(hyperslice_regina PUBLIC hyperslice_complex nlohmann_json::nlohmann_json PRIVATE Regina::engine hs_warnings)
 endif()

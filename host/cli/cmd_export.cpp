@@ -2,12 +2,12 @@
 // signature, the homology Regina computes).
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "files/atomic_file.h"
+#include "files/error.h"
 #include "complex/complex_file.h"
 #include "files/progress_ticker.h"
 #ifdef HS_WITH_REGINA
@@ -24,9 +24,9 @@ struct ExportArgs {
 };
 
 void run_export(const ExportArgs& a) {
-  if (a.file.empty()) throw std::invalid_argument("export: a complex FILE is required");
+  if (a.file.empty()) throw ArgumentError("export: a complex FILE is required");
 #ifndef HS_WITH_REGINA
-  throw std::invalid_argument("export: this build has no Regina (configure with -DHS_WITH_REGINA=ON)");
+  throw ArgumentError("export: this build has no Regina (configure with -DHS_WITH_REGINA=ON)");
 #else
   if (!a.regina.empty()) check_output_path(a.regina);
   const TetComplex c = load_valid_complex(a.file);
@@ -39,29 +39,9 @@ void run_export(const ExportArgs& a) {
     s = regina_summary(c, a.isosig);
   }
   if (!a.regina.empty()) write_regina_file(c, a.regina);
-  if (a.json) {
-    nlohmann::ordered_json j;
-    j["file"] = a.file;
-    j["tetrahedra"] = s.tetrahedra;
-    if (a.isosig) j["isosig"] = s.isosig;
-    j["homology_h1"] = s.homology;
-    j["simplified_tetrahedra"] = s.simplified_tetrahedra;
-    j["valid"] = s.valid;
-    j["orientable"] = s.orientable;
-    j["closed"] = s.closed;
-    if (!a.regina.empty()) j["regina_file"] = a.regina;
-    print_json(j);
-    return;
-  }
-  if (a.isosig && !a.json) {
-    std::cout << s.isosig << "\n";
-    return;
-  }
-  std::cout << a.file << ": Regina reads " << s.tetrahedra << " tetrahedra, " << (s.valid ? "a valid" : "an invalid")
-            << ", " << (s.closed ? "closed" : "bounded") << ", " << (s.orientable ? "orientable" : "non-orientable")
-            << " 3-manifold triangulation; H1 = " << s.homology << " (homology of Regina's simplification to "
-            << s.simplified_tetrahedra << " tetrahedra)\n";
-  if (!a.regina.empty()) std::cout << "  Regina data file: " << a.regina << "\n";
+  if (a.json) print_json(to_json(s, a.file, a.isosig, a.regina));
+  else if (a.isosig) std::cout << s.isosig << "\n";
+  else std::cout << describe(s, a.file, a.regina);
 #endif
 }
 

@@ -1,6 +1,5 @@
 // hyperslice mesh: build a tet complex from a model and save it.
 #include <iostream>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>

@@ -1,9 +1,9 @@
 // The graphics commands in a build without graphics (-DHS_WITH_GRAPHICS=OFF): each is listed
 // and answers with one line and exit 1, whatever its arguments.
-#include <stdexcept>
 #include <string>
 
 #include "cli/commands.h"
+#include "files/error.h"
 
 namespace hs::cli {
 
@@ -13,7 +13,7 @@ void add_unavailable(CLI::App& app, const std::string& name, const std::string& 
   CLI::App* cmd = app.add_subcommand(name, what + " (not in this build: it has no graphics)");
   cmd->allow_extras();
   cmd->callback([name] {
-    throw std::runtime_error(name + ": this build has no graphics (configure with -DHS_WITH_GRAPHICS=ON)");
+    throw ArgumentError(name + ": this build has no graphics (configure with -DHS_WITH_GRAPHICS=ON)");
   });
 }
 

@@ -1,26 +1,22 @@
 // hyperslice render / demo: pictures of cross-sections (render/render_sweep.h), and the
 // paper's Plates 1-8 (demo/plates.h).
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
-#include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "cli/commands.h"
 #include "cli/graphics_options.h"
 #include "cli/options.h"
-#include "jobs/slice_job.h"
 #include "complex/complex_file.h"
 #include "demo/plates.h"
+#include "files/error.h"
+#include "jobs/slice_job.h"
 #include "render/render_sweep.h"
 
 namespace hs::cli {
 
 namespace {
 
-namespace fs = std::filesystem;
 
 struct RenderArgs {
   std::string file, output, sweep, isovalues, normal = "0,0,0,1", size = "960x720", camera;
@@ -32,18 +28,12 @@ struct RenderArgs {
 void run_render(const RenderArgs& a) {
   RenderJob job;
   parse_size(a.size, job.width, job.height);
-  if (a.output.empty()) throw std::invalid_argument("render: -o OUT.png or -o DIR/ is required");
+  if (a.output.empty()) throw ArgumentError("render: -o OUT.png or -o DIR/ is required");
   job.normal = parse_normal(a.normal);
   job.offsets = requested_offsets(a.offset, a.sweep, a.isovalues, job.normal);
   Hyperplane::make(job.normal, job.offsets[0]);
   if (!a.camera.empty()) job.camera = parse_camera(a.camera);
-  job.output = a.output;
-  const bool png = a.output.size() >= 4 && a.output.substr(a.output.size() - 4) == ".png";
-  job.to_folder = job.offsets.size() > 1 || a.output.back() == '/' || fs::is_directory(a.output);
-  if (!job.to_folder && !png)
-    throw std::invalid_argument("-o " + a.output + ": a single picture must end in .png (or give a folder, DIR/)");
-  if (job.offsets.size() > 1 && png && !fs::is_directory(a.output))
-    throw std::invalid_argument("-o " + a.output + ": a sweep writes a folder of frames; give a folder (DIR/)");
+  set_render_output(job, a.output);
   check_render_outputs(job);  // before the complex is loaded
   job.backend = a.backend;
   job.colour_bar = !a.no_bar;

@@ -1,12 +1,12 @@
 // hyperslice view: the interactive viewer.
 #include <algorithm>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/graphics_options.h"
 #include "cli/options.h"
+#include "files/error.h"
 #include "complex/complex_file.h"
 #include "viewer/viewer.h"
 
@@ -49,7 +49,7 @@ void add_view_command(CLI::App& app) {
     o.backend = a->backend;
     o.frames = a->frames;
     o.screenshot = a->screenshot;
-    if (!o.screenshot.empty() && o.frames <= 0) throw std::invalid_argument("--screenshot needs --frames N");
+    if (!o.screenshot.empty() && o.frames <= 0) throw ArgumentError("--screenshot needs --frames N");
     o.quiet = a->quiet;
     o.crossings = a->crossings;
     o.samples = std::max(0, std::min(a->samples, 16));

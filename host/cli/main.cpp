@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   if (const int status = answer_before_parsing(app, argc, argv); status >= 0) return status;
   // An output named as stdout itself (-o /dev/stdout, or the file stdout is redirected to):
   // the data goes there, and the command's report to stderr, so the two never mix.
-  if (hs::cli::names_stdout(argc, argv)) std::cout.rdbuf(std::cerr.rdbuf());
+  if (hs::names_stdout(argc, argv)) std::cout.rdbuf(std::cerr.rdbuf());
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -77,10 +77,10 @@ int main(int argc, char** argv) {
   } catch (const hs::cli::ExitStatus& e) {
     return e.code;  // the command has said what it had to say
   } catch (const CLI::ParseError& e) {
-    std::cerr << "hyperslice: " << hs::cli::one_line(e.what()) << " (see hyperslice --help)\n";
+    std::cerr << "hyperslice: " << hs::one_line(e.what()) << " (see hyperslice --help)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hyperslice: error: " << hs::cli::one_line(e.what()) << "\n";
+    std::cerr << "hyperslice: error: " << hs::one_line(e.what()) << "\n";
     return 1;
   }
   return 0;

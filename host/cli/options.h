@@ -11,6 +11,7 @@
 
 #include "complex/complex.h"
 #include "engine/engine.h"
+#include "files/messages.h"
 #include "jobs/requests.h"
 
 namespace hs::cli {
@@ -28,16 +29,5 @@ void print_json(const nlohmann::ordered_json& j);
 // finite (no nan, no inf), an integer is in range for 64 bits (CLI11 would clamp) and an
 // unsigned one not negative. The error names the option and the value.
 void check_every_value(CLI::App& app);
-
-// A message for one line of stderr: control characters escaped (\n, \x1b), every quoted
-// input ('...') longer than 200 characters cut to its first 200 with the count of the rest.
-std::string one_line(const std::string& message);
-
-// Whether an argument after the command names the file that stdout is (the same device and
-// inode: /dev/stdout, /proc/self/fd/1, or the file it is redirected to).
-bool names_stdout(int argc, char** argv);
-
-// A line of progress on stderr: "[command] text".
-void progress_line(const std::string& command, const std::string& text);
 
 }  // namespace hs::cli

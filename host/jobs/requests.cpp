@@ -1,6 +1,8 @@
 #include "jobs/requests.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "files/error.h"
@@ -81,6 +83,27 @@ std::map<std::string, double> parse_params(const std::vector<std::string>& items
     out[s.substr(0, eq)] = v;
   }
   return out;
+}
+
+
+std::string value_problem(const std::string& type, const std::string& v) {
+  if (v.empty()) return "an empty value";
+  const bool is_float = type.rfind("FLOAT", 0) == 0, is_int = type.rfind("INT", 0) == 0,
+             is_uint = type.rfind("UINT", 0) == 0;
+  if (!is_float && !is_int && !is_uint) return "";
+  errno = 0;
+  char* end = nullptr;
+  if (is_float) {
+    const double x = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end) return "";  // not a number at all: CLI11 says so itself
+    if (!std::isfinite(x) || errno == ERANGE) return "'" + v + "' is not a finite number";
+    return "";
+  }
+  if (is_uint && v.find('-') != std::string::npos) return "'" + v + "' is negative";
+  if (is_uint) (void)std::strtoull(v.c_str(), &end, 0);
+  else (void)std::strtoll(v.c_str(), &end, 0);
+  if (errno == ERANGE) return "'" + v + "' is out of range (64-bit integers)";
+  return "";
 }
 
 }  // namespace hs

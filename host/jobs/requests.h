@@ -30,4 +30,10 @@ std::vector<double> requested_offsets(double offset, const std::string& sweep, c
 // "NAME=VALUE" items of --param into a map. Throws ArgumentError naming the item.
 std::map<std::string, double> parse_params(const std::vector<std::string>& items);
 
+// What is wrong with the text `v` of an option whose value type is named `type` (CLI11's type
+// names: FLOAT, INT, UINT, TEXT ...), or "" when nothing is: empty (CLI11 would read "" as 0),
+// a number that is not finite, an integer out of range for 64 bits (CLI11 would clamp), an
+// unsigned one negative. Text that is not a number at all is left to the parser to name.
+std::string value_problem(const std::string& type, const std::string& v);
+
 }  // namespace hs

@@ -1,14 +1,15 @@
 #include "render/render_sweep.h"
 
 #include <algorithm>
-#include <filesystem>
-#include <optional>
-#include <stdexcept>
 #include <cstdlib>
+#include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "files/child_process.h"
+#include "files/error.h"
 #include "render/section_picture.h"
 #include "topology/selfcheck.h"
 
@@ -46,6 +47,18 @@ std::vector<std::string> frame_names(std::size_t count) {
 }
 
 }  // namespace
+
+void set_render_output(RenderJob& job, const std::string& output) {
+  if (output.empty()) throw ArgumentError("render: -o OUT.png or -o DIR/ is required");
+  job.output = output;
+  const bool png = output.size() >= 4 && output.substr(output.size() - 4) == ".png";
+  const bool folder = std::filesystem::is_directory(output);
+  job.to_folder = job.offsets.size() > 1 || output.back() == '/' || folder;
+  if (!job.to_folder && !png)
+    throw ArgumentError("-o " + output + ": a single picture must end in .png (or give a folder, DIR/)");
+  if (job.offsets.size() > 1 && png && !folder)
+    throw ArgumentError("-o " + output + ": a sweep writes a folder of frames; give a folder (DIR/)");
+}
 
 void check_render_outputs(const RenderJob& job) {
   if (job.offsets.empty()) throw std::invalid_argument("render: no offset given");

@@ -37,6 +37,11 @@ struct RenderJob {
 inline constexpr std::size_t kSheetFrames = 16;
 inline constexpr int kSheetWidth = 2048;
 
+// Where the job's pictures go: `output` a .png for one offset, else a folder (DIR/, or one that
+// exists) of frames. Sets job.output and job.to_folder; throws ArgumentError for a single
+// picture not named .png, or a sweep given a .png that is not a folder. job.offsets first.
+void set_render_output(RenderJob& job, const std::string& output);
+
 // Checks every output of the job without writing (the PNG's target, or the folder and the
 // frames and sheet already in it; files/atomic_file.h's rules). Throws FileError.
 void check_render_outputs(const RenderJob& job);

@@ -65,4 +65,29 @@ void write_regina_file(const TetComplex& c, const std::string& path) {
   });
 }
 
+nlohmann::ordered_json to_json(const ReginaSummary& s, const std::string& file, bool isosig,
+                               const std::string& regina_file) {
+  nlohmann::ordered_json j;
+  j["file"] = file;
+  j["tetrahedra"] = s.tetrahedra;
+  if (isosig) j["isosig"] = s.isosig;
+  j["homology_h1"] = s.homology;
+  j["simplified_tetrahedra"] = s.simplified_tetrahedra;
+  j["valid"] = s.valid;
+  j["orientable"] = s.orientable;
+  j["closed"] = s.closed;
+  if (!regina_file.empty()) j["regina_file"] = regina_file;
+  return j;
+}
+
+std::string describe(const ReginaSummary& s, const std::string& file, const std::string& regina_file) {
+  std::string out = file + ": Regina reads " + std::to_string(s.tetrahedra) + " tetrahedra, " +
+                    (s.valid ? "a valid" : "an invalid") + ", " + (s.closed ? "closed" : "bounded") + ", " +
+                    (s.orientable ? "orientable" : "non-orientable") + " 3-manifold triangulation; H1 = " +
+                    s.homology + " (homology of Regina's simplification to " +
+                    std::to_string(s.simplified_tetrahedra) + " tetrahedra)\n";
+  if (!regina_file.empty()) out += "  Regina data file: " + regina_file + "\n";
+  return out;
+}
+
 }  // namespace hs

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "complex/complex.h"
 
 namespace hs {
@@ -26,6 +28,12 @@ struct ReginaSummary {
 // thousand tetrahedra, minutes at a few thousand). Throws std::invalid_argument for a complex
 // whose gluings are inconsistent (validate() would refuse it first).
 ReginaSummary regina_summary(const TetComplex& c, bool isosig);
+
+// The export command's --json object (isosig only when it was asked for; regina_file when one
+// was written) and its text.
+nlohmann::ordered_json to_json(const ReginaSummary& s, const std::string& file, bool isosig,
+                               const std::string& regina_file);
+std::string describe(const ReginaSummary& s, const std::string& file, const std::string& regina_file);
 
 // Writes the triangulation as a Regina data file (compressed XML, .rga), labelled with the
 // complex's provenance, by files/atomic_file.h's rules. Throws FileError.
