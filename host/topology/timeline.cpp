@@ -90,19 +90,12 @@ float Timeline::previous_change(float d) const {
   return d;
 }
 
-Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOptions& options) {
-  const auto start = Clock::now();
-  Timeline tl;
-  tl.plane = h;
-  tl.plane.offset = 0.0f;
-  tl.backend = engine.backend();
-  tl.critical = find_critical_points(engine, tl.plane);
-  tl.critical_ms = ms_since(start);
-  if (tl.critical.empty()) throw std::invalid_argument("the complex has no critical point: it has no tetrahedra");
+namespace {
 
-  // Events: critical points grouped by critical value; a group whose value no single-precision
-  // offset separates from the previous one's joins it.
-  std::vector<float> top;  // the highest critical value of each event
+// Events: critical points grouped by critical value; a group whose value no single-precision
+// offset separates from the previous one's joins it. Returns the highest critical value of each.
+std::vector<float> group_events(Timeline& tl) {
+  std::vector<float> top;
   for (std::size_t k = 0; k < tl.critical.size(); ++k) {
     const float c = tl.critical[k].offset;
     const bool joins = !tl.events.empty() &&
@@ -117,8 +110,15 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
     e.predicted_euler_change += tl.critical[k].euler_change;
     top.back() = c;
   }
+  return top;
+}
 
-  // Intervals: empty below the first event and above the last; one slice inside each other.
+// Intervals: empty below the first event and above the last; one slice inside each other.
+// Bounded: the long intervals only (their number is at most 1 / min_persistence + 1, as they do
+// not overlap); the short ones lie between merged intervals and are passed through. Returns how
+// many are to be sliced.
+std::size_t make_intervals(Timeline& tl, const std::vector<float>& top, const TimelineOptions& options,
+                           double tolerance) {
   const std::size_t m = tl.events.size();
   const float inf = std::numeric_limits<float>::infinity();
   tl.intervals.resize(m + 1);
@@ -126,14 +126,10 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
   tl.intervals[0].hi = tl.events[0].offset;
   tl.intervals[m].lo = top[m - 1];
   tl.intervals[m].hi = inf;
-  const double range = static_cast<double>(top.back()) - static_cast<double>(tl.events.front().offset);
-  const double tolerance = options.min_persistence * range;
   for (std::size_t i = 1; i < m; ++i) {
     tl.intervals[i].lo = top[i - 1];
     tl.intervals[i].hi = tl.events[i].offset;
   }
-  // Bounded: the long intervals only (their number is at most 1 / min_persistence + 1, as they
-  // do not overlap); the short ones lie between merged intervals and are passed through.
   const bool bounded = options.max_slices > 0 && m > 1 && m - 1 > options.max_slices && tolerance > 0;
   const auto interval_length = [&](std::size_t i) {
     return static_cast<double>(tl.intervals[i].hi) - static_cast<double>(tl.intervals[i].lo);
@@ -143,7 +139,14 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
     tl.intervals[i].sliced = !bounded || interval_length(i) >= tolerance;
     to_slice += tl.intervals[i].sliced;
   }
-  const auto slicing = Clock::now();
+  return to_slice;
+}
+
+// One slice at the middle of each interval to be sliced; the others get the Euler
+// characteristic the critical points predict.
+void slice_intervals(Engine& engine, Timeline& tl, const TimelineOptions& options, std::size_t to_slice) {
+  const std::size_t m = tl.events.size();
+  const float inf = std::numeric_limits<float>::infinity();
   Surface surface;
   std::size_t done = 0;
   for (std::size_t i = 1; i < m; ++i) {
@@ -163,10 +166,12 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
   }
   tl.intervals[0].probe = tl.intervals[0].hi;
   tl.intervals[m].probe = tl.intervals[m].lo;
-  tl.slices_ms = ms_since(slicing);
+}
 
-  // Morse's bookkeeping, event by event where both sides were sliced, else over the events
-  // between two sliced intervals together.
+// Morse's bookkeeping, event by event where both sides were sliced, else over the events
+// between two sliced intervals together.
+void check_bookkeeping(Timeline& tl) {
+  const std::size_t m = tl.events.size();
   for (std::size_t e = 0; e < m; ++e) {
     TimelineEvent& ev = tl.events[e];
     ev.measured_euler_change = tl.intervals[e + 1].shape.euler - tl.intervals[e].shape.euler;
@@ -190,11 +195,13 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
     }
     a = b;
   }
+}
 
-  // Merge: runs of equal intervals (the sliced ones; an unsliced one is passed through); the
-  // long runs are what one sees, the short ones between two long runs a transition; two long
-  // runs with the same section and only a transition between are one (the transition
-  // cancels).
+// Merge: runs of equal intervals (the sliced ones; an unsliced one is passed through); the long
+// runs are what one sees, the short ones between two long runs a transition; two long runs
+// with the same section and only a transition between are one (the transition cancels).
+void merge_intervals(Timeline& tl, double tolerance) {
+  const std::size_t m = tl.events.size();
   std::vector<Run> runs;
   for (std::size_t i = 0; i <= m; ++i) {
     if (!tl.intervals[i].sliced) continue;
@@ -233,6 +240,28 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
         if (tl.events[e].role == TimelineEvent::Role::Essential) tl.events[e].role = TimelineEvent::Role::Transition;
     tl.merged.push_back(mi);
   }
+}
+
+}  // namespace
+
+Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOptions& options) {
+  const auto start = Clock::now();
+  Timeline tl;
+  tl.plane = h;
+  tl.plane.offset = 0.0f;
+  tl.backend = engine.backend();
+  tl.critical = find_critical_points(engine, tl.plane);
+  tl.critical_ms = ms_since(start);
+  if (tl.critical.empty()) throw std::invalid_argument("the complex has no critical point: it has no tetrahedra");
+  const std::vector<float> top = group_events(tl);
+  const double range = static_cast<double>(top.back()) - static_cast<double>(tl.events.front().offset);
+  const double tolerance = options.min_persistence * range;
+  const std::size_t to_slice = make_intervals(tl, top, options, tolerance);
+  const auto slicing = Clock::now();
+  slice_intervals(engine, tl, options, to_slice);
+  tl.slices_ms = ms_since(slicing);
+  check_bookkeeping(tl);
+  merge_intervals(tl, tolerance);
   tl.total_ms = ms_since(start);
   return tl;
 }

@@ -130,10 +130,9 @@ double number_or_formula(const std::string& path, const std::string& key, const 
   throw FileError(path, key + ": must be a number or a formula (" + where(n.source()) + ")");
 }
 
-}  // namespace
-
-Model load_model_description(const std::string& path, const std::map<std::string, double>& overrides) {
-  // Only a regular file of a sane size is read: a FIFO named *.toml would block for ever.
+// The file's TOML, read only if it is a regular file of a sane size (a FIFO named *.toml would
+// block for ever).
+toml::table read_description(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw FileError(path, "not a regular file");
@@ -146,11 +145,12 @@ Model load_model_description(const std::string& path, const std::map<std::string
   } catch (const toml::parse_error& e) {
     throw FileError(path, std::string(e.description()) + " (" + where(e.source()) + ")");
   }
-  only_keys(path, "", doc, {"name", "parameters", "axis", "immersion", "require"});
-  Model m;
-  m.name = required_string(path, "name", doc.get("name"));
+  return doc;
+}
 
-  // Parameters, then the overrides (only of declared ones).
+// The declared parameters, then the overrides (only of declared ones).
+std::map<std::string, double> read_parameters(const std::string& path, const toml::table& doc,
+                                              const std::map<std::string, double>& overrides) {
   std::map<std::string, double> params;
   if (const toml::node* n = doc.get("parameters")) {
     if (!n->is_table()) throw FileError(path, "parameters: must be a table");
@@ -165,9 +165,11 @@ Model load_model_description(const std::string& path, const std::map<std::string
     if (!std::isfinite(v)) throw FileError(path, "--param " + k + ": must be finite");
     params[k] = v;
   }
-  m.params = params;
+  return params;
+}
 
-  // Constraints, with the parameters as variables.
+// Constraints, with the parameters as variables: each must hold (a finite non-zero value).
+void check_requirements(const std::string& path, const toml::table& doc, const std::map<std::string, double>& params) {
   if (const toml::node* n = doc.get("require")) {
     if (!n->is_table()) throw FileError(path, "require: must be a table of \"condition\" = \"message\"");
     for (const auto& [k, v] : *n->as_table()) {
@@ -179,14 +181,24 @@ Model load_model_description(const std::string& path, const std::map<std::string
       if (!(std::isfinite(value) && value != 0.0)) throw FileError(path, key + ": " + std::string(**v.as_string()));
     }
   }
+}
 
-  // Axes: names, ranges, face rules.
+// The three axes of P: names, ranges, face rules.
+struct Axes {
+  std::vector<std::string> names, faces;
+  glm::dvec3 lo{0.0}, hi{0.0};
+  FaceRule rules[3];
+};
+
+Axes read_axes(const std::string& path, const toml::table& doc, const std::map<std::string, double>& params) {
   const toml::node* axes_node = doc.get("axis");
   if (!axes_node || !axes_node->is_array_of_tables() || axes_node->as_array()->size() != 3)
     throw FileError(path, "axis: exactly three [[axis]] tables are needed, the coordinates of P in order");
-  std::vector<std::string> names;
-  std::vector<std::string> faces;
-  glm::dvec3 lo, hi;
+  Axes x;
+  std::vector<std::string>& names = x.names;
+  std::vector<std::string>& faces = x.faces;
+  glm::dvec3& lo = x.lo;
+  glm::dvec3& hi = x.hi;
   for (std::size_t a = 0; a < 3; ++a) {
     const toml::table& t = *axes_node->as_array()->at(a).as_table();
     const std::string key = "axis[" + std::to_string(a) + "]";
@@ -205,7 +217,7 @@ Model load_model_description(const std::string& path, const std::map<std::string
   for (std::size_t a = 0; a < 3; ++a)
     for (std::size_t b = 0; b < a; ++b)
       if (names[a] == names[b]) throw FileError(path, "axis[" + std::to_string(a) + "].name: '" + names[a] + "' twice");
-  FaceRule rules[3];
+  FaceRule* const rules = x.rules;
   for (int a = 0; a < 3; ++a) {
     const std::string key = "axis[" + std::to_string(a) + "].faces";
     if (faces[a] == "periodic") rules[a].kind = FaceRule::Periodic;
@@ -232,9 +244,13 @@ Model load_model_description(const std::string& path, const std::map<std::string
                                   "].faces '" + faces[b] +
                                   "': two flipped pairs of faces (as in RP^2 x S^1) are not supported; one axis may "
                                   "flip, the others periodic or free");
-  m.domain = box_domain(lo, hi, rules);
+  return x;
+}
 
-  // The immersion.
+// The immersion's four formulas over the axes and parameters.
+std::unique_ptr<DescribedImmersion> read_immersion(const std::string& path, const toml::table& doc,
+                                                   const std::map<std::string, double>& params,
+                                                   const std::vector<std::string>& names) {
   const toml::node* imm = doc.get("immersion");
   if (!imm || !imm->is_table()) throw FileError(path, "immersion: missing (x, y, z, w formulas)");
   only_keys(path, "immersion", *imm->as_table(), {"x", "y", "z", "w"});
@@ -245,9 +261,18 @@ Model load_model_description(const std::string& path, const std::map<std::string
   for (const auto& [k, v] : params)
     for (const std::string& n : names)
       if (k == n) throw FileError(path, "parameters." + k + ": is also the name of an axis");
-  auto phi = std::make_unique<DescribedImmersion>(path, params, names, comps);
+  return std::make_unique<DescribedImmersion>(path, params, names, comps);
+}
 
-  // phi must agree on identified points: sample every identified pair.
+// phi must agree on identified points: every identified pair of a 7 x 7 grid on each pair of
+// glued faces is sampled.
+void check_identified_faces(const std::string& path, const Axes& axes, const DescribedImmersion& immersion) {
+  const std::vector<std::string>& names = axes.names;
+  const std::vector<std::string>& faces = axes.faces;
+  const glm::dvec3& lo = axes.lo;
+  const glm::dvec3& hi = axes.hi;
+  const FaceRule* const rules = axes.rules;
+  const DescribedImmersion* const phi = &immersion;
   for (int a = 0; a < 3; ++a) {
     if (rules[a].kind == FaceRule::Free) continue;
     const int u = (a + 1) % 3, v = (a + 2) % 3;
@@ -276,6 +301,21 @@ Model load_model_description(const std::string& path, const std::map<std::string
         }
       }
   }
+}
+
+}  // namespace
+
+Model load_model_description(const std::string& path, const std::map<std::string, double>& overrides) {
+  const toml::table doc = read_description(path);
+  only_keys(path, "", doc, {"name", "parameters", "axis", "immersion", "require"});
+  Model m;
+  m.name = required_string(path, "name", doc.get("name"));
+  m.params = read_parameters(path, doc, overrides);
+  check_requirements(path, doc, m.params);
+  const Axes axes = read_axes(path, doc, m.params);
+  m.domain = box_domain(axes.lo, axes.hi, axes.rules);
+  std::unique_ptr<DescribedImmersion> phi = read_immersion(path, doc, m.params, axes.names);
+  check_identified_faces(path, axes, *phi);
   m.phi = std::move(phi);
   return m;
 }
