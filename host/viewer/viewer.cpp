@@ -113,6 +113,218 @@ void draw_timeline(const Timeline& tl, bool current, float offset) {
   ImGui::TextUnformatted("page up / down, ] / [: next / previous change");
 }
 
+// One window's session: the view, the engine, the timeline and the self-check, and what each
+// frame does in turn (input, slicing, the panel, drawing).
+class Session {
+ public:
+  Session(const TetComplex& c, const ViewerOptions& o, GLFWwindow* window) : c_(c), o_(o), window_(window) {
+    st_.normal = o.normal / glm::length(o.normal);
+    st_.backend = o.backend;
+    offset_range(c, st_);
+    st_.offset = o.offset_given ? o.offset : 0.5 * (st_.lo + st_.hi);
+    st_.camera.frame_projection(c, Hyperplane::make(st_.normal, st_.offset));
+    if (o.camera) st_.camera.set_view(*o.camera);
+    engine_ = make_engine(c, {st_.backend});
+    // The topology timeline of the current normal (t recomputes it after the normal turns).
+    timeline_ = compute_timeline(*engine_, Hyperplane::make(st_.normal, 0.0));
+    timeline_normal_ = st_.normal;
+    show_crossings_ = o.crossings;
+  }
+
+  // Runs frames until the window closes (or o.frames of them), then reports the mean times.
+  void run() {
+    auto t_prev = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(window_) && (o_.frames <= 0 || frame_ < o_.frames)) {
+      glfwPollEvents();
+      ImGuiIO& io = ImGui::GetIO();
+      if (!io.WantCaptureMouse) mouse();
+      glfwGetCursorPos(window_, &last_x_, &last_y_);
+      if (!io.WantCaptureKeyboard) keys();
+      if (st_.playing) {
+        st_.offset += 0.004 * (st_.hi - st_.lo);
+        if (st_.offset > st_.hi) st_.offset = st_.lo;
+        st_.dirty = true;
+      }
+      slice();
+      panel();
+      draw();
+      const auto now = std::chrono::steady_clock::now();
+      frame_ms_ = std::chrono::duration<double, std::milli>(now - t_prev).count();
+      t_prev = now;
+      if (frame_ > 1) sum_frame_ += frame_ms_, sum_slice_ += slice_ms_;
+    }
+    if (!o_.quiet && frame_ > 1)
+      std::cerr << "viewer: " << frame_ << " frames at " << o_.width << "x" << o_.height << ", mean "
+                << sum_frame_ / (frame_ - 1) << " ms per frame (" << 1000.0 * (frame_ - 1) / sum_frame_
+                << " fps), slicing " << sum_slice_ / (frame_ - 1) << " ms of it" << std::endl;
+  }
+
+ private:
+  // Mouse: left drag orbits, right drag pans, wheel zooms (when the panel does not want it).
+  void mouse() {
+    double mx = 0, my = 0;
+    glfwGetCursorPos(window_, &mx, &my);
+    Camera& cam = st_.camera;
+    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+      cam.azimuth -= float(mx - last_x_) * 0.4f;
+      cam.elevation = std::clamp(cam.elevation + float(my - last_y_) * 0.4f, -89.0f, 89.0f);
+    }
+    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
+      cam.target.x -= float(mx - last_x_) * 0.002f * cam.distance;
+      cam.target.z += float(my - last_y_) * 0.002f * cam.distance;
+    }
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.MouseWheel != 0.0f) cam.distance *= std::pow(0.9f, io.MouseWheel);
+  }
+
+  bool pressed(int key) {
+    const bool down = glfwGetKey(window_, key) == GLFW_PRESS;
+    const bool was = keys_down_[key];
+    keys_down_[key] = down;
+    return down && !was;
+  }
+
+  // Keys: up/down move the offset, page up/down (or ] and [) jump to the next and previous
+  // change of the section's topology, t recomputes the timeline for a turned normal, space
+  // plays the sweep, w wireframe, c the self-intersection curves, p screenshot.
+  void keys() {
+    const double step = 0.005 * (st_.hi - st_.lo);
+    if (glfwGetKey(window_, GLFW_KEY_UP) == GLFW_PRESS) st_.offset += step, st_.dirty = true;
+    if (glfwGetKey(window_, GLFW_KEY_DOWN) == GLFW_PRESS) st_.offset -= step, st_.dirty = true;
+    if (pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_RIGHT_BRACKET))
+      st_.offset = timeline_.next_change(float(st_.offset)), st_.dirty = true;
+    if (pressed(GLFW_KEY_PAGE_DOWN) || pressed(GLFW_KEY_LEFT_BRACKET))
+      st_.offset = timeline_.previous_change(float(st_.offset)), st_.dirty = true;
+    if (pressed(GLFW_KEY_T) && timeline_normal_ != st_.normal) {
+      timeline_ = compute_timeline(*engine_, Hyperplane::make(st_.normal, 0.0));
+      timeline_normal_ = st_.normal;
+    }
+    if (pressed(GLFW_KEY_SPACE)) st_.playing = !st_.playing;
+    if (pressed(GLFW_KEY_W)) st_.wireframe = !st_.wireframe;
+    if (pressed(GLFW_KEY_C)) show_crossings_ = !show_crossings_;
+    if (pressed(GLFW_KEY_P)) {
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(window_, &w, &h);
+      save_screenshot(w, h, "hyperslice-" + std::to_string(++shots_) + ".png");
+    }
+    if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window_, 1);
+  }
+
+  // Every frame slices anew (resident complex, reused buffers); the topology, the curves and
+  // the near misses only when the section has moved.
+  void slice() {
+    const auto s0 = std::chrono::steady_clock::now();
+    engine_->slice(Hyperplane::make(st_.normal, st_.offset), s_);
+    slice_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+    const bool changed = st_.dirty || crossings_stale_;
+    if (st_.dirty) top_ = analyze(s_), st_.dirty = false;
+    if (show_crossings_ && !check_) check_ = run_selfcheck(*engine_);  // the first time they are shown
+    crossings_stale_ = !show_crossings_ && (changed || crossings_stale_);
+    if (show_crossings_ && changed) {
+      crossing_ = section_crossings(check_->surface, Hyperplane::make(st_.normal, st_.offset));
+      near_misses_ = find_near_misses(s_, kNearMissFactor, &crossing_).size();
+    }
+  }
+
+  // The hyperplane's controls: offset, turns of the normal, the modes and the backend.
+  void controls() {
+    float off = float(st_.offset);
+    if (ImGui::SliderFloat("offset", &off, float(st_.lo), float(st_.hi))) st_.offset = off, st_.dirty = true;
+    ImGui::Text("normal (%.3f, %.3f, %.3f, %.3f)", st_.normal.x, st_.normal.y, st_.normal.z, st_.normal.w);
+    static const char* planes[6] = {"xy", "xz", "xw", "yz", "yw", "zw"};
+    static const int axes[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (int k = 0; k < 6; ++k) {
+      ImGui::PushID(k);
+      if (ImGui::Button("-")) st_.normal = rotate(st_.normal, axes[k][0], axes[k][1], -0.05), st_.dirty = true;
+      ImGui::SameLine();
+      if (ImGui::Button("+")) st_.normal = rotate(st_.normal, axes[k][0], axes[k][1], 0.05), st_.dirty = true;
+      ImGui::SameLine();
+      ImGui::Text("turn in %s", planes[k]);
+      ImGui::PopID();
+    }
+    if (ImGui::Button("reset to w = const")) st_.normal = glm::dvec4(0, 0, 0, 1), st_.dirty = true;
+    if (st_.dirty) offset_range(c_, st_);
+    ImGui::Checkbox("play sweep (space)", &st_.playing);
+    ImGui::Checkbox("wireframe (w)", &st_.wireframe);
+    ImGui::Checkbox("self-intersections (c)", &show_crossings_);
+    if (show_crossings_ && check_) {
+      if (check_->embedded())
+        ImGui::TextUnformatted("embedded: the complex does not cross itself");
+      else
+        ImGui::Text("crosses itself (white): %zu curves, length %.3g", crossing_.curves, crossing_.length);
+      ImGui::Text("%zu near misses (components within %.0f mesh sizes)", near_misses_, kNearMissFactor);
+    }
+    int backend = st_.backend == Backend::Auto ? 0 : st_.backend == Backend::OpenCL ? 1 : 2;
+    if (ImGui::RadioButton("auto", &backend, 0) | ImGui::RadioButton("OpenCL", &backend, 1) |
+        ImGui::RadioButton("sequential", &backend, 2)) {
+      const Backend b = backend == 0 ? Backend::Auto : backend == 1 ? Backend::OpenCL : Backend::Serial;
+      if (b != st_.backend) engine_ = make_engine(c_, {b}), st_.backend = b;
+    }
+  }
+
+  // The panel: the controls, the section's counts and times, the timeline and the colour bar.
+  void panel() {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Once);
+    ImGui::Begin("hyperplane", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    controls();
+    ImGui::Separator();
+    ImGui::Text("%lld tets, %zu cut, %zu triangles", static_cast<long long>(c_.num_tets()), s_.active_tets.size(),
+                s_.num_triangles());
+    ImGui::Text("Euler %lld, %lld components", static_cast<long long>(top_.euler),
+                static_cast<long long>(top_.components));
+    ImGui::Text("slice %.2f ms (%s), frame %.2f ms", slice_ms_, engine_->backend().c_str(), frame_ms_);
+    draw_timeline(timeline_, timeline_normal_ == st_.normal, float(st_.offset));
+    // The colour bar: orientation angle 0 (left) to pi (right), or the folded angle 0 to pi/2
+    // on a non-orientable manifold.
+    const bool folded = engine_->folded_hue();
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    for (int i = 0; i < 64; ++i) {
+      const std::uint32_t col = hs_angle_rgba((folded ? 0.5f : 1.0f) * HS_PI * float(i) / 63.0f);
+      dl->AddRectFilled(ImVec2(p.x + 3.0f * float(i), p.y), ImVec2(p.x + 3.0f * float(i + 1), p.y + 12), col);
+    }
+    ImGui::Dummy(ImVec2(192, 14));
+    ImGui::Text(folded ? "folded angle min(t, pi - t): 0 ... pi/4 ... pi/2" : "angle 0 ... pi/2 ... pi");
+    ImGui::End();
+    ImGui::Render();
+  }
+
+  void draw() {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    drawer_->draw(s_, st_.camera, std::max(w, 1), std::max(h, 1), st_.wireframe,
+                  show_crossings_ && check_ ? &crossing_.lines : nullptr);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++frame_;
+    if (o_.frames > 0 && frame_ == o_.frames && !o_.screenshot.empty()) save_screenshot(w, h, o_.screenshot);
+    glfwSwapBuffers(window_);
+  }
+
+  const TetComplex& c_;
+  const ViewerOptions& o_;
+  GLFWwindow* window_;
+  ViewState st_;
+  std::unique_ptr<Engine> engine_;
+  Timeline timeline_;
+  glm::dvec4 timeline_normal_{0.0};
+  std::optional<SelfCheck> check_;  // run the first time the crossing curves are shown (key c)
+  bool show_crossings_ = false;
+  CrossingCurves crossing_;
+  std::size_t near_misses_ = 0;
+  bool crossings_stale_ = true;  // the section moved while the curves were hidden
+  std::unique_ptr<SurfaceDrawer> drawer_ = std::make_unique<SurfaceDrawer>();
+  Surface s_;
+  SurfaceTopology top_;
+  double slice_ms_ = 0.0, frame_ms_ = 0.0, sum_frame_ = 0.0, sum_slice_ = 0.0;
+  int frame_ = 0, shots_ = 0;
+  double last_x_ = 0, last_y_ = 0;
+  std::map<int, bool> keys_down_;
+};
+
 }  // namespace
 
 void run_viewer(const TetComplex& c, const ViewerOptions& o) {
@@ -134,177 +346,9 @@ void run_viewer(const TetComplex& c, const ViewerOptions& o) {
   ImGui::GetIO().IniFilename = nullptr;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
-
-  ViewState st;
-  st.normal = o.normal / glm::length(o.normal);
-  st.backend = o.backend;
-  offset_range(c, st);
-  st.offset = o.offset_given ? o.offset : 0.5 * (st.lo + st.hi);
-  st.camera.frame_projection(c, Hyperplane::make(st.normal, st.offset));
-  if (o.camera) st.camera.set_view(*o.camera);
-  std::unique_ptr<Engine> engine = make_engine(c, {st.backend});
-  // The topology timeline of the current normal (t recomputes it after the normal turns).
-  Timeline timeline = compute_timeline(*engine, Hyperplane::make(st.normal, 0.0));
-  glm::dvec4 timeline_normal = st.normal;
-  // The self-check, run the first time the crossing curves are shown (key c).
-  std::optional<SelfCheck> check;
-  bool show_crossings = o.crossings;
-  CrossingCurves crossing;
-  std::size_t near_misses = 0;
-  bool crossings_stale = true;  // the section moved while the curves were hidden
   {
-    auto drawer = std::make_unique<SurfaceDrawer>();
-    Surface s;
-    SurfaceTopology top;
-    double slice_ms = 0.0, frame_ms = 0.0, sum_frame = 0.0, sum_slice = 0.0;
-    int frame = 0, shots = 0;
-    double last_x = 0, last_y = 0;
-    std::map<int, bool> keys_down;
-    auto t_prev = std::chrono::steady_clock::now();
-    while (!glfwWindowShouldClose(window) && (o.frames <= 0 || frame < o.frames)) {
-      glfwPollEvents();
-      ImGuiIO& io = ImGui::GetIO();
-      // Mouse: left drag orbits, right drag pans, wheel zooms (when the panel does not want it).
-      double mx = 0, my = 0;
-      glfwGetCursorPos(window, &mx, &my);
-      if (!io.WantCaptureMouse) {
-        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
-          st.camera.azimuth -= float(mx - last_x) * 0.4f;
-          st.camera.elevation = std::clamp(st.camera.elevation + float(my - last_y) * 0.4f, -89.0f, 89.0f);
-        }
-        if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
-          st.camera.target.x -= float(mx - last_x) * 0.002f * st.camera.distance;
-          st.camera.target.z += float(my - last_y) * 0.002f * st.camera.distance;
-        }
-        if (io.MouseWheel != 0.0f) st.camera.distance *= std::pow(0.9f, io.MouseWheel);
-      }
-      last_x = mx;
-      last_y = my;
-      // Keys: up/down move the offset, page up/down (or ] and [) jump to the next and previous
-      // change of the section's topology, t recomputes the timeline for a turned normal, space
-      // plays the sweep, w wireframe, c the self-intersection curves, p screenshot.
-      auto pressed = [&](int key) {
-        const bool down = glfwGetKey(window, key) == GLFW_PRESS;
-        const bool was = keys_down[key];
-        keys_down[key] = down;
-        return down && !was;
-      };
-      if (!io.WantCaptureKeyboard) {
-        const double step = 0.005 * (st.hi - st.lo);
-        if (glfwGetKey(window, GLFW_KEY_UP) == GLFW_PRESS) st.offset += step, st.dirty = true;
-        if (glfwGetKey(window, GLFW_KEY_DOWN) == GLFW_PRESS) st.offset -= step, st.dirty = true;
-        if (pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_RIGHT_BRACKET))
-          st.offset = timeline.next_change(float(st.offset)), st.dirty = true;
-        if (pressed(GLFW_KEY_PAGE_DOWN) || pressed(GLFW_KEY_LEFT_BRACKET))
-          st.offset = timeline.previous_change(float(st.offset)), st.dirty = true;
-        if (pressed(GLFW_KEY_T) && timeline_normal != st.normal) {
-          timeline = compute_timeline(*engine, Hyperplane::make(st.normal, 0.0));
-          timeline_normal = st.normal;
-        }
-        if (pressed(GLFW_KEY_SPACE)) st.playing = !st.playing;
-        if (pressed(GLFW_KEY_W)) st.wireframe = !st.wireframe;
-        if (pressed(GLFW_KEY_C)) show_crossings = !show_crossings;
-        if (pressed(GLFW_KEY_P)) {
-          int w = 0, h = 0;
-          glfwGetFramebufferSize(window, &w, &h);
-          save_screenshot(w, h, "hyperslice-" + std::to_string(++shots) + ".png");
-        }
-        if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, 1);
-      }
-      if (st.playing) {
-        st.offset += 0.004 * (st.hi - st.lo);
-        if (st.offset > st.hi) st.offset = st.lo;
-        st.dirty = true;
-      }
-      // Every frame slices anew (resident complex, reused buffers).
-      const auto s0 = std::chrono::steady_clock::now();
-      engine->slice(Hyperplane::make(st.normal, st.offset), s);
-      slice_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
-      const bool changed = st.dirty || crossings_stale;
-      if (st.dirty) top = analyze(s), st.dirty = false;
-      if (show_crossings && !check) check = run_selfcheck(*engine);
-      // The curves and near misses of the section, again only when it has moved.
-      crossings_stale = !show_crossings && (changed || crossings_stale);
-      if (show_crossings && changed) {
-        crossing = section_crossings(check->surface, Hyperplane::make(st.normal, st.offset));
-        near_misses = find_near_misses(s, kNearMissFactor, &crossing).size();
-      }
-
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Once);
-      ImGui::Begin("hyperplane", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-      float off = float(st.offset);
-      if (ImGui::SliderFloat("offset", &off, float(st.lo), float(st.hi))) st.offset = off, st.dirty = true;
-      ImGui::Text("normal (%.3f, %.3f, %.3f, %.3f)", st.normal.x, st.normal.y, st.normal.z, st.normal.w);
-      static const char* planes[6] = {"xy", "xz", "xw", "yz", "yw", "zw"};
-      static const int axes[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-      for (int k = 0; k < 6; ++k) {
-        ImGui::PushID(k);
-        if (ImGui::Button("-")) st.normal = rotate(st.normal, axes[k][0], axes[k][1], -0.05), st.dirty = true;
-        ImGui::SameLine();
-        if (ImGui::Button("+")) st.normal = rotate(st.normal, axes[k][0], axes[k][1], 0.05), st.dirty = true;
-        ImGui::SameLine();
-        ImGui::Text("turn in %s", planes[k]);
-        ImGui::PopID();
-      }
-      if (ImGui::Button("reset to w = const")) st.normal = glm::dvec4(0, 0, 0, 1), st.dirty = true;
-      if (st.dirty) offset_range(c, st);
-      ImGui::Checkbox("play sweep (space)", &st.playing);
-      ImGui::Checkbox("wireframe (w)", &st.wireframe);
-      ImGui::Checkbox("self-intersections (c)", &show_crossings);
-      if (show_crossings && check) {
-        if (check->embedded())
-          ImGui::TextUnformatted("embedded: the complex does not cross itself");
-        else
-          ImGui::Text("crosses itself (white): %zu curves, length %.3g", crossing.curves, crossing.length);
-        ImGui::Text("%zu near misses (components within %.0f mesh sizes)", near_misses, kNearMissFactor);
-      }
-      int backend = st.backend == Backend::Auto ? 0 : st.backend == Backend::OpenCL ? 1 : 2;
-      if (ImGui::RadioButton("auto", &backend, 0) | ImGui::RadioButton("OpenCL", &backend, 1) |
-          ImGui::RadioButton("sequential", &backend, 2)) {
-        const Backend b = backend == 0 ? Backend::Auto : backend == 1 ? Backend::OpenCL : Backend::Serial;
-        if (b != st.backend) engine = make_engine(c, {b}), st.backend = b;
-      }
-      ImGui::Separator();
-      ImGui::Text("%lld tets, %zu cut, %zu triangles", static_cast<long long>(c.num_tets()), s.active_tets.size(),
-                  s.num_triangles());
-      ImGui::Text("Euler %lld, %lld components", static_cast<long long>(top.euler), static_cast<long long>(top.components));
-      ImGui::Text("slice %.2f ms (%s), frame %.2f ms", slice_ms, engine->backend().c_str(), frame_ms);
-      draw_timeline(timeline, timeline_normal == st.normal, float(st.offset));
-      // The colour bar: orientation angle 0 (left) to pi (right), or the folded angle 0 to pi/2
-      // on a non-orientable manifold.
-      const bool folded = engine->folded_hue();
-      ImDrawList* dl = ImGui::GetWindowDrawList();
-      const ImVec2 p = ImGui::GetCursorScreenPos();
-      for (int i = 0; i < 64; ++i) {
-        const std::uint32_t col = hs_angle_rgba((folded ? 0.5f : 1.0f) * HS_PI * float(i) / 63.0f);
-        dl->AddRectFilled(ImVec2(p.x + 3.0f * float(i), p.y), ImVec2(p.x + 3.0f * float(i + 1), p.y + 12), col);
-      }
-      ImGui::Dummy(ImVec2(192, 14));
-      ImGui::Text(folded ? "folded angle min(t, pi - t): 0 ... pi/4 ... pi/2" : "angle 0 ... pi/2 ... pi");
-      ImGui::End();
-      ImGui::Render();
-
-      int w = 0, h = 0;
-      glfwGetFramebufferSize(window, &w, &h);
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      drawer->draw(s, st.camera, std::max(w, 1), std::max(h, 1), st.wireframe,
-                   show_crossings && check ? &crossing.lines : nullptr);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      ++frame;
-      if (o.frames > 0 && frame == o.frames && !o.screenshot.empty()) save_screenshot(w, h, o.screenshot);
-      glfwSwapBuffers(window);
-      const auto now = std::chrono::steady_clock::now();
-      frame_ms = std::chrono::duration<double, std::milli>(now - t_prev).count();
-      t_prev = now;
-      if (frame > 1) sum_frame += frame_ms, sum_slice += slice_ms;
-    }
-    if (!o.quiet && frame > 1)
-      std::cerr << "viewer: " << frame << " frames at " << o.width << "x" << o.height << ", mean " << sum_frame / (frame - 1)
-                << " ms per frame (" << 1000.0 * (frame - 1) / sum_frame << " fps), slicing " << sum_slice / (frame - 1)
-                << " ms of it" << std::endl;
+    Session session(c, o, window);  // its GL objects go before the context
+    session.run();
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
