@@ -74,12 +74,12 @@ TEST(DesignDoc, NothingCitesADesignDocumentOutsideTheRepository) {
   EXPECT_FALSE(std::regex_search(readme, bare)) << "README.md cites a DESIGN.md that is not docs/DESIGN.md";
 }
 
-// Every file the design cites (`path.ext` in backquotes) exists: from the repository's root, or
+// Every file the design or the performance notebook cites (`path.ext` in backquotes) exists: from the repository's root, or
 // from the folder of a module whose files it names by their own path (host/, mesh/, kernels/,
 // host/engine/). A name with NAME in it stands for a family of generated files.
 TEST(DesignDoc, EveryFileItCitesExists) {
   const fs::path root(HS_SOURCE_DIR);
-  const std::string doc = slurp(root / "docs/DESIGN.md");
+  const std::string doc = slurp(root / "docs/DESIGN.md") + slurp(root / "docs/PERFORMANCE.md");
   static const std::regex cited(R"re(`([A-Za-z0-9_./-]+\.(h|cpp|cl|md|sh|toml|cmake|txt))`)re");
   int files = 0;
   for (std::sregex_iterator it(doc.begin(), doc.end(), cited), end; it != end; ++it) {
@@ -89,7 +89,7 @@ TEST(DesignDoc, EveryFileItCitesExists) {
     bool found = false;
     for (const char* base : {"", "host/", "mesh/", "kernels/", "tests/", "host/engine/"})
       found = found || fs::exists(root / (std::string(base) + path));
-    EXPECT_TRUE(found) << "docs/DESIGN.md cites `" << path << "`, which is not in the tree";
+    EXPECT_TRUE(found) << "docs/DESIGN.md or docs/PERFORMANCE.md cites `" << path << "`, which is not in the tree";
   }
   EXPECT_GE(files, 20);
 }
@@ -111,6 +111,20 @@ TEST(DesignDoc, EveryTestItCitesExists) {
         << "docs/DESIGN.md cites the test " << suite << "." << name << ", which the suite does not have";
   }
   EXPECT_GE(names, 5);
+}
+
+// The design says what is; the measurements and what was tried live in docs/PERFORMANCE.md,
+// dated. A design paragraph that reads like a notebook entry (ms figures measured in rounds, or
+// "tried and left out") is in the wrong document.
+TEST(DesignDoc, MeasurementsLiveInThePerformanceNotebook) {
+  const fs::path root(HS_SOURCE_DIR);
+  const std::string design = slurp(root / "docs/DESIGN.md"), notebook = slurp(root / "docs/PERFORMANCE.md");
+  ASSERT_FALSE(notebook.empty()) << "docs/PERFORMANCE.md is missing";
+  static const std::regex dated(R"((^|\n)## 20[0-9][0-9]-[01][0-9]-[0-3][0-9]: )");
+  EXPECT_TRUE(std::regex_search(notebook, dated)) << "docs/PERFORMANCE.md has no dated entry";
+  for (const char* notebook_phrase : {"alternating rounds", "left out", "medians of"})
+    EXPECT_EQ(design.find(notebook_phrase), std::string::npos)
+        << "docs/DESIGN.md says \"" << notebook_phrase << "\": a measurement, for docs/PERFORMANCE.md";
 }
 
 }  // namespace

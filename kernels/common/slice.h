@@ -345,8 +345,8 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
  * edge]); at the end it leaves the sums for the vertex's finishing (step 5b): vertex_sum =
  * (summed polygon normal, and in w the cosine of the routed angle with H's normal,
  * hs_routed_cosine). The addresses make the members' loads independent of one another, where
- * a walk is a chain of dependent loads and table steps (measured at 800k, w = 2.9: see
- * docs/DESIGN.md, "Message routing"). Before its messages a group prefetches what the groups
+ * a walk is a chain of dependent loads and table steps (docs/DESIGN.md, "Message routing";
+ * the measurements in docs/PERFORMANCE.md). Before its messages a group prefetches what the groups
  * after it read (hs_route_prefetch). ---- */
 #define HS_ROUTE_LANES 4u
 /* Prefetch for the router's group of vertices first..end (owners at slots lo..hi of the A;
