@@ -49,8 +49,49 @@ if(HS_BUILD_TESTS)
     HS_WITH_GMSH=$<BOOL:${HS_WITH_GMSH}>
     HS_WITH_VTK=$<BOOL:${HS_WITH_VTK}>)
   add_dependencies(hs_tests hyperslice)
-  gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")
+  set(HS_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")
+  # The suite runs a few cases per process: one ctest per GoogleTest suite, the larger suites
+  # split into shards of about six cases (GoogleTest's own sharding), so the meshes a suite's
+  # cases share are made once per process and the process starts are few (measured in the
+  # notebook, docs/PERFORMANCE.md). -DHS_TEST_PER_CASE=ON gives one ctest per case instead.
+  option(HS_TEST_PER_CASE "One ctest per test case instead of per suite" OFF)
+  if(HS_TEST_PER_CASE)
+    gtest_discover_tests(hs_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${HS_TEST_ENVIRONMENT}")
+  else()
+    set(hs_cases "")
+    foreach(src ${HS_TEST_SOURCES})
+      file(STRINGS "${src}" heads REGEX "^TEST(_P|_F)?\\(")
+      foreach(head ${heads})
+        string(REGEX REPLACE "^TEST(_P|_F)?\\(([A-Za-z0-9_]+),.*" "\\2" suite "${head}")
+        list(APPEND hs_cases "${suite}")
+        # A parameterized case runs once per complex of the zoo (tests/test_support.h).
+        if(head MATCHES "^TEST_P")
+          foreach(k RANGE 9)
+            list(APPEND hs_cases "${suite}")
+          endforeach()
+        endif()
+      endforeach()
+    endforeach()
+    set(hs_suites ${hs_cases})
+    list(REMOVE_DUPLICATES hs_suites)
+    foreach(suite ${hs_suites})
+      set(of_suite ${hs_cases})
+      list(FILTER of_suite INCLUDE REGEX "^${suite}$")
+      list(LENGTH of_suite cases)
+      math(EXPR shards "(${cases} + 5) / 6")
+      math(EXPR last "${shards} - 1")
+      foreach(shard RANGE ${last})
+        set(name "${suite}")
+        if(shards GREATER 1)
+          math(EXPR number "${shard} + 1")
+          set(name "${suite}/${number}of${shards}")
+        endif()
+        add_test(NAME "${name}" COMMAND hs_tests "--gtest_filter=${suite}.*:*/${suite}.*")
+        set_tests_properties("${name}" PROPERTIES ENVIRONMENT
+          "${HS_TEST_ENVIRONMENT};GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}")
+      endforeach()
+    endforeach()
+  endif()
 
   # A launch with two arguments out of the kernel's order does not compile; in order, it does
   # (tests/compile_fail/swapped_arguments.cpp). Runs the compiler on the generated signatures.
