@@ -108,7 +108,7 @@ __kernel void route(const uint NV, const uint A, __global const uint* vertex_own
 
 /* One work-item per surface vertex v < NV: its finishing (hs_finish_vertex). Reads
  * vertex_sum, shade_aux (exact shading) and out_normal's w (the paper's hue); writes
- * out_normal[v] and (routed hue) out_rgba[v]. Global size: NV, padded. */
+ * out_normal[v] and out_rgba[v]. Global size: NV, padded. */
 __kernel void finish(const uint NV, const uint hue_mode, __global const float4* vertex_sum,
                      __global const float4* shade_aux, __global float4* out_normal, __global uint* out_rgba) {
   const uint v = get_global_id(0);

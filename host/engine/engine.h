@@ -2,10 +2,10 @@
 //
 // Two backends with one interface (OpenMM's Reference platform pattern): the OpenCL path (the
 // Connection Machine emulated: one work-item per virtual processor) and the sequential path
-// (the same steps as plain loops on one thread). Both call the per-processor steps of
-// kernels/common/slice.h in the same order, so they return the same triangles in the same
-// order; positions agree to the bit where the device rounds like the host, normals and angles
-// to a few ulps.
+// (the same kernels compiled as C++, one work-item after another). Both run one program per
+// query, written once (engine/slice_program.h and its siblings), so they return the same
+// triangles in the same order; positions agree to the bit where the device rounds like the
+// host, normals and angles to a few ulps.
 #pragma once
 
 #include <cstdint>
@@ -22,8 +22,8 @@
 namespace hs {
 
 // Auto: each slice on the path that is faster at its size (small sections sequential, large
-// ones OpenCL; engine_auto.cpp), the sequential path alone without an OpenCL device. It holds
-// the resident complex twice (once per path).
+// ones OpenCL; engine_auto.cpp), the sequential path alone without an OpenCL device. Both
+// paths share one host-resident complex (on a CPU device the OpenCL buffers are views of it).
 enum class Backend { OpenCL, Serial, Auto };
 // Routed: the 4-normals of the tetrahedra around the edge; Vertex: the paper's (vertex
 // 4-normals, angle interpolated); Auto (default): Vertex where the vertex 4-normals are the
@@ -91,7 +91,7 @@ class Engine {
   // vertex star is built on the first call and kept resident). engine/critical.h decodes them.
   virtual void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) = 0;
   // The double points of the complex: every pair of tetrahedra that share no vertex and whose
-  // images meet, with their polygon (engine/double_points.h), the grid built on the host and
+  // images meet, with their polygon (engine/double_points.h), the tree of boxes built on the host and
   // dropped after the call. The same pairs, in the same order, with the same bits on both paths.
   virtual void double_pairs(DoublePairs& out) = 0;
   // True when the complex is non-orientable: orientation angles are then shown folded,

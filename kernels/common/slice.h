@@ -12,9 +12,10 @@
  *  - Triangles follow the tetrahedron's orientation, so a consistently oriented complex gives
  *    a consistently oriented surface.
  *  - Each edge has one owner: the first (tetrahedron, local edge) of its ring in tetrahedron
- *    order (owner_mask bit e of tetrahedron t). The owner of a crossed edge walks the ring,
- *    gathers polygon normals and tetrahedron 4-normals, names the surface vertex and tells
- *    every tetrahedron of the ring its id.
+ *    order (owner_mask bit e of tetrahedron t). The owner of a crossed edge sends its message
+ *    round the ring along the routing addresses tnext gave at upload (step 5): it gathers
+ *    polygon normals and tetrahedron 4-normals, names the surface vertex and tells every
+ *    tetrahedron of the ring its id.
  *
  * Valid in C++17 and OpenCL C. */
 #ifndef HS_KERNELS_COMMON_SLICE_H
@@ -416,10 +417,10 @@ HS_INLINE void hs_route(hs_uint first, hs_uint end, hs_uint NV, hs_uint A, HS_GL
 
 /* ---- Step 5b, one per surface vertex: its finishing (common/shade.h) from the router's
  * vertex_sum (float4 arrays read as floats, 4 per vertex): the unit shading normal with the
- * orientation angle in w, and the colour where the hue is routed (the paper's hue: the angle
- * that the polygon step left in out_normal's w). A step of its own, apart from the walks, and
- * in scalars: straight-line arithmetic over consecutive vertices, which a compiler can turn
- * into vector code, where inside the walks' loop it could not. LLVM's loop vectorizer, which
+ * orientation angle in w, and its colour: the router's angle where the hue is routed, else
+ * the paper's, which the polygon step left in out_normal's w. A step of its own, apart from
+ * the router's messages, and in scalars: straight-line arithmetic over consecutive vertices,
+ * which a compiler can turn into vector code, where inside the messages' loop it could not. LLVM's loop vectorizer, which
  * PoCL runs over a work-group's work-items, takes no float4 operation (nor a load from a
  * struct argument that it cannot hoist): hence floats throughout (measured at 800k, w = 2.9:
  * the finishing 0.85 -> 0.55 ms on the OpenCL path, in 16-wide vector code). ---- */
