@@ -22,6 +22,7 @@ add_library(hyperslice_complex STATIC
   complex/gluing.cpp
   complex/normals.cpp
   complex/perm.cpp
+  complex/quality.cpp
   complex/validate.cpp
   complex/vtu_export.cpp
 )

@@ -17,6 +17,7 @@
 #include "complex/gluing.h"
 #include "complex/normals.h"
 #include "complex/validate.h"
+#include "complex/quality.h"
 #include "engine/resident.h"
 
 namespace hs {
@@ -195,6 +196,21 @@ TEST_P(EveryComplex, TetrahedraAreSortedByTheirSmallestVertex) {
   }
 }
 
+// The floor the meshes hold today: no degenerate tetrahedron, and the shares of thin ones no
+// worse than the mesher gives now with some room for other seeds (torus3 at the paper's size:
+// 19.8 % of tetrahedra below 10 degrees, 6.5 % below 5, radius-edge median 2.6; klein3 at 2,000
+// sites the worst, 29.5 %, 11.5 %, 3.3; the 3-sphere's subdivided 16-cell none), so a change
+// that makes them worse fails here.
+TEST_P(EveryComplex, ShapeInR4HoldsTodaysFloor) {
+  const TetComplex& c = GetParam().get();
+  const MeshQuality q = measure_quality(c);
+  EXPECT_GT(q.min_dihedral, 0.0);
+  EXPECT_TRUE(std::isfinite(q.radius_edge_max));
+  EXPECT_LE(q.below_10, 0.35) << GetParam().name;
+  EXPECT_LE(q.below_5, 0.15) << GetParam().name;
+  EXPECT_LE(q.radius_edge_median, 4.0) << GetParam().name;
+}
+
 INSTANTIATE_TEST_SUITE_P(Complexes, EveryComplex, ::testing::ValuesIn(cases()),
                          [](const auto& test_info) { return test_info.param.name; });
 
@@ -293,6 +309,74 @@ TEST(SpatialOrder, ConsecutiveVerticesAreNear) {
   for (std::int64_t t = 0; t < T; ++t) edge += glm::length(c.position[c.vertex(t, 0)] - c.position[c.vertex(t, 1)]);
   EXPECT_LT(consecutive, 0.25 * spread);
   EXPECT_LT(consecutive / double(V - 1), 2.5 * edge / double(T));
+}
+
+
+// The regular tetrahedron, turned into a general 3-space of R^4: every dihedral angle
+// arccos(1/3) = 70.53 degrees and the radius-edge ratio sqrt(6)/4, the closed forms, whatever
+// the turn and the scale.
+TEST(Quality, TheRegularTetrahedronHasItsClosedFormsInAnyThreeSpaceOfR4) {
+  const glm::dvec4 v[4] = {{1, 1, 1, 0}, {1, -1, -1, 0}, {-1, 1, -1, 0}, {-1, -1, 1, 0}};
+  // A rotation in the xw plane and one in the yw plane, a scale and a shift.
+  const auto turn = [](glm::dvec4 p) {
+    const double a = 0.7, b = -1.3, k = 3.5;
+    p = {std::cos(a) * p.x - std::sin(a) * p.w, p.y, p.z, std::sin(a) * p.x + std::cos(a) * p.w};
+    p = {p.x, std::cos(b) * p.y - std::sin(b) * p.w, p.z, std::sin(b) * p.y + std::cos(b) * p.w};
+    return k * p + glm::dvec4(2, -1, 0.5, 4);
+  };
+  const TetShape s = tet_shape(turn(v[0]), turn(v[1]), turn(v[2]), turn(v[3]));
+  const double want = std::acos(1.0 / 3.0) * 180.0 / M_PI;
+  EXPECT_NEAR(s.min_dihedral, want, 1e-9);
+  EXPECT_NEAR(s.max_dihedral, want, 1e-9);
+  EXPECT_NEAR(s.radius_edge, std::sqrt(6.0) / 4.0, 1e-12);
+}
+
+// A sliver: a square's corners lifted alternately by h out of its plane. Its dihedral angles
+// tend to 0 (at the square's sides) and 180 degrees (at its diagonals) as h -> 0, while its
+// radius-edge ratio stays near the square's sqrt(2)/2, as good as a tetrahedron's gets: the
+// shape the radius-edge ratio cannot see and the dihedral angle can. Flattened (h = 0) it is
+// degenerate: angle 0, ratio infinite.
+TEST(Quality, ASliverHasASmallAngleAndItsFlatLimitIsDegenerate) {
+  const auto sliver = [](double h) {
+    return tet_shape({0, 0, h, 0}, {1, 0, -h, 0}, {1, 1, h, 0}, {0, 1, -h, 0});
+  };
+  const TetShape thin = sliver(0.01), fat = sliver(0.5);
+  // At a diagonal the two other corners, the edge's direction taken out, are (1/2, -1/2, -2h)
+  // and (-1/2, 1/2, -2h): cos = (4h^2 - 1/2) / (4h^2 + 1/2).
+  const double h2 = 4.0 * 0.01 * 0.01;
+  EXPECT_NEAR(thin.max_dihedral, std::acos((h2 - 0.5) / (h2 + 0.5)) * 180.0 / M_PI, 1e-9);
+  EXPECT_LT(thin.min_dihedral, 3.0);
+  EXPECT_GT(sliver(0.001).max_dihedral, thin.max_dihedral);
+  EXPECT_LT(sliver(0.001).min_dihedral, thin.min_dihedral);
+  EXPECT_GT(fat.min_dihedral, thin.min_dihedral);
+  EXPECT_NEAR(thin.radius_edge, std::sqrt(2.0) / 2.0, 1e-3);
+  const TetShape flat = sliver(0.0);
+  EXPECT_EQ(flat.min_dihedral, 0.0);
+  EXPECT_TRUE(std::isinf(flat.radius_edge));
+}
+
+// Over a complex: the numbers agree with the tetrahedra one by one (the smallest angle is the
+// least of theirs, the shares count them), on the 3-sphere at level 2.
+TEST(Quality, TheComplexFiguresAreThoseOfItsTetrahedra) {
+  const TetComplex& c = test::sphere3(2);
+  const MeshQuality q = measure_quality(c);
+  ASSERT_EQ(q.tets, c.num_tets());
+  double least = 180.0;
+  std::int64_t under_10 = 0;
+  for (std::int64_t t = 0; t < c.num_tets(); ++t) {
+    const TetShape s = tet_shape(glm::dvec4(c.position[c.vertex(t, 0)]), glm::dvec4(c.position[c.vertex(t, 1)]),
+                                 glm::dvec4(c.position[c.vertex(t, 2)]), glm::dvec4(c.position[c.vertex(t, 3)]));
+    least = std::min(least, s.min_dihedral);
+    under_10 += s.min_dihedral < 10.0;
+  }
+  EXPECT_EQ(q.min_dihedral, least);
+  EXPECT_DOUBLE_EQ(q.below_10, double(under_10) / double(c.num_tets()));
+  EXPECT_GT(q.min_dihedral, 0.0);
+  EXPECT_LE(q.min_dihedral, q.p1_dihedral + 1e-5);  // the percentile in single precision
+  EXPECT_LE(q.radius_edge_median, q.radius_edge_p99);
+  EXPECT_LE(q.radius_edge_p99, q.radius_edge_max * (1.0 + 1e-6));
+  EXPECT_GE(q.radius_edge_median, std::sqrt(6.0) / 4.0);
+  EXPECT_LT(q.edge_min, q.edge_max);
 }
 
 }  // namespace

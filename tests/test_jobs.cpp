@@ -118,6 +118,9 @@ TEST(InfoJob, SummarizesANonOrientableComplexAndRefusesAFileThatIsNotOne) {
   EXPECT_GT(j["orientation_loop_length"].get<std::size_t>(), 1u);
   EXPECT_EQ(j["euler"], 0);
   EXPECT_EQ(j["valid"], true);
+  EXPECT_GT(j["quality"]["dihedral_min_deg"].get<double>(), 0.0);
+  EXPECT_EQ(j["quality"]["dihedral_min_deg"], s.quality.min_dihedral);
+  EXPECT_NE(describe(s).find("shape in R^4: smallest dihedral angle"), std::string::npos) << describe(s);
   EXPECT_NE(describe(s).find("non-orientable"), std::string::npos) << describe(s);
   EXPECT_NE(describe(s).find("orientation reverses around a loop of"), std::string::npos);
   {

@@ -1,6 +1,7 @@
 #include "jobs/info_job.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -16,6 +17,7 @@ ComplexSummary summarize_complex(const std::string& file, bool selfcheck, Backen
   s.complex = load_complex(file);
   s.validation = validate(s.complex);
   s.bytes_per_tet = device_bytes_per_tet(s.complex);
+  if (check_structure(s.complex).ok) s.quality = measure_quality(s.complex);
   if (selfcheck && s.validation.ok) {
     EngineOptions o;
     o.backend = backend;
@@ -51,6 +53,7 @@ nlohmann::ordered_json to_json(const ComplexSummary& s) {
   j["boundary_euler"] = t.boundary_euler;
   j["edge_degree"] = {{"min", t.min_edge_degree}, {"mean", t.mean_edge_degree}, {"max", t.max_edge_degree}};
   j["bytes_per_tet"] = s.bytes_per_tet;
+  j["quality"] = to_json(s.quality);
   j["has_param"] = c.has_param();
   if (c.is_graph()) j["field"] = {{"name", c.field_name}, {"scale", c.field_scale}};
   j["zero_normals"] = t.zero_normals;
@@ -80,6 +83,7 @@ std::string describe(const ComplexSummary& s) {
     << "  edge degree min " << t.min_edge_degree << ", mean " << std::fixed << std::setprecision(3)
     << t.mean_edge_degree << ", max " << t.max_edge_degree << "\n"
     << "  device-resident " << std::setprecision(1) << s.bytes_per_tet << " bytes per tetrahedron\n"
+    << "  " << describe(s.quality) << "\n"
     << "  " << (v.ok ? "valid: every invariant holds" : "INVALID: " + v.error) << "\n";
   if (!t.orientable) {
     o << "  orientation reverses around a loop of " << t.orientation_loop.size() << " tetrahedra:";
@@ -97,6 +101,35 @@ std::string describe(const ComplexSummary& s) {
                               : "immersed: " + std::to_string(s.check->pairs.size()) +
                                     " pairs of tetrahedra meet (hyperslice selfcheck for the double points)")
       << "\n";
+  return o.str();
+}
+
+nlohmann::ordered_json to_json(const MeshQuality& q) {
+  // A degenerate tetrahedron's ratio is infinite: null in JSON.
+  const auto finite = [](double x) -> nlohmann::ordered_json {
+    if (!std::isfinite(x)) return nullptr;
+    return x;
+  };
+  nlohmann::ordered_json j;
+  j["dihedral_min_deg"] = q.min_dihedral;
+  j["dihedral_p1_deg"] = q.p1_dihedral;
+  j["share_dihedral_below_10"] = q.below_10;
+  j["share_dihedral_below_5"] = q.below_5;
+  j["radius_edge_median"] = finite(q.radius_edge_median);
+  j["radius_edge_p99"] = finite(q.radius_edge_p99);
+  j["radius_edge_max"] = finite(q.radius_edge_max);
+  j["edge_min"] = q.edge_min;
+  j["edge_max"] = q.edge_max;
+  return j;
+}
+
+std::string describe(const MeshQuality& q) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(2) << "shape in R^4: smallest dihedral angle " << q.min_dihedral
+    << " deg (1st percentile " << q.p1_dihedral << "; " << std::setprecision(1) << 100.0 * q.below_10
+    << " % of tetrahedra below 10 deg, " << 100.0 * q.below_5 << " % below 5), radius-edge ratio median "
+    << std::setprecision(2) << q.radius_edge_median << ", 99th percentile " << q.radius_edge_p99 << ", largest "
+    << q.radius_edge_max << "; edges " << std::setprecision(3) << q.edge_min << " .. " << q.edge_max;
   return o.str();
 }
 

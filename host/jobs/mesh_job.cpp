@@ -4,9 +4,11 @@
 #include <sstream>
 
 #include "complex/complex_file.h"
+#include "complex/quality.h"
 #include "complex/vtu_export.h"
 #include "files/atomic_file.h"
 #include "files/error.h"
+#include "jobs/info_job.h"
 #include "meshing/description.h"
 #include "meshing/memory_estimate.h"
 #include "meshing/sphere3.h"
@@ -82,6 +84,7 @@ nlohmann::ordered_json to_json(const MeshResult& r) {
   j["euler"] = top.euler;
   j["closed"] = top.closed;
   j["orientable"] = top.orientable;
+  j["quality"] = to_json(measure_quality(r.complex));
   j["seconds"] = r.report.total_seconds();
   j["peak_rss_mib"] = r.peak_rss_mib;
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
