@@ -48,7 +48,7 @@ target_link_libraries(hyperslice_io PUBLIC hyperslice_engine PRIVATE hs_warnings
 
 add_library(hyperslice_perf STATIC perf/memory.cpp)
 target_include_directories(hyperslice_perf PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_perf PUBLIC hyperslice_meshing PRIVATE hs_warnings)
+target_link_libraries(hyperslice_perf PUBLIC hyperslice_files PRIVATE hs_warnings)
 
 if(HS_WITH_VTK)
   add_library(hyperslice_vtkpeer STATIC vtkpeer/contour.cpp)

@@ -6,6 +6,7 @@ add_library(hyperslice_files STATIC
   files/atomic_file.cpp
   files/checksum.cpp
   files/child_process.cpp
+  files/machine.cpp
   files/messages.cpp
   files/progress_ticker.cpp
   files/signal_cleanup.cpp

@@ -3,13 +3,13 @@
 
 #include <cstdint>
 
-#include "meshing/memory_estimate.h"
+#include "files/machine.h"
 
 namespace hs {
 
 // Peak resident set size of this process so far, in MiB (getrusage's ru_maxrss).
 double peak_rss_mib();
 
-// available_memory_bytes(): meshing/memory_estimate.h.
+// available_memory_bytes(): files/machine.h.
 
 }  // namespace hs

@@ -15,7 +15,7 @@
 #include <glm/vector_relational.hpp>
 
 #include "complex/union_find.h"
-#include "meshing/memory_estimate.h"
+#include "files/machine.h"
 
 namespace hs {
 

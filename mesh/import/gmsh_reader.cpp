@@ -8,10 +8,10 @@
 #include <tuple>
 
 #include "files/atomic_file.h"
+#include "files/machine.h"
 #include "import/helper_process.h"
 #include "import/mesh_answer.h"
 #include "import/tet_mesh.h"
-#include "meshing/memory_estimate.h"
 
 namespace hs {
 

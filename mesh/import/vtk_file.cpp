@@ -29,7 +29,7 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include "files/atomic_file.h"
-#include "meshing/memory_estimate.h"
+#include "files/machine.h"
 
 namespace hs {
 

@@ -1,8 +1,5 @@
 #include "meshing/memory_estimate.h"
 
-#include <fstream>
-#include <string>
-
 #include <algorithm>
 #include <cmath>
 
@@ -20,17 +17,6 @@ std::uint64_t estimate_mesh_bytes(const SiteOptions& o) {
 std::uint64_t estimate_sphere3_bytes(int level) {
   const std::uint64_t tets = 16ull << (3 * std::clamp(level, 0, 10));
   return (32ull << 20) + 200ull * tets;
-}
-
-std::uint64_t available_memory_bytes() {
-  std::ifstream f("/proc/meminfo");
-  std::string key, unit;
-  std::uint64_t kib = 0;
-  while (f >> key >> kib) {
-    std::getline(f, unit);
-    if (key == "MemAvailable:") return kib * 1024;
-  }
-  return 0;
 }
 
 }  // namespace hs

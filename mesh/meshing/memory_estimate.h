@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "files/machine.h"  // available_memory_bytes, what the estimates are held against
 #include "meshing/sites.h"
 
 namespace hs {
@@ -16,10 +17,6 @@ std::uint64_t estimate_mesh_bytes(const SiteOptions& o);
 // Peak bytes of make_sphere3(level): about 200 bytes per tetrahedron of the 16 * 8^level
 // (measured here: 93 MiB at level 5, 524,288 tetrahedra), plus a base.
 std::uint64_t estimate_sphere3_bytes(int level);
-
-// Memory this machine can give a new allocation now (MemAvailable of /proc/meminfo), in bytes;
-// 0 when unknown.
-std::uint64_t available_memory_bytes();
 
 // The lattice edge mesh_model uses: o.lattice, or cbrt(sites / 2) within [8, 64].
 int lattice_size(const SiteOptions& o);
