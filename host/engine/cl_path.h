@@ -130,11 +130,10 @@ class ClPath {
 
 template <class F>
 void ClPath::on_host(const char* stage, F&& f) {
+  if (!profile_) return f();
   const auto t0 = std::chrono::steady_clock::now();
   f();
-  if (profile_)
-    host_stages_.push_back(
-        {stage, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
+  host_stages_.push_back({stage, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
 }
 
 }  // namespace hs

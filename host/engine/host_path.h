@@ -62,9 +62,7 @@ class HostPath {
   template <class K, class Args>
   void run(const VpSet& set, const char* stage, const Args& a) {
     if (set.count == 0) return;
-    const auto t0 = std::chrono::steady_clock::now();
-    std::apply([&](auto&&... x) { K::run_on_host(set.count, pass(x)...); }, a.tie());
-    if (profile_) stages_.push_back({stage, ms_since(t0)});
+    timed(stage, [&] { std::apply([&](auto&&... x) { K::run_on_host(set.count, pass(x)...); }, a.tie()); });
   }
   // Where a program's buffers come from and its results go: here, always host memory.
   template <class T>
@@ -82,9 +80,7 @@ class HostPath {
   // A step the host runs between kernels (culling), timed as the kernels are.
   template <class F>
   void on_host(const char* stage, F&& f) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    if (profile_) stages_.push_back({stage, ms_since(t0)});
+    timed(stage, f);
   }
   void begin() { stages_.clear(); }
   void wait() {}
@@ -100,8 +96,13 @@ class HostPath {
   static T* pass(HostVar<T>& v) { return v.data(); }
   template <class T>
   static const T& pass(const T& value) { return value; }
-  static double ms_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  // Runs f, timed as `stage` in profile mode only (no clock read on a slice otherwise).
+  template <class F>
+  void timed(const char* stage, F&& f) {
+    if (!profile_) return f();
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    stages_.push_back({stage, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()});
   }
   bool profile_;
   std::vector<StageTime> stages_;
