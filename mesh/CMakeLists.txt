@@ -35,12 +35,15 @@ target_link_libraries(hyperslice_complex PUBLIC hyperslice_files hs_kernel_heade
 # 2D Delaunay of identified facets, TetGen, gluing, renumbering, the 3-sphere). Included as
 # "meshing/...".
 add_library(hyperslice_meshing STATIC
+  meshing/box_motions.cpp
+  meshing/box_sites.cpp
   meshing/curvature.cpp
   meshing/delaunay2d.cpp
   meshing/description.cpp
   meshing/memory_estimate.cpp
   meshing/mesher.cpp
   meshing/model.cpp
+  meshing/seam_delaunay.cpp
   meshing/sites.cpp
   meshing/spatial_order.cpp
   meshing/sphere3.cpp

@@ -27,7 +27,7 @@ TEST(Cli, MeshThenInfoJsonReportsAClosedOrientableManifold) {
   const std::string file = dir() + "/t.hsc", vtu = dir() + "/t.vtu";
   Result r = run("mesh --sites 600 --seed 3 -o " + file + " --vtu " + vtu);
   ASSERT_EQ(r.rc, 0) << r.err;
-  EXPECT_NE(r.err.find("[mesh] tetgen"), std::string::npos);  // progress on stderr
+  EXPECT_NE(r.err.find("[mesh] delaunay"), std::string::npos);  // progress on stderr
   EXPECT_NE(r.out.find("Euler characteristic 0"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(vtu));
   r = run("info " + file + " --json");

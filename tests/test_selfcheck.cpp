@@ -190,8 +190,15 @@ TEST(SelfCheck, NearMissesFlagTheTwoToriBeforeTheyJoin) {
   Surface s;
   e->slice(Hyperplane::make({0, 0, 0, 1}, 0.1), s);
   EXPECT_TRUE(find_near_misses(s, 2.0).empty());
-  e->slice(Hyperplane::make({0, 0, 0, 1}, 0.95), s);
-  const auto near = find_near_misses(s, 2.0);
+  // How close "just below" is depends on the mesh there: the first of these levels with a near
+  // miss must name the two tori.
+  std::vector<NearMiss> near;
+  for (double w : {0.95, 0.97, 0.98, 0.99, 0.995, 0.999}) {
+    e->slice(Hyperplane::make({0, 0, 0, 1}, w), s);
+    ASSERT_EQ(analyze(s).components, 2) << "w = " << w;
+    near = find_near_misses(s, 2.0);
+    if (!near.empty()) break;
+  }
   ASSERT_FALSE(near.empty());
   EXPECT_EQ(near[0].component_a, 0);
   EXPECT_EQ(near[0].component_b, 1);

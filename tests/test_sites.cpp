@@ -116,6 +116,7 @@ TEST(Sites, TheMeshKeepsEveryBoundaryTriangleOfPAndGluesThem) {
   // mesh_model throws if TetGen drops or splits a boundary triangle; the result is closed.
   MeshReport r;
   SiteOptions o;
+  o.seams = Seams::Constrained;
   o.sites = 1500;
   o.seed = test::seed();
   const TetComplex c = mesh_model(make_torus3(), o, &r);

@@ -20,8 +20,8 @@ struct MeshArgs {
   int level = 3;
   std::uint64_t seed = 1;
   std::vector<std::string> params;
-  std::string curvature = "max";
-  int lattice = 0;
+  std::string curvature = "max", density = "image", seams = "delaunay";
+  int lattice = 0, relax = -1;
   std::string output, vtu, vtu_projection = "xyz";
   bool json = false, quiet = false;
 };
@@ -36,6 +36,9 @@ void run_mesh(const MeshArgs& a) {
   job.params = parse_params(a.params);
   job.curvature = a.curvature;
   job.lattice = a.lattice;
+  job.density = a.density;
+  job.seams = a.seams;
+  job.relax = a.relax;
   job.output = a.output;
   job.vtu = a.vtu;
   job.vtu_projection = a.vtu_projection;
@@ -87,6 +90,21 @@ void add_mesh_command(CLI::App& app) {
             return n == 0 || (n >= 2 && n <= 1024) ? "" : "must be 0 (automatic) or 2..1024, got " + v;
           },
           "", ""));
+  cmd->add_option("--density", a->density,
+                  "where the sites go: image (spaced in phi's average metric so that every edge strays about as far "
+                  "from phi(P)) or paper (by the curvature per unit volume of P, the paper's way)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"image", "paper"}));
+  cmd->add_option("--seams", a->seams,
+                  "identified faces of a box: delaunay (sites copied across them, one Delaunay triangulation of "
+                  "the manifold) or constrained (each face pair triangulated first, glued after TetGen)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"delaunay", "constrained"}));
+  cmd->add_option("--relax", a->relax,
+                  "Lloyd iterations of the interior sites (-1: 4 for --density image, 0 for paper; needs "
+                  "--seams delaunay)")
+      ->capture_default_str()
+      ->check(CLI::Range(-1, 100));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
   cmd->add_option("--vtu-projection", a->vtu_projection,

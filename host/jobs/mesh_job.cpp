@@ -46,6 +46,16 @@ TetComplex mesh_requested(const MeshJob& job, MeshReport& report) {
     o.measure = CurvatureMeasure::GaussKronecker;
   else
     throw ArgumentError("--curvature must be max or gauss, got '" + job.curvature + "'");
+  if (job.density == "image") o.density = SiteDensity::Image;
+  else if (job.density == "paper") o.density = SiteDensity::Paper;
+  else throw ArgumentError("--density must be image or paper, got '" + job.density + "'");
+  if (job.seams == "delaunay") o.seams = Seams::Delaunay;
+  else if (job.seams == "constrained") o.seams = Seams::Constrained;
+  else throw ArgumentError("--seams must be delaunay or constrained, got '" + job.seams + "'");
+  if (job.relax < -1 || job.relax > 100) throw ArgumentError("--relax must be -1..100, got " + std::to_string(job.relax));
+  if (job.relax > 0 && o.seams == Seams::Constrained)
+    throw ArgumentError("--relax needs --seams delaunay (the constrained faces' sites are fixed)");
+  o.relax = job.relax;
   check_memory(estimate_mesh_bytes(o),
                "meshing " + std::to_string(job.sites) + " sites (lattice " + std::to_string(lattice_size(o)) + "^3)");
   return mesh_model(m, o, &report, job.progress);
@@ -79,6 +89,13 @@ nlohmann::ordered_json to_json(const MeshResult& r) {
   j["provenance"] = r.complex.provenance;
   j["sites"] = r.report.sites;
   j["steiner_points"] = r.report.steiner_points;
+  j["seams"] = r.report.seams;
+  if (r.report.seams == "delaunay") {
+    j["seam_copies"] = r.report.seam_copies;
+    j["relaxed"] = r.report.relaxed;
+    j["metric_scale"] = {r.report.metric_scale[0], r.report.metric_scale[1], r.report.metric_scale[2]};
+  }
+  if (r.report.chord_error >= 0.0) j["chord_error"] = r.report.chord_error;
   j["vertices"] = top.vertices;
   j["tets"] = top.tets;
   j["euler"] = top.euler;
@@ -100,7 +117,12 @@ std::string describe(const MeshResult& r) {
   o << "meshed " << r.complex.provenance << " -> " << r.file << "\n";
   if (r.complex.has_param())
     o << "  sites " << report.sites << " (corners " << report.corners << ", edges " << report.on_edges << ", facets "
-      << report.on_facets << ", interior " << report.interior << "), Steiner points " << report.steiner_points << "\n";
+      << report.on_facets << ", interior " << report.interior << ")";
+  if (r.complex.has_param() && report.seams == "delaunay")
+    o << "; Delaunay across the seams (" << report.seam_copies << " copies), " << report.relaxed
+      << " Lloyd iterations, chord error " << std::setprecision(3) << report.chord_error << "\n";
+  else if (r.complex.has_param())
+    o << ", Steiner points " << report.steiner_points << "\n";
   o << "  " << top.vertices << " vertices, " << top.edges << " edges, " << top.facets << " facets, " << top.tets
     << " tetrahedra; Euler characteristic " << top.euler << "; " << (top.closed ? "closed" : "with boundary") << ", "
     << (top.orientable ? "orientable" : "non-orientable") << "\n  time";

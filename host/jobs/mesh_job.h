@@ -22,6 +22,9 @@ struct MeshJob {
   std::map<std::string, double> params;
   std::string curvature = "max";  // max or gauss
   int lattice = 0;
+  std::string density = "image";    // image or paper
+  std::string seams = "delaunay";   // delaunay or constrained
+  int relax = -1;                   // Lloyd iterations; -1: the density's default
   std::string output, vtu, vtu_projection = "xyz";
   ProgressFn progress;  // a line at the start of each long step (and the save)
 };

@@ -10,9 +10,6 @@
 
 namespace hs {
 
-namespace {
-
-// Eigenvalues of a symmetric 3x3 matrix by cyclic Jacobi rotations.
 glm::dvec3 symmetric_eigenvalues(double a[3][3]) {
   for (int sweep = 0; sweep < 50; ++sweep) {
     double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
@@ -39,8 +36,6 @@ glm::dvec3 symmetric_eigenvalues(double a[3][3]) {
   return {a[0][0], a[1][1], a[2][2]};
 }
 
-}  // namespace
-
 Curvature weingarten(const Immersion& phi, const glm::dvec3& p) {
   glm::dvec4 d1[3], d2[3][3];
   phi.derivatives(p, d1, d2);
@@ -55,6 +50,8 @@ Curvature weingarten(const Immersion& phi, const glm::dvec3& p) {
     for (int j = 0; j < 3; ++j) {
       g[i][j] = glm::dot(d1[i], d1[j]);
       h[i][j] = glm::dot(k.normal, d2[i][j]);
+      k.first_form[i][j] = g[i][j];
+      k.second_form[i][j] = h[i][j];
     }
   // Cholesky g = L L^T.
   double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};

@@ -16,6 +16,8 @@
 
 #include "complex/gluing.h"
 #include "complex/normals.h"
+#include "meshing/box_sites.h"
+#include "meshing/seam_delaunay.h"
 #include "meshing/spatial_order.h"
 #include "meshing/stage_timer.h"
 
@@ -208,11 +210,105 @@ void set_exact_normals(const Model& model, TetComplex& c) {
   c.exact_normals = true;
 }
 
+// The refusal of a mesh too coarse for its gluing, with the model and site count.
+[[noreturn]] void too_coarse(const Model& model, const SiteOptions& options, const std::string& why) {
+  throw std::runtime_error(model.name + " with " + std::to_string(options.sites) + " sites is too coarse: " + why +
+                           "; use more --sites");
+}
+
+// The chord-error estimate (MeshReport::chord_error) over the tetrahedra's edges, their ends
+// where each tetrahedron has them (corners across a seam lie in copies of P).
+double chord_error(const Model& model, const BoxFaces& box, const std::vector<glm::dvec3>& sites,
+                   const SeamTriangulation& tri, const TetComplex& c) {
+  const std::int64_t T = c.num_tets();
+  const std::int64_t stride = std::max<std::int64_t>(1, 6 * T / 200000);
+  double worst = 0.0;
+  for (std::int64_t t = 0; t < T; t += stride)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const glm::dvec3 mid = 0.5 * (tri.corner(box, sites, t, i) + tri.corner(box, sites, t, j));
+        const glm::dvec4 chord = 0.5 * (glm::dvec4(c.position[c.tet_vertices[4 * t + i]]) +
+                                        glm::dvec4(c.position[c.tet_vertices[4 * t + j]]));
+        worst = std::max(worst, glm::length(model.phi->eval(mid) - chord));
+      }
+  return worst;
+}
+
+// mesh_model for a box, across its seams: sites, relaxation, the seam triangulation, vertices.
+TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, MeshReport* report,
+                             detail::StageTimer& timer, const ProgressFn& progress) {
+  const BoxFaces& box = *model.domain.box;
+  timer.start("sites", std::to_string(options.sites) + " sites by " +
+                           (options.density == SiteDensity::Image ? "image" : "paper") + " density, seed " +
+                           std::to_string(options.seed));
+  BoxSiteSet sites = generate_box_sites(model, options);
+  const int relax = options.relax >= 0 ? options.relax : options.density == SiteDensity::Image ? 4 : 0;
+  SeamOptions seam;
+  seam.scale = sites.sizing.scale;
+  SeamTriangulation tri;
+  try {
+    if (relax > 0) {
+      timer.start("relax", std::to_string(relax) + " Lloyd iterations, " + std::to_string(sites.points.size()) + " sites");
+      ProgressTicker ticker(progress, "relax", 1.6e-5 * relax * double(sites.points.size()));
+      relax_box_sites(box, sites, relax);
+    }
+    timer.start("delaunay", std::to_string(sites.points.size()) + " sites and their copies across the seams");
+    ProgressTicker ticker(progress, "delaunay", 1.2e-5 * double(sites.points.size()));
+    tri = delaunay_across_seams(box, sites.points, seam);
+  } catch (const TooCoarseForSeams& e) {
+    too_coarse(model, options, e.what());
+  }
+  if (report) {
+    report->sites = static_cast<std::int64_t>(sites.points.size());
+    report->corners = sites.corners;
+    report->on_edges = sites.on_edges;
+    report->on_facets = sites.on_facets;
+    report->interior = sites.interior;
+    report->seams = "delaunay";
+    report->seam_copies = tri.copies;
+    report->relaxed = sites.relaxed;
+    for (int k = 0; k < 3; ++k) report->metric_scale[k] = sites.sizing.scale[k];
+  }
+  timer.start("vertices", std::to_string(tri.tets.size() / 4) + " tetrahedra");
+  TetComplex c;
+  c.provenance = model.describe() + " sites=" + std::to_string(options.sites) + " seed=" + std::to_string(options.seed);
+  c.position.resize(sites.points.size());
+  c.param.resize(sites.points.size());
+  for (std::size_t v = 0; v < sites.points.size(); ++v) {
+    c.position[v] = glm::vec4(model.phi->eval(sites.points[v]));
+    c.param[v] = glm::vec3(sites.points[v]);
+  }
+  c.tet_vertices = tri.tets;
+  if (report) report->chord_error = chord_error(model, box, sites.points, tri, c);
+  tri = SeamTriangulation();
+  timer.start("renumber");
+  renumber_for_locality(c);
+  timer.start("glue");
+  try {
+    glue_by_points(c, c.tet_vertices, neighbours_by_points(c.tet_vertices));
+  } catch (const GluingError& e) {
+    too_coarse(model, options, std::string("the seams make a facet of three tetrahedra (") + e.what() + ")");
+  }
+  return c;
+}
+
 }  // namespace
 
 TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport* report,
                       const ProgressFn& progress) {
   detail::StageTimer timer(report, progress);
+  if (options.seams == Seams::Delaunay && model.domain.box) {
+    TetComplex c = mesh_across_seams(model, options, report, timer, progress);
+    Topology topology;
+    try {
+      topology = detail::finish_complex(c, timer, report);
+    } catch (const std::runtime_error& e) {
+      if (std::string(e.what()).find("simplicial") == std::string::npos) throw;
+      too_coarse(model, options, std::string(e.what()).substr(std::string(e.what()).find(": ") + 2));
+    }
+    if (topology.orientable) set_exact_normals(model, c);
+    return c;
+  }
   timer.start("sites", std::to_string(options.sites) + " sites by curvature, seed " + std::to_string(options.seed));
   const SiteSet sites = generate_sites(model, options);
   if (report) {
@@ -258,8 +354,7 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
   } catch (const std::runtime_error& e) {
     // At a few hundred sites the identifications can make two facets of one vertex triple.
     if (std::string(e.what()).find("simplicial") == std::string::npos) throw;
-    throw std::runtime_error(model.name + " with " + std::to_string(options.sites) + " sites is too coarse: " +
-                             std::string(e.what()).substr(std::string(e.what()).find(": ") + 2) + "; use more --sites");
+    too_coarse(model, options, std::string(e.what()).substr(std::string(e.what()).find(": ") + 2));
   }
   if (topology.orientable) set_exact_normals(model, c);
   return c;

@@ -142,6 +142,11 @@ PolyhedralModel cube(double lo, double hi, bool periodic) {
     }
     if (periodic) m.pairings.push_back({2 * axis, 2 * axis + 1, {0, 1, 2, 3}});
   }
+  BoxFaces box;
+  box.lo = glm::dvec3(lo);
+  box.hi = glm::dvec3(hi);
+  for (auto& r : box.rules) r.kind = periodic ? FaceRule::Periodic : FaceRule::Free;
+  m.box = box;
   return m;
 }
 
@@ -215,10 +220,11 @@ Model make_klein3(double r, double a) {
   Model m;
   m.name = "klein3";
   m.params = {{"r", r}, {"a", a}};
-  m.domain = periodic_cube(0.0, 2.0 * M_PI);
-  // The u faces: translation composed with the reflection v -> 2pi - v (facet 0 is u = 0 with
-  // corners in (v, s) order (0,0), (1,0), (1,1), (0,1); facet 1 is u = 2pi).
-  m.domain.pairings[0].corner_map = {1, 0, 3, 2};
+  // The u faces: translation composed with the reflection v -> 2pi - v; v and s periodic.
+  FaceRule rules[3];
+  rules[0].kind = FaceRule::Flip;
+  rules[0].flip_axis = 1;
+  m.domain = box_domain(glm::dvec3(0.0), glm::dvec3(2.0 * M_PI), rules);
   m.phi = std::make_unique<Klein3Immersion>(r, a);
   return m;
 }
@@ -248,6 +254,7 @@ PolyhedralModel box_domain(const glm::dvec3& lo, const glm::dvec3& hi, const Fac
     }
     m.pairings.push_back({2 * a, 2 * a + 1, map});
   }
+  m.box = BoxFaces{lo, hi, {rules[0], rules[1], rules[2]}};
   return m;
 }
 

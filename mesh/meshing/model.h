@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,20 @@ class Immersion {
   double fd_step = 1e-3;
 };
 
+// How the two faces of one axis of a box are identified.
+struct FaceRule {
+  enum Kind { Periodic, Free, Flip } kind = Periodic;
+  int flip_axis = -1;  // Flip: the other axis reflected about the middle of its range
+};
+
+// A box [lo, hi] with each axis's faces identified by its rule: the domains that the seam
+// construction (meshing/seam_delaunay.h) meshes without constraining the identified faces.
+struct BoxFaces {
+  glm::dvec3 lo{0.0}, hi{1.0};
+  FaceRule rules[3];
+  bool identified(int axis) const { return rules[axis].kind != FaceRule::Free; }
+};
+
 // A convex polyhedron P with facets identified in pairs.
 struct PolyhedralModel {
   std::vector<glm::dvec3> corners;
@@ -37,6 +52,8 @@ struct PolyhedralModel {
     std::vector<int> corner_map;
   };
   std::vector<Pairing> pairings;
+  // Set when P is a box made by box_domain (or the cubes): the same identifications, by axis.
+  std::optional<BoxFaces> box;
 
   // Outward unit normal and offset of facet f's plane (n.x = offset on the facet).
   glm::dvec3 facet_normal(int f) const;
@@ -78,12 +95,6 @@ Model make_klein3(double r = 2.5, double a = 6.0);
 // The models `hyperslice mesh --model` knows, built from name=value parameters (unset ones
 // take their defaults). Throws std::invalid_argument for an unknown model or parameter.
 Model make_model(const std::string& name, const std::map<std::string, double>& params);
-
-// How the two faces of one axis of a box are identified.
-struct FaceRule {
-  enum Kind { Periodic, Free, Flip } kind = Periodic;
-  int flip_axis = -1;  // Flip: the other axis reflected about the middle of its range
-};
 
 // The box [lo, hi] (per axis) with each axis's faces identified by its rule: translation,
 // none (boundary), or translation composed with a reflection of another axis. Throws

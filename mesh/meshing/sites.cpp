@@ -60,6 +60,32 @@ CurvatureField sample_curvature(const Model& model, CurvatureMeasure measure, in
   return f;
 }
 
+void refuse_unresolvable(const PolyhedralModel& P, double boundary, std::int64_t sites) {
+  glm::dvec3 lo, hi;
+  P.bounding_box(lo, hi);
+  const glm::dvec3 extent = hi - lo;
+  int thin = 0;
+  for (int k = 1; k < 3; ++k)
+    if (extent[k] < extent[thin]) thin = k;
+  // Boundary sites grow as sites^(2/3): the count at which they fit is sites * ratio^3.
+  const double ratio = boundary / static_cast<double>(sites);
+  const double needed = static_cast<double>(sites) * ratio * ratio * ratio;
+  const double longest = std::max({extent.x, extent.y, extent.z});
+  const bool thin_box = !(extent[thin] * 4 >= longest);
+  std::ostringstream msg;
+  msg << "--sites " << sites << " is too few for this box: its corners, edges and faces alone would take ";
+  if (std::isfinite(boundary) && boundary < 1e15) msg << "about " << std::llround(boundary);
+  else msg << "more than 10^15";
+  msg << " sites";
+  if (thin_box)
+    msg << " (axis " << thin << " spans " << extent[thin] << " of the longest " << longest
+        << ": too thin to resolve at this site count)";
+  msg << "; ";
+  if (std::isfinite(needed) && needed < 1e12) msg << "use --sites " << std::llround(std::ceil(needed)) << " or more";
+  if (thin_box) msg << (std::isfinite(needed) && needed < 1e12 ? ", or widen the axis" : "widen the axis");
+  throw std::invalid_argument(msg.str());
+}
+
 namespace {
 
 // Boundary site densities that give boundary triangles and edge pieces about as long as the
@@ -201,29 +227,7 @@ class SiteBuilder {
   void check_resolvable() {
     const double boundary = predicted_boundary_sites();
     if (std::isfinite(boundary) && boundary <= static_cast<double>(opt_.sites)) return;
-    glm::dvec3 lo, hi;
-    P_.bounding_box(lo, hi);
-    const glm::dvec3 extent = hi - lo;
-    int thin = 0;
-    for (int k = 1; k < 3; ++k)
-      if (extent[k] < extent[thin]) thin = k;
-    // Boundary sites grow as sites^(2/3): the count at which they fit is sites * ratio^3.
-    const double ratio = boundary / static_cast<double>(opt_.sites);
-    const double needed = static_cast<double>(opt_.sites) * ratio * ratio * ratio;
-    const double longest = std::max({extent.x, extent.y, extent.z});
-    const bool thin_box = !(extent[thin] * 4 >= longest);
-    std::ostringstream msg;
-    msg << "--sites " << opt_.sites << " is too few for this box: its corners, edges and faces alone would take ";
-    if (std::isfinite(boundary) && boundary < 1e15) msg << "about " << std::llround(boundary);
-    else msg << "more than 10^15";
-    msg << " sites";
-    if (thin_box)
-      msg << " (axis " << thin << " spans " << extent[thin] << " of the longest " << longest
-          << ": too thin to resolve at this site count)";
-    msg << "; ";
-    if (std::isfinite(needed) && needed < 1e12) msg << "use --sites " << std::llround(std::ceil(needed)) << " or more";
-    if (thin_box) msg << (std::isfinite(needed) && needed < 1e12 ? ", or widen the axis" : "widen the axis");
-    throw std::invalid_argument(msg.str());
+    refuse_unresolvable(P_, boundary, opt_.sites);
   }
 
   void add_corners() {

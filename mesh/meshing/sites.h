@@ -12,9 +12,24 @@
 
 namespace hs {
 
+// How many sites a region of P gets: spaced in the image's average metric so that every edge
+// strays about as far from phi(P) (the default; meshing/box_sites.h), or by the curvature per
+// unit volume of P (the paper's way, Section 3.2).
+enum class SiteDensity { Image, Paper };
+
+// How the identified faces of a box are meshed: Delaunay across them (copies of the sites
+// through the pairings, meshing/seam_delaunay.h), or constrained, each face pair triangulated
+// in 2D first and the faces glued after TetGen (the method before the seams; any P).
+enum class Seams { Delaunay, Constrained };
+
 struct SiteOptions {
   std::int64_t sites = 6500;  // sites in P, identified boundary copies counted separately
   std::uint64_t seed = 1;
+  SiteDensity density = SiteDensity::Image;
+  Seams seams = Seams::Delaunay;
+  // Lloyd iterations (centroidal Voronoi relaxation in the Delaunay metric) of the interior
+  // sites; -1: the density's default (4 for Image, 0 for Paper, whose sites are Monte Carlo).
+  int relax = -1;
   CurvatureMeasure measure = CurvatureMeasure::MaxPrincipal;
   int lattice = 0;  // lattice nodes per axis; 0 chooses cbrt(sites / 2) within [8, 64]
   // Density floor: a node's sample is raised to at least this fraction of the mean sample, so
@@ -56,5 +71,9 @@ struct SiteSet {
 // std::invalid_argument for fewer than 8 requested sites or a malformed model, and
 // std::runtime_error if a matched facet triangulation is not congruent.
 SiteSet generate_sites(const Model& model, const SiteOptions& options);
+
+// Throws std::invalid_argument saying that `sites` is too few for P: its corners, edges and
+// faces would take about `boundary` sites (naming a thin axis and the count that would fit).
+[[noreturn]] void refuse_unresolvable(const PolyhedralModel& P, double boundary, std::int64_t sites);
 
 }  // namespace hs
