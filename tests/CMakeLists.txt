@@ -16,6 +16,7 @@ if(HS_BUILD_TESTS)
     test_io.cpp
     test_jobs.cpp
     test_perm.cpp
+    test_seams.cpp
     test_sites.cpp
     test_selfcheck.cpp
     test_timeline.cpp

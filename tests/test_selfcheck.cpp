@@ -56,15 +56,23 @@ TEST(SelfCheck, TheThreeSphereIsEmbeddedAtEveryLevelAndUnderRigidMotions) {
 }
 
 // The smooth 3-torus (a = 4, b = 2) is embedded; its PL complex is once the mesh resolves it.
-// At the paper's 6,500 sites the coarse slivers of the faces psi = 0, pi cross (a few dozen
-// pairs, each confirmed by EveryPairMeetsInDoublePrecision's oracle on torus3 at 2,000 sites);
-// at 60,000 sites (seed 1) none do. The check must say so, and not only "immersed" everywhere.
+// Sized by the image and Delaunay across the seams, the paper's 6,500 sites do (seeds 1, 2, 3
+// in the closing figures, docs/PERFORMANCE.md); with the faces constrained and the paper's
+// density, the long edges around the alpha circle cross (a few dozen pairs, each confirmed by
+// EveryPairMeetsInDoublePrecision's oracle on torus3 at 2,000 sites). The check must say so,
+// and not only "immersed" everywhere.
 TEST(SelfCheck, TheThreeTorusIsEmbeddedOnceTheMeshResolvesIt) {
-  const SelfCheck fine = check(test::torus3(60000, 1));
-  EXPECT_TRUE(fine.embedded()) << fine.pairs.size() << " pairs";
-  EXPECT_GT(fine.candidates, 100000u) << "the hyperplane tests left pairs for the exact test to decide";
-  const SelfCheck moved_fine = check(moved(test::torus3(60000, 1), test::seed()));
-  EXPECT_TRUE(moved_fine.embedded()) << "after a rigid motion: " << moved_fine.pairs.size() << " pairs";
+  const SelfCheck paper_size = check(test::torus3(6500));
+  EXPECT_TRUE(paper_size.embedded()) << paper_size.pairs.size() << " pairs";
+  EXPECT_GT(paper_size.candidates, 10000u) << "the hyperplane tests left pairs for the exact test to decide";
+  const SelfCheck moved_paper = check(moved(test::torus3(6500), test::seed()));
+  EXPECT_TRUE(moved_paper.embedded()) << "after a rigid motion: " << moved_paper.pairs.size() << " pairs";
+  SiteOptions o;
+  o.seed = test::seed();
+  o.seams = Seams::Constrained;
+  o.density = SiteDensity::Paper;
+  const SelfCheck before = check(mesh_model(make_torus3(), o));
+  EXPECT_FALSE(before.embedded());
 }
 
 TEST(SelfCheck, TheSpunFigure8TorusIsImmersedAlongTheSpunDoubleCircle) {

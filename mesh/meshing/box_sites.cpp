@@ -65,7 +65,10 @@ Sizing size_sites(const Model& model, const SiteOptions& options) {
   }
   double mean = 0.0;
   for (const auto& x : h) mean += x[0] / double(cells);
-  const double floor = mean > 0.0 ? options.floor_fraction * mean : 1.0;
+  // Curvature below a millionth of the inverse diameter is flat (finite differences leave
+  // about that much on a flat phi): the floor then makes the density uniform.
+  const double flat = 1e-6 / glm::length((box.hi - box.lo) * S);
+  const double floor = std::max(options.floor_fraction * mean, flat);
   // Spacing l ~ lambda^(-1/2) makes the chord error the same everywhere: lambda^(3/2) sites per
   // unit volume of the metric (a constant multiple of P's).
   f.sample.resize(cells);
