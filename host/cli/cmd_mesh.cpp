@@ -21,7 +21,7 @@ struct MeshArgs {
   std::uint64_t seed = 1;
   std::vector<std::string> params;
   std::string curvature = "max", density = "image", seams = "delaunay";
-  int lattice = 0, relax = -1;
+  int lattice = 0, relax = -1, slivers = 3;
   std::string output, vtu, vtu_projection = "xyz";
   bool json = false, quiet = false;
 };
@@ -39,6 +39,7 @@ void run_mesh(const MeshArgs& a) {
   job.density = a.density;
   job.seams = a.seams;
   job.relax = a.relax;
+  job.slivers = a.slivers;
   job.output = a.output;
   job.vtu = a.vtu;
   job.vtu_projection = a.vtu_projection;
@@ -105,6 +106,11 @@ void add_mesh_command(CLI::App& app) {
                   "--seams delaunay)")
       ->capture_default_str()
       ->check(CLI::Range(-1, 100));
+  cmd->add_option("--slivers", a->slivers,
+                  "rounds of sliver removal: the sites of tetrahedra under 10 degrees in R^4 perturbed, kept where "
+                  "they help (0: none; --seams delaunay)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
   cmd->add_option("--vtu-projection", a->vtu_projection,

@@ -56,6 +56,8 @@ TetComplex mesh_requested(const MeshJob& job, MeshReport& report) {
   if (job.relax > 0 && o.seams == Seams::Constrained)
     throw ArgumentError("--relax needs --seams delaunay (the constrained faces' sites are fixed)");
   o.relax = job.relax;
+  if (job.slivers < 0 || job.slivers > 100) throw ArgumentError("--slivers must be 0..100, got " + std::to_string(job.slivers));
+  o.sliver_rounds = job.slivers;
   check_memory(estimate_mesh_bytes(o),
                "meshing " + std::to_string(job.sites) + " sites (lattice " + std::to_string(lattice_size(o)) + "^3)");
   return mesh_model(m, o, &report, job.progress);
@@ -93,6 +95,7 @@ nlohmann::ordered_json to_json(const MeshResult& r) {
   if (r.report.seams == "delaunay") {
     j["seam_copies"] = r.report.seam_copies;
     j["relaxed"] = r.report.relaxed;
+    j["sliver_sites_moved"] = r.report.sliver_sites_moved;
     j["metric_scale"] = {r.report.metric_scale[0], r.report.metric_scale[1], r.report.metric_scale[2]};
   }
   if (r.report.chord_error >= 0.0) j["chord_error"] = r.report.chord_error;

@@ -10,6 +10,7 @@
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
 
+#include "complex/quality.h"
 #include "meshing/curvature.h"
 #include "meshing/memory_estimate.h"
 #include "meshing/rng.h"
@@ -87,7 +88,8 @@ class BoxSiteBuilder {
     out_.density_scale = double(o.sites) / out_.sizing.field.integral();
     const glm::dvec3 S = out_.sizing.scale;
     metric_volume_ = S.x * S.y * S.z;
-    // The seams copy sites three mean spacings deep: that must stay within one copy of P.
+    // The seams copy sites three and a half mean spacings deep, within one copy of P: three
+    // at the least.
     const glm::dvec3 extent = (box_.hi - box_.lo) * S;
     double shortest = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a)
@@ -269,6 +271,70 @@ void relax_box_sites(const BoxFaces& box, BoxSiteSet& sites, int iterations) {
     }
     ++sites.relaxed;
   }
+}
+
+namespace {
+
+// Each site's worst (smallest) dihedral angle in R^4 over the tetrahedra around it.
+std::vector<double> worst_angles(const std::vector<glm::dvec4>& image, const SeamTriangulation& t) {
+  std::vector<double> worst(image.size(), 180.0);
+  for (std::size_t k = 0; k < t.tets.size() / 4; ++k) {
+    const std::int32_t* v = &t.tets[4 * k];
+    const double a = tet_shape(image[v[0]], image[v[1]], image[v[2]], image[v[3]]).min_dihedral;
+    for (int i = 0; i < 4; ++i) worst[v[i]] = std::min(worst[v[i]], a);
+  }
+  return worst;
+}
+
+}  // namespace
+
+std::int64_t perturb_slivers(const Model& model, BoxSiteSet& sites, SeamTriangulation& t, double min_angle,
+                             int rounds, std::uint64_t seed) {
+  const BoxFaces& box = *model.domain.box;
+  const glm::dvec3 S = sites.sizing.scale;
+  const double metric_volume = S.x * S.y * S.z;
+  SeamOptions o;
+  o.scale = S;
+  std::vector<glm::dvec4> image(sites.points.size());
+  for (std::size_t v = 0; v < image.size(); ++v) image[v] = model.phi->eval(sites.points[v]);
+  Rng rng(seed ^ 0x5eed511e7ull);
+  std::vector<char> moved(sites.points.size(), 0);
+  for (int round = 0; round < rounds; ++round) {
+    const std::vector<double> before = worst_angles(image, t);
+    std::vector<std::int32_t> candidates;
+    for (std::size_t v = static_cast<std::size_t>(sites.fixed); v < before.size(); ++v)
+      if (before[v] < min_angle) candidates.push_back(static_cast<std::int32_t>(v));
+    if (candidates.empty()) break;
+    std::vector<glm::dvec3> old(candidates.size());
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      glm::dvec3& p = sites.points[candidates[k]];
+      old[k] = p;
+      glm::dvec3 d;
+      do d = glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+      while (glm::dot(d, d) > 1.0 || glm::dot(d, d) < 1e-4);
+      const double spacing = std::cbrt(metric_volume / sites.density(p));
+      glm::dvec3 q = wrap_into(box, p + 0.2 * spacing * glm::normalize(d) / S);
+      for (int a = 0; a < 3; ++a)
+        if (!box.identified(a)) q[a] = std::clamp(q[a], box.lo[a] + spacing / (3.0 * S[a]), box.hi[a] - spacing / (3.0 * S[a]));
+      p = q;
+      image[candidates[k]] = model.phi->eval(p);
+    }
+    t = delaunay_across_seams(box, sites.points, o);
+    const std::vector<double> after = worst_angles(image, t);
+    bool reverted = false;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      const std::int32_t v = candidates[k];
+      if (after[v] >= before[v]) {
+        moved[v] = 1;
+        continue;
+      }
+      sites.points[v] = old[k];
+      image[v] = model.phi->eval(old[k]);
+      reverted = true;
+    }
+    if (reverted) t = delaunay_across_seams(box, sites.points, o);
+  }
+  return std::count(moved.begin(), moved.end(), 1);
 }
 
 }  // namespace hs

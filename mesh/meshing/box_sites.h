@@ -55,4 +55,14 @@ BoxSiteSet generate_box_sites(const Model& model, const SiteOptions& options);
 // delaunay_across_seams throws.
 void relax_box_sites(const BoxFaces& box, BoxSiteSet& sites, int iterations);
 
+// Sliver removal by perturbation, as measured in R^4 (each tetrahedron of phi's image in its
+// own 3-space, complex/quality.h): up to `rounds` times, every interior site of a tetrahedron
+// whose smallest dihedral angle is below `min_angle` degrees moves a fifth of a spacing in a
+// random direction (from the sites' seed, so reproducible), the seam triangulation is rebuilt,
+// and each moved site whose worst incident angle got smaller moves back. `t` is the
+// triangulation of sites.points on entry and on return. Returns the sites left moved.
+// Throws what delaunay_across_seams throws.
+std::int64_t perturb_slivers(const Model& model, BoxSiteSet& sites, SeamTriangulation& t, double min_angle,
+                             int rounds, std::uint64_t seed);
+
 }  // namespace hs

@@ -255,6 +255,13 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
     timer.start("delaunay", std::to_string(sites.points.size()) + " sites and their copies across the seams");
     ProgressTicker ticker(progress, "delaunay", 1.2e-5 * double(sites.points.size()));
     tri = delaunay_across_seams(box, sites.points, seam);
+    if (options.sliver_rounds > 0) {
+      timer.start("slivers", "perturbing the sites of tetrahedra under " + std::to_string(int(options.sliver_angle)) +
+                                 " degrees in R^4");
+      const std::int64_t moved =
+          perturb_slivers(model, sites, tri, options.sliver_angle, options.sliver_rounds, options.seed);
+      if (report) report->sliver_sites_moved = moved;
+    }
   } catch (const TooCoarseForSeams& e) {
     too_coarse(model, options, e.what());
   }

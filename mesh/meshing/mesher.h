@@ -29,6 +29,7 @@ struct MeshReport {
   std::string seams = "constrained";     // or "delaunay"
   std::int64_t seam_copies = 0;
   int relaxed = 0;
+  std::int64_t sliver_sites_moved = 0;   // sites perturb_slivers left moved
   double metric_scale[3] = {1.0, 1.0, 1.0};
   // The largest distance in R^4 from an edge's midpoint to phi at the midpoint of its ends in P
   // (over every edge, or an even sample of 200,000 edge visits on a large mesh): how far the PL

@@ -118,8 +118,10 @@ SeamTriangulation delaunay_across_seams(const BoxFaces& box, const std::vector<g
   SeamTriangulation r;
   r.motions.push_back(Motion{});
   for (const Motion& m : neighbour_motions(box)) r.motions.push_back(m);
-  double margin = 3.0 * std::cbrt(volume / double(n));
-  for (r.attempts = 1; r.attempts <= 5; ++r.attempts, margin *= 1.6) {
+  // Three and a half mean spacings: the farthest circumsphere of 800,000 Monte Carlo sites on
+  // torus3 reached 3.04 (relaxed sites reach less), and a second attempt costs a whole run.
+  double margin = 3.5 * std::cbrt(volume / double(n)), next_margin = margin;
+  for (r.attempts = 1; r.attempts <= 5; ++r.attempts, margin = next_margin) {
     for (int k = 0; k < 3; ++k)
       if (box.identified(k) && margin > extent[k])
         throw TooCoarseForSeams("the copies of the sites would reach past the next copy of P along axis " +
@@ -139,7 +141,7 @@ SeamTriangulation delaunay_across_seams(const BoxFaces& box, const std::vector<g
       moment.assign(n, glm::dvec3(0.0));
     }
     double kept_volume = 0.0;
-    bool fits = true;
+    double needed = 0.0;  // how far beyond P the kept circumspheres reach
     for (int t = 0; t < out.numberoftetrahedra; ++t) {
       std::array<std::int32_t, 4> id;
       std::array<glm::dvec3, 4> x;
@@ -171,9 +173,8 @@ SeamTriangulation delaunay_across_seams(const BoxFaces& box, const std::vector<g
         }
       const double reach = std::sqrt(std::max(radius2 - outside2, 0.0));
       for (int k = 0; k < 3; ++k)
-        if (box.identified(k) &&
-            (c[k] - reach < box.lo[k] * scale[k] - margin || c[k] + reach > box.hi[k] * scale[k] + margin))
-          fits = false;
+        if (box.identified(k)) needed = std::max({needed, box.lo[k] * scale[k] - (c[k] - reach),
+                                                  c[k] + reach - box.hi[k] * scale[k]});
       double d = orient(x[0], x[1], x[2], x[3]);
       if (d == 0.0) throw std::runtime_error("TetGen produced a flat tetrahedron");
       const bool swap = d < 0.0;
@@ -184,7 +185,12 @@ SeamTriangulation delaunay_across_seams(const BoxFaces& box, const std::vector<g
         r.corner_motion.push_back(a.motion[id[from]]);
       }
     }
-    if (!fits || std::abs(kept_volume - volume) > 1e-9 * volume) continue;
+    if (needed > margin || std::abs(kept_volume - volume) > 1e-9 * volume) {
+      // Again with copies past the farthest sphere: a tetrahedron of the truncated set that
+      // was missing can reach only a little farther than those that were there.
+      next_margin = std::max(1.25 * needed, 1.6 * margin);
+      continue;
+    }
     if (options.centroid_weight) {
       r.centroids.resize(n);
       for (std::size_t i = 0; i < n; ++i)

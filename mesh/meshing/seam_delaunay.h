@@ -54,7 +54,7 @@ struct TooCoarseForSeams : std::runtime_error {
 // The triangulation of P (sites in P: along identified axes in [lo, hi), along free ones in
 // [lo, hi], with sites on the free faces, their edges and corners where the caller wants P's
 // hull). Every kept tetrahedron's circumsphere is checked to lie where all copies are present,
-// and the kept volume to equal P's; the copies' margin grows (from three mean spacings) until
+// and the kept volume to equal P's; the copies' margin grows (from three and a half mean spacings) until
 // both hold. Throws TooCoarseForSeams as above, std::runtime_error when TetGen fails or no
 // margin works, std::invalid_argument for fewer than 4 sites or a scale that is not positive.
 SeamTriangulation delaunay_across_seams(const BoxFaces& box, const std::vector<glm::dvec3>& sites,

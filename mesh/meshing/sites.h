@@ -30,6 +30,10 @@ struct SiteOptions {
   // Lloyd iterations (centroidal Voronoi relaxation in the Delaunay metric) of the interior
   // sites; -1: the density's default (4 for Image, 0 for Paper, whose sites are Monte Carlo).
   int relax = -1;
+  // Sliver removal (Seams::Delaunay): rounds of perturb_slivers (meshing/box_sites.h) on the
+  // sites of tetrahedra whose smallest dihedral angle in R^4 is below sliver_angle degrees.
+  int sliver_rounds = 3;
+  double sliver_angle = 10.0;
   CurvatureMeasure measure = CurvatureMeasure::MaxPrincipal;
   int lattice = 0;  // lattice nodes per axis; 0 chooses cbrt(sites / 2) within [8, 64]
   // Density floor: a node's sample is raised to at least this fraction of the mean sample, so
