@@ -206,9 +206,11 @@ TEST_P(EveryComplex, ShapeInR4HoldsTodaysFloor) {
   const MeshQuality q = measure_quality(c);
   EXPECT_GT(q.min_dihedral, 0.0);
   EXPECT_TRUE(std::isfinite(q.radius_edge_max));
-  EXPECT_LE(q.below_10, 0.35) << GetParam().name;
-  EXPECT_LE(q.below_5, 0.15) << GetParam().name;
-  EXPECT_LE(q.radius_edge_median, 4.0) << GetParam().name;
+  // Sized by the image, relaxed, Delaunay across the seams, slivers perturbed: the free faces'
+  // sites (graph3, thick_torus) are Monte Carlo and leave the most (5 % under 10 degrees).
+  EXPECT_LE(q.below_10, 0.08) << GetParam().name;
+  EXPECT_LE(q.below_5, 0.03) << GetParam().name;
+  EXPECT_LE(q.radius_edge_median, 1.5) << GetParam().name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Complexes, EveryComplex, ::testing::ValuesIn(cases()),

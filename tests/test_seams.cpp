@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "complex/quality.h"
 #include "meshing/box_motions.h"
 #include "meshing/box_sites.h"
 #include "meshing/description.h"
@@ -214,7 +215,8 @@ TEST(Seams, TooFewSitesForTheSeamsAreRefusedWithACount) {
   }
 }
 
-// The paper-size 3-torus: embedded, its tetrahedra in shape, its edges near phi(P).
+// The paper-size 3-torus: its tetrahedra in shape in R^4, its edges near phi(P) (the
+// self-check finds it embedded: SelfCheck.TheThreeTorusIsEmbeddedOnceTheMeshResolvesIt).
 TEST(Seams, ThePaperSizeTorusIsEmbeddedShapelyAndNearItsImage) {
   MeshReport r;
   SiteOptions o;
@@ -226,6 +228,13 @@ TEST(Seams, ThePaperSizeTorusIsEmbeddedShapelyAndNearItsImage) {
   EXPECT_GT(r.seam_copies, 0);
   EXPECT_GT(r.chord_error, 0.0);
   EXPECT_LT(r.chord_error, 0.3);
+  // In R^4 (seeds 1, 2, 3: 0.14 %, 0.29 %, 0.27 % under 10 degrees; the constrained faces and
+  // the paper's density: about 20 %).
+  const MeshQuality q = measure_quality(c);
+  EXPECT_LE(q.below_10, 0.01);
+  EXPECT_LE(q.below_5, 0.002);
+  EXPECT_LE(q.radius_edge_p99, 3.0);
+  EXPECT_LE(q.edge_max / q.edge_min, 20.0);
 }
 
 }  // namespace

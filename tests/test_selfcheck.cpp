@@ -81,9 +81,9 @@ TEST(SelfCheck, TheSpunFigure8TorusIsImmersedAlongTheSpunDoubleCircle) {
   ASSERT_FALSE(s.embedded());
   // The figure-8 torus crosses itself along the circle of radius r = 2.5 about the axis at a = 6
   // in z = 0; spun about the plane x = 0 it is the 2-torus (sqrt(x^2 + w^2) - a)^2 + y^2 = r^2,
-  // z = 0, of area 4 pi^2 a r. The mesh's coarse slivers add small crossings of their own (the
-  // PL complex does cross itself there: docs/DESIGN.md), so the test asks that most of the
-  // surface lies on the torus within the chord error and that its area is the torus's.
+  // z = 0, of area 4 pi^2 a r. A coarse mesh can add small crossings of its own (the PL complex
+  // does cross itself there: docs/DESIGN.md), so the test asks that most of the surface lies on
+  // the torus within the chord error and that its area is the torus's.
   const double a = 6.0, r = 2.5, area = 4.0 * M_PI * M_PI * a * r;
   std::vector<double> off;
   for (const glm::vec4& p : s.surface.position) {
@@ -97,6 +97,12 @@ TEST(SelfCheck, TheSpunFigure8TorusIsImmersedAlongTheSpunDoubleCircle) {
   EXPECT_LT(off[off.size() * 3 / 4], 0.8) << "upper quartile";
   EXPECT_GT(s.area, 0.9 * area);
   EXPECT_LT(s.area, 1.4 * area);
+  // One torus holds nearly all of it (the constrained faces left 168 components here): the
+  // largest component has at least 95 % of the triangles.
+  ASSERT_FALSE(s.components.empty());
+  std::int64_t largest = 0;
+  for (const auto& part : s.components) largest = std::max<std::int64_t>(largest, part.faces);
+  EXPECT_GE(double(largest), 0.95 * double(s.surface.num_triangles()));
   // Its section at w = 0.1 is two figure-8 tori (s near 0 and pi), each crossing itself along
   // a circle of radius r: two closed curves of length 2 pi r.
   const CrossingCurves x = section_crossings(s.surface, Hyperplane::make({0, 0, 0, 1}, 0.1));
