@@ -1,7 +1,11 @@
-// Meshing throughput: sites, TetGen, gluing and validation at the paper's size and beyond.
+// Meshing throughput: sites, relaxation, the seam triangulation (TetGen), sliver removal,
+// gluing and validation at the paper's size and beyond, by method (the second argument):
+// 0 the default (sized by the image, relaxed, Delaunay across the seams, slivers perturbed),
+// 1 the method before the seams (the paper's density, faces constrained, TetGen's PLC stage),
+// 2 the seams alone (the image's density, no relaxation, no sliver rounds).
 //
-//   build/bench/hs_bench_mesh                                  # all sizes (about a minute)
-//   build/bench/hs_bench_mesh --benchmark_filter='/6500'       # paper size only
+//   build/bench/hs_bench_mesh                                  # all sizes (a few minutes)
+//   build/bench/hs_bench_mesh --benchmark_filter='/6500/'      # paper size only
 //
 // Counters: tets, per-stage seconds of the last run, peak resident memory (MiB).
 #include <benchmark/benchmark.h>
@@ -18,6 +22,13 @@ void BM_MeshTorus3(benchmark::State& state) {
   hs::SiteOptions o;
   o.sites = state.range(0);
   o.seed = 1;
+  if (state.range(1) == 1) {
+    o.density = hs::SiteDensity::Paper;
+    o.seams = hs::Seams::Constrained;
+  } else if (state.range(1) == 2) {
+    o.relax = 0;
+    o.sliver_rounds = 0;
+  }
   hs::MeshReport report;
   std::int64_t tets = 0;
   for (auto _ : state) {
@@ -31,9 +42,8 @@ void BM_MeshTorus3(benchmark::State& state) {
   state.counters["peak_MiB"] = hs::peak_rss_mib();
   state.counters["tets_per_s"] = benchmark::Counter(double(tets), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_MeshTorus3)->Arg(6500)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_MeshTorus3)->Arg(150000)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_MeshTorus3)->Arg(800000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_MeshTorus3)->ArgsProduct({{6500}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_MeshTorus3)->ArgsProduct({{150000, 800000}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_MeshSphere3(benchmark::State& state) {
   std::int64_t tets = 0;

@@ -18,6 +18,7 @@
 #include "engine/engine.h"
 #include "engine/live_blocks.h"
 #include "engine/resident.h"
+#include "meshing/box_motions.h"
 #include "meshing/rng.h"
 #include "test_support.h"
 
@@ -588,6 +589,93 @@ TEST(Klein3, IsNonOrientableAndItsLowSectionsAreTwoKleinBottles) {
     EXPECT_EQ(top.euler, e.euler) << e.w0;
     EXPECT_EQ(top.orientable, e.orientable) << e.w0;
   }
+}
+
+// Colours on a non-orientable manifold, true to its normal line: klein3 at the paper's size,
+// the section w = 0.5. Each section vertex lies on an edge of a tetrahedron; its point of P is
+// the edge's interpolated parameters (the far end brought next to the near one through the
+// face pairings), and phi's 4-normal there, with either sign, is compared with the folded hue
+// min(theta, pi - theta) and, as a line, with the shading normal. With the exact normal lines
+// (each edge aligning its second vertex's sign with its first's) the hue meets the target,
+// <= 1.5 degrees on average (0.46, against 2.74 with averaged normals, seed 1); the shading,
+// 7.9 degrees against 19.1, is held by the mesh's resolution of the figure 8's lobes
+// (curvature about 2 at edges of about 1.3): 3.2 at 20,000 sites, 1.5 at 60,000.
+TEST(Klein3, FoldedHueAndShadingAreTrueToTheNormalLine) {
+  const Model m = make_klein3();
+  const BoxFaces& box = *m.domain.box;
+  SiteOptions o;
+  o.seed = test::seed();
+  const TetComplex c = mesh_model(m, o);
+  ASSERT_TRUE(c.exact_normals);
+  const double w0 = 0.5;
+  struct Error {
+    double hue = 0, shading = 0;
+  };
+  auto near_copy = [&](const glm::dvec3& from, glm::dvec3 p) {
+    glm::dvec3 best = p;
+    for (const Motion& g : neighbour_motions(box)) {
+      const glm::dvec3 q = g.apply(box, p);
+      if (glm::length(q - from) < glm::length(best - from)) best = q;
+    }
+    return best;
+  };
+  auto measure = [&](const TetComplex& complex) {
+    auto e = make_engine(complex, {Backend::OpenCL});
+    Surface s;
+    e->slice(Hyperplane::make({0, 0, 0, 1}, w0), s);
+    std::vector<char> seen(s.num_vertices(), 0);
+    Error err;
+    std::size_t n = 0;
+    for (std::size_t tri = 0; tri < s.num_triangles(); ++tri) {
+      const std::int32_t* v = &complex.tet_vertices[4 * std::size_t(s.triangle_tet[tri])];
+      for (int corner = 0; corner < 3; ++corner) {
+        const std::uint32_t k = s.triangles[3 * tri + corner];
+        if (seen[k]) continue;
+        seen[k] = 1;
+        // The tetrahedron's edge this vertex lies on: the crossed one whose point it is.
+        double best = 1e9;
+        glm::dvec3 p;
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j) {
+            const glm::dvec4 xa(complex.position[v[i]]), xb(complex.position[v[j]]);
+            if ((xa.w - w0) * (xb.w - w0) > 0.0 || xa.w == xb.w) continue;
+            const double t = (w0 - xa.w) / (xb.w - xa.w);
+            const glm::dvec3 q = glm::dvec3(xa + (xb - xa) * t);
+            const double d = glm::length(q - glm::dvec3(s.position[k]));
+            if (d >= best) continue;
+            best = d;
+            const glm::dvec3 pa(complex.param[v[i]]), pb = near_copy(pa, glm::dvec3(complex.param[v[j]]));
+            p = pa + (pb - pa) * t;
+          }
+        glm::dvec4 d1[3], d2[3][3];
+        m.phi->derivatives(wrap_into(box, p), d1, d2);
+        glm::dvec4 normal = tet_normal4(glm::dvec4(0.0), d1[0], d1[1], d1[2]);
+        normal /= glm::length(normal);
+        const double theta = std::acos(std::clamp(normal.w, -1.0, 1.0));
+        err.hue += std::abs(double(s.normal[k].w) - std::min(theta, M_PI - theta)) * 180.0 / M_PI;
+        const glm::dvec3 want = glm::normalize(glm::dvec3(normal)), got = glm::normalize(glm::dvec3(s.normal[k]));
+        err.shading += std::acos(std::clamp(std::abs(glm::dot(want, got)), 0.0, 1.0)) * 180.0 / M_PI;
+        ++n;
+      }
+    }
+    EXPECT_GT(n, 1000u);
+    err.hue /= double(n);
+    err.shading /= double(n);
+    return err;
+  };
+  const Error exact = measure(c);
+  EXPECT_LE(exact.hue, 1.5);
+  EXPECT_LE(exact.shading, 10.0);
+  TetComplex averaged = c;  // what the mesher gave non-orientable models before
+  compute_vertex_normals(averaged);
+  averaged.exact_normals = false;
+  const Error before = measure(averaged);
+  EXPECT_LT(2.0 * exact.hue, before.hue);
+  EXPECT_LT(2.0 * exact.shading, before.shading);
+  RecordProperty("hue_exact", std::to_string(exact.hue));
+  RecordProperty("shading_exact", std::to_string(exact.shading));
+  RecordProperty("hue_averaged", std::to_string(before.hue));
+  RecordProperty("shading_averaged", std::to_string(before.shading));
 }
 
 // A manifold with boundary: the graph of x^2 + y^2 + z^2 over [-1, 1]^3 (a ball). Its

@@ -21,7 +21,7 @@ struct MeshArgs {
   std::uint64_t seed = 1;
   std::vector<std::string> params;
   std::string curvature = "max", density = "image", seams = "delaunay";
-  int lattice = 0, relax = -1, slivers = 3;
+  int lattice = 0, relax = -1, slivers = -1;
   std::string output, vtu, vtu_projection = "xyz";
   bool json = false, quiet = false;
 };
@@ -102,15 +102,15 @@ void add_mesh_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"delaunay", "constrained"}));
   cmd->add_option("--relax", a->relax,
-                  "Lloyd iterations of the interior sites (-1: 4 for --density image, 0 for paper; needs "
-                  "--seams delaunay)")
+                  "Lloyd iterations of the interior sites (-1: 4 for --density image, 1 above 200,000 sites, 0 for "
+                  "paper; needs --seams delaunay)")
       ->capture_default_str()
       ->check(CLI::Range(-1, 100));
   cmd->add_option("--slivers", a->slivers,
                   "rounds of sliver removal: the sites of tetrahedra under 10 degrees in R^4 perturbed, kept where "
-                  "they help (0: none; --seams delaunay)")
+                  "they help (-1: 3, none above 200,000 sites; --seams delaunay)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 100));
+      ->check(CLI::Range(-1, 100));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
   cmd->add_option("--vtu-projection", a->vtu_projection,

@@ -56,7 +56,10 @@ TetComplex mesh_requested(const MeshJob& job, MeshReport& report) {
   if (job.relax > 0 && o.seams == Seams::Constrained)
     throw ArgumentError("--relax needs --seams delaunay (the constrained faces' sites are fixed)");
   o.relax = job.relax;
-  if (job.slivers < 0 || job.slivers > 100) throw ArgumentError("--slivers must be 0..100, got " + std::to_string(job.slivers));
+  if (job.slivers < -1 || job.slivers > 100)
+    throw ArgumentError("--slivers must be -1..100, got " + std::to_string(job.slivers));
+  if (job.slivers > 0 && o.seams == Seams::Constrained)
+    throw ArgumentError("--slivers needs --seams delaunay (the constrained faces' sites are fixed)");
   o.sliver_rounds = job.slivers;
   check_memory(estimate_mesh_bytes(o),
                "meshing " + std::to_string(job.sites) + " sites (lattice " + std::to_string(lattice_size(o)) + "^3)");

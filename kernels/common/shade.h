@@ -56,11 +56,21 @@ HS_INLINE float hs_routed_cosine(hs_float4 sum_n4, hs_float4 n) {
 
 HS_INLINE float hs_routed_angle(float cosine) { return cosine > 1.0f ? 0.5f * HS_PI : hs_acos(cosine); }
 
+/* The sign of the edge's second vertex 4-normal that agrees with its first: 1, or -1 where
+ * `align` is set (HS_HUE_FOLD: a non-orientable manifold's exact normals are normal lines, each
+ * vertex's with either sign) and the two point apart. Along one edge of a mesh that resolves
+ * the manifold the normal turns by much less than a right angle, so the dot product tells. */
+HS_INLINE float hs_aligned_sign(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_uint align) {
+  return align && hs_dot4(vertex_normal4[x.a], vertex_normal4[x.b]) < 0.0f ? -1.0f : 1.0f;
+}
+
 /* The paper's mode: the angles of the edge's two vertex 4-normals with n, interpolated to the
- * edge point (global vertex order, as the edge point itself). */
-HS_INLINE float hs_vertex_angle(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 n) {
+ * edge point (global vertex order, as the edge point itself), the second normal's sign aligned
+ * with the first's where `align` is set (hs_aligned_sign). */
+HS_INLINE float hs_vertex_angle(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_float4 n, hs_uint align) {
   const float ta = hs_acos(hs_clamp_unit(hs_dot4(vertex_normal4[x.a], n)));
-  const float tb = hs_acos(hs_clamp_unit(hs_dot4(vertex_normal4[x.b], n)));
+  const float tb =
+      hs_acos(hs_clamp_unit(hs_aligned_sign(x, vertex_normal4, align) * hs_dot4(vertex_normal4[x.b], n)));
   return ta + (tb - ta) * x.t;
 }
 
@@ -71,10 +81,13 @@ HS_INLINE float hs_vertex_angle(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex
  * from sin(theta) = 0.5, and turned to the polygon normal's side (which carries the winding).
  * In two halves, so that the part that reads the vertex 4-normals runs where the edge's
  * vertices are loaded anyway (the polygon step) and the router only blends:
- * hs_exact_direction gives (unit projection, weight), weight -1 where there is no projection;
+ * hs_exact_direction gives (unit projection, weight), weight -1 where there is no projection
+ * (the second normal's sign aligned where `align` is set, as for the hue);
  * hs_exact_blend mixes it with the polygon normal. */
-HS_INLINE hs_float4 hs_exact_direction(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H) {
-  const hs_float4 n4 = vertex_normal4[x.a] + (vertex_normal4[x.b] - vertex_normal4[x.a]) * x.t;
+HS_INLINE hs_float4 hs_exact_direction(hs_edge_cut x, HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H,
+                                       hs_uint align) {
+  const hs_float4 nb = vertex_normal4[x.b] * hs_aligned_sign(x, vertex_normal4, align);
+  const hs_float4 n4 = vertex_normal4[x.a] + (nb - vertex_normal4[x.a]) * x.t;
   const hs_float4 proj = hs_in_plane(n4, H);
   const float len2 = hs_dot4(proj, proj), n42 = hs_dot4(n4, n4);
   if (!(len2 > 0.0f) || !(n42 > 0.0f)) return HS_F4(0.0f, 0.0f, 0.0f, -1.0f);

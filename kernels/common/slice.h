@@ -327,10 +327,10 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
     if (mode == HS_HUE_VERTEX || (hue_mode & HS_SHADE_EXACT)) {
       const hs_edge_cut cut = hs_edge_cut_of(v, e, sv);
       if (mode == HS_HUE_VERTEX) {
-        const float theta = hs_shown_angle(hs_vertex_angle(cut, vertex_normal4, H.n), hue_mode);
+        const float theta = hs_shown_angle(hs_vertex_angle(cut, vertex_normal4, H.n, hue_mode & HS_HUE_FOLD), hue_mode);
         out_normal[vid] = HS_F4(0.0f, 0.0f, 0.0f, theta);
       }
-      if (hue_mode & HS_SHADE_EXACT) shade_aux[vid] = hs_exact_direction(cut, vertex_normal4, H);
+      if (hue_mode & HS_SHADE_EXACT) shade_aux[vid] = hs_exact_direction(cut, vertex_normal4, H, hue_mode & HS_HUE_FOLD);
     }
     ++vid;
   }

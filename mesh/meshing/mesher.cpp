@@ -195,9 +195,10 @@ void glue_identified_facets(TetComplex& c, const SiteSet& sites, const std::vect
   }
 }
 
-// Where the manifold is orientable (its tetrahedra all positive in P), phi's derivatives give
-// every vertex its exact 4-normal, oriented like the tetrahedra: better than the averages on a
-// coarse, anisotropic mesh (docs/DESIGN.md, "Colours").
+// phi's derivatives give every vertex its exact 4-normal: better than the averages on a coarse,
+// anisotropic mesh (docs/DESIGN.md, "Colours"). Where the manifold is orientable (its
+// tetrahedra all positive in P) they are oriented like the tetrahedra; where it is not they
+// are normal lines, a sign per vertex from its point of P, which the slice aligns edge by edge.
 void set_exact_normals(const Model& model, TetComplex& c) {
   for (std::size_t v = 0; v < c.position.size(); ++v) {
     glm::dvec4 d1[3], d2[3][3];
@@ -242,7 +243,7 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
                            (options.density == SiteDensity::Image ? "image" : "paper") + " density, seed " +
                            std::to_string(options.seed));
   BoxSiteSet sites = generate_box_sites(model, options);
-  const int relax = options.relax >= 0 ? options.relax : options.density == SiteDensity::Image ? 4 : 0;
+  const int relax = default_relax(options), sliver_rounds = default_sliver_rounds(options);
   SeamOptions seam;
   seam.scale = sites.sizing.scale;
   SeamTriangulation tri;
@@ -255,11 +256,11 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
     timer.start("delaunay", std::to_string(sites.points.size()) + " sites and their copies across the seams");
     ProgressTicker ticker(progress, "delaunay", 1.2e-5 * double(sites.points.size()));
     tri = delaunay_across_seams(box, sites.points, seam);
-    if (options.sliver_rounds > 0) {
+    if (sliver_rounds > 0) {
       timer.start("slivers", "perturbing the sites of tetrahedra under " + std::to_string(int(options.sliver_angle)) +
                                  " degrees in R^4");
       const std::int64_t moved =
-          perturb_slivers(model, sites, tri, options.sliver_angle, options.sliver_rounds, options.seed);
+          perturb_slivers(model, sites, tri, options.sliver_angle, sliver_rounds, options.seed);
       if (report) report->sliver_sites_moved = moved;
     }
   } catch (const TooCoarseForSeams& e) {
@@ -306,14 +307,13 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
   detail::StageTimer timer(report, progress);
   if (options.seams == Seams::Delaunay && model.domain.box) {
     TetComplex c = mesh_across_seams(model, options, report, timer, progress);
-    Topology topology;
     try {
-      topology = detail::finish_complex(c, timer, report);
+      detail::finish_complex(c, timer, report);
     } catch (const std::runtime_error& e) {
       if (std::string(e.what()).find("simplicial") == std::string::npos) throw;
       too_coarse(model, options, std::string(e.what()).substr(std::string(e.what()).find(": ") + 2));
     }
-    if (topology.orientable) set_exact_normals(model, c);
+    set_exact_normals(model, c);
     return c;
   }
   timer.start("sites", std::to_string(options.sites) + " sites by curvature, seed " + std::to_string(options.seed));
@@ -355,15 +355,14 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
 
   timer.start("glue");
   glue_identified_facets(c, sites, tet_points, neighbours);
-  Topology topology;
   try {
-    topology = detail::finish_complex(c, timer, report);
+    detail::finish_complex(c, timer, report);
   } catch (const std::runtime_error& e) {
     // At a few hundred sites the identifications can make two facets of one vertex triple.
     if (std::string(e.what()).find("simplicial") == std::string::npos) throw;
     too_coarse(model, options, std::string(e.what()).substr(std::string(e.what()).find(": ") + 2));
   }
-  if (topology.orientable) set_exact_normals(model, c);
+  set_exact_normals(model, c);
   return c;
 }
 

@@ -48,7 +48,7 @@ using ProgressFn = std::function<void(const std::string&)>;
 // triangulations of the identified facets (switches -pYMnzQ: no Steiner point on the
 // boundary), whose identified facets are then glued. Either way every tetrahedron is oriented
 // positively in P, the complex renumbered for locality, vertex 4-normals computed (exact from
-// phi's derivatives where the manifold is orientable). The result passes validate(). Throws
+// phi's derivatives; on a non-orientable manifold normal lines, with either sign). The result passes validate(). Throws
 // std::runtime_error (TetGen failure, a mesh too coarse for the gluing, identified points
 // that phi maps apart, a complex that fails validation) and std::invalid_argument (bad model
 // or options).

@@ -16,6 +16,17 @@
 
 namespace hs {
 
+int default_relax(const SiteOptions& o) {
+  if (o.relax >= 0) return o.relax;
+  if (o.density == SiteDensity::Paper) return 0;
+  return o.sites <= kLargeMeshSites ? 4 : 1;
+}
+
+int default_sliver_rounds(const SiteOptions& o) {
+  if (o.sliver_rounds >= 0) return o.sliver_rounds;
+  return o.sites <= kLargeMeshSites ? 3 : 0;
+}
+
 double CurvatureField::at(const glm::dvec3& p) const {
   int idx[3];
   for (int k = 0; k < 3; ++k)

@@ -28,11 +28,12 @@ struct SiteOptions {
   SiteDensity density = SiteDensity::Image;
   Seams seams = Seams::Delaunay;
   // Lloyd iterations (centroidal Voronoi relaxation in the Delaunay metric) of the interior
-  // sites; -1: the density's default (4 for Image, 0 for Paper, whose sites are Monte Carlo).
+  // sites; -1: default_relax.
   int relax = -1;
   // Sliver removal (Seams::Delaunay): rounds of perturb_slivers (meshing/box_sites.h) on the
-  // sites of tetrahedra whose smallest dihedral angle in R^4 is below sliver_angle degrees.
-  int sliver_rounds = 3;
+  // sites of tetrahedra whose smallest dihedral angle in R^4 is below sliver_angle degrees;
+  // -1: default_sliver_rounds.
+  int sliver_rounds = -1;
   double sliver_angle = 10.0;
   CurvatureMeasure measure = CurvatureMeasure::MaxPrincipal;
   int lattice = 0;  // lattice nodes per axis; 0 chooses cbrt(sites / 2) within [8, 64]
@@ -40,6 +41,14 @@ struct SiteOptions {
   // flat regions (zero curvature) still get about a quarter of the average site density.
   double floor_fraction = 0.25;
 };
+
+// Each iteration and each round costs a Delaunay triangulation or two (7.5 s at 800,000 sites
+// here), so the defaults shrink past 200,000 sites, where the edges are short anyway: relax 4
+// (Image; 0 for Paper, whose sites are Monte Carlo) and 3 sliver rounds up to 200,000 sites, 1
+// and 0 above. An explicit value (>= 0) is kept.
+constexpr std::int64_t kLargeMeshSites = 200000;
+int default_relax(const SiteOptions& o);
+int default_sliver_rounds(const SiteOptions& o);
 
 // Curvature samples at the centres of a regular lattice of cells over P's bounding box, after
 // the floor; cells whose centre is outside P hold 0.
