@@ -102,13 +102,13 @@ void add_mesh_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"delaunay", "constrained"}));
   cmd->add_option("--relax", a->relax,
-                  "Lloyd iterations of the interior sites (-1: 4 for --density image, 1 above 200,000 sites, 0 for "
+                  "Lloyd iterations of the interior sites (-1: 4 for --density image, 1 above 50,000 sites, 0 for "
                   "paper; needs --seams delaunay)")
       ->capture_default_str()
       ->check(CLI::Range(-1, 100));
   cmd->add_option("--slivers", a->slivers,
                   "rounds of sliver removal: the sites of tetrahedra under 10 degrees in R^4 perturbed, kept where "
-                  "they help (-1: 3, none above 200,000 sites; --seams delaunay)")
+                  "they help (-1: 3, none above 50,000 sites; --seams delaunay)")
       ->capture_default_str()
       ->check(CLI::Range(-1, 100));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();

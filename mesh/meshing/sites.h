@@ -42,11 +42,12 @@ struct SiteOptions {
   double floor_fraction = 0.25;
 };
 
-// Each iteration and each round costs a Delaunay triangulation or two (7.5 s at 800,000 sites
-// here), so the defaults shrink past 200,000 sites, where the edges are short anyway: relax 4
-// (Image; 0 for Paper, whose sites are Monte Carlo) and 3 sliver rounds up to 200,000 sites, 1
+// Each iteration and each round costs a Delaunay triangulation or two (1.5 s at 150,000 sites
+// here, 7.5 s at 800,000), so the defaults shrink past 50,000 sites, where the edges are short
+// anyway: relax 4
+// (Image; 0 for Paper, whose sites are Monte Carlo) and 3 sliver rounds up to 50,000 sites, 1
 // and 0 above. An explicit value (>= 0) is kept.
-constexpr std::int64_t kLargeMeshSites = 200000;
+constexpr std::int64_t kLargeMeshSites = 50000;
 int default_relax(const SiteOptions& o);
 int default_sliver_rounds(const SiteOptions& o);
 
