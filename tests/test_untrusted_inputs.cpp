@@ -535,15 +535,15 @@ TEST(Bounds, TwoFlippedPairsOfFacesAreNamedAsUnsupported) {
 }
 
 TEST(Bounds, SelfCheckEstimatesADenseImageAndRefusesIt) {
-  // 8,192 tetrahedra at random positions: about 33 million candidate pairs.
-  TetComplex c = test::sphere3(3);
+  // 65,536 tetrahedra at random positions: about 2 billion candidate pairs.
+  TetComplex c = test::sphere3(4);
   std::mt19937_64 rng(test::seed());
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (auto& p : c.position) p = glm::vec4(u(rng), u(rng), u(rng), u(rng));
   const auto t0 = Clock::now();
   const SelfCheckEstimate e = estimate_selfcheck(c);
   EXPECT_LT(seconds_since(t0), 5.0);
-  EXPECT_GT(e.candidate_pairs, 1e7);
+  EXPECT_GT(e.candidate_pairs, 1e9);
   EXPECT_THROW(check_selfcheck_input(c), std::invalid_argument);
   // An embedded complex: a few candidates per tetrahedron, accepted.
   const SelfCheckEstimate good = check_selfcheck_input(test::torus3(2000));

@@ -82,7 +82,7 @@ SelfCheckEstimate check_selfcheck_input(const TetComplex& c, double max_pairs) {
                                 " candidate pairs of tetrahedra (boxes overlapping in R^4), beyond the bound of " +
                                 std::to_string(std::llround(max_pairs)) +
                                 " (--max-pairs): the image is dense, and the exact tests would take about " +
-                                std::to_string(std::llround(e.candidate_pairs * 2.5e-6)) + " s");
+                                std::to_string(std::llround(e.candidate_pairs * kSelfCheckSecondsPerPair)) + " s");
   const double available = static_cast<double>(available_memory_bytes());
   if (available > 0 && e.bytes > available)
     throw std::invalid_argument("self-check: about " + std::to_string(std::llround(e.bytes / 1048576.0)) +

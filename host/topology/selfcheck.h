@@ -55,8 +55,11 @@ struct SelfCheckEstimate {
   std::int64_t degenerate = 0;  // tetrahedra whose image has no 3-volume (corners affinely dependent)
 };
 inline constexpr double kSelfCheckBytesPerPair = 400.0;
-// The default bound on candidate pairs: about 25 s of exact tests on one core here.
-inline constexpr double kSelfCheckMaxPairs = 1e7;
+// The default bound on candidate pairs: about 10 s here. Most box pairs end at the hyperplane
+// and section tests before the exact one: 13.7 million of the spun figure-8 torus at 40,000
+// sites took 2.3 s (kSelfCheckSecondsPerPair).
+inline constexpr double kSelfCheckMaxPairs = 5e7;
+inline constexpr double kSelfCheckSecondsPerPair = 2e-7;
 SelfCheckEstimate estimate_selfcheck(const TetComplex& c);
 
 // Refuses (std::invalid_argument, with the figures) a complex the self-check cannot answer
