@@ -14,26 +14,33 @@
 namespace hs {
 namespace {
 
-// H1 of the 3-torus is Z^3, of the 3-sphere 0, of the Klein bottle times a circle Z^2 + Z_2;
-// Regina's validity, orientability and closedness agree with validate().
+// H1 of the 3-torus is Z^3, of the 3-sphere 0, of the Klein bottle times a circle Z^2 + Z_2, of
+// a ball 0, of the thickened torus T^2 x I Z^2, of the spun figure-8 torus (a 3-torus) Z^3:
+// every shipped model. Regina's validity, orientability and closedness agree with validate().
 TEST(Regina, HomologyIsWhatTheMathematicsPredicts) {
   const struct {
     const char* name;
     const TetComplex* c;
     const char* h1;
+    bool closed;
   } cases[] = {
-      {"torus3", &test::torus3(500), "3 Z"},
-      {"sphere3", &test::sphere3(2), "0"},
-      {"klein3", &test::klein3(1000), "2 Z + Z_2"},
+      {"torus3", &test::torus3(500), "3 Z", true},
+      {"sphere3", &test::sphere3(2), "0", true},
+      {"klein3", &test::klein3(1000), "2 Z + Z_2", true},
+      {"graph3", &test::graph3(600), "0", false},
+      {"thick_torus", &test::described("thick_torus.toml", 800), "2 Z", false},
+      {"figure8_torus3", &test::described("figure8_torus3.toml", 600), "3 Z", true},
   };
   for (const auto& k : cases) {
     const ReginaSummary s = regina_summary(*k.c, false);
     EXPECT_EQ(s.homology, k.h1) << k.name;
     EXPECT_EQ(s.tetrahedra, k.c->num_tets()) << k.name;
     EXPECT_TRUE(s.valid) << k.name;
-    EXPECT_TRUE(s.closed) << k.name;
+    EXPECT_EQ(s.closed, k.closed) << k.name;
     EXPECT_EQ(s.orientable, validate(*k.c).topology.orientable) << k.name;
-    EXPECT_LT(s.simplified_tetrahedra, 20) << k.name;
+    if (k.closed) {
+      EXPECT_LT(s.simplified_tetrahedra, 20) << k.name;
+    }
   }
 }
 
