@@ -34,6 +34,11 @@ if(HS_BUILD_TESTS)
     list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkfile hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
   endif()
 
+  if(HS_WITH_CGAL_ORACLE)
+    list(APPEND HS_TEST_SOURCES test_seams_cgal.cpp)
+    list(APPEND HS_TEST_LIBS hs_cgal)
+  endif()
+
   if(HS_WITH_REGINA)
     list(APPEND HS_TEST_SOURCES test_regina.cpp)
     list(APPEND HS_TEST_LIBS hyperslice_regina Regina::engine)
