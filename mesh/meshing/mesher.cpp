@@ -1,4 +1,7 @@
-// mesh_model in stages, one function each, in the order they run:
+// mesh_model in stages, one function each, in the order they run. Across the seams (a box):
+//   generate_box_sites -> relax_box_sites -> delaunay_across_seams -> perturb_slivers
+//   -> vertices, chord_error -> renumber -> glue by vertex ids -> normals, validate.
+// Constrained (--seams constrained, or a P that is not a box):
 //   sites -> tetrahedralize (TetGen) -> place_vertices (points of P to vertices in R^4)
 //   -> oriented_tets -> renumber -> glue_identified_facets -> normals, validate.
 #include "meshing/mesher.h"
@@ -300,22 +303,10 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
   return c;
 }
 
-}  // namespace
-
-TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport* report,
-                      const ProgressFn& progress) {
-  detail::StageTimer timer(report, progress);
-  if (options.seams == Seams::Delaunay && model.domain.box) {
-    TetComplex c = mesh_across_seams(model, options, report, timer, progress);
-    try {
-      detail::finish_complex(c, timer, report);
-    } catch (const std::runtime_error& e) {
-      if (std::string(e.what()).find("simplicial") == std::string::npos) throw;
-      too_coarse(model, options, std::string(e.what()).substr(std::string(e.what()).find(": ") + 2));
-    }
-    set_exact_normals(model, c);
-    return c;
-  }
+// mesh_model with the identified faces constrained: sites on every face, TetGen on the PLC,
+// the identified facets glued after.
+TetComplex mesh_constrained(const Model& model, const SiteOptions& options, MeshReport* report,
+                            detail::StageTimer& timer, const ProgressFn& progress) {
   timer.start("sites", std::to_string(options.sites) + " sites by curvature, seed " + std::to_string(options.seed));
   const SiteSet sites = generate_sites(model, options);
   if (report) {
@@ -355,6 +346,17 @@ TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport
 
   timer.start("glue");
   glue_identified_facets(c, sites, tet_points, neighbours);
+  return c;
+}
+
+}  // namespace
+
+TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport* report,
+                      const ProgressFn& progress) {
+  detail::StageTimer timer(report, progress);
+  TetComplex c = options.seams == Seams::Delaunay && model.domain.box
+                     ? mesh_across_seams(model, options, report, timer, progress)
+                     : mesh_constrained(model, options, report, timer, progress);
   try {
     detail::finish_complex(c, timer, report);
   } catch (const std::runtime_error& e) {
