@@ -220,6 +220,17 @@ void set_exact_normals(const Model& model, TetComplex& c) {
                            "; use more --sites");
 }
 
+// The sites' count and kinds into the report (SiteSet and BoxSiteSet name them alike).
+template <class Sites>
+void report_site_kinds(MeshReport* report, const Sites& sites) {
+  if (!report) return;
+  report->sites = static_cast<std::int64_t>(sites.points.size());
+  report->corners = sites.corners;
+  report->on_edges = sites.on_edges;
+  report->on_facets = sites.on_facets;
+  report->interior = sites.interior;
+}
+
 // The chord-error estimate (MeshReport::chord_error) over the tetrahedra's edges, their ends
 // where each tetrahedron has them (corners across a seam lie in copies of P).
 double chord_error(const Model& model, const BoxFaces& box, const std::vector<glm::dvec3>& sites,
@@ -269,12 +280,8 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
   } catch (const TooCoarseForSeams& e) {
     too_coarse(model, options, e.what());
   }
+  report_site_kinds(report, sites);
   if (report) {
-    report->sites = static_cast<std::int64_t>(sites.points.size());
-    report->corners = sites.corners;
-    report->on_edges = sites.on_edges;
-    report->on_facets = sites.on_facets;
-    report->interior = sites.interior;
     report->seams = "delaunay";
     report->seam_copies = tri.copies;
     report->relaxed = sites.relaxed;
@@ -309,14 +316,8 @@ TetComplex mesh_constrained(const Model& model, const SiteOptions& options, Mesh
                             detail::StageTimer& timer, const ProgressFn& progress) {
   timer.start("sites", std::to_string(options.sites) + " sites by curvature, seed " + std::to_string(options.seed));
   const SiteSet sites = generate_sites(model, options);
-  if (report) {
-    report->sites = static_cast<std::int64_t>(sites.points.size());
-    report->corners = sites.corners;
-    report->on_edges = sites.on_edges;
-    report->on_facets = sites.on_facets;
-    report->interior = sites.interior;
-    report->boundary_triangles = static_cast<std::int64_t>(sites.boundary_triangles.size());
-  }
+  report_site_kinds(report, sites);
+  if (report) report->boundary_triangles = static_cast<std::int64_t>(sites.boundary_triangles.size());
 
   timer.start("tetgen", std::to_string(sites.points.size()) + " points, " +
                             std::to_string(sites.boundary_triangles.size()) + " boundary triangles");
