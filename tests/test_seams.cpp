@@ -228,11 +228,12 @@ TEST(Seams, ThePaperSizeTorusIsEmbeddedShapelyAndNearItsImage) {
   EXPECT_GT(r.seam_copies, 0);
   EXPECT_GT(r.chord_error, 0.0);
   EXPECT_LT(r.chord_error, 0.3);
-  // In R^4 (seeds 1, 2, 3: 0.14 %, 0.29 %, 0.27 % under 10 degrees; the constrained faces and
-  // the paper's density: about 20 %).
+  // In R^4 (seeds 1, 2, 3: 0.14 %, 0.31 %, 0.26 % under 10 degrees, none under 4; the
+  // constrained faces and the paper's density: about 20 %, the smallest 0.06 to 0.17 degrees).
   const MeshQuality q = measure_quality(c);
   EXPECT_LE(q.below_10, 0.01);
   EXPECT_LE(q.below_5, 0.002);
+  EXPECT_GE(q.min_dihedral, 3.0);
   EXPECT_LE(q.radius_edge_p99, 3.0);
   EXPECT_LE(q.edge_max / q.edge_min, 20.0);
 }

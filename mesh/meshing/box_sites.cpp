@@ -135,6 +135,7 @@ class BoxSiteBuilder {
         std::vector<int> open;
         for (int a = 0; a < 3; ++a)
           if (!((pinned >> a) & 1)) open.push_back(a);
+        pinned_ = static_cast<std::uint8_t>(pinned);
         if (dim == 0) total += place ? corner(base) : 1.0;
         if (dim == 1) total += edge(base, open[0], place);
         if (dim == 2) total += face(base, open[0], open[1], place);
@@ -143,8 +144,14 @@ class BoxSiteBuilder {
     return total;
   }
 
-  double corner(const glm::dvec3& p) {
+  // A boundary site, its pinned coordinates those of the feature it lies on.
+  void add_boundary(const glm::dvec3& p) {
     out_.points.push_back(p);
+    out_.pinned.push_back(pinned_);
+  }
+
+  double corner(const glm::dvec3& p) {
+    add_boundary(p);
     ++out_.corners;
     return 1.0;
   }
@@ -169,7 +176,7 @@ class BoxSiteBuilder {
       const double t = std::clamp((s + frac) / steps, closed ? 0.0 : 1e-6, 1.0 - 1e-6);
       glm::dvec3 p = base;
       p[axis] = box_.lo[axis] + (box_.hi[axis] - box_.lo[axis]) * t;
-      out_.points.push_back(p);
+      add_boundary(p);
       ++out_.on_edges;
     }
     return count;
@@ -204,7 +211,7 @@ class BoxSiteBuilder {
       glm::dvec3 p;
       do p = at(coordinate(u), coordinate(v));
       while (rng_.uniform() * peak > std::pow(metric_density(p), 2.0 / 3.0));
-      out_.points.push_back(p);
+      add_boundary(p);
       ++out_.on_facets;
     }
     return double(count);
@@ -234,6 +241,7 @@ class BoxSiteBuilder {
                                        : p[a] > box_.lo[a] + margin && p[a] < box_.hi[a] - margin;
       } while (!inside);
       out_.points.push_back(p);
+      out_.pinned.push_back(0);
     }
     out_.interior = want;
   }
@@ -243,6 +251,7 @@ class BoxSiteBuilder {
   Rng rng_;
   BoxSiteSet out_;
   double metric_volume_ = 1.0;
+  std::uint8_t pinned_ = 0;  // the feature boundary_sites is placing
 };
 
 }  // namespace
@@ -289,7 +298,7 @@ std::vector<double> worst_angles(const std::vector<glm::dvec4>& image, const Sea
 }  // namespace
 
 std::int64_t perturb_slivers(const Model& model, BoxSiteSet& sites, SeamTriangulation& t, double min_angle,
-                             int rounds, std::uint64_t seed) {
+                             int rounds, std::uint64_t seed, double step, bool keep_minimum) {
   const BoxFaces& box = *model.domain.box;
   const glm::dvec3 S = sites.sizing.scale;
   const double metric_volume = S.x * S.y * S.z;
@@ -299,40 +308,60 @@ std::int64_t perturb_slivers(const Model& model, BoxSiteSet& sites, SeamTriangul
   for (std::size_t v = 0; v < image.size(); ++v) image[v] = model.phi->eval(sites.points[v]);
   Rng rng(seed ^ 0x5eed511e7ull);
   std::vector<char> moved(sites.points.size(), 0);
-  for (int round = 0; round < rounds; ++round) {
-    const std::vector<double> before = worst_angles(image, t);
-    std::vector<std::int32_t> candidates;
-    for (std::size_t v = static_cast<std::size_t>(sites.fixed); v < before.size(); ++v)
-      if (before[v] < min_angle) candidates.push_back(static_cast<std::int32_t>(v));
-    if (candidates.empty()) break;
-    std::vector<glm::dvec3> old(candidates.size());
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      glm::dvec3& p = sites.points[candidates[k]];
-      old[k] = p;
-      glm::dvec3 d;
-      do d = glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-      while (glm::dot(d, d) > 1.0 || glm::dot(d, d) < 1e-4);
-      const double spacing = std::cbrt(metric_volume / sites.density(p));
-      glm::dvec3 q = wrap_into(box, p + 0.2 * spacing * glm::normalize(d) / S);
+  // A move displaced by `step` spacings in a random direction within the site's free face.
+  auto displaced = [&](std::int32_t v) {
+    const std::uint8_t pinned = sites.pinned[v];
+    auto on_face = [&](glm::dvec3 x) {
       for (int a = 0; a < 3; ++a)
-        if (!box.identified(a)) q[a] = std::clamp(q[a], box.lo[a] + spacing / (3.0 * S[a]), box.hi[a] - spacing / (3.0 * S[a]));
-      p = q;
-      image[candidates[k]] = model.phi->eval(p);
+        if ((pinned >> a) & 1) x[a] = 0.0;
+      return x;
+    };
+    glm::dvec3 d;
+    do d = glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    while (glm::dot(d, d) > 1.0 || glm::dot(on_face(d), on_face(d)) < 1e-4);
+    const glm::dvec3 p = sites.points[v];
+    const double spacing = std::cbrt(metric_volume / sites.density(p));
+    glm::dvec3 q = wrap_into(box, p + step * spacing * glm::normalize(on_face(d)) / S);
+    for (int a = 0; a < 3; ++a)
+      if (!box.identified(a) && !((pinned >> a) & 1))
+        q[a] = std::clamp(q[a], box.lo[a] + spacing / (3.0 * S[a]), box.hi[a] - spacing / (3.0 * S[a]));
+    return q;
+  };
+  std::vector<double> before = worst_angles(image, t);
+  for (int round = 0; round < rounds; ++round) {
+    std::vector<std::int32_t> candidates;
+    for (std::size_t v = 0; v < before.size(); ++v)
+      if (before[v] < min_angle && sites.pinned[v] != 7) candidates.push_back(static_cast<std::int32_t>(v));
+    if (candidates.empty()) break;
+    const std::vector<glm::dvec3> start = sites.points;
+    const SeamTriangulation start_t = t;
+    for (const std::int32_t v : candidates) {
+      sites.points[v] = displaced(v);
+      image[v] = model.phi->eval(sites.points[v]);
     }
     t = delaunay_across_seams(box, sites.points, o);
-    const std::vector<double> after = worst_angles(image, t);
+    std::vector<double> after = worst_angles(image, t);
     bool reverted = false;
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      const std::int32_t v = candidates[k];
-      if (after[v] >= before[v]) {
-        moved[v] = 1;
-        continue;
-      }
-      sites.points[v] = old[k];
-      image[v] = model.phi->eval(old[k]);
+    for (const std::int32_t v : candidates) {
+      if (after[v] >= before[v]) continue;
+      sites.points[v] = start[v];
+      image[v] = model.phi->eval(start[v]);
       reverted = true;
     }
-    if (reverted) t = delaunay_across_seams(box, sites.points, o);
+    if (reverted) {
+      t = delaunay_across_seams(box, sites.points, o);
+      after = worst_angles(image, t);
+    }
+    // A site that did not move can lose by its neighbours' moves: with keep_minimum, a round
+    // that leaves the smallest angle smaller than it found it is undone whole, and the rounds end.
+    if (keep_minimum && *std::min_element(after.begin(), after.end()) < *std::min_element(before.begin(), before.end())) {
+      sites.points = start;
+      for (const std::int32_t v : candidates) image[v] = model.phi->eval(start[v]);
+      t = start_t;
+      break;
+    }
+    for (const std::int32_t v : candidates) moved[v] |= sites.points[v] != start[v];
+    before = std::move(after);
   }
   return std::count(moved.begin(), moved.end(), 1);
 }

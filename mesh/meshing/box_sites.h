@@ -36,6 +36,9 @@ struct BoxSiteSet {
   std::int64_t corners = 0, on_edges = 0, on_facets = 0, interior = 0;  // (on free faces)
   int relaxed = 0;                 // Lloyd iterations run (relax_box_sites)
   std::int64_t fixed = 0;          // points[0, fixed) lie on free faces: relaxation keeps them
+  // Per point, bit a set where coordinate a lies on a free face and stays there (7: a corner;
+  // 0: an interior site).
+  std::vector<std::uint8_t> pinned;
   Sizing sizing;
   double density_scale = 1.0;      // sites per unit volume of P = density_scale * sizing.field.at(p)
   double density(const glm::dvec3& p) const { return density_scale * sizing.field.at(p); }
@@ -56,13 +59,15 @@ BoxSiteSet generate_box_sites(const Model& model, const SiteOptions& options);
 void relax_box_sites(const BoxFaces& box, BoxSiteSet& sites, int iterations);
 
 // Sliver removal by perturbation, as measured in R^4 (each tetrahedron of phi's image in its
-// own 3-space, complex/quality.h): up to `rounds` times, every interior site of a tetrahedron
-// whose smallest dihedral angle is below `min_angle` degrees moves a fifth of a spacing in a
-// random direction (from the sites' seed, so reproducible), the seam triangulation is rebuilt,
-// and each moved site whose worst incident angle got smaller moves back. `t` is the
-// triangulation of sites.points on entry and on return. Returns the sites left moved.
-// Throws what delaunay_across_seams throws.
+// own 3-space, complex/quality.h): up to `rounds` times, every site of a tetrahedron whose
+// smallest dihedral angle is below `min_angle` degrees, corners aside, moves `step` spacings
+// in a random direction (within its free face or edge, for the sites on one; from `seed`, so
+// reproducible), the seam triangulation is rebuilt, and each moved site whose worst incident
+// angle got smaller moves back. With keep_minimum a round that leaves the smallest angle of
+// all smaller is undone and ends the rounds (a site that did not move can lose by its
+// neighbours' moves). `t` is the triangulation of sites.points on entry and on return.
+// Returns the sites left moved. Throws what delaunay_across_seams throws.
 std::int64_t perturb_slivers(const Model& model, BoxSiteSet& sites, SeamTriangulation& t, double min_angle,
-                             int rounds, std::uint64_t seed);
+                             int rounds, std::uint64_t seed, double step = 0.2, bool keep_minimum = false);
 
 }  // namespace hs

@@ -273,8 +273,11 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
     if (sliver_rounds > 0) {
       timer.start("slivers", "perturbing the sites of tetrahedra under " + std::to_string(int(options.sliver_angle)) +
                                  " degrees in R^4");
+      // Two passes: the tetrahedra under sliver_angle, a fifth of a spacing at a time; then those
+      // still under 4 degrees, with moves half as long again and the smallest angle kept.
       const std::int64_t moved =
-          perturb_slivers(model, sites, tri, options.sliver_angle, sliver_rounds, options.seed);
+          perturb_slivers(model, sites, tri, options.sliver_angle, sliver_rounds, options.seed) +
+          perturb_slivers(model, sites, tri, kSliverFloorAngle, sliver_rounds, options.seed + 1, 0.3, true);
       if (report) report->sliver_sites_moved = moved;
     }
   } catch (const TooCoarseForSeams& e) {

@@ -34,7 +34,7 @@ struct SiteOptions {
   // sites of tetrahedra whose smallest dihedral angle in R^4 is below sliver_angle degrees;
   // -1: default_sliver_rounds.
   int sliver_rounds = -1;
-  double sliver_angle = 10.0;
+  double sliver_angle = 10.0;  // a second pass of as many rounds takes what is left under kSliverFloorAngle
   CurvatureMeasure measure = CurvatureMeasure::MaxPrincipal;
   int lattice = 0;  // lattice nodes per axis; 0 chooses cbrt(sites / 2) within [8, 64]
   // Density floor: a node's sample is raised to at least this fraction of the mean sample, so
@@ -48,6 +48,7 @@ struct SiteOptions {
 // (Image; 0 for Paper, whose sites are Monte Carlo) and 3 sliver rounds up to 50,000 sites, 1
 // and 0 above. An explicit value (>= 0) is kept.
 constexpr std::int64_t kLargeMeshSites = 50000;
+constexpr double kSliverFloorAngle = 4.0;
 int default_relax(const SiteOptions& o);
 int default_sliver_rounds(const SiteOptions& o);
 
