@@ -597,8 +597,8 @@ TEST(Klein3, IsNonOrientableAndItsLowSectionsAreTwoKleinBottles) {
 // face pairings), and phi's 4-normal there, with either sign, is compared with the folded hue
 // min(theta, pi - theta) and, as a line, with the shading normal. With the exact normal lines
 // (each edge aligning its second vertex's sign with its first's) the hue meets the target,
-// <= 1.5 degrees on average (0.45, against 2.77 with averaged normals, seed 1); the shading,
-// 7.7 degrees against 19.4, is held by the mesh's resolution of the figure 8's lobes
+// <= 1.5 degrees on average (0.47, against 2.69 with averaged normals, seed 1); the shading,
+// 7.8 degrees against 19.3, is held by the mesh's resolution of the figure 8's lobes
 // (curvature about 2 at edges of about 1.3): 3.2 at 20,000 sites, 1.5 at 60,000.
 TEST(Klein3, FoldedHueAndShadingAreTrueToTheNormalLine) {
   const Model m = make_klein3();

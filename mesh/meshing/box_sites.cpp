@@ -64,16 +64,19 @@ Sizing size_sites(const Model& model, const SiteOptions& options) {
     const glm::dvec3 e = glm::abs(symmetric_eigenvalues(b));
     h[c][0] = options.measure == CurvatureMeasure::MaxPrincipal ? std::max({e.x, e.y, e.z}) : std::cbrt(e.x * e.y * e.z);
   }
-  double mean = 0.0;
-  for (const auto& x : h) mean += x[0] / double(cells);
-  // Curvature below a millionth of the inverse diameter is flat (finite differences leave
-  // about that much on a flat phi): the floor then makes the density uniform.
-  const double flat = 1e-6 / glm::length((box.hi - box.lo) * S);
-  const double floor = std::max(options.floor_fraction * mean, flat);
   // Spacing l ~ lambda^(-1/2) makes the chord error the same everywhere: lambda^(3/2) sites per
-  // unit volume of the metric (a constant multiple of P's).
+  // unit volume of the metric (a constant multiple of P's). Curvature below a millionth of the
+  // inverse diameter is flat (finite differences leave about that much on a flat phi).
+  const double flat = 1e-6 / glm::length((box.hi - box.lo) * S);
   f.sample.resize(cells);
-  for (std::size_t c = 0; c < cells; ++c) f.sample[c] = std::pow(std::max(h[c][0], floor), 1.5);
+  double mean = 0.0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    f.sample[c] = std::pow(std::max(h[c][0], flat), 1.5);
+    mean += f.sample[c] / double(cells);
+  }
+  // The paper's floor: every cell at least floor_fraction of the mean density, so that flat
+  // regions still get sites.
+  for (double& x : f.sample) x = std::max(x, options.floor_fraction * mean);
   return s;
 }
 

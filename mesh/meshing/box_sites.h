@@ -27,7 +27,7 @@ struct Sizing {
 // on average), the sites are spaced so that every edge strays about as far from phi(P): the
 // cell's sample is lambda^(3/2), lambda the largest |eigenvalue| of S^-1 h S^-1 (h the second
 // fundamental form, S = diag(scale); with CurvatureMeasure::GaussKronecker the geometric mean
-// of the three), floored at options.floor_fraction of its mean. Paper: sample_curvature (the
+// of the three), floored at options.floor_fraction of the mean sample. Paper: sample_curvature (the
 // curvature per unit volume of P). Throws std::domain_error where phi is not an immersion.
 Sizing size_sites(const Model& model, const SiteOptions& options);
 

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "meshing/box_sites.h"
 #include "meshing/delaunay2d.h"
 #include "meshing/memory_estimate.h"
 #include "meshing/rng.h"
@@ -139,7 +140,10 @@ class SiteBuilder {
     P_.check();
     if (opt_.sites < 8) throw std::invalid_argument("at least 8 sites are needed, got " + std::to_string(opt_.sites));
     const int n = lattice_size(opt_);
-    out_.field = sample_curvature(model_, opt_.measure, n, opt_.floor_fraction);
+    // The image's density where P is a box (size_sites, meshing/box_sites.h); the paper's
+    // elsewhere, and with SiteDensity::Paper.
+    out_.field = model_.domain.box ? size_sites(model_, opt_).field
+                                   : sample_curvature(model_, opt_.measure, n, opt_.floor_fraction);
     // Sites per unit volume at p: opt.sites * sample(p) / integral(sample).
     density_scale_ = double(opt_.sites) / out_.field.integral();
     index_edges();

@@ -78,7 +78,8 @@ struct SiteSet {
   CurvatureField field;
 };
 
-// Sites in P with density proportional to the (floored) curvature sample: interior sites by
+// Sites in P with density proportional to the (floored) curvature sample (options.density:
+// size_sites where P is a box, else the paper's sample_curvature): interior sites by
 // the Monte Carlo method over the lattice's cumulative distribution; sites at every corner of
 // P; sites along its edges (density^(1/3) per length, jittered quantiles) and on its facets
 // (density^(2/3) per area, rejection sampling), matched across identifications by the same
