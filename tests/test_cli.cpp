@@ -98,6 +98,35 @@ TEST(Cli, EveryCommandHasHelpAndVersion) {
   EXPECT_EQ(lines(r.err), 1);
 }
 
+// The meshing methods from the command line: the JSON names the method and its figures; the
+// method before the seams is the same file as the paper's way asked for by name; options that
+// need the seams are refused with the constrained faces, in one line, before any work.
+TEST(Cli, MeshMethodsAreNamedAndTheirOptionsChecked) {
+  const std::string a = dir() + "/seams.hsc", b = dir() + "/constrained.hsc";
+  Result r = run("mesh --sites 1500 --seed 2 --json -q -o " + a);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seams"], "delaunay");
+  EXPECT_EQ(j["relaxed"], 4);
+  EXPECT_GT(j["seam_copies"].get<double>(), 0.0);
+  EXPECT_GT(j["chord_error"].get<double>(), 0.0);
+  EXPECT_EQ(j["metric_scale"].size(), 3u);
+  r = run("mesh --sites 1500 --seed 2 --density paper --seams constrained --json -q -o " + b);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seams"], "constrained");
+  EXPECT_FALSE(j.contains("seam_copies"));
+  EXPECT_GT(j["quality"]["share_dihedral_below_10"].get<double>(),
+            nlohmann::json::parse(run("info --json " + a).out)["quality"]["share_dihedral_below_10"].get<double>());
+  for (const std::string bad : {"--seams constrained --relax 2", "--seams constrained --slivers 1", "--density fine",
+                                "--seams glued", "--relax 101", "--slivers -2"}) {
+    r = run("mesh --sites 1500 " + bad + " -q -o " + dir() + "/bad.hsc");
+    EXPECT_NE(r.rc, 0) << bad;
+    EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir() + "/bad.hsc")) << bad;
+  }
+}
+
 TEST(Cli, BadInputGetsOneClearLineAndNoFile) {
   const std::string file = dir() + "/never.hsc";
   fs::remove(file);
