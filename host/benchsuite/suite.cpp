@@ -184,18 +184,21 @@ Record record_from_json(const nlohmann::json& j) {
 TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,
                        const std::function<void(const std::string&)>& progress) {
   const std::string path = dir + "/torus3_" + std::to_string(m.sites) + "_seed" + std::to_string(m.seed) + ".hsc";
-  if (fs::exists(path)) {
-    try {
-      return load_valid_complex(path);
-    } catch (const FileError&) {
-      // a stale or damaged cache entry: mesh again
-    }
-  }
-  if (progress) progress("meshing torus3 with " + std::to_string(m.sites) + " sites (cached in " + path + ")");
   SiteOptions o;
   o.sites = m.sites;
   o.seed = m.seed;
-  TetComplex c = mesh_model(make_torus3(), o);
+  const Model model = make_torus3();
+  if (fs::exists(path)) {
+    try {
+      TetComplex cached = load_valid_complex(path);
+      // A mesh of another method (an older mesher's) is stale: its provenance says so.
+      if (cached.provenance == mesh_provenance(model, o)) return cached;
+    } catch (const FileError&) {
+      // a damaged cache entry: mesh again
+    }
+  }
+  if (progress) progress("meshing torus3 with " + std::to_string(m.sites) + " sites (cached in " + path + ")");
+  TetComplex c = mesh_model(model, o);
   fs::create_directories(dir);
   save_complex(c, path);
   return c;

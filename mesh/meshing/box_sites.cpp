@@ -19,11 +19,6 @@ namespace hs {
 
 namespace {
 
-// As in sites.cpp: boundary sites about as far apart as the interior Delaunay edges (a
-// Poisson process's mean edge: 1.24 rho^(-1/3) in 3D, 1.13 sigma^(-1/2) in 2D).
-constexpr double kFacetFactor = 0.83;
-constexpr double kEdgeFactor = 0.81;
-
 const BoxFaces& box_of(const Model& model) {
   if (!model.domain.box) throw std::invalid_argument(model.name + ": P is not a box; its seams cannot be copied");
   return *model.domain.box;

@@ -292,7 +292,7 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
   }
   timer.start("vertices", std::to_string(tri.tets.size() / 4) + " tetrahedra");
   TetComplex c;
-  c.provenance = model.describe() + " sites=" + std::to_string(options.sites) + " seed=" + std::to_string(options.seed);
+  c.provenance = mesh_provenance(model, options);
   c.position.resize(sites.points.size());
   c.param.resize(sites.points.size());
   for (std::size_t v = 0; v < sites.points.size(); ++v) {
@@ -335,7 +335,7 @@ TetComplex mesh_constrained(const Model& model, const SiteOptions& options, Mesh
   timer.start("vertices", std::to_string(out.numberoftetrahedra) + " tetrahedra");
   if (report) report->steiner_points = out.numberofpoints - static_cast<std::int64_t>(sites.points.size());
   TetComplex c;
-  c.provenance = model.describe() + " sites=" + std::to_string(options.sites) + " seed=" + std::to_string(options.seed);
+  c.provenance = mesh_provenance(model, options);
   const std::vector<std::int32_t> point_vertex = place_vertices(model, sites, out, c);
   std::vector<std::int32_t> tet_points, neighbours;
   oriented_tets(model, options, out, point_vertex, c, tet_points, neighbours);
@@ -354,6 +354,15 @@ TetComplex mesh_constrained(const Model& model, const SiteOptions& options, Mesh
 }
 
 }  // namespace
+
+std::string mesh_provenance(const Model& model, const SiteOptions& options) {
+  std::string p = model.describe() + " sites=" + std::to_string(options.sites) + " seed=" + std::to_string(options.seed) +
+                  " density=" + (options.density == SiteDensity::Image ? "image" : "paper");
+  if (options.seams == Seams::Delaunay && model.domain.box)
+    return p + " seams=delaunay relax=" + std::to_string(default_relax(options)) +
+           " slivers=" + std::to_string(default_sliver_rounds(options));
+  return p + " seams=constrained";
+}
 
 TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport* report,
                       const ProgressFn& progress) {

@@ -55,4 +55,9 @@ using ProgressFn = std::function<void(const std::string&)>;
 TetComplex mesh_model(const Model& model, const SiteOptions& options, MeshReport* report = nullptr,
                       const ProgressFn& progress = {});
 
+// The provenance mesh_model gives its complex: the model, sites, seed and the method
+// ("torus3 a=4 b=2 sites=6500 seed=1 density=image seams=delaunay relax=4 slivers=3"), so that
+// a file says how it was made and a cache can tell a mesh of another method.
+std::string mesh_provenance(const Model& model, const SiteOptions& options);
+
 }  // namespace hs

@@ -121,7 +121,7 @@ SeamTriangulation delaunay_across_seams(const BoxFaces& box, const std::vector<g
   // Three and a half mean spacings: the farthest circumsphere of 800,000 Monte Carlo sites on
   // torus3 reached 3.04 (relaxed sites reach less), and a second attempt costs a whole run.
   double margin = 3.5 * std::cbrt(volume / double(n)), next_margin = margin;
-  for (r.attempts = 1; r.attempts <= 5; ++r.attempts, margin = next_margin) {
+  for (int attempt = 1; attempt <= 5; ++attempt, margin = next_margin) {
     for (int k = 0; k < 3; ++k)
       if (box.identified(k) && margin > extent[k])
         throw TooCoarseForSeams("the copies of the sites would reach past the next copy of P along axis " +
@@ -130,8 +130,6 @@ SeamTriangulation delaunay_across_seams(const BoxFaces& box, const std::vector<g
     tetgenio out;
     tetrahedralize_points(a.scaled, out);
     r.copies = static_cast<std::int64_t>(a.scaled.size() - n);
-    r.margin = margin;
-    r.tetgen_tets = out.numberoftetrahedra;
     r.tets.clear();
     r.corner_motion.clear();
     std::vector<double> mass;

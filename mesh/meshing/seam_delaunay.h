@@ -37,9 +37,6 @@ struct SeamTriangulation {
   std::vector<std::uint8_t> corner_motion;
   std::vector<glm::dvec3> centroids;  // when SeamOptions::centroid_weight is set
   std::int64_t copies = 0;            // copies of sites the last attempt triangulated with them
-  double margin = 0.0;                // how far (scaled lengths) the copies reach beyond P
-  int attempts = 0;                   // triangulations run (the margin grows until all fit)
-  std::int64_t tetgen_tets = 0;       // tetrahedra of the augmented triangulation
   glm::dvec3 corner(const BoxFaces& box, const std::vector<glm::dvec3>& sites, std::int64_t t, int i) const {
     return motions[corner_motion[4 * t + i]].apply(box, sites[tets[4 * t + i]]);
   }

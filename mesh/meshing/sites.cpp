@@ -100,13 +100,6 @@ void refuse_unresolvable(const PolyhedralModel& P, double boundary, std::int64_t
 
 namespace {
 
-// Boundary site densities that give boundary triangles and edge pieces about as long as the
-// interior Delaunay edges: for Poisson points the mean Delaunay edge is about 1.24 rho^(-1/3)
-// in 3D and 1.13 sigma^(-1/2) in 2D, so sigma = 0.83 rho^(2/3) per area and 0.81 rho^(1/3)
-// per length.
-constexpr double kFacetFactor = 0.83;
-constexpr double kEdgeFactor = 0.81;
-
 // Union-find whose links carry a parity: for edges, whether two identified edges run in
 // opposite directions.
 struct ParityUnionFind {

@@ -22,6 +22,13 @@ enum class SiteDensity { Image, Paper };
 // in 2D first and the faces glued after TetGen (the method before the seams; any P).
 enum class Seams { Delaunay, Constrained };
 
+// Boundary site densities that give boundary triangles and edge pieces about as long as the
+// interior Delaunay edges: for Poisson points the mean Delaunay edge is about 1.24 rho^(-1/3)
+// in 3D and 1.13 sigma^(-1/2) in 2D, so sigma = 0.83 rho^(2/3) per area and 0.81 rho^(1/3)
+// per length (rho the interior density). Both site generators use them.
+constexpr double kFacetFactor = 0.83;
+constexpr double kEdgeFactor = 0.81;
+
 struct SiteOptions {
   std::int64_t sites = 6500;  // sites in P, identified boundary copies counted separately
   std::uint64_t seed = 1;
