@@ -34,6 +34,12 @@ if(NOT muparser_FOUND)
   message(FATAL_ERROR "muparser not found: install the Debian package libmuparser-dev (scripts/setup.sh)")
 endif()
 
+find_package(OpenSSL QUIET COMPONENTS Crypto)
+if(NOT OpenSSL_FOUND)
+  message(FATAL_ERROR "OpenSSL not found: install the Debian package libssl-dev (scripts/setup.sh)")
+endif()
+find_package(Threads REQUIRED)
+
 find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "nlohmann/json not found: install the Debian package nlohmann-json3-dev (scripts/setup.sh)")

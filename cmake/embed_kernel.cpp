@@ -107,7 +107,7 @@ std::string host_type(const std::string& t) {
       {"float4", "hs_float4"},  {"int4", "hs_int4"},     {"uint4", "hs_uint4"},      {"hs_uint", "hs_uint"},
       {"hs_int", "hs_int"},     {"hs_uchar", "hs_uchar"}, {"hs_float4", "hs_float4"}, {"hs_int4", "hs_int4"},
       {"hs_uint4", "hs_uint4"}, {"hs_plane", "hs_plane"}, {"hs_dp_tree", "hs_dp_tree"},
-      {"hs_active", "hs_active"}};
+      {"hs_active", "hs_active"}, {"hs_ring_slot", "hs_ring_slot"}};
   const auto it = m.find(t);
   if (it == m.end()) throw std::runtime_error("kernel parameter type '" + t + "' has no host type in embed_kernel");
   return it->second;

@@ -69,41 +69,40 @@ __kernel void compact(const uint T, const uint block, const uint nlive, __global
 
 /* One work-item per active slot i < A. Reads active[i], and of the resident complex the
  * tetrahedron, its positions (and heights, with use_heights), (paper's hue, exact shading)
- * vertex 4-normals and, for the edges it owns, its edge base and their ring bounds; writes
- * polygon_normal[i], normal4[i] (routed hue only), and for each crossed edge it owns the
- * surface vertex's owner slot (vertex_owner), first ring member (vertex_ring), position, angle
- * (paper's hue, in out_normal's w) and exact-normal direction (shade_aux).
- * Global size: A, padded. */
+ * vertex 4-normals, its gluings and its neighbours' slot_of; writes ring[i] (its polygon
+ * normal and its gluings re-addressed to slots: the slice's routing addresses), normal4[i]
+ * (routed hue only), and for each crossed edge it owns the surface vertex's owner
+ * (vertex_owner), position, angle (paper's hue, in out_normal's w) and exact-normal direction
+ * (shade_aux). Global size: A, padded. */
 __kernel void polygons(const uint A, __global const hs_active* active, __global const int4* tets,
                        __global const float4* pos, __global const float* heights, const uint use_heights,
                        __global const float4* vertex_normal4, const hs_plane H, const uint hue_mode,
-                       __global const uint* edge_base, __global const uint* ring_begin,
-                       __global float4* polygon_normal, __global float4* normal4, __global uint* vertex_owner,
-                       __global uint* vertex_ring, __global float4* out_pos, __global float4* out_normal,
-                       __global float4* shade_aux) {
+                       __global const uint* glue, __global const int* slot_of, __global hs_ring_slot* ring,
+                       __global float4* normal4, __global uint* vertex_owner, __global float4* out_pos,
+                       __global float4* out_normal, __global float4* shade_aux) {
   const uint i = get_global_id(0);
   if (i < A) {
-    hs_polygon_prefetch(i, A, active, tets, edge_base, ring_begin, pos, heights, use_heights, vertex_normal4,
-                        hs_reads_vertex_normal4(hue_mode));
-    hs_polygon(i, active[i], tets, pos, heights, use_heights, vertex_normal4, H, hue_mode, edge_base, ring_begin,
-               polygon_normal, normal4, vertex_owner, vertex_ring, out_pos, out_normal, shade_aux);
+    hs_polygon_prefetch(i, A, active, tets, glue, pos, heights, use_heights, vertex_normal4,
+                        hs_reads_vertex_normal4(hue_mode), slot_of);
+    const hs_active rec = active[i];
+    hs_polygon(i, rec, tets, pos, heights, use_heights, vertex_normal4, H, hue_mode, ring, normal4, vertex_owner,
+               out_pos, out_normal, shade_aux);
+    hs_readdress(i, rec.tet, rec.code & 15u, glue, slot_of, ring);
   }
 }
 
 /* One work-item per group i of HS_ROUTE_LANES consecutive surface vertices of the NV: the
- * router's messages (hs_route). Reads vertex_owner and vertex_ring, the resident routing
- * addresses (ring_member), slot_of of the members, polygon_normal and normal4 (routed hue) of
- * the A slots; writes edge_vertex of every slot on the rings and the group's vertex_sum
- * (summed polygon normals; the routed angle's cosine with H's normal n).
- * Global size: ceil(NV / HS_ROUTE_LANES), padded. */
-__kernel void route(const uint NV, const uint A, __global const uint* vertex_owner, __global const uint* vertex_ring,
-                    __global const uint* ring_member, __global const int* slot_of,
-                    __global const float4* polygon_normal, __global const float4* normal4, const float4 n,
-                    const uint hue_mode, __global int* edge_vertex, __global float4* vertex_sum) {
+ * router's walks (hs_route). Reads only the slice's compact arrays: vertex_owner, ring (the
+ * rings, on the A slots), normal4 (routed hue); writes edge_vertex of every slot on the rings
+ * and the group's vertex_sum (summed polygon normals; the routed angle's cosine with H's normal
+ * n). max_ring bounds every walk (A). Global size: ceil(NV / HS_ROUTE_LANES), padded. */
+__kernel void route(const uint NV, const uint A, __global const uint* vertex_owner, __global const hs_ring_slot* ring,
+                    __global const float4* normal4, const float4 n, const uint hue_mode, const uint max_ring,
+                    __global int* edge_vertex, __global float4* vertex_sum) {
   const uint first = get_global_id(0) * HS_ROUTE_LANES;
   if (first < NV)
-    hs_route(first, min(NV, first + HS_ROUTE_LANES), NV, A, vertex_owner, vertex_ring, ring_member, slot_of,
-             polygon_normal, normal4, n, hue_mode, edge_vertex, vertex_sum);
+    hs_route(first, min(NV, first + HS_ROUTE_LANES), A, vertex_owner, ring, normal4, n, hue_mode, max_ring,
+             edge_vertex, vertex_sum);
 }
 
 /* One work-item per surface vertex v < NV: its finishing (hs_finish_vertex). Reads

@@ -6,6 +6,7 @@ add_library(hyperslice_files STATIC
   files/atomic_file.cpp
   files/checksum.cpp
   files/child_process.cpp
+  files/digest.cpp
   files/machine.cpp
   files/messages.cpp
   files/progress_ticker.cpp
@@ -13,23 +14,26 @@ add_library(hyperslice_files STATIC
   files/vtk_xml.cpp
 )
 target_include_directories(hyperslice_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_files PRIVATE hs_warnings)
+target_link_libraries(hyperslice_files PRIVATE OpenSSL::Crypto Threads::Threads hs_warnings)
 
 # mesh/complex: the core data type every module shares (permutations, TetComplex, cell-tuples,
 # gluing, validation, the .hsc file, VTU export). No TetGen.
 add_library(hyperslice_complex STATIC
   complex/cell_tuple.cpp
   complex/complex_file.cpp
+  complex/device_form.cpp
   complex/gluing.cpp
   complex/normals.cpp
   complex/perm.cpp
   complex/quality.cpp
+  complex/trusted_file.cpp
   complex/validate.cpp
   complex/vtu_export.cpp
 )
 # Included as "complex/...".
 target_include_directories(hyperslice_complex PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_complex PUBLIC hyperslice_files hs_kernel_headers hs_glm PRIVATE hs_warnings)
+target_link_libraries(hyperslice_complex PUBLIC hyperslice_files hs_kernel_headers hs_glm
+                      PRIVATE nlohmann_json::nlohmann_json hs_warnings)
 
 # mesh/meshing: the offline pipeline from a model to a complex (models, curvature, sites,
 # 2D Delaunay of identified facets, TetGen, gluing, renumbering, the 3-sphere). Included as

@@ -10,6 +10,7 @@ packages=(
   pocl-opencl-icd ocl-icd-opencl-dev  # PoCL (OpenCL on the CPU) and the ICD loader
   opencl-headers opencl-clhpp-headers # CL/cl.h and CL/opencl.hpp
   libglm-dev libcli11-dev nlohmann-json3-dev
+  libssl-dev                          # SHA-256 (OpenSSL): the complex file's digest, the validated-file cache
   libtomlplusplus-dev libmuparser-dev # model description files: TOML, formulas
   libgtest-dev libbenchmark-dev
   libegl-dev libgl-dev libopengl-dev  # headless OpenGL through EGL (glvnd)

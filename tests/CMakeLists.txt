@@ -55,7 +55,7 @@ if(HS_BUILD_TESTS)
     HS_WITH_GMSH=$<BOOL:${HS_WITH_GMSH}>
     HS_WITH_VTK=$<BOOL:${HS_WITH_VTK}>)
   add_dependencies(hs_tests hyperslice)
-  set(HS_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR}")
+  set(HS_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR};XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/xdg-cache")
   # The suite runs a few cases per process: one ctest per GoogleTest suite, the larger suites
   # split into shards of about six cases (GoogleTest's own sharding), so the meshes a suite's
   # cases share are made once per process and the process starts are few (measured in the

@@ -243,7 +243,7 @@ TEST(Cli, SliceBadInput) {
   std::ofstream(dir() + "/damaged.hsc", std::ios::binary) << bytes;
   const Result r = run("slice " + dir() + "/damaged.hsc");
   EXPECT_NE(r.rc, 0);
-  EXPECT_NE(r.err.find("checksum"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("digest"), std::string::npos) << r.err;
 }
 
 TEST(Cli, NoOpenClPlatformIsOneClearLine) {

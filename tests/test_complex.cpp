@@ -16,6 +16,7 @@
 #include "complex/cell_tuple.h"
 #include "complex/gluing.h"
 #include "complex/normals.h"
+#include "complex/device_form.h"
 #include "complex/validate.h"
 #include "complex/quality.h"
 #include "engine/resident.h"
@@ -134,56 +135,44 @@ TEST_P(EveryComplex, VertexNormalsAreUnitAndDeviceBytesWithinBudget) {
     // info and bench report: within 5 % (the model counts the ring bounds as one per
     // tetrahedron; an edge has five or six tetrahedra around it, a tetrahedron six edges).
     const ResidentComplex r = make_resident(c, HS_SCAN_BLOCK);
-    const double bytes = 16.0 * (r.tets.size() + r.position.size() + r.vertex_normal4.size()) +
-                         4.0 * (r.glue.size() + r.edge_base.size() + r.ring_begin.size() + r.ring_member.size());
-    EXPECT_NEAR(device_bytes_per_tet(c), bytes / double(c.num_tets()), 0.05 * device_bytes_per_tet(c));
-    EXPECT_LE(device_bytes_per_tet(c), 72.0);
+    const double bytes = 16.0 * (r.tets.size() + r.position.size() + r.vertex_normal4.size() + r.sub_box.size()) +
+                         4.0 * r.glue.size() + 1.0 * r.owner_mask.size();
+    EXPECT_NEAR(device_bytes_per_tet(c), bytes / double(c.num_tets()), 0.01 * device_bytes_per_tet(c));
+    // 34 bytes per tetrahedron and 32 per vertex: under 40 per tetrahedron wherever a vertex
+    // has six or more tetrahedra (a Delaunay mesh of a closed 3-manifold: about 6.5).
+    EXPECT_LE(device_bytes_per_tet(c) - 32.0 * double(c.num_vertices()) / double(c.num_tets()), 34.01);
+    if (6 * c.num_vertices() <= c.num_tets()) {
+      EXPECT_LE(device_bytes_per_tet(c), 40.0);
+    }
   }
 }
 
-// The routing addresses are the edges' rings as tnext walks them: every (tetrahedron, local
-// edge) is a member of exactly one ring, a ring's members share its edge (the same two vertex
-// ids) and number its degree, the first is the owner, the last alone carries HS_RING_LAST, the
-// owner's edge_base names it, and a member is reversed only on a non-orientable complex.
-TEST_P(EveryComplex, RoutingAddressesAreTheEdgeRings) {
-  const TetComplex& c = GetParam().get();
+// The owner masks: every edge (its two vertex ids) has exactly one owner, the first
+// tetrahedron in tetrahedron order that holds it; the validation finds the same from its rings,
+// and refuses a complex whose masks say otherwise.
+TEST_P(EveryComplex, OwnerMasksNameEachEdgesFirstTetrahedron) {
+  TetComplex c = GetParam().get();
   const std::int64_t T = c.num_tets();
-  const ResidentComplex r = make_resident(c, HS_SCAN_BLOCK);
-  std::map<std::uint64_t, int> degree;
+  const std::vector<std::uint8_t> owner = edge_owner_masks(T, pack_gluings(c).data());
+  std::map<std::uint64_t, std::pair<std::int64_t, int>> first;  // edge -> (first tetrahedron, owners)
   for (std::int64_t t = 0; t < T; ++t)
-    for (int e = 0; e < 6; ++e)
-      ++degree[edge_key(c.vertex(t, HS_EDGE_END[e][0]), c.vertex(t, HS_EDGE_END[e][1]))];
-  ASSERT_EQ(r.ring_member.size(), 6 * static_cast<std::size_t>(T) + HS_RING_PAD);
-  ASSERT_EQ(r.ring_begin.size(), degree.size() + 1);
-  ASSERT_EQ(r.ring_begin.back(), 6 * static_cast<std::size_t>(T));
-  std::vector<hs_uchar> seen(T, 0);
-  bool reversed = false;
-  for (std::size_t g = 0; g + 1 < r.ring_begin.size(); ++g) {
-    const hs_uint first = r.ring_begin[g], end = r.ring_begin[g + 1];
-    ASSERT_LT(first, end);
-    const hs_uint owner = r.ring_member[first];
-    const hs_uint ot = hs_member_tet(owner), oe = owner & 7u;
-    EXPECT_EQ(owner & 8u, 0u) << "the owner is oriented like itself";
-    ASSERT_TRUE(r.owner_mask[ot] & (1u << oe)) << "ring " << g;
-    const hs_uint rank = static_cast<hs_uint>(__builtin_popcount(r.owner_mask[ot] & ((1u << oe) - 1u)));
-    EXPECT_EQ(r.edge_base[ot] + rank, g);
-    const std::uint64_t key = edge_key(c.vertex(ot, HS_EDGE_END[oe][0]), c.vertex(ot, HS_EDGE_END[oe][1]));
-    EXPECT_EQ(static_cast<int>(end - first), degree.at(key)) << "ring " << g;
-    for (hs_uint k = first; k < end; ++k) {
-      const hs_uint m = r.ring_member[k], t = hs_member_tet(m), e = m & 7u;
-      ASSERT_LT(t, static_cast<hs_uint>(T));
-      ASSERT_LT(e, 6u);
-      EXPECT_EQ(edge_key(c.vertex(t, HS_EDGE_END[e][0]), c.vertex(t, HS_EDGE_END[e][1])), key) << "ring " << g;
-      EXPECT_EQ((m & HS_RING_LAST) != 0, k + 1 == end) << "ring " << g << " member " << k - first;
-      EXPECT_FALSE(seen[t] & (1u << e)) << "tet " << t << " edge " << e << " in two rings";
-      seen[t] |= static_cast<hs_uchar>(1u << e);
-      reversed = reversed || (m & 8u);
+    for (int e = 0; e < 6; ++e) {
+      const std::uint64_t key = edge_key(c.vertex(t, HS_EDGE_END[e][0]), c.vertex(t, HS_EDGE_END[e][1]));
+      auto it = first.emplace(key, std::make_pair(t, 0)).first;
+      if (owner[t] & (1u << e)) {
+        ++it->second.second;
+        EXPECT_EQ(it->second.first, t) << "edge of tetrahedron " << t << ", local " << e;
+      }
     }
-  }
-  for (std::int64_t t = 0; t < T; ++t) EXPECT_EQ(seen[t], 63u) << "tet " << t;
-  if (!r.non_orientable) {
-    EXPECT_FALSE(reversed);
-  }
+  for (const auto& [key, f] : first) ASSERT_EQ(f.second, 1) << "edge " << key;
+  c.owner_mask = owner;
+  EXPECT_TRUE(validate(c).ok) << validate(c).error;
+  const std::int64_t t = T / 2;
+  c.owner_mask[t] ^= 1u;
+  const Validation v = validate(c);
+  EXPECT_FALSE(v.ok);
+  EXPECT_EQ(v.tet, t);
+  EXPECT_NE(v.error.find("owner mask"), std::string::npos) << v.error;
 }
 
 TEST_P(EveryComplex, TetrahedraAreSortedByTheirSmallestVertex) {

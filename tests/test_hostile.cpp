@@ -232,6 +232,19 @@ TEST(Hostile, AnEdgeOfDegreeFiveThousandSlicesWatertightOnBothPaths) {
   }
 }
 
+// The checksum (version 1) or digest (version 2) of crafted bytes fixed up, as the fuzz target
+// does, so that they reach the checks they mean to.
+void reseal(std::vector<char>& bytes) {
+  std::uint32_t version = 0;
+  if (bytes.size() >= 12) std::memcpy(&version, bytes.data() + 8, 4);
+  if (version == 2 && bytes.size() >= 128) {
+    reseal_complex_file(bytes.data(), bytes.size());
+  } else if (bytes.size() >= 48) {
+    const std::uint64_t sum = checksum64(bytes.data() + 48, bytes.size() - 48);
+    std::memcpy(bytes.data() + 40, &sum, sizeof sum);
+  }
+}
+
 // Inputs the fuzzer found (tests/fuzz/regressions), run as the fuzz target runs them: the
 // checksum fixed up, parsed, validated, sliced by both paths; a complex validate() accepts as
 // closed must slice watertight.
@@ -241,10 +254,7 @@ TEST(Hostile, FuzzFindingsStayFixed) {
     std::ifstream in(entry.path(), std::ios::binary);
     std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
     ++inputs;
-    if (bytes.size() >= 48) {
-      const std::uint64_t sum = checksum64(bytes.data() + 48, bytes.size() - 48);
-      std::memcpy(bytes.data() + 40, &sum, sizeof sum);
-    }
+    reseal(bytes);
     TetComplex c;
     try {
       c = parse_complex(entry.path().string(), bytes.data(), bytes.size());
@@ -269,8 +279,7 @@ TEST(Hostile, TwoFacetsWithTheSameVerticesAreRefused) {
                    std::ios::binary);
   std::vector<char> bytes{std::istreambuf_iterator<char>(in), {}};
   ASSERT_GT(bytes.size(), 48u);
-  const std::uint64_t sum = checksum64(bytes.data() + 48, bytes.size() - 48);
-  std::memcpy(bytes.data() + 40, &sum, sizeof sum);
+  reseal(bytes);
   const Validation v = validate(parse_complex("finding", bytes.data(), bytes.size()));
   EXPECT_FALSE(v.ok);
   EXPECT_NE(v.error.find("simplicial"), std::string::npos) << v.error;
@@ -292,7 +301,7 @@ TEST(Hostile, ReservedHeaderFieldAndNonRegularFilesAreRefused) {
     std::ifstream in(path, std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
-  bytes[36] = 1;  // the reserved u32 after the provenance length
+  bytes[100] = 1;  // in the header's reserved bytes (88..127)
   {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out << bytes;

@@ -8,7 +8,9 @@
 
 #include "files/checksum.h"
 #include "complex/complex_file.h"
+#include "complex/validate.h"
 #include "complex/vtu_export.h"
+#include "engine/engine.h"
 #include "test_support.h"
 
 namespace hs {
@@ -28,6 +30,36 @@ std::vector<char> read_bytes(const std::string& path) {
 void write_bytes(const std::string& path, const std::vector<char>& b) {
   std::ofstream f(path, std::ios::binary);
   f.write(b.data(), std::streamsize(b.size()));
+}
+
+// The version 1 writer as it was (48-byte header, checksum64, adj and pmt): the old files a
+// user still has.
+std::vector<char> version1_bytes(const TetComplex& c) {
+  std::vector<char> body(c.provenance.begin(), c.provenance.end());
+  const auto append = [&](const void* p, std::size_t n) {
+    body.insert(body.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n);
+  };
+  append(c.position.data(), 16 * c.position.size());
+  if (c.has_param()) append(c.param.data(), 12 * c.param.size());
+  append(c.normal4.data(), 16 * c.normal4.size());
+  append(c.tet_vertices.data(), 4 * c.tet_vertices.size());
+  append(c.adj.data(), 4 * c.adj.size());
+  append(c.pmt.data(), c.pmt.size());
+  std::vector<char> out(48, 0);
+  const std::uint32_t version = 1, flags = (c.has_param() ? 1u : 0u) | 2u | (c.exact_normals ? 4u : 0u);
+  const std::uint64_t V = c.position.size(), T = c.tet_vertices.size() / 4;
+  const std::uint32_t prov = static_cast<std::uint32_t>(c.provenance.size()), field = 0;
+  const std::uint64_t sum = checksum64(body.data(), body.size());
+  std::memcpy(out.data(), "HSLCPLX", 8);
+  std::memcpy(out.data() + 8, &version, 4);
+  std::memcpy(out.data() + 12, &flags, 4);
+  std::memcpy(out.data() + 16, &V, 8);
+  std::memcpy(out.data() + 24, &T, 8);
+  std::memcpy(out.data() + 32, &prov, 4);
+  std::memcpy(out.data() + 36, &field, 4);
+  std::memcpy(out.data() + 40, &sum, 8);
+  out.insert(out.end(), body.begin(), body.end());
+  return out;
 }
 
 void expect_refused(const std::string& path, const std::string& fragment) {
@@ -73,7 +105,7 @@ TEST(ComplexFile, TruncatedCorruptedAndWrongVersionAreRefused) {
   std::vector<char> b = bytes;
   b[bytes.size() / 2] ^= 0x10;
   write_bytes(bad, b);
-  expect_refused(bad, "checksum");
+  expect_refused(bad, "digest");
 
   b = bytes;
   b[8] = 9;  // version
@@ -93,16 +125,52 @@ TEST(ComplexFile, TruncatedCorruptedAndWrongVersionAreRefused) {
   expect_refused(tmp("missing.hsc"), "cannot open");
 }
 
-TEST(ComplexFile, IndexOutOfRangeIsRefusedEvenWithAValidChecksum) {
-  TetComplex c = test::torus3(600);
-  c.adj[17] = static_cast<std::int32_t>(c.num_tets() + 5);
-  const std::string path = tmp("range.hsc");
-  save_complex(c, path);
-  expect_refused(path, "adj");
-  c = test::torus3(600);
-  c.tet_vertices[3] = -4;
-  save_complex(c, path);
-  expect_refused(path, "tet_vertices");
+// A file whose digest matches but whose arrays name what is not there: refused by name when
+// it is made a TetComplex, and by the engine's guard when its arrays go to the engine as they lie.
+TEST(ComplexFile, IndexOutOfRangeIsRefusedEvenWithAValidDigest) {
+  const std::string good = tmp("range-good.hsc"), path = tmp("range.hsc");
+  save_complex(test::torus3(600), good);
+  const ComplexFile f = ComplexFile::open(good);
+  const auto offset = [&](const void* p) {
+    return static_cast<std::size_t>(static_cast<const std::uint8_t*>(p) - f.data());
+  };
+  std::vector<char> b = read_bytes(good);
+  const std::uint32_t word = static_cast<std::uint32_t>(f.num_tets() + 5) << 5;
+  std::memcpy(b.data() + offset(f.glue()) + 4 * 17, &word, 4);
+  reseal_complex_file(b.data(), b.size());
+  write_bytes(path, b);
+  expect_refused(path, "glue");
+  EXPECT_THROW(make_engine(ComplexFile::open(path)), std::invalid_argument);
+  b = read_bytes(good);
+  const std::int32_t id = -4;
+  std::memcpy(b.data() + offset(f.tets()) + 4 * 3, &id, 4);
+  reseal_complex_file(b.data(), b.size());
+  write_bytes(path, b);
+  expect_refused(path, "tets");
+  EXPECT_THROW(make_engine(ComplexFile::open(path)), std::invalid_argument);
+}
+
+// Version 1 files (48-byte header, adj and pmt, a 64-bit checksum) still load, the same
+// complex as their version 2 form; `upgrade` rewrites them (tests/test_cli.cpp).
+TEST(ComplexFile, VersionOneFilesStillLoad) {
+  const TetComplex& c = test::torus3(600);
+  const std::string v1 = tmp("v1.hsc");
+  write_bytes(v1, version1_bytes(c));
+  const ComplexFile f = ComplexFile::open(v1);
+  EXPECT_EQ(f.version_read(), 1u);
+  const TetComplex d = f.to_complex();
+  EXPECT_EQ(d.tet_vertices, c.tet_vertices);
+  EXPECT_EQ(d.adj, c.adj);
+  EXPECT_EQ(0, std::memcmp(d.pmt.data(), c.pmt.data(), d.pmt.size()));
+  EXPECT_EQ(0, std::memcmp(d.position.data(), c.position.data(), d.position.size() * 16));
+  EXPECT_EQ(d.provenance, c.provenance);
+  EXPECT_TRUE(validate(d).ok) << validate(d).error;
+  // The same bytes as the version 2 file of the same complex, so the same cache key.
+  EXPECT_EQ(f.key(), ComplexFile::encode(c).key());
+  std::vector<char> b = read_bytes(v1);
+  b[b.size() / 2] ^= 0x10;
+  write_bytes(v1, b);
+  expect_refused(v1, "checksum");
 }
 
 TEST(ComplexFile, FailedWriteLeavesNoFile) {

@@ -51,6 +51,7 @@ void add_export_command(CLI::App& app) {
   auto a = std::make_shared<ExportArgs>();
   CLI::App* cmd = app.add_subcommand("export", "The complex as a Regina triangulation: data file, isomorphism signature, homology");
   cmd->add_option("file", a->file, "complex file");
+  add_revalidate_option(cmd);
   cmd->add_option("--regina", a->regina, "write a Regina data file (.rga, compressed XML)");
   cmd->add_flag("--isosig", a->isosig,
                 "print Regina's isomorphism signature (quadratic in the size: minutes beyond a few thousand tetrahedra)");

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "complex/complex_file.h"
+#include "complex/trusted_file.h"
 #include "files/error.h"
 #include "jobs/info_job.h"
 
@@ -40,19 +41,45 @@ void run_info(const FileArgs& a) {
 }
 
 void run_validate(const FileArgs& a) {
-  const TetComplex c = or_report(a, [&] { return load_complex(a.file); });
-  const Validation v = validate(c);
+  const ComplexFile f = or_report(a, [&] { return ComplexFile::open(a.file); });
+  std::optional<Validation> remembered = remembered_validation(f);
+  const Validation v = remembered ? *remembered : or_report(a, [&] { return validate(f.to_complex()); });
+  if (!remembered) remember_validation(f, v);
   if (a.json) {
     print_json(validation_json(a.file, v));
     if (!v.ok) throw ExitStatus{1};
   } else if (v.ok) {
     std::cout << a.file << ": valid (" << v.topology.tets << " tetrahedra, closed "
-              << (v.topology.closed ? "yes" : "no") << ", Euler characteristic " << v.topology.euler << ")\n";
+              << (v.topology.closed ? "yes" : "no") << ", Euler characteristic " << v.topology.euler << ")"
+              << (remembered ? "; validated before (these bytes: the cache of validated files; --revalidate checks again)" : "")
+              << "\n";
   }
   if (!v.ok) throw FileError(a.file, "invalid: " + v.error);
 }
 
+struct UpgradeArgs {
+  std::string file, output;
+  bool json = false;
+};
+
+void run_upgrade(const UpgradeArgs& a) {
+  const UpgradeReport r = upgrade_complex_file(a.file, a.output);
+  if (a.json) print_json(to_json(r));
+  else std::cout << describe(r) << "\n";
+}
+
 }  // namespace
+
+void add_upgrade_command(CLI::App& app) {
+  auto a = std::make_shared<UpgradeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "upgrade", "Rewrite a complex file in the current format (version " + std::to_string(kComplexFileVersion) +
+                     "), in place or to -o; the complex is unchanged");
+  cmd->add_option("file", a->file, "complex file of any version this build reads")->required();
+  cmd->add_option("-o,--output", a->output, "write here instead of replacing FILE");
+  cmd->add_flag("--json", a->json, "print one JSON object");
+  cmd->callback([a] { run_upgrade(*a); });
+}
 
 void add_info_command(CLI::App& app) {
   auto a = std::make_shared<FileArgs>();
@@ -60,6 +87,7 @@ void add_info_command(CLI::App& app) {
   cmd->add_option("file", a->file, "complex file written by 'hyperslice mesh'")->required();
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->add_flag("--selfcheck", a->selfcheck, "also say whether the complex is embedded or immersed (embedded: true|false)");
+  add_revalidate_option(cmd);
   add_backend_option(cmd, a->backend);
   cmd->callback([a] { run_info(*a); });
 }
@@ -69,6 +97,7 @@ void add_validate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("validate", "Check every invariant of a complex file; exit 1 on the first broken one");
   cmd->add_option("file", a->file, "complex file")->required();
   cmd->add_flag("--json", a->json, "print one JSON object");
+  add_revalidate_option(cmd);
   cmd->callback([a] { run_validate(*a); });
 }
 

@@ -67,6 +67,7 @@ void add_render_command(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   CLI::App* cmd = app.add_subcommand("render", "Render cross-sections to PNG (headless OpenGL); a sweep also gives a contact sheet and video");
   cmd->add_option("file", a->file, "complex file")->required();
+  add_revalidate_option(cmd);
   auto* off = cmd->add_option("--offset", a->offset, "offset d of the hyperplane n.x = d")->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "A:B:COUNT offsets (frames into the folder given by -o)")->excludes(off);
   cmd->add_option("--isovalues", a->isovalues, "A:B:COUNT field values on a field's graph (hyperslice import --field)")

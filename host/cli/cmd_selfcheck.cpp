@@ -44,6 +44,7 @@ void add_selfcheck_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "selfcheck", "Whether the complex is embedded in R^4 or crosses itself, and its double-point surface");
   cmd->add_option("file", a->file, "complex file (hyperslice mesh or import)");
+  add_revalidate_option(cmd);
   add_backend_option(cmd, a->engine.backend);
   cmd->add_option("-o,--output", a->output,
                   "the double-point surface: .vtp, .ply or .obj (x, y, z of R^4; w as a point array in the .vtp)");

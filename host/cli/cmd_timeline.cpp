@@ -74,6 +74,7 @@ void add_timeline_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "timeline", "Where the section n.x = d changes its topology as d sweeps, and the section between (critical points)");
   cmd->add_option("file", a->file, "complex file (hyperslice mesh or import)");
+  add_revalidate_option(cmd);
   cmd->add_option("--normal", a->normal, "normal n1,n2,n3,n4 of the sweep (normalized)")->capture_default_str();
   add_backend_option(cmd, a->engine.backend);
   cmd->add_option("--min-persistence", a->min_persistence,

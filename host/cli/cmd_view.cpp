@@ -8,6 +8,7 @@
 #include "cli/options.h"
 #include "files/error.h"
 #include "complex/complex_file.h"
+#include "complex/trusted_file.h"
 #include "viewer/viewer.h"
 
 namespace hs::cli {
@@ -28,6 +29,7 @@ void add_view_command(CLI::App& app) {
   auto a = std::make_shared<ViewArgs>();
   CLI::App* cmd = app.add_subcommand("view", "Interactive viewer: move and turn the hyperplane, watch the section (needs a display)");
   cmd->add_option("file", a->file, "complex file")->required();
+  add_revalidate_option(cmd);
   auto* off = cmd->add_option("--offset", a->offset, "start offset (default: the middle of the range)");
   cmd->add_option("--normal", a->normal, "start normal n1,n2,n3,n4")->capture_default_str();
   cmd->add_option("--camera", a->camera, "AZ,EL[,DIST]");
@@ -53,8 +55,8 @@ void add_view_command(CLI::App& app) {
     o.quiet = a->quiet;
     o.crossings = a->crossings;
     o.samples = std::max(0, std::min(a->samples, 16));
-    const TetComplex c = load_valid_complex(a->file);
-    run_viewer(c, o);
+    const TrustedFile trusted = open_valid_complex(a->file);
+    run_viewer(trusted.file, o);
   });
 }
 

@@ -19,6 +19,7 @@ void add_gmsh_part_command(CLI::App& app);
 void add_models_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
+void add_upgrade_command(CLI::App& app);
 void add_slice_command(CLI::App& app);
 void add_timeline_command(CLI::App& app);
 void add_selfcheck_command(CLI::App& app);

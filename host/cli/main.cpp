@@ -18,6 +18,7 @@ void add_commands(CLI::App& app) {
   hs::cli::add_models_command(app);
   hs::cli::add_info_command(app);
   hs::cli::add_validate_command(app);
+  hs::cli::add_upgrade_command(app);
   hs::cli::add_slice_command(app);
   hs::cli::add_timeline_command(app);
   hs::cli::add_selfcheck_command(app);

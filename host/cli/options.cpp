@@ -1,5 +1,7 @@
 #include "cli/options.h"
 
+#include "complex/trusted_file.h"
+
 #include <iostream>
 #include <map>
 
@@ -40,6 +42,17 @@ void check_every_value(CLI::App& app) {
     o->check(CLI::Validator([type](std::string& v) { return value_problem(type, v); }, "", "value"));
   }
   for (CLI::App* sub : app.get_subcommands({})) check_every_value(*sub);
+}
+
+CLI::Option* add_revalidate_option(CLI::App* cmd) {
+  return cmd->add_flag_callback(
+      "--revalidate",
+      [] {
+        TrustPolicy p = trust_policy();
+        p.revalidate = true;
+        set_trust_policy(p);
+      },
+      "validate the complex file in full even if these bytes were validated before (the cache of validated files)");
 }
 
 }  // namespace hs::cli

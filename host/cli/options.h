@@ -24,6 +24,10 @@ CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue);
 // Prints one JSON value on a line of stdout (invalid UTF-8 in strings replaced, not fatal).
 void print_json(const nlohmann::ordered_json& j);
 
+// --revalidate: validate the complex file in full even when it was validated before
+// (complex/trusted_file.h); sets the process's trust policy.
+CLI::Option* add_revalidate_option(CLI::App* cmd);
+
 // Checks every value of every option of `app` and its subcommands before it is converted (call
 // once every command is added): no value is empty (CLI11 would read "" as 0), a number is
 // finite (no nan, no inf), an integer is in range for 64 bits (CLI11 would clamp) and an

@@ -16,6 +16,7 @@
 
 #include "cl/runtime.h"
 #include "engine/engine.h"
+#include "engine/resident.h"
 #include "engine/vp.h"
 #include "engine/vp_set.h"
 
@@ -57,6 +58,11 @@ class ClPath {
   // An array the kernels read and the host keeps for as long as v is used.
   template <class T>
   void resident(Pvar<T>& v, const std::vector<T>& data) {
+    if (zero_copy_) v.wrap_read_only(rt_.context(), data.data(), data.size());
+    else v.upload(rt_.context(), data.data(), data.size());
+  }
+  template <class T>
+  void resident(Pvar<T>& v, const ResidentArray<T>& data) {
     if (zero_copy_) v.wrap_read_only(rt_.context(), data.data(), data.size());
     else v.upload(rt_.context(), data.data(), data.size());
   }

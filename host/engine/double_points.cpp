@@ -8,7 +8,7 @@
 
 namespace hs {
 
-std::vector<hs_float4> jittered_positions(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets) {
+std::vector<hs_float4> jittered_positions(const ResidentArray<hs_float4>& pos, const ResidentArray<hs_int4>& tets) {
   std::vector<float> edge;
   edge.reserve(tets.size());
   for (const hs_int4& t : tets) {  // one edge per tetrahedron is a fair sample
@@ -41,7 +41,7 @@ std::vector<hs_float4> jittered_positions(const std::vector<hs_float4>& pos, con
 
 std::size_t DoublePointIndex::bytes() const { return (box.size() + node_box.size()) * sizeof(hs_float4); }
 
-DoublePointIndex make_double_point_index(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets) {
+DoublePointIndex make_double_point_index(const std::vector<hs_float4>& pos, const ResidentArray<hs_int4>& tets) {
   DoublePointIndex ix;
   const std::size_t T = tets.size();
   ix.box.resize(2 * T);
@@ -74,7 +74,7 @@ DoublePointIndex make_double_point_index(const std::vector<hs_float4>& pos, cons
   return ix;
 }
 
-DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets) {
+DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, const ResidentArray<hs_int4>& tets) {
   DoublePairSearch out;
   const auto T = static_cast<std::int32_t>(tets.size());
   std::vector<hs_float4> lo(T), hi(T);
@@ -100,7 +100,7 @@ DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, con
 }
 
 std::size_t search_double_pairs_of_leaf(std::uint32_t j, const DoublePointIndex& index, const std::vector<hs_float4>& pos,
-                                        const std::vector<hs_int4>& tets,
+                                        const ResidentArray<hs_int4>& tets,
                                         std::vector<std::pair<std::int32_t, std::int32_t>>& hits) {
   const auto T = static_cast<hs_uint>(tets.size());
   hs_uint candidates = 0;
@@ -120,7 +120,7 @@ std::size_t search_double_pairs_of_leaf(std::uint32_t j, const DoublePointIndex&
 }
 
 DoublePairSearch search_double_pairs(const DoublePointIndex& index, const std::vector<hs_float4>& pos,
-                                     const std::vector<hs_int4>& tets) {
+                                     const ResidentArray<hs_int4>& tets) {
   DoublePairSearch out;
   const std::uint32_t L = double_point_leaves(tets.size());
   for (std::uint32_t j = 0; j < L; ++j) out.candidates += search_double_pairs_of_leaf(j, index, pos, tets, out.hits);
@@ -129,7 +129,7 @@ DoublePairSearch search_double_pairs(const DoublePointIndex& index, const std::v
 }
 
 DoublePolygon double_polygon(std::int32_t a, std::int32_t b, const std::vector<hs_float4>& pos,
-                             const std::vector<hs_int4>& tets) {
+                             const ResidentArray<hs_int4>& tets) {
   hs_float4 x[HS_DP_MAX_VERTICES];
   hs_int k[HS_DP_MAX_VERTICES * HS_DP_KEY_WORDS];
   const hs_uint n = hs_dp_polygon(a, tets[a], b, tets[b], pos.data(), x, k);

@@ -14,6 +14,7 @@
 #include <glm/vec4.hpp>
 
 #include "common/double_point.h"
+#include "engine/resident.h"
 
 namespace hs {
 
@@ -25,7 +26,7 @@ namespace hs {
 // configuration generic, the same for every pair (it is per vertex), and moves the double
 // points by far less than the mesh's chord error (docs/DESIGN.md, "Self-intersections").
 inline constexpr float kDoublePointJitter = 1e-3f;
-std::vector<hs_float4> jittered_positions(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets);
+std::vector<hs_float4> jittered_positions(const ResidentArray<hs_float4>& pos, const ResidentArray<hs_int4>& tets);
 
 // The tree the candidate search walks (kernels/common/double_point.h): each tetrahedron's box
 // and the boxes of the complete binary tree over leaves of HS_DP_LEAF consecutive tetrahedra.
@@ -40,7 +41,7 @@ struct DoublePointIndex {
 // Builds the tree bottom up: leaf boxes from the tetrahedra, each node the union of its
 // children. Preconditions: every id of `tets` indexes `pos`; positions finite (the complex
 // file's checks). The tree is as tight as the complex's order is spatial.
-DoublePointIndex make_double_point_index(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets);
+DoublePointIndex make_double_point_index(const std::vector<hs_float4>& pos, const ResidentArray<hs_int4>& tets);
 
 // The polygon where tetrahedra a < b meet, vertices in cyclic order, each with its key (the
 // two faces that meet there: common/double_point.h).
@@ -68,11 +69,11 @@ struct DoublePairSearch {
 // The tree's search on the host (hs_dp_search_leaf), for every leaf: what both paths find, the
 // hits sorted into (a, b) order.
 DoublePairSearch search_double_pairs(const DoublePointIndex& index, const std::vector<hs_float4>& pos,
-                                     const std::vector<hs_int4>& tets);
+                                     const ResidentArray<hs_int4>& tets);
 // The hits of leaf j's tetrahedra alone, appended to `hits` in walk order; returns its
 // candidate count.
 std::size_t search_double_pairs_of_leaf(std::uint32_t j, const DoublePointIndex& index, const std::vector<hs_float4>& pos,
-                                        const std::vector<hs_int4>& tets,
+                                        const ResidentArray<hs_int4>& tets,
                                         std::vector<std::pair<std::int32_t, std::int32_t>>& hits);
 // The leaves the walk runs over: those that hold a tetrahedron.
 inline std::uint32_t double_point_leaves(std::size_t tets) {
@@ -80,10 +81,10 @@ inline std::uint32_t double_point_leaves(std::size_t tets) {
 }
 // The same over every pair of tetrahedra, without the tree (quadratic: for tests of the tree on
 // small complexes).
-DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, const std::vector<hs_int4>& tets);
+DoublePairSearch brute_force_double_pairs(const std::vector<hs_float4>& pos, const ResidentArray<hs_int4>& tets);
 
 // The exact test of one pair on the host, as both paths run it (empty x when they miss).
 DoublePolygon double_polygon(std::int32_t a, std::int32_t b, const std::vector<hs_float4>& pos,
-                             const std::vector<hs_int4>& tets);
+                             const ResidentArray<hs_int4>& tets);
 
 }  // namespace hs

@@ -7,11 +7,18 @@
 
 namespace hs {
 
+std::unique_ptr<Engine> make_engine(std::shared_ptr<const ResidentComplex> r, const EngineOptions& o) {
+  if (o.backend == Backend::Auto) return make_auto_engine(o, std::move(r));
+  if (o.backend == Backend::Serial) return make_serial_engine(o, std::move(r));
+  return make_opencl_engine(o, std::move(r));
+}
+
 std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& o) {
-  if (o.backend == Backend::Auto) return make_auto_engine(c, o);
-  auto r = std::make_shared<const ResidentComplex>(make_resident(c, kScanBlock));
-  if (o.backend == Backend::Serial) return make_serial_engine(c, o, std::move(r));
-  return make_opencl_engine(c, o, std::move(r));
+  return make_engine(std::make_shared<const ResidentComplex>(make_resident(c, kScanBlock)), o);
+}
+
+std::unique_ptr<Engine> make_engine(const ComplexFile& f, const EngineOptions& o) {
+  return make_engine(std::make_shared<const ResidentComplex>(make_resident(f, kScanBlock)), o);
 }
 
 double slice_bytes_read(const SliceTraffic& t) {

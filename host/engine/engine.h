@@ -15,11 +15,14 @@
 #include <vector>
 
 #include "complex/complex.h"
+#include "complex/complex_file.h"
 #include "engine/double_points.h"
 #include "engine/hyperplane.h"
 #include "engine/surface.h"
 
 namespace hs {
+
+struct ResidentComplex;  // engine/resident.h
 
 // Auto: each slice on the path that is faster at its size (small sections sequential, large
 // ones OpenCL; engine_auto.cpp), the sequential path alone without an OpenCL device. Both
@@ -117,6 +120,11 @@ class Engine {
 // --device that does not exist or a program that does not build (on OpenCL and Auto alike),
 // std::invalid_argument for a complex the engine cannot hold.
 std::unique_ptr<Engine> make_engine(const TetComplex& c, const EngineOptions& options = {});
+// The same over a loaded file's arrays, viewed where they lie (engine/resident.h): the complex
+// is not copied.
+std::unique_ptr<Engine> make_engine(const ComplexFile& f, const EngineOptions& options = {});
+// The same over a resident complex already made (shared with whoever else holds it).
+std::unique_ptr<Engine> make_engine(std::shared_ptr<const ResidentComplex> r, const EngineOptions& options = {});
 
 // Stages with the same name (the several readbacks of one slice) summed into one, in order of
 // first appearance.

@@ -21,13 +21,12 @@ namespace {
 
 class AutoEngine final : public Engine {
  public:
-  AutoEngine(const TetComplex& c, const EngineOptions& o) {
+  AutoEngine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r) {
     // One host-resident complex and one culling for both paths: the slice's own find is
     // answered from the one just made.
-    const auto r = std::make_shared<const ResidentComplex>(make_resident(c, kScanBlock));
     blocks_ = std::make_shared<LiveBlocks>(r->block_box);
     try {
-      opencl_ = make_opencl_engine(c, o, r, blocks_);
+      opencl_ = make_opencl_engine(o, r, blocks_);
     } catch (const NoOpenClDevice& e) {
       // No device at all: the sequential path alone, and said. A device that was asked for and
       // does not exist, or a program that does not build, is an error (it propagates).
@@ -36,7 +35,7 @@ class AutoEngine final : public Engine {
       if (o.notice) o.notice(why);
       else std::cerr << "hyperslice: " << why << "\n";
     }
-    serial_ = make_serial_engine(c, o, r, blocks_);
+    serial_ = make_serial_engine(o, r, blocks_);
     folded_hue_ = serial_->folded_hue();
     last_ = opencl_ ? opencl_.get() : serial_.get();
   }
@@ -73,8 +72,8 @@ class AutoEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_auto_engine(const TetComplex& c, const EngineOptions& o) {
-  return std::make_unique<AutoEngine>(c, o);
+std::unique_ptr<Engine> make_auto_engine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r) {
+  return std::make_unique<AutoEngine>(o, std::move(r));
 }
 
 }  // namespace hs

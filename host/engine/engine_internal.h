@@ -60,10 +60,10 @@ inline hs_plane to_plane(const Hyperplane& h) {
 
 // The router's mode bits (kernels/common/shade.h): the hue mode (Auto resolved: Vertex where
 // the vertex 4-normals are exact), folding on non-orientable complexes, exact shading.
-inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) {
-  if (mode == HueMode::Auto) mode = c.exact_normals ? HueMode::Vertex : HueMode::Routed;
-  return (mode == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (non_orientable ? HS_HUE_FOLD : 0u) |
-         (c.exact_normals ? HS_SHADE_EXACT : 0u);
+inline hs_uint hue_bits(const ResidentComplex& r, HueMode mode) {
+  if (mode == HueMode::Auto) mode = r.exact_normals ? HueMode::Vertex : HueMode::Routed;
+  return (mode == HueMode::Vertex ? HS_HUE_VERTEX : HS_HUE_ROUTED) | (r.non_orientable ? HS_HUE_FOLD : 0u) |
+         (r.exact_normals ? HS_SHADE_EXACT : 0u);
 }
 
 // Link codes (kernels/common/lower_link.h) on the host, with scratch for the largest link: every
@@ -72,15 +72,13 @@ inline hs_uint hue_bits(const TetComplex& c, HueMode mode, bool non_orientable) 
 void host_vertex_links(const VertexStar& star, const hs_int4* tets, const hs_uint* glue, const float* height,
                        const hs_uint* vertices, std::size_t count, hs_uint* code);
 
-// The backends over one host-resident complex made by make_resident(c, kScanBlock), culling
+// The backends over one host-resident complex made by make_resident(..., kScanBlock), culling
 // with `blocks` (shared by Backend::Auto's two paths, so a slice is culled once) or their own.
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o,
-                                           std::shared_ptr<const ResidentComplex> r,
+std::unique_ptr<Engine> make_serial_engine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r,
                                            std::shared_ptr<LiveBlocks> blocks = nullptr);
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o,
-                                           std::shared_ptr<const ResidentComplex> r,
+std::unique_ptr<Engine> make_opencl_engine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r,
                                            std::shared_ptr<LiveBlocks> blocks = nullptr);
-std::unique_ptr<Engine> make_auto_engine(const TetComplex& c, const EngineOptions& o);
+std::unique_ptr<Engine> make_auto_engine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r);
 
 // Backend::Auto slices on the sequential path when the live blocks hold fewer tetrahedra
 // than this, else on the OpenCL path. Measured on the 800,000-site torus3 (2-core EPYC, PoCL

@@ -11,11 +11,10 @@
 
 namespace hs {
 
-std::unique_ptr<Engine> make_opencl_engine(const TetComplex& c, const EngineOptions& o,
-                                           std::shared_ptr<const ResidentComplex> r,
+std::unique_ptr<Engine> make_opencl_engine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r,
                                            std::shared_ptr<LiveBlocks> blocks) {
   try {
-    return std::make_unique<ProgramEngine<ClPath>>(c, o, std::move(r), std::move(blocks), o.device, o.profile,
+    return std::make_unique<ProgramEngine<ClPath>>(o, std::move(r), std::move(blocks), o.device, o.profile,
                                                    o.zero_copy);
   } catch (const cl::Error& e) {
     throw DeviceError(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) + ")");

@@ -9,10 +9,9 @@
 
 namespace hs {
 
-std::unique_ptr<Engine> make_serial_engine(const TetComplex& c, const EngineOptions& o,
-                                           std::shared_ptr<const ResidentComplex> r,
+std::unique_ptr<Engine> make_serial_engine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r,
                                            std::shared_ptr<LiveBlocks> blocks) {
-  return std::make_unique<ProgramEngine<HostPath>>(c, o, std::move(r), std::move(blocks), o.profile);
+  return std::make_unique<ProgramEngine<HostPath>>(o, std::move(r), std::move(blocks), o.profile);
 }
 
 }  // namespace hs

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/engine.h"
+#include "engine/resident.h"
 #include "engine/vp_set.h"
 
 namespace hs {
@@ -34,6 +35,7 @@ class HostVar {
     data_ = own_.get();
   }
   void view(const std::vector<T>& v) { data_ = const_cast<T*>(v.data()); }
+  void view(const T* p) { data_ = const_cast<T*>(p); }
   void wrap(std::vector<T>& v) { data_ = v.data(); }
   T* data() const { return data_; }
 
@@ -69,6 +71,8 @@ class HostPath {
   void reserve(HostVar<T>& v, std::size_t n) { v.reserve(n); }
   template <class T>
   void resident(HostVar<T>& v, const std::vector<T>& data) { v.view(data); }
+  template <class T>
+  void resident(HostVar<T>& v, const ResidentArray<T>& data) { v.view(data.data()); }
   template <class T>
   void send(HostVar<T>& v, const std::vector<T>& data) { v.view(data); }
   template <class T>

@@ -28,6 +28,11 @@ static_assert(offsetof(hs_plane, d) == 64 && offsetof(hs_plane, flip) == 68 && o
 // The slice's compact records: four 32-bit words.
 static_assert(sizeof(hs_active) == 16 && offsetof(hs_active, first_vertex) == 12, "hs_active as OpenCL lays it out");
 
+// The router's records: four gluing words, then a float4 at 16 (HS_RING_SLOT_WORDS words).
+static_assert(sizeof(hs_ring_slot) == 32 && offsetof(hs_ring_slot, normal) == 16 &&
+                  sizeof(hs_ring_slot) == 4 * HS_RING_SLOT_WORDS,
+              "hs_ring_slot as OpenCL lays it out");
+
 // The self-check's tree: one uint.
 static_assert(sizeof(hs_dp_tree) == 4, "hs_dp_tree as OpenCL lays it out");
 

@@ -25,12 +25,12 @@ class ProgramEngine final : public Engine {
   // `host` is the one host-resident complex (shared with the other path under Backend::Auto);
   // `blocks` the culling, shared likewise, or null for one of its own.
   template <class... PathArgs>
-  ProgramEngine(const TetComplex& c, const EngineOptions& o, std::shared_ptr<const ResidentComplex> host,
+  ProgramEngine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> host,
                 std::shared_ptr<LiveBlocks> blocks, PathArgs&&... path_args)
       : path_(std::forward<PathArgs>(path_args)...),
         host_(std::move(host)),
         vars_(path_, *host_),
-        slice_(path_, vars_, host_->num_vertices(), host_->num_tets(), hue_bits(c, o.hue, host_->non_orientable),
+        slice_(path_, vars_, host_->num_vertices(), host_->num_tets(), hue_bits(*host_, o.hue),
                blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(host_->block_box)),
         critical_(path_, vars_, *host_, o.link_capacity),
         double_points_(path_, vars_, *host_) {
@@ -44,6 +44,12 @@ class ProgramEngine final : public Engine {
       path_.wait();
       stages_ = path_.stages();
     });
+    // Every triangle names surface vertices of this slice. A complex file's owner masks decide
+    // which tetrahedron makes each vertex; masks that leave a crossed edge without an owner (a
+    // crafted file, never validated) would leave its triangles without it.
+    const std::size_t nv = out.position.size();
+    for (const std::uint32_t v : out.triangles)
+      if (v >= nv) throw std::invalid_argument("the engine refuses this complex: its owner masks leave an edge without an owner");
   }
   void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) override {
     path_.guarded("reading vertex links", [&] {

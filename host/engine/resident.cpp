@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 #include <glm/common.hpp>
 
@@ -13,7 +14,7 @@
 
 namespace hs {
 
-VertexStar make_vertex_star(const std::vector<hs_int4>& tets, hs_uint num_vertices) {
+VertexStar make_vertex_star(const ResidentArray<hs_int4>& tets, hs_uint num_vertices) {
   VertexStar star;
   star.begin.assign(static_cast<std::size_t>(num_vertices) + 1, 0);
   for (const hs_int4& t : tets)
@@ -33,87 +34,112 @@ VertexStar make_vertex_star(const std::vector<hs_int4>& tets, hs_uint num_vertic
   return star;
 }
 
+namespace {
+
+// The resident complex's derived arrays, from its device-form arrays (guard passed): whether
+// some gluing is even, and the culling boxes, on every hardware thread.
+void finish_resident(ResidentComplex& r, hs_uint block) {
+  if (block == 0 || block % HS_SUB_BLOCK != 0)
+    throw std::invalid_argument("culling blocks must be a multiple of " + std::to_string(HS_SUB_BLOCK) + " tetrahedra");
+  const std::int64_t T = r.num_tets();
+  for (const hs_uint g : r.glue) r.non_orientable = r.non_orientable || hs_glue_is_even(g);
+  // Boxes of the culling blocks (on the host) and of their sub-blocks (classification): each
+  // sub-block's from its tetrahedra, each block's from its sub-blocks (block is a multiple of
+  // HS_SUB_BLOCK).
+  const std::int64_t nsub = (T + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK;
+  std::vector<hs_float4> sub_box(2 * static_cast<std::size_t>(nsub));
+  const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  auto work = [&](unsigned k) {
+    for (std::int64_t b = k; b < nsub; b += threads) {
+      glm::vec4 lo(INFINITY), hi(-INFINITY);
+      for (std::int64_t t = b * HS_SUB_BLOCK; t < std::min<std::int64_t>(T, (b + 1) * HS_SUB_BLOCK); ++t)
+        for (int i = 0; i < 4; ++i) {
+          lo = glm::min(lo, r.position[r.tets[t][i]]);
+          hi = glm::max(hi, r.position[r.tets[t][i]]);
+        }
+      sub_box[2 * b] = lo;
+      sub_box[2 * b + 1] = hi;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  const std::int64_t per = block / HS_SUB_BLOCK, n = (T + block - 1) / block;
+  r.block_box.resize(2 * n);
+  for (std::int64_t b = 0; b < n; ++b) {
+    glm::vec4 lo(INFINITY), hi(-INFINITY);
+    for (std::int64_t k = b * per; k < std::min(nsub, (b + 1) * per); ++k) {
+      lo = glm::min(lo, sub_box[2 * k]);
+      hi = glm::max(hi, sub_box[2 * k + 1]);
+    }
+    r.block_box[2 * b] = lo;
+    r.block_box[2 * b + 1] = hi;
+  }
+  r.sub_box = ResidentArray<hs_float4>(std::move(sub_box));
+}
+
+void guard(const ResidentComplex& r) {
+  DeviceArrays d;
+  d.vertices = r.num_vertices();
+  d.tets = r.num_tets();
+  d.position = r.position.data();
+  d.normal4 = r.vertex_normal4.data();
+  d.tet_vertices = reinterpret_cast<const std::int32_t*>(r.tets.data());
+  d.glue = r.glue.data();
+  const Validation v = check_device_structure(d);
+  if (!v.ok) throw std::invalid_argument("the engine refuses this complex: " + v.error);
+}
+
+}  // namespace
+
 ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
   // The engine's own guard, whoever calls it: on a complex that passes it every walk stays on
   // tetrahedra that hold its edge, so the kernels stay within their arrays.
   const Validation v = check_structure(c);
   if (!v.ok) throw std::invalid_argument("the engine refuses this complex: " + v.error);
-  if (c.normal4.size() != c.position.size())
-    throw std::invalid_argument("the complex has no vertex 4-normals");
+  if (c.normal4.size() != c.position.size()) throw std::invalid_argument("the complex has no vertex 4-normals");
   ResidentComplex r;
-  r.position.assign(c.position.begin(), c.position.end());
-  r.vertex_normal4.assign(c.normal4.begin(), c.normal4.end());
+  r.position = ResidentArray<hs_float4>(std::vector<hs_float4>(c.position.begin(), c.position.end()));
+  r.vertex_normal4 = ResidentArray<hs_float4>(std::vector<hs_float4>(c.normal4.begin(), c.normal4.end()));
   const std::int64_t T = c.num_tets();
-  r.tets.resize(T);
-  for (std::int64_t t = 0; t < T; ++t)
-    r.tets[t] = hs_int4(c.vertex(t, 0), c.vertex(t, 1), c.vertex(t, 2), c.vertex(t, 3));
-  r.glue = pack_gluings(c);
-  for (const hs_uint g : r.glue) r.non_orientable = r.non_orientable || hs_glue_is_even(g);
-  r.owner_mask.assign(T, 0);
-  // Owners: the first (tetrahedron, local edge) of each ring in tetrahedron order. The walk
-  // is tnext's orbit, a cycle since tnext permutes the flags of a complex that passed
-  // check_structure; its length is the edge's degree. Its members, in walk order from the
-  // owner, are the ring's routing addresses.
-  std::vector<hs_uchar> seen(T, 0);
-  r.edge_base.resize(T);
-  r.ring_member.reserve(6 * static_cast<std::size_t>(T));
-  r.ring_begin.push_back(0);
-  for (std::int64_t t = 0; t < T; ++t) {
-    r.edge_base[t] = static_cast<hs_uint>(r.ring_begin.size() - 1);
-    for (hs_uint e = 0; e < 6; ++e) {
-      if (seen[t] & (1u << e)) continue;
-      r.owner_mask[t] |= static_cast<hs_uchar>(1u << e);
-      hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
-      hs_uint degree = 0;
-      do {
-        const hs_uint edge = hs_ring_edge(&w);
-        seen[w.tet] |= static_cast<hs_uchar>(1u << edge);
-        r.ring_member.push_back(hs_ring_member(static_cast<hs_uint>(w.tet), edge, w.sign < 0.0f ? 1u : 0u));
-        if (++degree > 6 * static_cast<std::uint64_t>(T))
-          throw std::logic_error("an edge ring longer than 6T: tnext is not a permutation of the flags");
-      } while (hs_ring_step(&w, r.glue.data()));
-      r.ring_member.back() |= HS_RING_LAST;
-      r.ring_begin.push_back(static_cast<hs_uint>(r.ring_member.size()));
-    }
-  }
-  // Spare members for the router's prefetch, which reads HS_RING_PAD members of every ring.
-  r.ring_member.insert(r.ring_member.end(), HS_RING_PAD, HS_RING_LAST);
-  // Boxes of the culling blocks (on the host) and of their sub-blocks (classification).
-  auto boxes = [&](std::int64_t size, std::vector<hs_float4>& out) {
-    const std::int64_t n = (T + size - 1) / size;
-    out.resize(2 * n);
-    for (std::int64_t b = 0; b < n; ++b) {
-      glm::vec4 lo(INFINITY), hi(-INFINITY);
-      for (std::int64_t t = b * size; t < std::min<std::int64_t>(T, (b + 1) * size); ++t)
-        for (int i = 0; i < 4; ++i) {
-          lo = glm::min(lo, c.position[c.vertex(t, i)]);
-          hi = glm::max(hi, c.position[c.vertex(t, i)]);
-        }
-      out[2 * b] = lo;
-      out[2 * b + 1] = hi;
-    }
-  };
-  boxes(block, r.block_box);
-  boxes(HS_SUB_BLOCK, r.sub_box);
+  std::vector<hs_int4> tets(T);
+  for (std::int64_t t = 0; t < T; ++t) tets[t] = hs_int4(c.vertex(t, 0), c.vertex(t, 1), c.vertex(t, 2), c.vertex(t, 3));
+  r.tets = ResidentArray<hs_int4>(std::move(tets));
+  std::vector<hs_uint> glue = pack_gluings(c);
+  // Found here from the rings, whatever the complex says (its masks may predate a change).
+  r.owner_mask = ResidentArray<hs_uchar>(edge_owner_masks(T, glue.data()));
+  r.glue = ResidentArray<hs_uint>(std::move(glue));
+  r.exact_normals = c.exact_normals;
+  guard(r);
+  finish_resident(r, block);
   return r;
 }
 
-std::vector<std::uint32_t> pack_gluings(const TetComplex& c) {
-  if (c.num_tets() > HS_GLUE_MAX_TETS)
-    throw std::length_error("more than 2^27 tetrahedra do not fit the packed gluing word");
-  std::vector<std::uint32_t> glue(c.adj.size());
-  for (std::size_t k = 0; k < glue.size(); ++k) glue[k] = hs_glue_pack(c.adj[k], c.pmt[k].code());
-  return glue;
+ResidentComplex make_resident(const ComplexFile& f, hs_uint block) {
+  if (!f.normal4()) throw std::invalid_argument("the complex has no vertex 4-normals");
+  const std::shared_ptr<const void> keep = f.bytes();
+  const std::size_t V = static_cast<std::size_t>(f.num_vertices()), T = static_cast<std::size_t>(f.num_tets());
+  ResidentComplex r;
+  r.position = ResidentArray<hs_float4>(f.position(), V, keep);
+  r.vertex_normal4 = ResidentArray<hs_float4>(f.normal4(), V, keep);
+  r.tets = ResidentArray<hs_int4>(reinterpret_cast<const hs_int4*>(f.tets()), T, keep);
+  r.glue = ResidentArray<hs_uint>(f.glue(), 4 * T, keep);
+  r.owner_mask = ResidentArray<hs_uchar>(f.owner(), T, keep);
+  r.exact_normals = f.exact_normals();
+  guard(r);
+  finish_resident(r, block);
+  return r;
 }
 
-double device_bytes_per_tet(const TetComplex& c) {
-  if (c.num_tets() == 0) return 0.0;
-  // Vertex ids, gluings, the edge base and six ring members per tetrahedron; the ring bounds
-  // per edge are about one per tetrahedron (an edge has five or six tetrahedra around it in a
-  // Delaunay mesh, a tetrahedron six edges), counted here as one.
-  const double per_tet = 4 * sizeof(std::int32_t) + 4 * sizeof(std::uint32_t) + 8 * sizeof(std::uint32_t);
+double device_bytes_per_tet(const TetComplex& c) { return device_bytes_per_tet(c.num_vertices(), c.num_tets()); }
+
+double device_bytes_per_tet(std::int64_t vertices, std::int64_t tets) {
+  if (tets == 0) return 0.0;
+  const double per_tet = 4 * sizeof(std::int32_t) + 4 * sizeof(std::uint32_t) + sizeof(std::uint8_t) +
+                         2.0 * sizeof(glm::vec4) / HS_SUB_BLOCK;
   const double per_vertex = 2 * sizeof(glm::vec4);
-  return per_tet + per_vertex * double(c.num_vertices()) / double(c.num_tets());
+  return per_tet + per_vertex * double(vertices) / double(tets);
 }
 
 }  // namespace hs

@@ -19,15 +19,12 @@ struct ResidentVars {
     path.resident(tets, r.tets);
     path.resident(glue, r.glue);
     path.resident(owner, r.owner_mask);
-    path.resident(edge_base, r.edge_base);
-    path.resident(ring_begin, r.ring_begin);
-    path.resident(ring_member, r.ring_member);
     path.resident(sub_box, r.sub_box);
   }
 
   Var<hs_float4> pos, vn4, sub_box;
   Var<hs_int4> tets;
-  Var<hs_uint> glue, edge_base, ring_begin, ring_member;
+  Var<hs_uint> glue;
   Var<hs_uchar> owner;
 };
 

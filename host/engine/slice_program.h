@@ -41,7 +41,9 @@ class SliceProgram {
     path_.reserve(sub_range_, 2 * std::size_t{sub_blocks(T_)});
     path_.reserve(slot_of_, T_);
     path_.reserve(sums_, scan_blocks(T_) + 1);
-    reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
+    // The active set's variables grow with the first slices that need them: reserved here for
+    // T / 8 they were ~70 MB that PoCL touches at 800k sites, more than most slices use.
+    reserve_active(1024, 1024);
   }
 
   // Slices by h into out (resized); returns what the slice touched. The caller wait()s.
@@ -92,14 +94,13 @@ class SliceProgram {
       launch<K::polygons>(path_, active, "polygons",
                           {.A = A, .active = active_, .tets = r_.tets, .pos = r_.pos, .heights = height_,
                            .use_heights = use_heights, .vertex_normal4 = r_.vn4, .H = H, .hue_mode = hue_bits_,
-                           .edge_base = r_.edge_base, .ring_begin = r_.ring_begin,
-                           .polygon_normal = polygon_normal_, .normal4 = normal4_, .vertex_owner = vertex_owner_,
-                           .vertex_ring = vertex_ring_, .out_pos = out_pos_, .out_normal = out_normal_,
+                           .glue = r_.glue, .slot_of = slot_of_, .ring = ring_, .normal4 = normal4_,
+                           .vertex_owner = vertex_owner_, .out_pos = out_pos_, .out_normal = out_normal_,
                            .shade_aux = shade_aux_});
+      // No ring holds a tetrahedron twice: A steps bound every walk.
       launch<K::route>(path_, VpSet{(verts + HS_ROUTE_LANES - 1) / HS_ROUTE_LANES, 64}, "route",
-                       {.NV = verts, .A = A, .vertex_owner = vertex_owner_, .vertex_ring = vertex_ring_,
-                        .ring_member = r_.ring_member, .slot_of = slot_of_, .polygon_normal = polygon_normal_,
-                        .normal4 = normal4_, .n = H.n, .hue_mode = hue_bits_, .edge_vertex = edge_vertex_,
+                       {.NV = verts, .A = A, .vertex_owner = vertex_owner_, .ring = ring_, .normal4 = normal4_,
+                        .n = H.n, .hue_mode = hue_bits_, .max_ring = A, .edge_vertex = edge_vertex_,
                         .vertex_sum = vertex_sum_});
       launch<K::finish>(path_, VpSet{verts}, "finish",
                         {.NV = verts, .hue_mode = hue_bits_, .vertex_sum = vertex_sum_, .shade_aux = shade_aux_,
@@ -137,13 +138,12 @@ class SliceProgram {
   }
   void reserve_active(std::size_t active, std::size_t verts) {
     path_.reserve(active_, active);
-    path_.reserve(polygon_normal_, active);
+    path_.reserve(ring_, active);
     // Written and read only where the hue is routed, or the shading exact; a placeholder otherwise.
     path_.reserve(normal4_, (hue_bits_ & HS_HUE_MODE_MASK) == HS_HUE_ROUTED ? active : 1);
     path_.reserve(edge_vertex_, 6 * active);
     path_.reserve(shade_aux_, (hue_bits_ & HS_SHADE_EXACT) ? verts : 1);
     path_.reserve(vertex_owner_, verts);
-    path_.reserve(vertex_ring_, verts);
     path_.reserve(vertex_sum_, verts);
   }
 
@@ -156,11 +156,12 @@ class SliceProgram {
   Var<float> s_, height_, sub_range_;
   KeptHeights kept_;
   Var<hs_uchar> cases_;
-  Var<hs_uint> cut_mask_, live_list_, vertex_owner_, vertex_ring_;
+  Var<hs_uint> cut_mask_, live_list_, vertex_owner_;
   Var<hs_int> slot_of_, edge_vertex_;
   Var<hs_uint4> sums_;
   Var<hs_active> active_;
-  Var<hs_float4> polygon_normal_, normal4_, shade_aux_, vertex_sum_;
+  Var<hs_ring_slot> ring_;
+  Var<hs_float4> normal4_, shade_aux_, vertex_sum_;
   // The surface: the caller's vectors, or buffers delivered into them.
   Var<hs_int> active_tets_, out_tri_tet_;
   Var<hs_float4> out_pos_, out_normal_;

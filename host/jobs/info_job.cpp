@@ -1,5 +1,7 @@
 #include "jobs/info_job.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -7,6 +9,8 @@
 #include <sstream>
 
 #include "complex/complex_file.h"
+#include "complex/trusted_file.h"
+#include "files/atomic_file.h"
 #include "engine/resident.h"
 
 namespace hs {
@@ -14,10 +18,30 @@ namespace hs {
 ComplexSummary summarize_complex(const std::string& file, bool selfcheck, Backend backend) {
   ComplexSummary s;
   s.file = file;
-  s.complex = load_complex(file);
-  s.validation = validate(s.complex);
-  s.bytes_per_tet = device_bytes_per_tet(s.complex);
-  if (check_structure(s.complex).ok) s.quality = measure_quality(s.complex);
+  s.complex = ComplexFile::open(file);
+  // The complex with its own arrays only where something below needs it.
+  std::optional<TetComplex> c;
+  const auto complex = [&]() -> const TetComplex& {
+    if (!c) c = s.complex.to_complex();
+    return *c;
+  };
+  if (const auto v = remembered_validation(s.complex)) {
+    s.validation = *v;
+    s.validation_remembered = true;
+  } else {
+    s.validation = validate(complex());
+    remember_validation(s.complex, s.validation);
+  }
+  s.bytes_per_tet = device_bytes_per_tet(s.complex.num_vertices(), s.complex.num_tets());
+  const auto remembered = s.validation.ok ? remembered_fact(s.complex, "quality") : std::nullopt;
+  const auto quality = remembered ? quality_from_json(nlohmann::json::parse(*remembered, nullptr, false)) : std::nullopt;
+  if (quality) {
+    s.quality = *quality;
+  } else if (s.validation.ok || check_structure(complex()).ok) {
+    s.quality = measure_quality(complex());
+    if (s.validation.ok) remember_fact(s.complex, "quality", to_json(s.quality).dump());
+  }
+  c.reset();
   if (selfcheck && s.validation.ok) {
     EngineOptions o;
     o.backend = backend;
@@ -27,12 +51,34 @@ ComplexSummary summarize_complex(const std::string& file, bool selfcheck, Backen
   return s;
 }
 
+std::optional<MeshQuality> quality_from_json(const nlohmann::json& j) {
+  try {
+    const auto num = [&](const char* k) {
+      const nlohmann::json& x = j.at(k);
+      return x.is_null() ? INFINITY : x.get<double>();
+    };
+    MeshQuality q;
+    q.min_dihedral = num("dihedral_min_deg");
+    q.p1_dihedral = num("dihedral_p1_deg");
+    q.below_10 = num("share_dihedral_below_10");
+    q.below_5 = num("share_dihedral_below_5");
+    q.radius_edge_median = num("radius_edge_median");
+    q.radius_edge_p99 = num("radius_edge_p99");
+    q.radius_edge_max = num("radius_edge_max");
+    q.edge_min = num("edge_min");
+    q.edge_max = num("edge_max");
+    return q;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
+
 nlohmann::ordered_json to_json(const ComplexSummary& s) {
-  const TetComplex& c = s.complex;
+  const ComplexFile& c = s.complex;
   const Topology& t = s.validation.topology;
   nlohmann::ordered_json j;
   j["file"] = s.file;
-  j["provenance"] = c.provenance;
+  j["provenance"] = c.provenance();
   j["vertices"] = t.vertices;
   j["edges"] = t.edges;
   j["facets"] = t.facets;
@@ -55,7 +101,7 @@ nlohmann::ordered_json to_json(const ComplexSummary& s) {
   j["bytes_per_tet"] = s.bytes_per_tet;
   j["quality"] = to_json(s.quality);
   j["has_param"] = c.has_param();
-  if (c.is_graph()) j["field"] = {{"name", c.field_name}, {"scale", c.field_scale}};
+  if (c.is_graph()) j["field"] = {{"name", c.field_name()}, {"scale", c.field_scale()}};
   j["zero_normals"] = t.zero_normals;
   if (s.check) {
     j["embedded"] = s.check->embedded();
@@ -67,11 +113,11 @@ nlohmann::ordered_json to_json(const ComplexSummary& s) {
 }
 
 std::string describe(const ComplexSummary& s) {
-  const TetComplex& c = s.complex;
+  const ComplexFile& c = s.complex;
   const Validation& v = s.validation;
   const Topology& t = v.topology;
   std::ostringstream o;
-  o << s.file << ": " << c.provenance << "\n"
+  o << s.file << ": " << c.provenance() << "\n"
     << "  vertices " << t.vertices << ", edges " << t.edges << ", facets " << t.facets << ", tetrahedra " << t.tets
     << "\n"
     << "  Euler characteristic " << t.euler << "; " << (t.closed ? "closed" : "with boundary") << " ("
@@ -92,8 +138,8 @@ std::string describe(const ComplexSummary& s) {
     o << (t.orientation_loop.size() > 12 ? " ...\n" : "\n");
   }
   if (c.is_graph())
-    o << "  the graph of the field '" << c.field_name << "' scaled by " << std::defaultfloat << c.field_scale
-      << ": the isosurface " << c.field_name << " = f is the section w = " << c.field_scale << " f\n";
+    o << "  the graph of the field '" << c.field_name() << "' scaled by " << std::defaultfloat << c.field_scale()
+      << ": the isosurface " << c.field_name() << " = f is the section w = " << c.field_scale() << " f\n";
   if (t.zero_normals > 0) o << "  " << t.zero_normals << " vertices have a zero-length 4-normal\n";
   if (s.check)
     o << "  "
@@ -142,6 +188,43 @@ nlohmann::ordered_json validation_json(const std::string& file, const Validation
   j["facet"] = v.facet;
   j["zero_normals"] = v.topology.zero_normals;
   return j;
+}
+
+UpgradeReport upgrade_complex_file(const std::string& file, const std::string& output) {
+  UpgradeReport r;
+  r.file = file;
+  r.output = output.empty() ? file : output;
+  if (!output.empty()) check_output_path(output);
+  const ComplexFile f = ComplexFile::open(file);
+  r.version_read = f.version_read();
+  struct stat st {};
+  if (::stat(file.c_str(), &st) == 0) r.bytes_read = static_cast<std::uint64_t>(st.st_size);
+  if (r.version_read == kComplexFileVersion && output.empty()) return r;
+  write_output(r.output, [&](std::ostream& o) {
+    o.write(reinterpret_cast<const char*>(f.data()), static_cast<std::streamsize>(f.file_bytes()));
+  }, nullptr);
+  r.version_written = kComplexFileVersion;
+  r.bytes_written = f.file_bytes();
+  return r;
+}
+
+nlohmann::ordered_json to_json(const UpgradeReport& r) {
+  nlohmann::ordered_json j;
+  j["file"] = r.file;
+  j["output"] = r.output;
+  j["version_read"] = r.version_read;
+  j["version_written"] = r.version_written;
+  j["bytes_read"] = r.bytes_read;
+  j["bytes_written"] = r.bytes_written;
+  return j;
+}
+
+std::string describe(const UpgradeReport& r) {
+  if (r.version_written == 0)
+    return r.file + ": already version " + std::to_string(r.version_read) + ", nothing to do";
+  return r.file + ": version " + std::to_string(r.version_read) + " (" + std::to_string(r.bytes_read) + " bytes) -> " +
+         r.output + ": version " + std::to_string(r.version_written) + " (" + std::to_string(r.bytes_written) +
+         " bytes)";
 }
 
 nlohmann::ordered_json unreadable_json(const std::string& file, const std::string& error) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "complex/complex_file.h"
+#include "complex/trusted_file.h"
 #include "files/atomic_file.h"
 #include "files/error.h"
 #include "io/surface_writers.h"
@@ -79,12 +80,24 @@ std::vector<std::string> output_paths(const SliceJob& job, std::size_t count, st
 
 }  // namespace
 
-std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values) {
-  if (!c.is_graph())
+namespace {
+
+std::vector<double> scaled_isovalues(bool graph, double scale, const std::string& file, std::vector<double> values) {
+  if (!graph)
     throw ArgumentError("--isovalues: " + file +
                         " is not the graph of a field (made by 'hyperslice import --field'); use --sweep");
-  for (double& v : values) v *= c.field_scale;
+  for (double& v : values) v *= scale;
   return values;
+}
+
+}  // namespace
+
+std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values) {
+  return scaled_isovalues(c.is_graph(), c.field_scale, file, std::move(values));
+}
+
+std::vector<double> isovalue_offsets(const ComplexFile& f, const std::string& file, std::vector<double> values) {
+  return scaled_isovalues(!f.field_name().empty(), f.field_scale(), file, std::move(values));
 }
 
 void run_slice_job(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
@@ -92,7 +105,9 @@ void run_slice_job(const SliceJob& job, const std::function<void(const SectionRe
   if (job.repeat < 1) throw ArgumentError("--repeat must be at least 1");
   std::string pvd;
   const std::vector<std::string> paths = output_paths(job, job.offsets.size(), pvd);
-  const TetComplex c = load_valid_complex(job.file);
+  // The file's arrays go to the engine as they lie in its bytes: no TetComplex is made.
+  const TrustedFile trusted = open_valid_complex(job.file);
+  const ComplexFile& c = trusted.file;
   const std::vector<double> offsets = job.isovalues ? isovalue_offsets(c, job.file, job.offsets) : job.offsets;
   for (double d : offsets) Hyperplane::make(job.normal, d);  // refuses a bad hyperplane before slicing
   OutputSet outputs;
@@ -103,14 +118,14 @@ void run_slice_job(const SliceJob& job, const std::function<void(const SectionRe
   Surface s;
   // One slice before timing: PoCL compiles each kernel's work-group function on first use.
   engine->slice(Hyperplane::make(job.normal, offsets[0]), s);
-  const bool isosurface = c.is_graph() && job.normal == glm::dvec4(0, 0, 0, 1);
+  const bool isosurface = !c.field_name().empty() && job.normal == glm::dvec4(0, 0, 0, 1);
   for (std::size_t k = 0; k < offsets.size(); ++k) {
     const Hyperplane h = Hyperplane::make(job.normal, offsets[k]);
     SectionReport r;
     r.time = time_repeated(job.repeat, [&] { engine->slice(h, s); });
     r.offset = offsets[k];
     r.normal_text = job.normal_text;
-    if (isosurface) r.isovalue = offsets[k] / c.field_scale, r.field = c.field_name;
+    if (isosurface) r.isovalue = offsets[k] / c.field_scale(), r.field = c.field_name();
     r.tets = static_cast<std::size_t>(c.num_tets());
     r.surface = &s;
     r.topology = analyze(s);
@@ -124,7 +139,7 @@ void run_slice_job(const SliceJob& job, const std::function<void(const SectionRe
       r.near = find_near_misses(s, job.near_miss, &r.crossing);
     }
     if (!paths.empty()) {
-      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr);
+      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance(), h), check ? &r.crossing.lines : nullptr);
       if (!pvd.empty())
         steps.push_back({r.isovalue ? *r.isovalue : offsets[k], std::filesystem::path(paths[k]).filename().string()});
     }

@@ -53,6 +53,7 @@ struct SectionReport {
 // offsets K f of the hyperplane w = K f. Throws ArgumentError when `c` (read from `file`) is
 // not a graph complex.
 std::vector<double> isovalue_offsets(const TetComplex& c, const std::string& file, std::vector<double> values);
+std::vector<double> isovalue_offsets(const ComplexFile& f, const std::string& file, std::vector<double> values);
 
 // Runs the job: checks every output before any work (a sweep's files, and for .vtp the
 // ParaView collection OUT.pvd, land together at the end or not at all), loads and validates

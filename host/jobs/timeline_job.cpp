@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "complex/complex_file.h"
+#include "complex/trusted_file.h"
 #include "files/error.h"
 
 namespace hs {
@@ -138,7 +139,9 @@ TimelineReport run_timeline_job(const TimelineJob& job) {
   if (!(job.options.min_persistence >= 0.0 && job.options.min_persistence < 1.0))
     throw ArgumentError("--min-persistence must be in [0, 1)");
   const Hyperplane h = Hyperplane::make(job.normal, 0.0);
-  const TetComplex c = load_valid_complex(job.file);
+  // The file's arrays go to the engine as they lie: no TetComplex is made.
+  const TrustedFile trusted = open_valid_complex(job.file);
+  const ComplexFile& c = trusted.file;
   if (c.num_tets() == 0) throw FileError(job.file, "the complex has no tetrahedra");
   std::unique_ptr<Engine> engine = make_engine(c, job.engine);
   TimelineReport r;
@@ -148,8 +151,8 @@ TimelineReport run_timeline_job(const TimelineJob& job) {
   r.device = engine->device();
   r.min_persistence = job.options.min_persistence;
   r.isosurface = c.is_graph() && h.normal == glm::vec4(0, 0, 0, 1);
-  r.field = c.field_name;
-  r.field_scale = c.field_scale;
+  r.field = c.field_name();
+  r.field_scale = c.field_scale();
   return r;
 }
 

@@ -22,8 +22,13 @@ void Camera::frame(const glm::vec3& lo, const glm::vec3& hi) {
 }
 
 void Camera::frame_projection(const TetComplex& c, const Hyperplane& h) {
+  frame_projection(c.position.data(), c.position.size(), h);
+}
+
+void Camera::frame_projection(const glm::vec4* position, std::size_t vertices, const Hyperplane& h) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& x : c.position) {
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const glm::vec4& x = position[v];
     const glm::vec3 p(glm::dot(x, h.e1), glm::dot(x, h.e2), glm::dot(x, h.e3));
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);

@@ -32,6 +32,7 @@ struct Camera {
   // Frames the complex's projection onto H's basis: every section by a parallel hyperplane
   // lies in it.
   void frame_projection(const TetComplex& c, const Hyperplane& h);
+  void frame_projection(const glm::vec4* position, std::size_t vertices, const Hyperplane& h);
   // Sets the angles (and the distance, when given: > 0), keeping the target.
   void set_view(const CameraView& view);
 };

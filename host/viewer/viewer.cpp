@@ -67,11 +67,11 @@ struct ViewState {
   Camera camera;
 };
 
-void offset_range(const TetComplex& c, ViewState& st) {
+void offset_range(const ComplexFile& c, ViewState& st) {
   st.lo = 1e300;
   st.hi = -1e300;
-  for (const auto& x : c.position) {
-    const double s = glm::dot(glm::dvec4(x), st.normal);
+  for (std::int64_t v = 0; v < c.num_vertices(); ++v) {
+    const double s = glm::dot(glm::dvec4(c.position()[v]), st.normal);
     st.lo = std::min(st.lo, s);
     st.hi = std::max(st.hi, s);
   }
@@ -79,8 +79,12 @@ void offset_range(const TetComplex& c, ViewState& st) {
 
 // The panel's timeline: the merged intervals as bands along the offset, the Euler
 // characteristic as a step line, a marker at the current offset, and the section there.
-void draw_timeline(const Timeline& tl, bool current, float offset) {
+void draw_timeline(const Timeline& tl, bool ready, bool current, float offset) {
   ImGui::Separator();
+  if (!ready) {
+    ImGui::TextUnformatted("timeline: computed after the first frame");
+    return;
+  }
   if (!current) {
     ImGui::TextUnformatted("timeline: for another normal (t recomputes it)");
     return;
@@ -117,17 +121,15 @@ void draw_timeline(const Timeline& tl, bool current, float offset) {
 // frame does in turn (input, slicing, the panel, drawing).
 class Session {
  public:
-  Session(const TetComplex& c, const ViewerOptions& o, GLFWwindow* window) : c_(c), o_(o), window_(window) {
+  Session(const ComplexFile& c, const ViewerOptions& o, GLFWwindow* window) : c_(c), o_(o), window_(window) {
     st_.normal = o.normal / glm::length(o.normal);
     st_.backend = o.backend;
     offset_range(c, st_);
     st_.offset = o.offset_given ? o.offset : 0.5 * (st_.lo + st_.hi);
-    st_.camera.frame_projection(c, Hyperplane::make(st_.normal, st_.offset));
+    st_.camera.frame_projection(c.position(), static_cast<std::size_t>(c.num_vertices()),
+                                Hyperplane::make(st_.normal, st_.offset));
     if (o.camera) st_.camera.set_view(*o.camera);
     engine_ = make_engine(c, {st_.backend});
-    // The topology timeline of the current normal (t recomputes it after the normal turns).
-    timeline_ = compute_timeline(*engine_, Hyperplane::make(st_.normal, 0.0));
-    timeline_normal_ = st_.normal;
     show_crossings_ = o.crossings;
   }
 
@@ -145,6 +147,10 @@ class Session {
         if (st_.offset > st_.hi) st_.offset = st_.lo;
         st_.dirty = true;
       }
+      // The topology timeline of the current normal (t recomputes it after the normal turns)
+      // once the first frame is on screen: it reads every vertex's link, seconds at the
+      // paper's size, and the first frame does not need it.
+      if (frame_ == 1 && !timeline_ready_) timeline();
       slice();
       panel();
       draw();
@@ -192,9 +198,9 @@ class Session {
     if (glfwGetKey(window_, GLFW_KEY_UP) == GLFW_PRESS) st_.offset += step, st_.dirty = true;
     if (glfwGetKey(window_, GLFW_KEY_DOWN) == GLFW_PRESS) st_.offset -= step, st_.dirty = true;
     if (pressed(GLFW_KEY_PAGE_UP) || pressed(GLFW_KEY_RIGHT_BRACKET))
-      st_.offset = timeline_.next_change(float(st_.offset)), st_.dirty = true;
+      st_.offset = timeline().next_change(float(st_.offset)), st_.dirty = true;
     if (pressed(GLFW_KEY_PAGE_DOWN) || pressed(GLFW_KEY_LEFT_BRACKET))
-      st_.offset = timeline_.previous_change(float(st_.offset)), st_.dirty = true;
+      st_.offset = timeline().previous_change(float(st_.offset)), st_.dirty = true;
     if (pressed(GLFW_KEY_T) && timeline_normal_ != st_.normal) {
       timeline_ = compute_timeline(*engine_, Hyperplane::make(st_.normal, 0.0));
       timeline_normal_ = st_.normal;
@@ -276,7 +282,7 @@ class Session {
     ImGui::Text("Euler %lld, %lld components", static_cast<long long>(top_.euler),
                 static_cast<long long>(top_.components));
     ImGui::Text("slice %.2f ms (%s), frame %.2f ms", slice_ms_, engine_->backend().c_str(), frame_ms_);
-    draw_timeline(timeline_, timeline_normal_ == st_.normal, float(st_.offset));
+    draw_timeline(timeline_, timeline_ready_, timeline_normal_ == st_.normal, float(st_.offset));
     // The colour bar: orientation angle 0 (left) to pi (right), or the folded angle 0 to pi/2
     // on a non-orientable manifold.
     const bool folded = engine_->folded_hue();
@@ -304,7 +310,18 @@ class Session {
     glfwSwapBuffers(window_);
   }
 
-  const TetComplex& c_;
+  // The timeline, computed on first use.
+  const Timeline& timeline() {
+    if (!timeline_ready_) {
+      timeline_ = compute_timeline(*engine_, Hyperplane::make(st_.normal, 0.0));
+      timeline_normal_ = st_.normal;
+      timeline_ready_ = true;
+    }
+    return timeline_;
+  }
+
+  const ComplexFile& c_;
+  bool timeline_ready_ = false;
   const ViewerOptions& o_;
   GLFWwindow* window_;
   ViewState st_;
@@ -327,7 +344,7 @@ class Session {
 
 }  // namespace
 
-void run_viewer(const TetComplex& c, const ViewerOptions& o) {
+void run_viewer(const ComplexFile& c, const ViewerOptions& o) {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland))

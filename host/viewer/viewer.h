@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include "complex/complex.h"
+#include "complex/complex_file.h"
 #include "engine/engine.h"
 #include "render/renderer.h"
 
@@ -31,6 +32,6 @@ struct ViewerOptions {
 // Runs the viewer until the window closes (or `frames` have been drawn). Throws
 // std::runtime_error with one line when there is no display ("use hyperslice render").
 // Prints a frame-time summary on stderr at exit unless quiet.
-void run_viewer(const TetComplex& c, const ViewerOptions& o);
+void run_viewer(const ComplexFile& c, const ViewerOptions& o);
 
 }  // namespace hs

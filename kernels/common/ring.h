@@ -3,8 +3,8 @@
  * steps off a boundary facet it goes back to its start and walks the other way (labels p2
  * and p3 of the start swapped, so tnext crosses the start's other facet on the edge) to the
  * path's other end; every tetrahedron of the path is visited once (docs/DESIGN.md,
- * "Cell-tuples and tnext"). One helper for every walker: the host's search for edge owners,
- * which records the walks as the router's addresses (docs/DESIGN.md, "Message routing").
+ * "Cell-tuples and tnext"). One helper for every walker: the host's search for edge owners
+ * and the router's messages over a slice's ring records (docs/DESIGN.md, "Message routing").
  *
  *   hs_ring_walk w = hs_ring_begin(t, e);   // local edge e of tetrahedron t
  *   do { visit(w.tet, hs_ring_edge(&w)); } while (hs_ring_step(&w, glue));
@@ -86,12 +86,13 @@ HS_INLINE hs_ring_walk hs_ring_begin(hs_int tet, hs_uint e) {
 HS_INLINE hs_uint hs_ring_edge(const hs_ring_walk* w) { return HS_LABELS_EDGE[w->labels]; }
 
 /* Moves to the next tetrahedron around the edge, reading the gluing word of facet f of
- * tetrahedron u at glue[4 u + f] (the device form of the gluings). Returns 1 when w->tet is a
- * new tetrahedron of the ring, 0 when the walk is over: back at the start of a closed ring, or
- * at the second end of an open one. */
-HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
+ * tetrahedron u at words[stride u + f] (the device form of the gluings: stride 4 for the
+ * resident array, larger where a slice keeps them inside a wider record, common/slice.h).
+ * Returns 1 when w->tet is a new tetrahedron of the ring, 0 when the walk is over: back at the
+ * start of a closed ring, or at the second end of an open one. */
+HS_INLINE hs_uint hs_ring_step_in(hs_ring_walk* w, HS_GLOBAL const hs_uint* words, hs_uint stride) {
   /* One read of the gluing word of facet p3 (tnext on the device form, tabulated). */
-  hs_uint word = glue[4u * (hs_uint)w->tet + HS_LABELS_FACET[w->labels]];
+  hs_uint word = words[stride * (hs_uint)w->tet + HS_LABELS_FACET[w->labels]];
   if (word != HS_GLUE_BOUNDARY) {
     const hs_int next_tet = (hs_int)(word >> 5);
     const hs_uint next_labels = HS_TNEXT_BY_INDEX[w->labels][word & 31u];
@@ -108,12 +109,15 @@ HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) {
   w->tet = w->from_tet;
   w->labels = w->from_labels ^ 1u;
   w->sign = 1.0f;
-  word = glue[4u * (hs_uint)w->tet + HS_LABELS_FACET[w->labels]];
+  word = words[stride * (hs_uint)w->tet + HS_LABELS_FACET[w->labels]];
   if (word == HS_GLUE_BOUNDARY) return 0u; /* the start is the whole path */
   w->tet = (hs_int)(word >> 5);
   w->labels = HS_TNEXT_BY_INDEX[w->labels][word & 31u];
   w->sign = ((HS_PERM_EVEN_MASK >> (word & 31u)) & 1u) ? -1.0f : 1.0f;
   return 1u;
 }
+
+/* The same over the resident gluings (four words per tetrahedron). */
+HS_INLINE hs_uint hs_ring_step(hs_ring_walk* w, HS_GLOBAL const hs_uint* glue) { return hs_ring_step_in(w, glue, 4u); }
 
 #endif

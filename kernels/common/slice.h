@@ -12,10 +12,10 @@
  *  - Triangles follow the tetrahedron's orientation, so a consistently oriented complex gives
  *    a consistently oriented surface.
  *  - Each edge has one owner: the first (tetrahedron, local edge) of its ring in tetrahedron
- *    order (owner_mask bit e of tetrahedron t). The owner of a crossed edge sends its message
- *    round the ring along the routing addresses tnext gave at upload (step 5): it gathers
- *    polygon normals and tetrahedron 4-normals, names the surface vertex and tells every
- *    tetrahedron of the ring its id.
+ *    order (owner_mask bit e of tetrahedron t, stored in the complex file). The owner of a
+ *    crossed edge sends its message round the ring, addressed by tnext over the slice's ring
+ *    records (step 5): it gathers polygon normals and tetrahedron 4-normals, names the
+ *    surface vertex and tells every tetrahedron of the ring its id.
  *
  * Valid in C++17 and OpenCL C. */
 #ifndef HS_KERNELS_COMMON_SLICE_H
@@ -40,20 +40,20 @@
  * which an active set touches only sparsely). 16 bytes on both sides (host/engine/kernel_abi.h). */
 typedef struct {
   hs_int tet;
-  hs_uint code;           /* case index | owned crossed edges << 4 | all owned edges << 10 */
+  hs_uint code;           /* case index | owned crossed edges << 4 */
   hs_uint first_triangle; /* its first triangle in the surface */
   hs_uint first_vertex;   /* the surface vertex of its first owned crossed edge */
 } hs_active;
 
-/* A member of an edge's ring, as the routing addresses hold it (host/engine/resident.h): its
- * tetrahedron, its local edge, whether it is oriented against the ring's owner (reached across
- * an odd number of orientation-reversing gluings: non-orientable complexes only), and whether
- * it ends the ring (bit 31; tetrahedra are below 2^27, so bits 4..30 hold them). */
-#define HS_RING_LAST 0x80000000u
-HS_INLINE hs_uint hs_ring_member(hs_uint tet, hs_uint edge, hs_uint reversed) {
-  return (tet << 4) | (reversed << 3) | edge;
-}
-HS_INLINE hs_uint hs_member_tet(hs_uint m) { return (m >> 4) & 0x07ffffffu; }
+/* What a ring walk reads at each step, in one record (half a cache line): the gluings of an
+ * active tetrahedron re-addressed to slots (hs_readdress) and its polygon normal. These are
+ * the slice's routing addresses: built for its active set only, so the resident complex holds
+ * none (docs/DESIGN.md, "Message routing"). 32 bytes. */
+typedef struct {
+  hs_uint glue[4];
+  HS_ALIGN16 hs_float4 normal;
+} hs_ring_slot;
+#define HS_RING_SLOT_WORDS 8u
 
 /* ---- Step 1, one virtual processor per vertex: its signed value. Adding +0 turns a -0
  * into +0, so that the sign bit alone tells "above or on" (s >= 0) from "below". ---- */
@@ -195,11 +195,11 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base, HS_GL
   for (hs_uint sb = first; sb < end; sb += HS_SUB_BLOCK) {
     for (hs_uint rest = cut_mask[sb / HS_SUB_BLOCK]; rest != 0u; rest &= rest - 1u) {
       const hs_uint t = sb + hs_lowest_bit(rest);
-      const hs_uint c = cases[t], mine = owner_mask[t];
-      const hs_uint owned = HS_CASE_CROSSED[c] & mine;
+      const hs_uint c = cases[t];
+      const hs_uint owned = HS_CASE_CROSSED[c] & owner_mask[t];
       hs_active r;
       r.tet = (hs_int)t;
-      r.code = c | (owned << 4) | (mine << 10);
+      r.code = c | (owned << 4);
       r.first_triangle = tri;
       r.first_vertex = vert;
       active[slot] = r;
@@ -213,12 +213,28 @@ HS_INLINE void hs_compact_block(hs_uint first, hs_uint end, hs_uint4 base, HS_GL
 }
 
 /* ---- Step 4, one per active tetrahedron: the polygon's normal (area-weighted, in H's
- * coordinates: polygon_normal[slot]); the tetrahedron's 4-normal (routed hue only); and, for
- * each crossed edge it owns, the surface vertex's owner slot (vertex_owner[vertex]), the first
- * member of the edge's ring among the routing addresses (vertex_ring[vertex], where the
- * router's message starts), its position, and what of its shading needs the edge's vertices
- * (the paper's angle, the exact normal's direction), computed here where the vertices are
- * loaded anyway. ---- */
+ * coordinates) and its gluings re-addressed to the active set, side by side in ring[slot] so
+ * that each step of a ring walk reads one record; the tetrahedron's 4-normal (routed hue
+ * only); and, for each crossed edge it owns, the surface vertex's owner (vertex_owner[vertex]
+ * = slot << 3 | edge, where the router starts), its position, and what of its shading needs
+ * the edge's vertices (the paper's angle, the exact normal's direction), computed here where
+ * the vertices are loaded anyway. ---- */
+
+/* ring[slot].glue[f] = the gluing word of facet f with the neighbour's slot in place of its
+ * tetrahedron, for every facet that holds a crossed edge (its neighbour is then active: every
+ * tetrahedron around a crossed edge is cut); HS_GLUE_BOUNDARY for the others, which no ring
+ * walk crosses (a walk around a crossed edge crosses only facets that hold it). */
+HS_INLINE void hs_readdress(hs_uint slot, hs_int t, hs_uint c, HS_GLOBAL const hs_uint* glue,
+                            HS_GLOBAL const hs_int* slot_of, HS_GLOBAL hs_ring_slot* ring) {
+  for (hs_uint f = 0u; f < 4u; ++f) {
+    const hs_uint others = 15u & ~(1u << f), states = c & others;
+    const hs_uint word = glue[4u * (hs_uint)t + f];
+    hs_uint out = HS_GLUE_BOUNDARY;
+    if (states != 0u && states != others && word != HS_GLUE_BOUNDARY)
+      out = ((hs_uint)slot_of[word >> 5] << 5) | (word & 31u);
+    ring[slot].glue[f] = out;
+  }
+}
 
 /* Whether a slice with these hue bits reads the vertex 4-normals (the paper's hue, the exact
  * shading). */
@@ -227,29 +243,31 @@ HS_INLINE hs_uint hs_reads_vertex_normal4(hs_uint hue_mode) {
 }
 
 /* Prefetch for the polygon step of slot i (one per active slot, before hs_polygon): what
- * slot i + HS_AHEAD_FAR will gather first (its tetrahedron and edge base), and what slot
- * i + HS_AHEAD_NEAR gathers next, now that the far prefetch has brought those in: its
- * vertices' positions, heights (use_heights) and 4-normals (use_normal4), and the ring bounds
- * of the edges it owns. Active tetrahedra are a sparse subset of the resident arrays, so
+ * slot i + HS_AHEAD_FAR will gather first (its tetrahedron and gluings), and what slot
+ * i + HS_AHEAD_NEAR gathers next, now that the far prefetch has brought its tetrahedron and
+ * gluings in: its vertices' positions, heights (use_heights) and 4-normals (use_normal4), and
+ * its neighbours' slots. Active tetrahedra are a sparse subset of the resident arrays, so
  * each of these gathers is a cache miss the hardware's prefetcher cannot predict; issued
  * ahead, several are in flight while slot i computes (measured: polygons 9.5 -> 7.2 ms
  * sequential, 3.9 -> 2.9 ms OpenCL at 800k, w = 2.9). */
 #define HS_AHEAD_FAR 16u
 #define HS_AHEAD_NEAR 8u
 HS_ALWAYS_INLINE void hs_polygon_prefetch(hs_uint i, hs_uint A, HS_GLOBAL const hs_active* active,
-                                          HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_uint* edge_base,
-                                          HS_GLOBAL const hs_uint* ring_begin, HS_GLOBAL const hs_float4* pos,
-                                          HS_GLOBAL const float* heights, hs_uint use_heights,
-                                          HS_GLOBAL const hs_float4* vertex_normal4, hs_uint use_normal4) {
+                                          HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_uint* glue,
+                                          HS_GLOBAL const hs_float4* pos, HS_GLOBAL const float* heights,
+                                          hs_uint use_heights, HS_GLOBAL const hs_float4* vertex_normal4,
+                                          hs_uint use_normal4, HS_GLOBAL const hs_int* slot_of) {
   if (i + HS_AHEAD_FAR < A) {
     const hs_int t = active[i + HS_AHEAD_FAR].tet;
     HS_PREFETCH(tets + t);
-    HS_PREFETCH(edge_base + t);
+    HS_PREFETCH(glue + 4u * (hs_uint)t);
   }
   if (i + HS_AHEAD_NEAR < A) {
-    const hs_active rec = active[i + HS_AHEAD_NEAR];
-    const hs_int t = rec.tet;
-    if ((rec.code >> 4) & 63u) HS_PREFETCH(ring_begin + edge_base[t]);
+    const hs_int t = active[i + HS_AHEAD_NEAR].tet;
+    for (hs_uint f = 0u; f < 4u; ++f) {
+      const hs_uint word = glue[4u * (hs_uint)t + f];
+      if (word != HS_GLUE_BOUNDARY) HS_PREFETCH(slot_of + (word >> 5));
+    }
     const hs_int4 v = tets[t];
     HS_PREFETCH(pos + v.x);
     HS_PREFETCH(pos + v.y);
@@ -273,12 +291,10 @@ HS_ALWAYS_INLINE void hs_polygon_prefetch(hs_uint i, hs_uint A, HS_GLOBAL const 
 HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* tets, HS_GLOBAL const hs_float4* pos,
                           HS_GLOBAL const float* heights, hs_uint use_heights,
                           HS_GLOBAL const hs_float4* vertex_normal4, hs_plane H, hs_uint hue_mode,
-                          HS_GLOBAL const hs_uint* edge_base, HS_GLOBAL const hs_uint* ring_begin,
-                          HS_GLOBAL hs_float4* polygon_normal, HS_GLOBAL hs_float4* normal4,
-                          HS_GLOBAL hs_uint* vertex_owner, HS_GLOBAL hs_uint* vertex_ring,
+                          HS_GLOBAL hs_ring_slot* ring, HS_GLOBAL hs_float4* normal4, HS_GLOBAL hs_uint* vertex_owner,
                           HS_GLOBAL hs_float4* out_pos, HS_GLOBAL hs_float4* out_normal,
                           HS_GLOBAL hs_float4* shade_aux) {
-  const hs_uint c = rec.code & 15u, owned = (rec.code >> 4) & 63u, mine = rec.code >> 10;
+  const hs_uint c = rec.code & 15u, owned = rec.code >> 4;
   const hs_int4 v = tets[rec.tet];
   /* The four vertices once (not twice per crossed edge). */
   const hs_float4 x[4] = {pos[v.x], pos[v.y], pos[v.z], pos[v.w]};
@@ -311,18 +327,15 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
     const hs_float4 q2 = q[HS_CASE_EDGES[c][3u * k + 2u - H.flip]];
     sum = sum + hs_cross3(q1 - q0, q2 - q0);
   }
-  polygon_normal[slot] = sum;
+  ring[slot].normal = sum;
   /* The tetrahedron's 4-normal only where the hue is routed: the paper's mode reads the vertex
    * 4-normals instead. */
   const hs_uint mode = hue_mode & HS_HUE_MODE_MASK;
   if (mode == HS_HUE_ROUTED) normal4[slot] = hs_tet_normal4(x[0], x[1], x[2], x[3]);
   hs_uint vid = rec.first_vertex;
-  /* The tetrahedron's owned edges are numbered from edge_base in local edge order. */
-  const hs_uint base = owned ? edge_base[rec.tet] : 0u;
   for (hs_uint rest = owned; rest != 0u; rest &= rest - 1u) {
     const hs_uint e = hs_lowest_bit(rest);
-    vertex_owner[vid] = slot;
-    vertex_ring[vid] = ring_begin[base + hs_popcount6(mine & ((1u << e) - 1u))];
+    vertex_owner[vid] = (slot << 3) | e;
     out_pos[vid] = q[e];
     if (mode == HS_HUE_VERTEX || (hue_mode & HS_SHADE_EXACT)) {
       const hs_edge_cut cut = hs_edge_cut_of(v, e, sv);
@@ -337,81 +350,76 @@ HS_INLINE void hs_polygon(hs_uint slot, hs_active rec, HS_GLOBAL const hs_int4* 
 }
 
 /* ---- Step 5, one per group of HS_ROUTE_LANES consecutive surface vertices: the router. For
- * each surface vertex (a crossed edge), the message goes round the edge's ring along the
- * routing addresses that tnext gave at upload (the members from vertex_ring[vertex] to the one
- * marked last: the same tetrahedra, in the same order, as a tnext walk from the owner, which
- * every tetrahedron of a crossed edge's ring is: all are cut). At each member (slot_of names
- * its slot in this slice) it adds the polygon normal (and the 4-normal, routed hue), turned to
- * the owner's orientation, and leaves the surface vertex id (edge_vertex[6 slot + local
- * edge]); at the end it leaves the sums for the vertex's finishing (step 5b): vertex_sum =
- * (summed polygon normal, and in w the cosine of the routed angle with H's normal,
- * hs_routed_cosine). The addresses make the members' loads independent of one another, where
- * a walk is a chain of dependent loads and table steps (docs/DESIGN.md, "Message routing";
- * the measurements in docs/PERFORMANCE.md). Before its messages a group prefetches what the groups
- * after it read (hs_route_prefetch). ---- */
+ * each surface vertex (a crossed edge, named by its owner in vertex_owner), the message walks
+ * the edge's ring with tnext (common/ring.h) over the ring records of step 4, at most
+ * max_ring steps (the active slots: no ring holds a tetrahedron twice, so no walk is ever cut
+ * short), summing the polygon normals (and 4-normals, routed hue) of the tetrahedra it passes,
+ * turned to the owner's orientation, and leaving the surface vertex id with each of them
+ * (edge_vertex[6 slot + local edge]); at the end it leaves the sums for the vertex's finishing
+ * (step 5b): vertex_sum = (summed polygon normal, and in w the cosine of the routed angle with
+ * H's normal, hs_routed_cosine). The group's walks advance in lockstep, one step of each in
+ * turn, so that the loads of several walks are in flight together: a walk is a chain of
+ * dependent loads, and one walk after another left the processor waiting on each (measured:
+ * most of the router's time was the wait for the next ring record). Each walk visits and sums
+ * exactly as it would alone. Before its walks a group prefetches what the walks of the groups
+ * after it will read (hs_route_prefetch; A is the number of active slots). ---- */
 #define HS_ROUTE_LANES 4u
-/* Prefetch for the router's group of vertices first..end (owners at slots lo..hi of the A;
- * NV vertices): the members of the vertices HS_MEMBERS_AHEAD later, the slots of the first
- * HS_RING_PAD members of the vertices HS_SLOTS_AHEAD later (their members came in a step
- * before; the distances were even at half and twice these), and the polygon
- * normals, 4-normals (routed hue) and edge-vertex rows of slots lo + HS_ROUTE_AHEAD ..
- * hi + HS_ROUTE_AHEAD. Owners come in slot order and a ring's other slots lie mostly a little
- * after its owner (its first tetrahedron): half of the rings of a plate-4 slice span under 30
- * slots, 90 % under 700. So the messages read these arrays as a stream that moves forward
- * with the owners, but in a jumbled order that the hardware's prefetcher does not follow, and
- * this VM's last-level cache holds only a few MiB: each record's first touch was a miss to
- * memory (measured with the walks: route 3.8 -> 3.2 ms OpenCL, 7.1 -> 5.9 sequential at 800k,
- * w = 2.9). */
+/* Prefetch for the router's group of owners at slots lo..hi: the ring records, 4-normals
+ * (routed hue) and edge-vertex rows of slots lo + HS_ROUTE_AHEAD .. hi + HS_ROUTE_AHEAD of the
+ * A. Owners come in slot order and a ring's other slots lie mostly a little after its owner
+ * (its first tetrahedron): half of the rings of a plate-4 slice span under 30 slots, 90 % under
+ * 700. So the walks read these arrays as a stream that moves forward with the owners, but in a
+ * jumbled order that the hardware's prefetcher does not follow, and this VM's last-level
+ * cache holds only a few MiB: each record's first touch was a miss to memory. Brought in a
+ * stream ahead of the walks (measured: route 3.8 -> 3.2 ms OpenCL, 7.1 -> 5.9 sequential at
+ * 800k, w = 2.9; 128, 512 and 1024 slots ahead were no better). */
 #define HS_ROUTE_AHEAD 256u
-#define HS_MEMBERS_AHEAD 32u
-#define HS_SLOTS_AHEAD 16u
-#define HS_RING_PAD 8u
-HS_ALWAYS_INLINE void hs_route_prefetch(hs_uint first, hs_uint end, hs_uint NV, hs_uint lo, hs_uint hi, hs_uint A,
-                                        HS_GLOBAL const hs_uint* vertex_ring, HS_GLOBAL const hs_uint* ring_member,
-                                        HS_GLOBAL const hs_int* slot_of, HS_GLOBAL const hs_float4* polygon_normal,
+HS_ALWAYS_INLINE void hs_route_prefetch(hs_uint lo, hs_uint hi, hs_uint A, HS_GLOBAL const hs_ring_slot* ring,
                                         HS_GLOBAL const hs_float4* normal4, hs_uint routed,
                                         HS_GLOBAL const hs_int* edge_vertex) {
-  for (hs_uint v = first + HS_MEMBERS_AHEAD; v < end + HS_MEMBERS_AHEAD && v < NV; ++v)
-    HS_PREFETCH(ring_member + vertex_ring[v]);
-  /* A fixed count of members, whatever the ring's length: a loop to the ring's last member
-   * was an exit branch mispredicted at every vertex (measured: route 0.86x sequential at 800k,
-   * w = 2.9). Past a short ring's end they name the next rings' tetrahedra, which is harmless,
-   * and the resident array ends in HS_RING_PAD spare members for the last ring. */
-  for (hs_uint v = first + HS_SLOTS_AHEAD; v < end + HS_SLOTS_AHEAD && v < NV; ++v) {
-    const hs_uint k = vertex_ring[v];
-    for (hs_uint j = 0u; j < HS_RING_PAD; ++j) HS_PREFETCH(slot_of + hs_member_tet(ring_member[k + j]));
-  }
   lo += HS_ROUTE_AHEAD;
   hi += HS_ROUTE_AHEAD;
   if (hi >= A) hi = A - 1u;
   if (lo > hi) return;
-  for (hs_uint p = lo & ~3u; p <= hi; p += 4u) HS_PREFETCH(polygon_normal + p);
+  for (hs_uint p = lo & ~1u; p <= hi; p += 2u) HS_PREFETCH(ring + p);
   if (routed)
     for (hs_uint p = lo & ~3u; p <= hi; p += 4u) HS_PREFETCH(normal4 + p);
   for (hs_uint b = (6u * lo) & ~15u; b <= 6u * hi + 5u; b += 16u) HS_PREFETCH(edge_vertex + b);
 }
-HS_INLINE void hs_route(hs_uint first, hs_uint end, hs_uint NV, hs_uint A, HS_GLOBAL const hs_uint* vertex_owner,
-                        HS_GLOBAL const hs_uint* vertex_ring, HS_GLOBAL const hs_uint* ring_member,
-                        HS_GLOBAL const hs_int* slot_of, HS_GLOBAL const hs_float4* polygon_normal,
-                        HS_GLOBAL const hs_float4* normal4, hs_float4 normal, hs_uint hue_mode,
-                        HS_GLOBAL hs_int* edge_vertex, HS_GLOBAL hs_float4* vertex_sum) {
+HS_INLINE void hs_route(hs_uint first, hs_uint end, hs_uint A, HS_GLOBAL const hs_uint* vertex_owner,
+                        HS_GLOBAL const hs_ring_slot* ring, HS_GLOBAL const hs_float4* normal4, hs_float4 normal,
+                        hs_uint hue_mode, hs_uint max_ring, HS_GLOBAL hs_int* edge_vertex,
+                        HS_GLOBAL hs_float4* vertex_sum) {
   const hs_uint routed = (hue_mode & HS_HUE_MODE_MASK) == HS_HUE_ROUTED;
-  hs_route_prefetch(first, end, NV, vertex_owner[first], vertex_owner[end - 1u], A, vertex_ring, ring_member, slot_of,
-                    polygon_normal, normal4, routed, edge_vertex);
-  for (hs_uint vid = first; vid < end; ++vid) {
-    hs_float4 sum_n = HS_F4(0.0f, 0.0f, 0.0f, 0.0f), sum_n4 = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
-    hs_uint k = vertex_ring[vid], m;
-    do {
-      m = ring_member[k++];
-      const hs_int u = slot_of[hs_member_tet(m)];
-      /* Turned to the owner's orientation before summing (only past an odd number of
-       * orientation-reversing gluings, which orientable complexes do not have). */
-      const float sign = (m & 8u) ? -1.0f : 1.0f;
-      sum_n = sum_n + polygon_normal[u] * sign;
-      if (routed) sum_n4 = sum_n4 + normal4[u] * sign;
-      edge_vertex[6 * u + (m & 7u)] = (hs_int)vid;
-    } while (!(m & HS_RING_LAST));
-    vertex_sum[vid] = HS_F4(sum_n.x, sum_n.y, sum_n.z, routed ? hs_routed_cosine(sum_n4, normal) : 0.0f);
+  /* The gluing words sit at the head of each 8-word ring record. */
+  HS_GLOBAL const hs_uint* words = (HS_GLOBAL const hs_uint*)ring;
+  hs_ring_walk w[HS_ROUTE_LANES];
+  hs_float4 sum_n[HS_ROUTE_LANES], sum_n4[HS_ROUTE_LANES];
+  const hs_uint n = end - first;
+  hs_uint alive = 0u;
+  for (hs_uint j = 0u; j < HS_ROUTE_LANES; ++j) {
+    sum_n[j] = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
+    sum_n4[j] = HS_F4(0.0f, 0.0f, 0.0f, 0.0f);
+    const hs_uint owner = j < n ? vertex_owner[first + j] : 0u;
+    w[j] = hs_ring_begin((hs_int)(owner >> 3), owner & 7u);
+    if (j < n) alive |= 1u << j;
+  }
+  hs_route_prefetch(vertex_owner[first] >> 3, vertex_owner[end - 1u] >> 3, A, ring, normal4, routed, edge_vertex);
+  for (hs_uint step = 0u; step < max_ring && alive != 0u; ++step) {
+    for (hs_uint j = 0u; j < HS_ROUTE_LANES; ++j) {
+      if (!((alive >> j) & 1u)) continue;
+      const hs_int u = w[j].tet;
+      /* Aligned with the owner's orientation before summing (w.sign is -1 only past an odd
+       * number of orientation-reversing gluings, which orientable complexes do not have). */
+      sum_n[j] = sum_n[j] + ring[u].normal * w[j].sign;
+      if (routed) sum_n4[j] = sum_n4[j] + normal4[u] * w[j].sign;
+      edge_vertex[6 * u + hs_ring_edge(&w[j])] = (hs_int)(first + j);
+      if (!hs_ring_step_in(&w[j], words, HS_RING_SLOT_WORDS)) alive &= ~(1u << j);
+    }
+  }
+  for (hs_uint j = 0u; j < n; ++j) {
+    const hs_float4 sum = sum_n[j];
+    vertex_sum[first + j] = HS_F4(sum.x, sum.y, sum.z, routed ? hs_routed_cosine(sum_n4[j], normal) : 0.0f);
   }
 }
 

@@ -1,14 +1,23 @@
 #include "complex/complex_file.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
+#include "common/tnext.h"
+#include "complex/device_form.h"
+#include "complex/trusted_file.h"
 #include "files/atomic_file.h"
 #include "files/checksum.h"
 
@@ -17,24 +26,66 @@ namespace hs {
 namespace {
 
 constexpr char kMagic[8] = {'H', 'S', 'L', 'C', 'P', 'L', 'X', '\0'};
-constexpr std::size_t kHeaderBytes = 48;
 constexpr std::uint32_t kFlagParam = 1, kFlagNormal4 = 2, kFlagExactNormals = 4, kFlagField = 8;
 constexpr std::uint32_t kKnownFlags = kFlagParam | kFlagNormal4 | kFlagExactNormals | kFlagField;
+constexpr std::size_t kAlign = 128;
+constexpr std::uint64_t kMaxTets = HS_GLUE_MAX_TETS, kMaxVertices = std::uint64_t(1) << 31;
 
-struct Header {
+// Version 1, read only.
+constexpr std::size_t kHeaderBytesV1 = 48;
+struct HeaderV1 {
   char magic[8];
   std::uint32_t version, flags;
   std::uint64_t vertices, tets;
   std::uint32_t provenance_bytes, field_name_bytes;
   std::uint64_t checksum;
 };
+static_assert(sizeof(HeaderV1) == kHeaderBytesV1, "version 1 header layout");
+
+constexpr std::size_t kHeaderBytes = 128;
+struct Header {
+  char magic[8];
+  std::uint32_t version, flags;
+  std::uint64_t vertices, tets;
+  std::uint32_t provenance_bytes, field_name_bytes;
+  double field_scale;
+  std::uint64_t file_bytes;
+  std::uint8_t digest[32];
+  std::uint8_t reserved[40];
+};
 static_assert(sizeof(Header) == kHeaderBytes, "header layout");
 
-template <class T>
-void append(std::vector<char>& out, const std::vector<T>& v) {
-  const char* p = reinterpret_cast<const char*>(v.data());
-  out.insert(out.end(), p, p + v.size() * sizeof(T));
+std::size_t aligned(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
+
+// Memory for a file's bytes: aligned for every array, on transparent huge pages where the
+// kernel offers them (a 2 MiB page is one fault where 4 KiB pages are 512, and faults are what
+// this VM's reads cost most).
+std::shared_ptr<std::uint8_t> allocate_bytes(std::size_t n) {
+  constexpr std::size_t kHuge = std::size_t(2) << 20;
+  const std::size_t align = n >= kHuge ? kHuge : kAlign;
+  void* p = nullptr;
+  if (::posix_memalign(&p, align, std::max<std::size_t>((n + align - 1) / align * align, align)) != 0)
+    throw std::bad_alloc();
+  if (align == kHuge) ::madvise(p, (n + align - 1) / align * align, MADV_HUGEPAGE);
+  return std::shared_ptr<std::uint8_t>(static_cast<std::uint8_t*>(p), [](std::uint8_t* q) { std::free(q); });
 }
+
+std::string where(std::uint64_t k) {
+  return " at tetrahedron " + std::to_string(k / 4) + ", label " + std::to_string(k % 4);
+}
+
+// A field scale the isovalues can divide by: a normal number whose inverse is finite (T = w /
+// K): a subnormal K such as 5e-324 would make every isovalue infinite.
+void check_field_scale(const std::string& path, double k) {
+  if (!std::isnormal(k) || !std::isfinite(1.0 / k) || std::fabs(k) > 1e30) {
+    std::ostringstream o;
+    o << k;
+    throw FileError(path, "field scale: " + o.str() + ", must be a normal number of magnitude at most 1e30");
+  }
+}
+
+// A version 1 file's complex (its checksum, sizes and index ranges checked).
+TetComplex parse_v1(const std::string& path, const char* data, std::size_t bytes);
 
 const char* file_kind(mode_t m) {
   if (S_ISDIR(m)) return "a directory";
@@ -71,66 +122,264 @@ std::string sanitized_utf8(const std::string& in) {
   return out;
 }
 
-TetComplex load_valid_complex(const std::string& path, Validation* validation) {
-  TetComplex c = load_complex(path);
-  const Validation v = validate(c);
-  if (validation) *validation = v;
-  if (!v.ok) throw FileError(path, "not a valid complex: " + v.error);
+
+void ComplexFile::lay_out(std::uint32_t flags) {
+  const std::uint64_t V = static_cast<std::uint64_t>(vertices_), T = static_cast<std::uint64_t>(tets_);
+  std::size_t at = kHeaderBytes;
+  text_at_ = at;
+  at = aligned(at + provenance_bytes_ + field_name_bytes_);
+  position_at_ = at;
+  at = aligned(at + 16 * V);
+  normal4_at_ = (flags & kFlagNormal4) ? at : 0;
+  if (flags & kFlagNormal4) at = aligned(at + 16 * V);
+  param_at_ = (flags & kFlagParam) ? at : 0;
+  if (flags & kFlagParam) at = aligned(at + 12 * V);
+  tets_at_ = at;
+  at = aligned(at + 16 * T);
+  glue_at_ = at;
+  at = aligned(at + 16 * T);
+  owner_at_ = at;
+  end_ = at + T;
+}
+
+ComplexFile ComplexFile::encode(const TetComplex& c) {
+  const std::int64_t V = c.num_vertices(), T = c.num_tets();
+  if (static_cast<std::uint64_t>(T) > kMaxTets) throw std::length_error("more than 2^27 tetrahedra do not fit the complex file");
+  if (c.tet_vertices.size() != 4 * static_cast<std::size_t>(T) || c.adj.size() != c.tet_vertices.size() ||
+      c.pmt.size() != c.tet_vertices.size() || (c.has_param() && c.param.size() != c.position.size()) ||
+      (!c.normal4.empty() && c.normal4.size() != c.position.size()) ||
+      (!c.owner_mask.empty() && c.owner_mask.size() != static_cast<std::size_t>(T)))
+    throw std::invalid_argument("encoding a complex whose arrays have inconsistent sizes");
+  for (std::size_t k = 0; k < c.adj.size(); ++k)
+    if (c.tet_vertices[k] < 0 || c.tet_vertices[k] >= V || c.adj[k] < -1 || c.adj[k] >= T ||
+        !Perm::is_valid_code(c.pmt[k].code()))
+      throw std::invalid_argument("encoding a complex with an index out of range" + where(k));
+  ComplexFile f;
+  f.vertices_ = V;
+  f.tets_ = T;
+  f.provenance_ = c.provenance;
+  f.field_name_ = c.field_name;
+  f.field_scale_ = c.is_graph() ? c.field_scale : 1.0;
+  f.exact_normals_ = c.exact_normals && !c.normal4.empty();
+  f.provenance_bytes_ = static_cast<std::uint32_t>(c.provenance.size());
+  f.field_name_bytes_ = static_cast<std::uint32_t>(c.field_name.size());
+  const std::uint32_t flags = (c.has_param() ? kFlagParam : 0) | (c.normal4.empty() ? 0 : kFlagNormal4) |
+                              (f.exact_normals_ ? kFlagExactNormals : 0) | (c.is_graph() ? kFlagField : 0);
+  f.lay_out(flags);
+  f.size_ = f.end_;
+  std::shared_ptr<std::uint8_t> bytes = allocate_bytes(f.size_);
+  std::uint8_t* b = bytes.get();
+  std::memset(b, 0, f.size_);
+  std::memcpy(b + f.text_at_, c.provenance.data(), c.provenance.size());
+  std::memcpy(b + f.text_at_ + c.provenance.size(), c.field_name.data(), c.field_name.size());
+  std::memcpy(b + f.position_at_, c.position.data(), 16 * static_cast<std::size_t>(V));
+  if (f.normal4_at_) std::memcpy(b + f.normal4_at_, c.normal4.data(), 16 * static_cast<std::size_t>(V));
+  if (f.param_at_) std::memcpy(b + f.param_at_, c.param.data(), 12 * static_cast<std::size_t>(V));
+  std::memcpy(b + f.tets_at_, c.tet_vertices.data(), 16 * static_cast<std::size_t>(T));
+  auto* glue = reinterpret_cast<std::uint32_t*>(b + f.glue_at_);
+  for (std::size_t k = 0; k < c.adj.size(); ++k) glue[k] = hs_glue_pack(c.adj[k], c.pmt[k].code());
+  auto* owner = b + f.owner_at_;
+  if (!c.owner_mask.empty()) {
+    std::memcpy(owner, c.owner_mask.data(), static_cast<std::size_t>(T));
+  } else if (T > 0 && check_structure(c).ok) {
+    const std::vector<std::uint8_t> o = edge_owner_masks(T, glue);
+    std::memcpy(owner, o.data(), o.size());
+  }  // else zeros: the complex is refused by the structural check before any owner is read
+  Header h{};
+  std::memcpy(h.magic, kMagic, 8);
+  h.version = kComplexFileVersion;
+  h.flags = flags;
+  h.vertices = static_cast<std::uint64_t>(V);
+  h.tets = static_cast<std::uint64_t>(T);
+  h.provenance_bytes = f.provenance_bytes_;
+  h.field_name_bytes = f.field_name_bytes_;
+  h.field_scale = f.field_scale_;
+  h.file_bytes = f.size_;
+  const Digest d = tree_digest(b + kHeaderBytes, f.size_ - kHeaderBytes);
+  std::memcpy(h.digest, d.data(), d.size());
+  std::memcpy(b, &h, sizeof h);
+  f.key_ = sha256(&h, sizeof h);
+  f.bytes_ = std::move(bytes);
+  return f;
+}
+
+namespace {
+
+// The bytes of `path`, a regular file, read whole. O_NONBLOCK: opening a FIFO does not wait
+// for a writer; it is then refused as not a regular file.
+std::shared_ptr<std::uint8_t> read_file(const std::string& path, std::size_t& size) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
+  size = static_cast<std::size_t>(st.st_size);
+  std::shared_ptr<std::uint8_t> bytes = allocate_bytes(size);
+  std::size_t at = 0;
+  while (at < size) {
+    const ssize_t n = ::read(fd, bytes.get() + at, std::min<std::size_t>(size - at, std::size_t(1) << 30));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw FileError(path, std::string("read failed: ") + std::strerror(errno));
+    if (n == 0) break;
+    at += static_cast<std::size_t>(n);
+  }
+  char extra;
+  if (at != size || ::read(fd, &extra, 1) != 0) throw FileError(path, "read failed (the file changed while it was read)");
+  return bytes;
+}
+
+}  // namespace
+
+ComplexFile ComplexFile::open(const std::string& path) {
+  std::size_t size = 0;
+  std::shared_ptr<std::uint8_t> bytes = read_file(path, size);
+  return from_bytes(path, std::move(bytes), size);
+}
+
+ComplexFile ComplexFile::parse(const std::string& path, const char* data, std::size_t bytes) {
+  std::shared_ptr<std::uint8_t> copy = allocate_bytes(bytes);
+  if (bytes) std::memcpy(copy.get(), data, bytes);
+  return from_bytes(path, std::move(copy), bytes);
+}
+
+ComplexFile ComplexFile::from_bytes(const std::string& path, std::shared_ptr<std::uint8_t> bytes, std::size_t size) {
+  std::uint32_t version = 0;
+  if (size >= 12 && std::memcmp(bytes.get(), kMagic, 8) == 0) std::memcpy(&version, bytes.get() + 8, 4);
+  if (version == 1) {
+    ComplexFile f = encode(parse_v1(path, reinterpret_cast<const char*>(bytes.get()), size));
+    f.path_ = path;
+    f.version_read_ = 1;
+    return f;
+  }
+  ComplexFile f;
+  f.path_ = path;
+  f.bytes_ = bytes;
+  f.size_ = size;
+  const std::uint8_t* b = bytes.get();
+  if (size < 8 || std::memcmp(b, kMagic, 8) != 0) throw FileError(path, "magic: not a hyperslice complex file");
+  if (size < kHeaderBytes)
+    throw FileError(path, "truncated: " + std::to_string(size) + " bytes, shorter than the header");
+  Header h{};
+  std::memcpy(&h, b, sizeof h);
+  if (h.version != kComplexFileVersion)
+    throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads versions 1 and " +
+                              std::to_string(kComplexFileVersion));
+  if (h.flags & ~kKnownFlags) throw FileError(path, "flags: unknown bits set");
+  if ((h.flags & kFlagExactNormals) && !(h.flags & kFlagNormal4))
+    throw FileError(path, "flags: exact normals without normals");
+  if (!(h.flags & kFlagField) && h.field_name_bytes != 0)
+    throw FileError(path, "field name: " + std::to_string(h.field_name_bytes) + " bytes, must be 0 without a field (flag 8)");
+  if ((h.flags & kFlagField) && (h.field_name_bytes == 0 || h.field_name_bytes > 4096))
+    throw FileError(path, "field name: " + std::to_string(h.field_name_bytes) + " bytes, must be 1..4096");
+  if (h.provenance_bytes > (1u << 20))
+    throw FileError(path, "provenance: " + std::to_string(h.provenance_bytes) + " bytes, more than 1 MiB");
+  if (h.vertices > kMaxVertices || h.tets > kMaxTets)
+    throw FileError(path, "counts: " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.tets) +
+                              " tetrahedra, beyond what this format holds (2^31, 2^27)");
+  if (h.flags & kFlagField) check_field_scale(path, h.field_scale);
+  else if (h.field_scale != 1.0) throw FileError(path, "field scale: must be 1 without a field (flag 8)");
+  for (const std::uint8_t r : h.reserved)
+    if (r != 0) throw FileError(path, "reserved: header bytes 88..127 must be zero");
+  f.vertices_ = static_cast<std::int64_t>(h.vertices);
+  f.tets_ = static_cast<std::int64_t>(h.tets);
+  f.provenance_bytes_ = h.provenance_bytes;
+  f.field_name_bytes_ = h.field_name_bytes;
+  f.lay_out(h.flags);
+  if (h.file_bytes != size || size != f.end_) {
+    if (size < f.end_)
+      throw FileError(path, "truncated: " + std::to_string(size) + " bytes, the header promises " + std::to_string(f.end_));
+    if (size > f.end_)
+      throw FileError(path, "size: " + std::to_string(size - f.end_) + " unexpected bytes after the data");
+    throw FileError(path, "file bytes: the header says " + std::to_string(h.file_bytes) + ", the layout gives " +
+                              std::to_string(f.end_));
+  }
+  Digest d{};
+  std::memcpy(d.data(), h.digest, d.size());
+  if (tree_digest(b + kHeaderBytes, size - kHeaderBytes) != d)
+    throw FileError(path, "digest: the data does not match its digest (the file is damaged)");
+  // The padding is zero: no bytes that no reader looks at (a place to hide data in).
+  const std::size_t ends[] = {f.text_at_ + f.provenance_bytes_ + f.field_name_bytes_,
+                              f.position_at_ + 16 * std::size_t(f.vertices_),
+                              f.normal4_at_ ? f.normal4_at_ + 16 * std::size_t(f.vertices_) : 0,
+                              f.param_at_ ? f.param_at_ + 12 * std::size_t(f.vertices_) : 0,
+                              f.tets_at_ + 16 * std::size_t(f.tets_), f.glue_at_ + 16 * std::size_t(f.tets_)};
+  for (const std::size_t e : ends)
+    for (std::size_t k = e; e && k < aligned(e); ++k)
+      if (b[k] != 0) throw FileError(path, "padding: byte " + std::to_string(k) + " is not zero");
+  f.provenance_ = sanitized_utf8(std::string(reinterpret_cast<const char*>(b + f.text_at_), h.provenance_bytes));
+  if (h.flags & kFlagField) {
+    f.field_name_ = sanitized_utf8(
+        std::string(reinterpret_cast<const char*>(b + f.text_at_ + h.provenance_bytes), h.field_name_bytes));
+    f.field_scale_ = h.field_scale;
+  }
+  f.exact_normals_ = (h.flags & kFlagExactNormals) != 0;
+  f.key_ = sha256(&h, sizeof h);
+  return f;
+}
+
+TetComplex ComplexFile::to_complex() const {
+  TetComplex c;
+  const std::size_t V = static_cast<std::size_t>(vertices_), T = static_cast<std::size_t>(tets_);
+  c.position.assign(position(), position() + V);
+  if (param()) c.param.assign(param(), param() + V);
+  if (normal4()) c.normal4.assign(normal4(), normal4() + V);
+  c.exact_normals = exact_normals_;
+  c.tet_vertices.assign(tets(), tets() + 4 * T);
+  c.adj.resize(4 * T);
+  c.pmt.resize(4 * T);
+  const std::uint32_t* g = glue();
+  for (std::size_t k = 0; k < 4 * T; ++k) {
+    if (c.tet_vertices[k] < 0 || static_cast<std::size_t>(c.tet_vertices[k]) >= V)
+      throw FileError(path_, "tets: id " + std::to_string(c.tet_vertices[k]) + " out of range" + where(k));
+    const std::uint32_t w = g[k];
+    if (w != HS_GLUE_BOUNDARY && ((w >> 5) >= T || (w & 31u) >= 24u))
+      throw FileError(path_, "glue: word " + std::to_string(w) + " names no tetrahedron and permutation" + where(k));
+    c.adj[k] = hs_glue_tet(w);
+    c.pmt[k] = w == HS_GLUE_BOUNDARY ? Perm() : Perm::from_index(w & 31u);
+  }
+  c.owner_mask.assign(owner(), owner() + T);
+  c.provenance = provenance_;
+  c.field_name = field_name_;
+  c.field_scale = field_scale_;
   return c;
 }
 
 void save_complex(const TetComplex& c, const std::string& path, OutputSet* set) {
-  std::vector<char> body;
-  body.insert(body.end(), c.provenance.begin(), c.provenance.end());
-  if (c.is_graph()) {
-    body.insert(body.end(), c.field_name.begin(), c.field_name.end());
-    append(body, std::vector<double>{c.field_scale});
-  }
-  append(body, c.position);
-  if (c.has_param()) append(body, c.param);
-  if (!c.normal4.empty()) append(body, c.normal4);
-  append(body, c.tet_vertices);
-  append(body, c.adj);
-  append(body, c.pmt);
-  Header h{};
-  std::memcpy(h.magic, kMagic, 8);
-  h.version = kComplexFileVersion;
-  h.flags = (c.has_param() ? kFlagParam : 0) | (c.normal4.empty() ? 0 : kFlagNormal4) |
-            (c.exact_normals && !c.normal4.empty() ? kFlagExactNormals : 0) | (c.is_graph() ? kFlagField : 0);
-  h.vertices = static_cast<std::uint64_t>(c.num_vertices());
-  h.tets = static_cast<std::uint64_t>(c.num_tets());
-  h.provenance_bytes = static_cast<std::uint32_t>(c.provenance.size());
-  h.field_name_bytes = static_cast<std::uint32_t>(c.field_name.size());
-  h.checksum = checksum64(body.data(), body.size());
-  write_output(path, [&](std::ostream& f) {
-    f.write(reinterpret_cast<const char*>(&h), sizeof h);
-    f.write(body.data(), static_cast<std::streamsize>(body.size()));
+  const ComplexFile f = ComplexFile::encode(c);
+  write_output(path, [&](std::ostream& o) {
+    o.write(reinterpret_cast<const char*>(f.data()), static_cast<std::streamsize>(f.file_bytes()));
   }, set);
 }
 
-TetComplex load_complex(const std::string& path) {
-  // A FIFO or a device would block or never end: only a regular file is read.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  std::vector<char> bytes(static_cast<std::size_t>(st.st_size));
-  f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (static_cast<std::size_t>(f.gcount()) != bytes.size() || f.peek() != std::char_traits<char>::eof())
-    throw FileError(path, "read failed (the file changed while it was read)");
-  return parse_complex(path, bytes.data(), bytes.size());
+void reseal_complex_file(char* bytes, std::size_t size) {
+  const Digest d = tree_digest(bytes + kHeaderBytes, size - kHeaderBytes);
+  std::memcpy(bytes + offsetof(Header, digest), d.data(), d.size());
 }
 
+TetComplex load_complex(const std::string& path) { return ComplexFile::open(path).to_complex(); }
+
 TetComplex parse_complex(const std::string& path, const char* data, std::size_t bytes) {
+  return ComplexFile::parse(path, data, bytes).to_complex();
+}
+
+TetComplex load_valid_complex(const std::string& path, Validation* validation) {
+  const TrustedFile t = open_valid_complex(path);
+  if (validation) *validation = t.validation;
+  return t.file.to_complex();
+}
+
+namespace {
+
+TetComplex parse_v1(const std::string& path, const char* data, std::size_t bytes) {
   const std::uint64_t size = bytes;
-  Header h{};
-  if (size < kHeaderBytes) throw FileError(path, "truncated: " + std::to_string(size) + " bytes, shorter than the header");
+  HeaderV1 h{};
+  if (size < kHeaderBytesV1) throw FileError(path, "truncated: " + std::to_string(size) + " bytes, shorter than the header");
   std::memcpy(&h, data, sizeof h);
   if (std::memcmp(h.magic, kMagic, 8) != 0) throw FileError(path, "magic: not a hyperslice complex file");
-  if (h.version != kComplexFileVersion)
-    throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads version " +
-                              std::to_string(kComplexFileVersion));
   if (h.flags & ~kKnownFlags) throw FileError(path, "flags: unknown bits set");
   if ((h.flags & kFlagExactNormals) && !(h.flags & kFlagNormal4))
     throw FileError(path, "flags: exact normals without normals");
@@ -143,15 +392,15 @@ TetComplex parse_complex(const std::string& path, const char* data, std::size_t 
                               " tetrahedra, beyond what this format holds");
   const std::uint64_t V = h.vertices, T = h.tets;
   const std::uint64_t field_bytes = (h.flags & kFlagField) ? h.field_name_bytes + 8ull : 0;
-  const std::uint64_t expected = kHeaderBytes + h.provenance_bytes + field_bytes + 16 * V +
+  const std::uint64_t expected = kHeaderBytesV1 + h.provenance_bytes + field_bytes + 16 * V +
                                  ((h.flags & kFlagParam) ? 12 * V : 0) +
                                  ((h.flags & kFlagNormal4) ? 16 * V : 0) + 16 * T + 16 * T + 4 * T;
   if (size < expected)
     throw FileError(path, "truncated: " + std::to_string(size) + " bytes, the header promises " + std::to_string(expected));
   if (size > expected)
     throw FileError(path, "size: " + std::to_string(size - expected) + " unexpected bytes after the data");
-  const char* body = data + kHeaderBytes;
-  if (checksum64(body, size - kHeaderBytes) != h.checksum)
+  const char* body = data + kHeaderBytesV1;
+  if (checksum64(body, size - kHeaderBytesV1) != h.checksum)
     throw FileError(path, "checksum: the data does not match its checksum (the file is damaged)");
   TetComplex c;
   std::size_t at = 0;
@@ -195,5 +444,7 @@ TetComplex parse_complex(const std::string& path, const char* data, std::size_t 
   }
   return c;
 }
+
+}  // namespace
 
 }  // namespace hs

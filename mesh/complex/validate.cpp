@@ -5,6 +5,10 @@
 #include <sstream>
 #include <vector>
 
+#include <thread>
+
+#include "common/perm_code.h"
+#include "common/tnext.h"
 #include "complex/cell_tuple.h"
 #include "complex/union_find.h"
 
@@ -24,7 +28,7 @@ class Checker {
     Topology& top = result_.topology;
     top.vertices = c_.num_vertices();
     top.tets = c_.num_tets();
-    if (!structure() || !edges() || !simplicial() || !links() || !orientation()) return result_;
+    if (!structure() || !edges() || !owners() || !simplicial() || !links() || !orientation()) return result_;
     top.euler = top.vertices - top.edges + top.facets - top.tets;
     if (top.closed && top.euler != 0)
       return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) +
@@ -155,6 +159,7 @@ class Checker {
     Topology& top = result_.topology;
     const std::int64_t T = c_.num_tets();
     std::vector<std::uint8_t> seen(static_cast<std::size_t>(T), 0);
+    owners_.assign(static_cast<std::size_t>(T), 0);
     ends_.assign(static_cast<std::size_t>(c_.num_vertices()), 0);
     edge_ends_.reserve(static_cast<std::size_t>(T + T / 4 + 16));  // about 1.15 T edges in a 3-manifold
     top.min_edge_degree = T > 0 ? 1 << 30 : 0;
@@ -164,6 +169,9 @@ class Checker {
     for (std::int64_t t = 0; t < T; ++t) {
       for (int e = 0; e < 6; ++e) {
         if (seen[t] & (1u << e)) continue;
+        // The first flag of a ring in tetrahedron order: its owner (every earlier flag was
+        // marked by the walk of its own ring).
+        owners_[t] |= static_cast<std::uint8_t>(1u << e);
         const CellTuple start{static_cast<std::int32_t>(t), edge_tuple_labels(e)};
         const std::int32_t va = c_.vertex(t, start.labels[0]), vb = c_.vertex(t, start.labels[1]);
         int degree = 0;
@@ -222,6 +230,20 @@ class Checker {
       }
     }
     top.mean_edge_degree = top.edges > 0 ? double(top.edge_degree_sum) / double(top.edges) : 0.0;
+    return true;
+  }
+
+  // The owner masks a loaded file holds (the engine reads them) against the rings' first flags.
+  bool owners() {
+    if (c_.owner_mask.empty()) return true;
+    if (c_.owner_mask.size() != owners_.size())
+      return fail(-1, -1, "owner masks: " + std::to_string(c_.owner_mask.size()) + " for " +
+                              std::to_string(owners_.size()) + " tetrahedra"), false;
+    for (std::size_t t = 0; t < owners_.size(); ++t)
+      if (c_.owner_mask[t] != owners_[t])
+        return fail(static_cast<std::int64_t>(t), -1, "owner mask " + std::to_string(c_.owner_mask[t]) +
+                                                          ", the first tetrahedra of its edges' rings give " +
+                                                          std::to_string(owners_[t])), false;
     return true;
   }
 
@@ -357,6 +379,7 @@ class Checker {
   const TetComplex& c_;
   Validation result_;
   std::vector<std::int64_t> ends_;
+  std::vector<std::uint8_t> owners_;  // per tetrahedron: the edges whose ring starts there
   struct EdgeEnds {
     std::int32_t lo;
     std::uint32_t hi;
@@ -369,6 +392,122 @@ class Checker {
 }  // namespace
 
 Validation validate(const TetComplex& c) { return Checker(c).run(); }
+
+namespace {
+
+// The first problem among tetrahedra [lo, hi) (and, for lo == 0, the vertices), or ok.
+struct DeviceProblem {
+  std::int64_t tet = -1;
+  int facet = -1;
+  std::string what;
+};
+
+bool finite4(const glm::vec4& x) {
+  return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(x.w);
+}
+
+DeviceProblem check_device_range(const DeviceArrays& d, std::int64_t lo, std::int64_t hi) {
+  const std::int64_t V = d.vertices, T = d.tets;
+  const std::int32_t* tv = d.tet_vertices;
+  const std::uint32_t* glue = d.glue;
+  for (std::int64_t t = lo; t < hi; ++t) {
+    const std::int32_t* v = tv + 4 * t;
+    for (int i = 0; i < 4; ++i) {
+      if (v[i] < 0 || v[i] >= V) return {t, i, "vertex id " + std::to_string(v[i]) + " out of range"};
+      for (int j = 0; j < i; ++j)
+        if (v[j] == v[i])
+          return {t, i, "repeats vertex " + std::to_string(v[i]) + " (labels " + std::to_string(j) + " and " +
+                            std::to_string(i) + ")"};
+    }
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t w = glue[4 * t + i];
+      if (w == HS_GLUE_BOUNDARY) continue;
+      const std::int64_t u = w >> 5;
+      const hs_uint index = w & 31u;
+      if (u >= T || index >= 24u) return {t, i, "gluing word " + std::to_string(w) + " names no tetrahedron and permutation"};
+      const hs_uint s = HS_PERM_BY_INDEX[index];
+      const int back = static_cast<int>(hs_perm_image(s, static_cast<hs_uint>(i)));
+      const std::uint32_t expected = (static_cast<std::uint32_t>(t) << 5) | hs_perm_index(hs_perm_inverse(s));
+      if (glue[4 * u + back] != expected) {
+        if (hs_glue_tet(glue[4 * u + back]) != t)
+          return {t, i, "adjacency is not reciprocal: facet " + std::to_string(back) + " of neighbour " +
+                            std::to_string(u) + " points to " + std::to_string(hs_glue_tet(glue[4 * u + back]))};
+        return {t, i, "gluing and the neighbour's are not inverse"};
+      }
+      const std::int32_t* x = tv + 4 * u;
+      for (int j = 0; j < 4; ++j)
+        if (j != i && x[hs_perm_image(s, static_cast<hs_uint>(j))] != v[j])
+          return {t, i, "label " + std::to_string(j) + " (vertex " + std::to_string(v[j]) + ") meets label " +
+                            std::to_string(hs_perm_image(s, static_cast<hs_uint>(j))) + " of neighbour " +
+                            std::to_string(u) + " (vertex " + std::to_string(x[hs_perm_image(s, static_cast<hs_uint>(j))]) + ")"};
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
+  Validation r;
+  r.topology.vertices = d.vertices;
+  r.topology.tets = d.tets;
+  auto fail = [&](std::int64_t t, int f, const std::string& what) {
+    r.ok = false;
+    r.tet = t;
+    r.facet = f;
+    std::ostringstream s;
+    if (t >= 0) s << "tetrahedron " << t;
+    if (f >= 0) s << ", facet " << f;
+    if (t >= 0) s << ": ";
+    s << what;
+    r.error = s.str();
+    return r;
+  };
+  if (d.tets <= 0) return fail(-1, -1, "the complex has no tetrahedra");
+  if (d.tets > HS_GLUE_MAX_TETS) return fail(-1, -1, "more than 2^27 tetrahedra");
+  if (d.vertices <= 0 || !d.position || !d.tet_vertices || !d.glue) return fail(-1, -1, "the complex has no vertices");
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::int64_t per = (d.tets + threads - 1) / threads;
+  std::vector<DeviceProblem> found(threads);
+  std::vector<std::int64_t> zero_normals(threads, 0);
+  std::vector<std::int64_t> bad_vertex(threads, -1);
+  std::vector<std::string> bad_what(threads);
+  auto work = [&](unsigned k) {
+    // Vertices are shared out the same way, then the tetrahedra.
+    const std::int64_t vper = (d.vertices + threads - 1) / threads;
+    for (std::int64_t v = k * vper; v < std::min<std::int64_t>(d.vertices, (k + 1) * vper); ++v) {
+      if (!finite4(d.position[v])) {
+        bad_vertex[k] = v, bad_what[k] = "position";
+        break;
+      }
+      if (d.normal4) {
+        const glm::vec4& n = d.normal4[v];
+        if (!finite4(n)) {
+          bad_vertex[k] = v, bad_what[k] = "normal4";
+          break;
+        }
+        if (n.x * n.x + n.y * n.y + n.z * n.z + n.w * n.w < 1e-12f) ++zero_normals[k];
+      }
+    }
+    found[k] = check_device_range(d, k * per, std::min<std::int64_t>(d.tets, (k + 1) * per));
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (unsigned k = 0; k < threads; ++k)
+    if (found[k].tet >= 0) return fail(found[k].tet, found[k].facet, found[k].what);
+  for (unsigned k = 0; k < threads; ++k)
+    if (bad_vertex[k] >= 0)
+      return fail(-1, -1, "vertex " + std::to_string(bad_vertex[k]) + ": " + bad_what[k] + " is not finite");
+  std::int64_t boundary = 0;
+  for (std::int64_t k = 0; k < 4 * d.tets; ++k) boundary += d.glue[k] == HS_GLUE_BOUNDARY;
+  for (const std::int64_t z : zero_normals) r.topology.zero_normals += z;
+  r.topology.boundary_facets = boundary;
+  r.topology.closed = boundary == 0;
+  r.topology.facets = (4 * d.tets + boundary) / 2;
+  return r;
+}
 
 Validation check_structure(const TetComplex& c) { return Checker(c).structure_only(); }
 

@@ -41,9 +41,29 @@ struct Validation {
 // edges with the same two vertices, no two facets with the same three), vertex links that are
 // connected 2-spheres (discs on the boundary), consistent orientation (every gluing odd) when
 // the complex is orientable (a non-orientable one is accepted, with orientation_loop), and
-// Euler characteristic 0 for a closed complex, half its boundary's for one with boundary.
+// Euler characteristic 0 for a closed complex, half its boundary's for one with boundary; and,
+// where the complex has owner masks (a loaded file's), that they name each ring's first
+// tetrahedron.
 // Never throws on malformed input.
 Validation validate(const TetComplex& c);
+
+// The complex in the device form (complex/device_form.h, the complex file's arrays): counts
+// and pointers to position[V], normal4[V] (may be null), tets[4T], glue[4T].
+struct DeviceArrays {
+  std::int64_t vertices = 0, tets = 0;
+  const glm::vec4* position = nullptr;
+  const glm::vec4* normal4 = nullptr;
+  const std::int32_t* tet_vertices = nullptr;
+  const std::uint32_t* glue = nullptr;
+};
+
+// The engine's guard on the device form, the same checks as check_structure (at least one
+// tetrahedron and at most 2^27, vertex ids in range and distinct, gluing words that name a
+// tetrahedron and a permutation, finite positions and 4-normals, reciprocal gluings with
+// inverse permutations and matching facet vertices), in one linear pass on `threads` threads
+// (0: every hardware thread). The first problem in tetrahedron order is reported, whatever the
+// thread count. Never throws on malformed input.
+Validation check_device_structure(const DeviceArrays& d, unsigned threads = 0);
 
 // The first checks of validate() only, up to matching facet vertices: O(T), what the engine
 // needs to stay within its arrays on any input (every tnext step lands on a tetrahedron that

@@ -1,7 +1,7 @@
 // libFuzzer target: the complex file's loader, then validation, then one slice by the
 // sequential path (which runs the kernels' per-processor functions), on arbitrary bytes.
 //
-// The input's checksum is recomputed before parsing, so mutations reach the structural checks
+// The input's checksum (version 1) or digest (version 2) is recomputed before parsing, so mutations reach the structural checks
 // instead of stopping at the checksum (tested on its own in test_io.cpp). Oracles: no crash,
 // no sanitizer report, and a complex that validate() accepts as closed slices watertight.
 //
@@ -18,11 +18,15 @@
 #include "engine/engine.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  constexpr std::size_t kHeader = 48, kChecksumAt = 40;
+  constexpr std::size_t kHeaderV1 = 48, kChecksumAtV1 = 40, kHeaderV2 = 128;
   std::vector<char> bytes(data, data + size);
-  if (size >= kHeader) {
-    const std::uint64_t sum = hs::checksum64(bytes.data() + kHeader, size - kHeader);
-    std::memcpy(bytes.data() + kChecksumAt, &sum, sizeof sum);
+  std::uint32_t version = 0;
+  if (size >= 12) std::memcpy(&version, bytes.data() + 8, 4);
+  if (version == 2 && size >= kHeaderV2) {
+    hs::reseal_complex_file(bytes.data(), size);
+  } else if (size >= kHeaderV1) {
+    const std::uint64_t sum = hs::checksum64(bytes.data() + kHeaderV1, size - kHeaderV1);
+    std::memcpy(bytes.data() + kChecksumAtV1, &sum, sizeof sum);
   }
   hs::TetComplex c;
   try {

@@ -1,0 +1,38 @@
+#include "complex/device_form.h"
+
+#include <stdexcept>
+
+#include "common/ring.h"
+#include "common/tnext.h"
+
+namespace hs {
+
+std::vector<std::uint32_t> pack_gluings(const TetComplex& c) {
+  if (c.num_tets() > HS_GLUE_MAX_TETS)
+    throw std::length_error("more than 2^27 tetrahedra do not fit the packed gluing word");
+  std::vector<std::uint32_t> glue(c.adj.size());
+  for (std::size_t k = 0; k < glue.size(); ++k) glue[k] = hs_glue_pack(c.adj[k], c.pmt[k].code());
+  return glue;
+}
+
+std::vector<std::uint8_t> edge_owner_masks(std::int64_t T, const std::uint32_t* glue) {
+  // The first (tetrahedron, local edge) of each ring in tetrahedron order owns it: every flag
+  // of an earlier tetrahedron was marked by the walk of its own ring before.
+  std::vector<std::uint8_t> owner(static_cast<std::size_t>(T), 0), seen(static_cast<std::size_t>(T), 0);
+  for (std::int64_t t = 0; t < T; ++t) {
+    for (hs_uint e = 0; e < 6; ++e) {
+      if (seen[t] & (1u << e)) continue;
+      owner[t] |= static_cast<std::uint8_t>(1u << e);
+      hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
+      std::uint64_t degree = 0;
+      do {
+        seen[w.tet] |= static_cast<std::uint8_t>(1u << hs_ring_edge(&w));
+        if (++degree > 6 * static_cast<std::uint64_t>(T))
+          throw std::logic_error("an edge ring longer than 6T: tnext is not a permutation of the flags");
+      } while (hs_ring_step(&w, glue));
+    }
+  }
+  return owner;
+}
+
+}  // namespace hs
