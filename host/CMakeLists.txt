@@ -63,14 +63,15 @@ add_library(hyperslice_topology STATIC topology/selfcheck.cpp topology/timeline.
 target_include_directories(hyperslice_topology PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_topology PUBLIC hyperslice_engine PRIVATE hyperslice_meshing hs_warnings)
 
-add_library(hyperslice_benchsuite STATIC benchsuite/isosurfaces.cpp benchsuite/suite.cpp benchsuite/table.cpp)
+add_library(hyperslice_benchsuite STATIC benchsuite/commands.cpp benchsuite/isosurfaces.cpp benchsuite/suite.cpp
+            benchsuite/table.cpp)
 target_include_directories(hyperslice_benchsuite PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_benchsuite PUBLIC hyperslice_engine hyperslice_meshing hyperslice_perf
                       nlohmann_json::nlohmann_json PRIVATE hs_warnings)
 if(HS_WITH_VTK)
   target_compile_definitions(hyperslice_benchsuite PRIVATE HS_WITH_VTK)
   target_link_libraries(hyperslice_benchsuite PRIVATE hyperslice_import hyperslice_vtkpeer VTK::CommonCore
-                        VTK::CommonDataModel VTK::IOXML VTK::IOCore)
+                        VTK::CommonDataModel VTK::IOXML VTK::IOCore VTK::FiltersCore)
 endif()
 
 # The commands' work as library calls (the CLI parses, calls one, prints): slice, timeline and

@@ -257,11 +257,17 @@ TEST(Cli, NoOpenClPlatformIsOneClearLine) {
   const std::string err = slurp(dir() + "/err");
   EXPECT_EQ(lines(err), 1) << err;
   EXPECT_NE(err.find("--backend serial"), std::string::npos) << err;
-  // The default (auto) slices on the sequential path instead, and says so.
+  // The default (auto) slices on the sequential path (a one-off slice never starts OpenCL);
+  // where it would start the OpenCL path (the timeline's vertex links), it says so and goes on.
   const int ok = std::system((env + " slice " + file + " --json >" + dir() + "/out 2>" + dir() + "/note").c_str());
   EXPECT_EQ(WEXITSTATUS(ok), 0);
   EXPECT_EQ(nlohmann::json::parse(slurp(dir() + "/out"))["backend"], "serial");
-  const std::string note = slurp(dir() + "/note");
+  const int tl = std::system((env + " timeline " + file + " --json >" + dir() + "/out 2>" + dir() + "/note").c_str());
+  EXPECT_EQ(WEXITSTATUS(tl), 0);
+  std::string note, line;
+  std::istringstream all(slurp(dir() + "/note"));
+  while (std::getline(all, line))
+    if (line.find("[timeline]") == std::string::npos) note += line + "\n";
   EXPECT_EQ(lines(note), 1) << note;
   EXPECT_NE(note.find("runs on the sequential path"), std::string::npos) << note;
 }
@@ -283,12 +289,14 @@ TEST(Cli, AMissingDeviceIsAnErrorUnderEveryBackend) {
 
 // A kernel program that does not build (broken here through HS_CL_BUILD_OPTIONS: -Werror makes
 // a redefined macro an error) stops the command with one line naming the build log's first
-// error, under the default --backend auto as under opencl: it is not taken for a missing device.
+// error, under the default --backend auto (where it starts its OpenCL path: the timeline's
+// vertex links) as under opencl: it is not taken for a missing device.
 TEST(Cli, ABrokenKernelIsAnErrorUnderEveryBackend) {
   const std::string file = dir() + "/s.hsc";
   ASSERT_EQ(run("mesh --model sphere3 --level 1 -q -o " + file).rc, 0);
-  for (const std::string backend : {"", " --backend auto", " --backend opencl"}) {
-    const Result r = run("slice " + file + backend + " --json", true, "HS_CL_BUILD_OPTIONS='-Werror -DHS_SCAN_BLOCK=0' ");
+  for (const std::string command : {"timeline", "timeline --backend auto", "slice --backend opencl"}) {
+    const std::string verb = command.substr(0, command.find(' ')), backend = command.substr(verb.size());
+    const Result r = run(verb + " " + file + backend + " --json", true, "HS_CL_BUILD_OPTIONS='-Werror -DHS_SCAN_BLOCK=0' ");
     EXPECT_EQ(r.rc, 1) << backend << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("OpenCL build of kernels/slice.cl failed"), std::string::npos) << r.err;
@@ -316,6 +324,7 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   std::map<std::string, nlohmann::json> torus_vtk_tree;                        // plane -> VTK's with its scalar tree
   std::set<std::string> sweeps;                                                // backends of the sweep figures
   std::vector<std::size_t> latency_bytes;                                      // the latency probe's sizes
+  std::set<std::string> commands;                                               // the user's figures
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
     if (j.value("mesh", "") == "box") {
@@ -335,8 +344,18 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
       EXPECT_GE(j["pairs"].get<long>(), j["distinct_cut_tets"].get<long>()) << line;
       continue;
     }
-    if (j.value("record", "") == "target") {
+    if (j.value("record", "") == "target" || j.value("record", "") == "command_target") {
       ADD_FAILURE() << "a --quick run has no 800,000-site records to hold to the targets: " << line;
+      continue;
+    }
+    if (j.value("record", "") == "command") {
+      // The user's figures: whole commands in fresh processes, on the paper-size file.
+      commands.insert(j.at("command").get<std::string>());
+      EXPECT_EQ(j.at("sites"), 6500) << line;
+      EXPECT_EQ(j.at("wall_s").size(), 3u) << line;
+      EXPECT_GT(j.at("median_s").get<double>(), 0.0) << line;
+      EXPECT_GT(j.at("peak_mib").get<double>(), 1.0) << line;
+      EXPECT_GT(j.at("file_mib").get<double>(), 0.5) << line;
       continue;
     }
     if (j.value("record", "") == "latency") {
@@ -383,6 +402,11 @@ TEST(Cli, BenchQuickRecordsAreCompleteAndConsistent) {
   EXPECT_EQ(records, 6 + 6);  // 3 planes x 2 backends, then 3 planes x {1, 2} threads
   EXPECT_EQ(sweeps, (std::set<std::string>{"opencl", "serial"}));
   EXPECT_EQ(latency_bytes, hs::bench::latency_working_sets(true));  // --quick's working sets, smallest first
+  for (const char* c : {"slice -o out.vtp", "info", "validate", "validate --revalidate", "timeline"})
+    EXPECT_TRUE(commands.count(c)) << c;
+#if HS_WITH_VTK
+  EXPECT_TRUE(commands.count("vtk read+contour+write"));
+#endif
 #if HS_WITH_VTK
   // VTK's contour filter on the torus's planes, beside both paths: the same triangle count.
   ASSERT_EQ(torus_vtk.size(), 3u) << r.out;

@@ -398,7 +398,9 @@ TEST(Engine, IntervalIndexFindsTheSameLiveBlocks) {
 // path (kAutoSerialBelow live tetrahedra), and gives what that path gives.
 TEST(Engine, AutoPicksThePathBySize) {
   const TetComplex& c = test::torus3(150000);
-  auto automatic = make_engine(c, {Backend::Auto});
+  EngineOptions o{Backend::Auto};
+  o.auto_opencl_after_ms = 0;  // the OpenCL path from the start
+  auto automatic = make_engine(c, o);
   Pair& e = engines(c);
   Surface a, b;
   for (const double w : {6.6, 2.9}) {
@@ -412,6 +414,29 @@ TEST(Engine, AutoPicksThePathBySize) {
     ASSERT_EQ(a.position.size(), b.position.size());
     for (std::size_t v = 0; v < a.position.size(); ++v) ASSERT_EQ(a.position[v], b.position[v]) << v;
   }
+}
+
+// Backend::Auto rents before it buys: large slices run on the sequential path until they have
+// cost PoCL's start-up (EngineOptions::auto_opencl_after_ms), then on the OpenCL path, with
+// the same triangles either way.
+TEST(Engine, AutoStartsOpenClOnceItPays) {
+  const TetComplex& c = test::torus3(150000);
+  EngineOptions o{Backend::Auto};
+  o.auto_opencl_after_ms = 1e-3;  // the first large slice pays it
+  auto automatic = make_engine(c, o);
+  Pair& e = engines(c);
+  Surface a, b;
+  const Hyperplane h = Hyperplane::make({0, 0, 0, 1}, 2.9);
+  automatic->slice(h, a);
+  EXPECT_EQ(automatic->backend(), "serial");
+  automatic->slice(h, a);
+  EXPECT_EQ(automatic->backend(), "opencl");
+  e.serial->slice(h, b);
+  ASSERT_EQ(a.triangles, b.triangles);
+  o.auto_opencl_after_ms = 1e9;  // never, for slices
+  auto patient = make_engine(c, o);
+  for (int k = 0; k < 3; ++k) patient->slice(h, a);
+  EXPECT_EQ(patient->backend(), "serial");
 }
 
 TEST(Engine, SliceTrafficDescribesTheSlice) {

@@ -9,11 +9,15 @@
 #include <stdexcept>
 #include <thread>
 
+#include "benchsuite/commands.h"
 #include "benchsuite/suite_internal.h"
 
 #ifndef HS_WITH_VTK
 
 namespace hs::bench {
+std::int64_t run_vtk_user_job(const std::string&, double, const std::string&) {
+  throw std::runtime_error("bench --vtk-job: this build has no VTK (-DHS_WITH_VTK=OFF)");
+}
 bool has_isosurface_records() { return false; }
 void run_isosurface_records(const SuiteOptions&, SuiteResult&) {}
 bool vtk_plane_record(const TetComplex&, const PlaneSpec&, int, int, const Record&, Record&, Record*) { return false; }
@@ -22,7 +26,12 @@ bool vtk_plane_record(const TetComplex&, const PlaneSpec&, int, int, const Recor
 #else
 
 #include <glm/geometric.hpp>
+#include <vtkContour3DLinearGrid.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -38,6 +47,39 @@ bool vtk_plane_record(const TetComplex&, const PlaneSpec&, int, int, const Recor
 #include "vtkpeer/contour.h"
 
 namespace hs::bench {
+
+std::int64_t run_vtk_user_job(const std::string& vtu, double offset, const std::string& vtp) {
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(vtu.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  vtkDataArray* r4 = grid ? grid->GetPointData()->GetArray("R4") : nullptr;
+  if (!r4 || r4->GetNumberOfComponents() != 4) throw std::runtime_error(vtu + ": no point array R4 with 4 components");
+  // The scalar n . R4 - d for n = (0, 0, 0, 1), as a Calculator would make it.
+  vtkNew<vtkFloatArray> s;
+  s->SetName("s");
+  const vtkIdType n = r4->GetNumberOfTuples();
+  s->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) s->SetValue(i, static_cast<float>(r4->GetComponent(i, 3) - offset));
+  grid->GetPointData()->AddArray(s);
+  grid->GetPointData()->SetActiveScalars("s");
+  vtkNew<vtkContour3DLinearGrid> contour;
+  contour->SetInputData(grid);
+  contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "s");
+  contour->SetValue(0, 0.0);
+  contour->MergePointsOn();
+  contour->ComputeNormalsOn();
+  contour->Update();
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(vtp.c_str());
+  writer->SetInputConnection(contour->GetOutputPort());
+  writer->SetDataModeToAppended();
+  vtkNew<vtkZLibDataCompressor> zlib;
+  writer->SetCompressor(zlib);
+  if (writer->Write() != 1) throw std::runtime_error(vtp + ": VTK could not write it");
+  vtkPolyData* out = vtkPolyData::SafeDownCast(contour->GetOutputDataObject(0));
+  return out ? out->GetNumberOfPolys() : 0;
+}
 
 namespace {
 

@@ -16,6 +16,8 @@
 
 #include "files/child_process.h"
 #include "complex/complex_file.h"
+#include "complex/trusted_file.h"
+#include "complex/vtu_export.h"
 #include "engine/resident.h"
 #include "meshing/mesher.h"
 #include "perf/memory.h"
@@ -181,18 +183,27 @@ Record record_from_json(const nlohmann::json& j) {
   return r;
 }
 
+std::string cached_mesh_path(const std::string& dir, const MeshSpec& m) {
+  return dir + "/torus3_" + std::to_string(m.sites) + "_seed" + std::to_string(m.seed) + ".hsc";
+}
+
 TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,
                        const std::function<void(const std::string&)>& progress) {
-  const std::string path = dir + "/torus3_" + std::to_string(m.sites) + "_seed" + std::to_string(m.seed) + ".hsc";
+  const std::string path = cached_mesh_path(dir, m);
   SiteOptions o;
   o.sites = m.sites;
   o.seed = m.seed;
   const Model model = make_torus3();
   if (fs::exists(path)) {
     try {
-      TetComplex cached = load_valid_complex(path);
+      const TrustedFile t = open_valid_complex(path);
       // A mesh of another method (an older mesher's) is stale: its provenance says so.
-      if (cached.provenance == mesh_provenance(model, o)) return cached;
+      if (t.file.provenance() == mesh_provenance(model, o)) {
+        TetComplex cached = t.file.to_complex();
+        // The user's figures read the file in the current format.
+        if (t.file.version_read() != kComplexFileVersion) save_complex(cached, path);
+        return cached;
+      }
     } catch (const FileError&) {
       // a damaged cache entry: mesh again
     }
@@ -379,10 +390,42 @@ SweepFigure measure_sweep(Engine& e, const TetComplex& c, const MeshSpec& m, int
 
 }  // namespace
 
+namespace {
+
+// The user's figures on mesh m (benchsuite/commands.h): its file, its .vtu export (written once
+// beside it, as `mesh --vtu` writes it), the commands in fresh processes.
+std::vector<CommandFigure> user_figures(const SuiteOptions& o, const MeshSpec& m, const TetComplex& c) {
+  CommandOptions co;
+  co.executable = o.executable;
+  co.file = cached_mesh_path(o.cache, m);
+  co.sites = m.sites;
+  co.tets = c.num_tets();
+  co.scratch = o.cache;
+  co.progress = o.progress;
+  const char* display = std::getenv("DISPLAY");
+  co.view = display && *display;
+  if (has_isosurface_records()) {
+    co.vtu = co.file.substr(0, co.file.size() - 4) + ".vtu";
+    if (!fs::exists(co.vtu)) {
+      if (o.progress) o.progress("writing the .vtu export for the VTK job: " + co.vtu);
+      write_vtu(c, co.vtu);
+    }
+  }
+  return run_command_figures(co);
+}
+
+}  // namespace
+
 SuiteResult run_suite(const SuiteOptions& o) {
   SuiteResult result;
   int threads = 0;
   const std::vector<MeshSpec> all = meshes(o.quick);
+  if (o.commands_only) {
+    if (o.executable.empty()) throw std::runtime_error("bench --commands: the hyperslice binary is not known");
+    const TetComplex c = cached_mesh(o.cache, all.back(), o.progress);
+    result.commands = user_figures(o, all.back(), c);
+    return result;
+  }
   for (const auto& m : all) {
     const TetComplex c = cached_mesh(o.cache, m, o.progress);
     std::unique_ptr<Engine> serial = o.child_threads > 0 ? nullptr : make_engine(c, {Backend::Serial});
@@ -422,6 +465,11 @@ SuiteResult run_suite(const SuiteOptions& o) {
     if (o.child_threads == 0 && &m == &all.back()) {
       if (o.progress) o.progress(std::to_string(m.sites) + " sites, a sweep of 100 offsets against independent slices");
       for (Engine* e : {opencl.get(), serial.get()}) result.sweeps.push_back(measure_sweep(*e, c, m, 100));
+      if (!o.executable.empty()) {
+        serial.reset();
+        opencl.reset();
+        result.commands = user_figures(o, m, c);
+      }
     }
   }
   if (o.child_threads == 0) run_isosurface_records(o, result);
@@ -431,6 +479,46 @@ SuiteResult run_suite(const SuiteOptions& o) {
       for (Record& r : run_child(o, t)) result.scaling.push_back(std::move(r));
     }
   return result;
+}
+
+std::string CommandTarget::text() const {
+  std::ostringstream o;
+  o << what << " " << std::setprecision(3) << value << " (" << (at_most ? "<= " : ">= ") << bound
+    << "): " << (met ? "met" : "not met");
+  return o.str();
+}
+
+nlohmann::ordered_json to_json(const CommandTarget& t) {
+  nlohmann::ordered_json j;
+  j["record"] = "command_target";
+  j["target"] = t.what;
+  j["value"] = t.value;
+  j["bound"] = t.bound;
+  j["at_most"] = t.at_most;
+  j["met"] = t.met;
+  return j;
+}
+
+std::vector<CommandTarget> check_command_targets(const std::vector<CommandFigure>& f) {
+  std::vector<CommandTarget> out;
+  const auto find = [&](const std::string& name) -> const CommandFigure* {
+    for (const CommandFigure& c : f)
+      if (c.name == name && c.sites == kTargetSites) return &c;
+    return nullptr;
+  };
+  const auto add = [&](const std::string& what, double value, bool at_most, double bound) {
+    out.push_back({what, value, bound, at_most, at_most ? value <= bound : value >= bound});
+  };
+  const CommandFigure* slice = find("slice -o out.vtp");
+  const CommandFigure* vtk = find("vtk read+contour+write");
+  if (slice) add("slice -o out.vtp s", slice->median_s, true, 1.0);
+  if (slice && vtk) add("slice -o out.vtp, VTK's job / ours", vtk->median_s / slice->median_s, false, 2.0);
+  if (slice) add("slice -o out.vtp peak memory / file", slice->peak_mib / slice->file_mib, true, 1.3);
+  if (const CommandFigure* c = find("info")) add("info s", c->median_s, true, 0.3);
+  if (const CommandFigure* c = find("validate")) add("validate (validated before) s", c->median_s, true, 0.3);
+  if (const CommandFigure* c = find("validate --revalidate")) add("validate --revalidate (a first validation) s", c->median_s, true, 0.8);
+  if (const CommandFigure* c = find("view to its first frame")) add("view to its first frame s", c->median_s, true, 1.5);
+  return out;
 }
 
 }  // namespace hs::bench

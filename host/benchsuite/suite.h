@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "benchsuite/commands.h"
 #include "benchsuite/spec.h"
 #include "complex/complex.h"
 #include "engine/engine.h"
@@ -52,6 +53,7 @@ struct SuiteOptions {
   int child_threads = 0;      // > 0: this process is a scaling child (OpenCL records only)
   std::string executable;     // the hyperslice binary, run for the scaling children; empty: none
   std::function<void(const std::string&)> progress;  // one line per step; may be empty
+  bool commands_only = false;  // only the user's figures (benchsuite/commands.h), on the largest mesh
 };
 
 // The import of the isosurface records' mesh, timed in the run.
@@ -98,7 +100,21 @@ struct SuiteResult {
   ImportFigure import;
   std::vector<SweepFigure> sweeps;     // the largest mesh, both paths
   std::vector<LatencyFigure> latency;  // by working-set size, smallest first
+  std::vector<CommandFigure> commands; // the user's figures on the largest mesh (with an executable)
 };
+
+// The user's targets (on the 800,000-site file): slice -o out.vtp <= 1.0 s and at least 2x the
+// VTK job, info and validate (validated before) <= 0.3 s, a first validation <= 0.8 s, view to
+// its first frame <= 1.5 s, a slice's peak memory <= 1.3x the file. Only those whose figures
+// are in the run.
+struct CommandTarget {
+  std::string what;
+  double value = 0, bound = 0;
+  bool at_most = true, met = false;
+  std::string text() const;
+};
+std::vector<CommandTarget> check_command_targets(const std::vector<CommandFigure>& f);
+nlohmann::ordered_json to_json(const CommandTarget& t);
 
 // A target of the spec (benchsuite/spec.h, targets) against the run: the figure's value, and
 // whether it meets the bound.
@@ -118,6 +134,7 @@ std::vector<TargetCheck> check_targets(const SuiteResult& r);
 bool has_isosurface_records();
 
 // The paper's 3-torus with m's sites and seed, loaded from `dir` or meshed and cached there.
+std::string cached_mesh_path(const std::string& dir, const MeshSpec& m);
 TetComplex cached_mesh(const std::string& dir, const MeshSpec& m,
                        const std::function<void(const std::string&)>& progress = {});
 

@@ -83,9 +83,22 @@ void describe_sweeps_and_scaling(std::ostream& out, const SuiteResult& r) {
 
 std::string describe(const SuiteResult& r) {
   std::ostringstream out;
-  describe_records(out, r);
-  describe_isosurfaces(out, r);
-  describe_sweeps_and_scaling(out, r);
+  if (!r.records.empty()) {  // a --commands run has the user's figures only
+    describe_records(out, r);
+    describe_isosurfaces(out, r);
+    describe_sweeps_and_scaling(out, r);
+  }
+  if (!r.commands.empty()) {
+    out << "\nthe user's figures: whole commands, each in a fresh process (median of " << r.commands.front().wall_s.size()
+        << " runs, alternating), " << r.commands.front().sites << " sites, " << r.commands.front().tets
+        << " tetrahedra\n";
+    for (const CommandFigure& c : r.commands)
+      out << "  " << std::left << std::setw(28) << c.name << std::right << std::fixed << std::setprecision(2)
+          << std::setw(8) << c.median_s << " s   peak " << std::setprecision(0) << std::setw(6) << c.peak_mib
+          << " MiB (" << std::setprecision(2) << (c.file_mib > 0 ? c.peak_mib / c.file_mib : 0.0) << "x its file of "
+          << std::setprecision(0) << c.file_mib << " MiB)\n";
+    for (const CommandTarget& t : check_command_targets(r.commands)) out << "  target: " << t.text() << "\n";
+  }
   return out.str();
 }
 

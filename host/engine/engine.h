@@ -34,6 +34,11 @@ enum class Backend { OpenCL, Serial, Auto };
 // Routed.
 enum class HueMode { Auto, Routed, Vertex };
 
+// PoCL's start-up on this machine: its runtime loaded and the programs built from a warm
+// kernel cache, measured as the difference of one slice's whole command on the two paths of
+// a small file (0.18 s against 0.05 s).
+constexpr double kAutoOpenClAfterMs = 130.0;
+
 struct EngineOptions {
   Backend backend = Backend::OpenCL;
   int device = -1;  // index into list_opencl_devices(); -1: PoCL's CPU device, else the first
@@ -49,6 +54,12 @@ struct EngineOptions {
   // Told once when Backend::Auto finds no OpenCL device and runs on the sequential path alone
   // (the reason, one line); empty: the line goes to stderr.
   std::function<void(const std::string&)> notice = nullptr;
+  // Backend::Auto starts its OpenCL path only when it pays: at the first whole-complex query,
+  // or once the slices that it would have taken (kAutoSerialBelow) have spent this long on
+  // the sequential path, PoCL's start-up as measured here (docs/DESIGN.md, "Virtual
+  // processors"). A one-off slice of a large file thus never loads PoCL (0.13 s, 77 MB).
+  // 0, or a device named (device >= 0): the OpenCL path from the start.
+  double auto_opencl_after_ms = kAutoOpenClAfterMs;
 };
 
 // What the last slice touched, for the benchmark's floor (benchsuite): the tetrahedra of the

@@ -5,6 +5,7 @@
 // Whole-complex queries (vertex links, double points) run on the OpenCL path. Without an
 // OpenCL device every slice runs on the sequential path (EngineOptions::notice says so); any
 // other OpenCL failure is an error.
+#include <chrono>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -21,29 +22,28 @@ namespace {
 
 class AutoEngine final : public Engine {
  public:
-  AutoEngine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r) {
+  AutoEngine(const EngineOptions& o, std::shared_ptr<const ResidentComplex> r) : o_(o), r_(std::move(r)) {
     // One host-resident complex and one culling for both paths: the slice's own find is
     // answered from the one just made.
-    blocks_ = std::make_shared<LiveBlocks>(r->block_box);
-    try {
-      opencl_ = make_opencl_engine(o, r, blocks_);
-    } catch (const NoOpenClDevice& e) {
-      // No device at all: the sequential path alone, and said. A device that was asked for and
-      // does not exist, or a program that does not build, is an error (it propagates).
-      opencl_ = nullptr;
-      const std::string why = std::string(e.what()) + "; --backend auto runs on the sequential path";
-      if (o.notice) o.notice(why);
-      else std::cerr << "hyperslice: " << why << "\n";
-    }
-    serial_ = make_serial_engine(o, r, blocks_);
+    blocks_ = std::make_shared<LiveBlocks>(r_->block_box);
+    serial_ = make_serial_engine(o_, r_, blocks_);
     folded_hue_ = serial_->folded_hue();
+    // A device the user named is checked now (one that does not exist is an error at once).
+    if (o_.auto_opencl_after_ms <= 0 || o_.device >= 0) start_opencl();
     last_ = opencl_ ? opencl_.get() : serial_.get();
   }
 
   void slice(const Hyperplane& h, Surface& out) override {
     const std::size_t live_tets = blocks_->look_ahead(to_plane(h)).size() * std::size_t{kScanBlock};
-    last_ = (!opencl_ || live_tets < kAutoSerialBelow) ? serial_.get() : opencl_.get();
+    const bool large = live_tets >= kAutoSerialBelow;
+    // Rent before buying: large slices run sequentially until they have cost what starting
+    // PoCL costs, then the OpenCL path starts and takes them.
+    if (large && !opencl_ && large_serial_ms_ >= o_.auto_opencl_after_ms) start_opencl();
+    last_ = (large && opencl_) ? opencl_.get() : serial_.get();
+    const auto t0 = std::chrono::steady_clock::now();
     last_->slice(h, out);
+    if (large && last_ == serial_.get())
+      large_serial_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     stages_ = last_->last_stages();
     traffic_ = last_->last_traffic();
   }
@@ -64,10 +64,31 @@ class AutoEngine final : public Engine {
   unsigned parallelism() const override { return last_->parallelism(); }
 
  private:
-  Engine* whole() const { return opencl_ ? opencl_.get() : serial_.get(); }
+  // The OpenCL path, once. No device at all: the sequential path alone, and said. A device
+  // that was asked for and does not exist, or a program that does not build, is an error (it
+  // propagates).
+  void start_opencl() {
+    if (opencl_ || no_device_) return;
+    try {
+      opencl_ = make_opencl_engine(o_, r_, blocks_);
+    } catch (const NoOpenClDevice& e) {
+      no_device_ = true;
+      const std::string why = std::string(e.what()) + "; --backend auto runs on the sequential path";
+      if (o_.notice) o_.notice(why);
+      else std::cerr << "hyperslice: " << why << "\n";
+    }
+  }
+  Engine* whole() {
+    start_opencl();
+    return opencl_ ? opencl_.get() : serial_.get();
+  }
+  EngineOptions o_;
+  std::shared_ptr<const ResidentComplex> r_;
   std::unique_ptr<Engine> opencl_, serial_;
   std::shared_ptr<LiveBlocks> blocks_;
   Engine* last_ = nullptr;
+  double large_serial_ms_ = 0.0;
+  bool no_device_ = false;
 };
 
 }  // namespace

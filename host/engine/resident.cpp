@@ -143,3 +143,11 @@ double device_bytes_per_tet(std::int64_t vertices, std::int64_t tets) {
 }
 
 }  // namespace hs
+
+namespace hs {
+
+double slice_working_bytes(std::int64_t vertices, std::int64_t tets) {
+  return 6.0 * double(tets) + 8.0 * double(vertices);
+}
+
+}  // namespace hs

@@ -101,4 +101,11 @@ VertexStar make_vertex_star(const ResidentArray<hs_int4>& tets, hs_uint num_vert
 double device_bytes_per_tet(const TetComplex& c);
 double device_bytes_per_tet(std::int64_t vertices, std::int64_t tets);
 
+// The bytes a slice works in beside the resident complex: its cases (1 per tetrahedron),
+// slots (4), cut masks and culling (about 1), side values (4 per vertex) and heights (4 per
+// vertex, once a normal repeats). With the file's bytes (held once: make_resident(file)) and
+// the section, what a slice holds at its peak; PoCL adds its runtime (about 77 MB here) when
+// the OpenCL path starts.
+double slice_working_bytes(std::int64_t vertices, std::int64_t tets);
+
 }  // namespace hs

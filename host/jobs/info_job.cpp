@@ -33,6 +33,7 @@ ComplexSummary summarize_complex(const std::string& file, bool selfcheck, Backen
     remember_validation(s.complex, s.validation);
   }
   s.bytes_per_tet = device_bytes_per_tet(s.complex.num_vertices(), s.complex.num_tets());
+  s.slice_peak_bytes = double(s.complex.file_bytes()) + slice_working_bytes(s.complex.num_vertices(), s.complex.num_tets());
   const auto remembered = s.validation.ok ? remembered_fact(s.complex, "quality") : std::nullopt;
   const auto quality = remembered ? quality_from_json(nlohmann::json::parse(*remembered, nullptr, false)) : std::nullopt;
   if (quality) {
@@ -99,6 +100,10 @@ nlohmann::ordered_json to_json(const ComplexSummary& s) {
   j["boundary_euler"] = t.boundary_euler;
   j["edge_degree"] = {{"min", t.min_edge_degree}, {"mean", t.mean_edge_degree}, {"max", t.max_edge_degree}};
   j["bytes_per_tet"] = s.bytes_per_tet;
+  j["file_bytes"] = c.file_bytes();
+  j["file_version"] = c.version_read();
+  j["slice_peak_mib"] = s.slice_peak_bytes / (1024.0 * 1024.0);
+  j["validated_before"] = s.validation_remembered;
   j["quality"] = to_json(s.quality);
   j["has_param"] = c.has_param();
   if (c.is_graph()) j["field"] = {{"name", c.field_name()}, {"scale", c.field_scale()}};
@@ -128,9 +133,13 @@ std::string describe(const ComplexSummary& s) {
     << (t.manifold ? "a 3-manifold" : "not a 3-manifold") << "\n"
     << "  edge degree min " << t.min_edge_degree << ", mean " << std::fixed << std::setprecision(3)
     << t.mean_edge_degree << ", max " << t.max_edge_degree << "\n"
-    << "  device-resident " << std::setprecision(1) << s.bytes_per_tet << " bytes per tetrahedron\n"
+    << "  resident " << std::setprecision(1) << s.bytes_per_tet << " bytes per tetrahedron (the file's own: "
+    << std::setprecision(0) << double(c.file_bytes()) / (1024.0 * 1024.0) << " MiB, version " << c.version_read()
+    << "); a slice holds about " << s.slice_peak_bytes / (1024.0 * 1024.0)
+    << " MiB at its peak, and PoCL about 77 MB more where the OpenCL path starts\n"
     << "  " << describe(s.quality) << "\n"
-    << "  " << (v.ok ? "valid: every invariant holds" : "INVALID: " + v.error) << "\n";
+    << "  " << (v.ok ? "valid: every invariant holds" : "INVALID: " + v.error)
+    << (s.validation_remembered ? " (validated before: these bytes are in the cache of validated files)" : "") << "\n";
   if (!t.orientable) {
     o << "  orientation reverses around a loop of " << t.orientation_loop.size() << " tetrahedra:";
     for (std::size_t k = 0; k < std::min<std::size_t>(12, t.orientation_loop.size()); ++k)

@@ -22,6 +22,7 @@ struct ComplexSummary {
   bool validation_remembered = false;  // the cache remembered the validation (complex/trusted_file.h)
   std::optional<SelfCheck> check;  // with the self-check, of a valid complex
   double bytes_per_tet = 0.0;      // device-resident (engine/resident.h)
+  double slice_peak_bytes = 0.0;   // a slice's peak: the file's bytes and slice_working_bytes
   MeshQuality quality;             // the tetrahedra's shape in R^4 (complex/quality.h)
 };
 

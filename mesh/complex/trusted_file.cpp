@@ -147,7 +147,8 @@ std::optional<Validation> remembered_validation(const ComplexFile& f) {
 
 void remember_validation(const ComplexFile& f, const Validation& v) {
   if (!v.ok) return;
-  nlohmann::json j = nlohmann::json::object();
+  // Facts remembered before are of the same bytes (the key names them): kept.
+  nlohmann::json j = read_entry(f, false).value_or(nlohmann::json::object());
   j["key"] = to_hex(f.key());
   j["rules"] = kValidationRules;
   j["validation"] = to_json(v.topology);

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -122,6 +123,7 @@ ChildResult run_child(const ChildSpec& spec) {
   if (spec.capture_stdout && ::pipe2(pipe_fd, O_CLOEXEC) != 0)
     throw std::runtime_error("cannot run " + spec.program + ": " + std::strerror(errno));
   const pid_t parent = ::getpid();
+  const Clock::time_point forked = Clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int e = errno;
@@ -160,7 +162,9 @@ ChildResult run_child(const ChildSpec& spec) {
   int status = 0;
   for (;;) {
     if (r.timed_out) ::kill(pid, SIGKILL);
-    const pid_t w = ::waitpid(pid, &status, r.timed_out || spec.timeout_s <= 0 ? 0 : WNOHANG);
+    rusage usage {};
+    const pid_t w = ::wait4(pid, &status, r.timed_out || spec.timeout_s <= 0 ? 0 : WNOHANG, &usage);
+    if (w == pid) r.peak_rss_kib = static_cast<double>(usage.ru_maxrss);
     if (w == pid) break;
     if (w < 0 && errno != EINTR) throw std::runtime_error("cannot wait for " + spec.program + ": " + std::strerror(errno));
     if (w == 0) {
@@ -171,6 +175,7 @@ ChildResult run_child(const ChildSpec& spec) {
       }
     }
   }
+  r.wall_s = seconds_since(forked);
   r.exited = WIFEXITED(status);
   r.exit_code = r.exited ? WEXITSTATUS(status) : -1;
   r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
