@@ -150,6 +150,31 @@ TEST(ComplexFile, IndexOutOfRangeIsRefusedEvenWithAValidDigest) {
   EXPECT_THROW(make_engine(ComplexFile::open(path)), std::invalid_argument);
 }
 
+// Opened for the engine, a file leaves its params out (hashed, not kept): the same arrays
+// otherwise, the same sections, and no TetComplex can be made from it by mistake.
+TEST(ComplexFile, OpenedForTheEngineTheParamsAreLeftOut) {
+  const std::string path = tmp("engine.hsc");
+  save_complex(test::torus3(1200), path);
+  const ComplexFile all = ComplexFile::open(path), engine = ComplexFile::open(path, ComplexFile::Arrays::Engine);
+  ASSERT_NE(all.param(), nullptr);
+  EXPECT_EQ(engine.param(), nullptr);
+  EXPECT_TRUE(engine.has_param());
+  EXPECT_EQ(engine.key(), all.key());
+  EXPECT_EQ(0, std::memcmp(engine.tets(), all.tets(), 16 * static_cast<std::size_t>(all.num_tets())));
+  EXPECT_EQ(0, std::memcmp(engine.glue(), all.glue(), 16 * static_cast<std::size_t>(all.num_tets())));
+  EXPECT_THROW(engine.to_complex(), std::logic_error);
+  Surface a, b;
+  make_engine(all, {Backend::Serial})->slice(Hyperplane::make({0, 0, 0, 1}, 0.3), a);
+  make_engine(engine, {Backend::Serial})->slice(Hyperplane::make({0, 0, 0, 1}, 0.3), b);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.position, b.position);
+  // A damaged param is still found: its bytes are hashed.
+  std::vector<char> bytes = read_bytes(path);
+  bytes[static_cast<std::size_t>(reinterpret_cast<const std::uint8_t*>(all.param()) - all.data()) + 5] ^= 1;
+  write_bytes(path, bytes);
+  EXPECT_THROW(ComplexFile::open(path, ComplexFile::Arrays::Engine), FileError);
+}
+
 // Version 1 files (48-byte header, adj and pmt, a 64-bit checksum) still load, the same
 // complex as their version 2 form; `upgrade` rewrites them (tests/test_cli.cpp).
 TEST(ComplexFile, VersionOneFilesStillLoad) {

@@ -55,7 +55,7 @@ void add_view_command(CLI::App& app) {
     o.quiet = a->quiet;
     o.crossings = a->crossings;
     o.samples = std::max(0, std::min(a->samples, 16));
-    const TrustedFile trusted = open_valid_complex(a->file);
+    const TrustedFile trusted = open_valid_complex(a->file, ComplexFile::Arrays::Engine);
     run_viewer(trusted.file, o);
   });
 }

@@ -106,7 +106,7 @@ void run_slice_job(const SliceJob& job, const std::function<void(const SectionRe
   std::string pvd;
   const std::vector<std::string> paths = output_paths(job, job.offsets.size(), pvd);
   // The file's arrays go to the engine as they lie in its bytes: no TetComplex is made.
-  const TrustedFile trusted = open_valid_complex(job.file);
+  const TrustedFile trusted = open_valid_complex(job.file, ComplexFile::Arrays::Engine);
   const ComplexFile& c = trusted.file;
   const std::vector<double> offsets = job.isovalues ? isovalue_offsets(c, job.file, job.offsets) : job.offsets;
   for (double d : offsets) Hyperplane::make(job.normal, d);  // refuses a bad hyperplane before slicing

@@ -140,7 +140,7 @@ TimelineReport run_timeline_job(const TimelineJob& job) {
     throw ArgumentError("--min-persistence must be in [0, 1)");
   const Hyperplane h = Hyperplane::make(job.normal, 0.0);
   // The file's arrays go to the engine as they lie: no TetComplex is made.
-  const TrustedFile trusted = open_valid_complex(job.file);
+  const TrustedFile trusted = open_valid_complex(job.file, ComplexFile::Arrays::Engine);
   const ComplexFile& c = trusted.file;
   if (c.num_tets() == 0) throw FileError(job.file, "the complex has no tetrahedra");
   std::unique_ptr<Engine> engine = make_engine(c, job.engine);

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "common/tnext.h"
@@ -43,7 +44,10 @@ struct HeaderV1 {
 static_assert(sizeof(HeaderV1) == kHeaderBytesV1, "version 1 header layout");
 
 constexpr std::size_t kHeaderBytes = 128;
-struct Header {
+
+}  // namespace
+
+struct FileHeader {
   char magic[8];
   std::uint32_t version, flags;
   std::uint64_t vertices, tets;
@@ -53,7 +57,9 @@ struct Header {
   std::uint8_t digest[32];
   std::uint8_t reserved[40];
 };
-static_assert(sizeof(Header) == kHeaderBytes, "header layout");
+static_assert(sizeof(FileHeader) == kHeaderBytes, "header layout");
+
+namespace {
 
 std::size_t aligned(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
 
@@ -185,7 +191,7 @@ ComplexFile ComplexFile::encode(const TetComplex& c) {
     const std::vector<std::uint8_t> o = edge_owner_masks(T, glue);
     std::memcpy(owner, o.data(), o.size());
   }  // else zeros: the complex is refused by the structural check before any owner is read
-  Header h{};
+  FileHeader h{};
   std::memcpy(h.magic, kMagic, 8);
   h.version = kComplexFileVersion;
   h.flags = flags;
@@ -205,9 +211,24 @@ ComplexFile ComplexFile::encode(const TetComplex& c) {
 
 namespace {
 
-// The bytes of `path`, a regular file, read whole. O_NONBLOCK: opening a FIFO does not wait
-// for a writer; it is then refused as not a regular file.
-std::shared_ptr<std::uint8_t> read_file(const std::string& path, std::size_t& size) {
+// Reads n bytes at `offset` of fd (pread: the threads share the descriptor); returns what it
+// read, less than n only at the file's end.
+std::size_t read_at(const std::string& path, int fd, std::uint8_t* dst, std::size_t n, std::size_t offset) {
+  std::size_t at = 0;
+  while (at < n) {
+    const ssize_t r = ::pread(fd, dst + at, std::min<std::size_t>(n - at, std::size_t(1) << 30),
+                              static_cast<off_t>(offset + at));
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) throw FileError(path, std::string("read failed: ") + std::strerror(errno));
+    if (r == 0) break;
+    at += static_cast<std::size_t>(r);
+  }
+  return at;
+}
+
+}  // namespace
+
+ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
   struct Closer {
@@ -217,27 +238,65 @@ std::shared_ptr<std::uint8_t> read_file(const std::string& path, std::size_t& si
   struct stat st {};
   if (::fstat(fd, &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
-  size = static_cast<std::size_t>(st.st_size);
-  std::shared_ptr<std::uint8_t> bytes = allocate_bytes(size);
-  std::size_t at = 0;
-  while (at < size) {
-    const ssize_t n = ::read(fd, bytes.get() + at, std::min<std::size_t>(size - at, std::size_t(1) << 30));
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw FileError(path, std::string("read failed: ") + std::strerror(errno));
-    if (n == 0) break;
-    at += static_cast<std::size_t>(n);
+  const std::size_t size = static_cast<std::size_t>(st.st_size);
+  std::uint8_t head[kHeaderBytes] = {};
+  const std::size_t head_bytes = read_at(path, fd, head, std::min(size, kHeaderBytes), 0);
+  std::uint32_t version = 0;
+  if (head_bytes >= 12 && std::memcmp(head, kMagic, 8) == 0) std::memcpy(&version, head + 8, 4);
+  if (version != kComplexFileVersion || size < kHeaderBytes) {
+    // Version 1 (converted), or a file the header check refuses: read whole, as parse() does.
+    std::shared_ptr<std::uint8_t> bytes = allocate_bytes(size);
+    if (read_at(path, fd, bytes.get(), size, 0) != size) throw FileError(path, "read failed (the file changed while it was read)");
+    return from_bytes(path, std::move(bytes), size);
   }
-  char extra;
-  if (at != size || ::read(fd, &extra, 1) != 0) throw FileError(path, "read failed (the file changed while it was read)");
-  return bytes;
-}
-
-}  // namespace
-
-ComplexFile ComplexFile::open(const std::string& path) {
-  std::size_t size = 0;
-  std::shared_ptr<std::uint8_t> bytes = read_file(path, size);
-  return from_bytes(path, std::move(bytes), size);
+  ComplexFile f;
+  f.path_ = path;
+  const FileHeader h = f.check_header(head, size);
+  std::shared_ptr<std::uint8_t> bytes = allocate_bytes(size);
+  std::uint8_t* b = bytes.get();
+  std::memcpy(b, head, kHeaderBytes);
+  // Left out (hashed, not kept): the params and their padding, which the engine never reads;
+  // their pages of the buffer are never touched, so never allocated.
+  std::size_t skip_lo = 0, skip_hi = 0;
+  if (arrays == Arrays::Engine && f.param_at_) skip_lo = f.param_at_, skip_hi = f.tets_at_;
+  f.params_left_out_ = skip_hi > skip_lo;
+  // Both cores read and hash at once, each its own 4 MiB blocks of the body; a block that holds
+  // left-out bytes is read into a scratch block, hashed there, and the rest copied into place.
+  const std::size_t body = size - kHeaderBytes, blocks = (body + kDigestBlockBytes - 1) / kDigestBlockBytes;
+  std::vector<Digest> part(blocks);
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), std::max<std::size_t>(blocks, 1)));
+  std::vector<std::string> failure(threads);
+  auto work = [&](unsigned k) {
+    std::unique_ptr<std::uint8_t[]> scratch;
+    try {
+      for (std::size_t blk = k; blk < blocks; blk += threads) {
+        const std::size_t lo = kHeaderBytes + blk * kDigestBlockBytes, n = std::min(kDigestBlockBytes, size - lo);
+        const bool touches = lo < skip_hi && lo + n > skip_lo;
+        std::uint8_t* dst = b + lo;
+        if (touches) {
+          if (!scratch) scratch.reset(new std::uint8_t[kDigestBlockBytes]);
+          dst = scratch.get();
+        }
+        if (read_at(path, fd, dst, n, lo) != n) throw FileError(path, "read failed (the file changed while it was read)");
+        part[blk] = sha256(dst, n);
+        if (touches) {
+          if (lo < skip_lo) std::memcpy(b + lo, dst, skip_lo - lo);
+          if (lo + n > skip_hi) std::memcpy(b + skip_hi, dst + (skip_hi - lo), lo + n - skip_hi);
+        }
+      }
+    } catch (const std::exception& e) {
+      failure[k] = e.what();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (const std::string& e : failure)
+    if (!e.empty()) throw FileError(path, "read failed: " + e);
+  f.bytes_ = std::move(bytes);
+  f.finish(h, sha256(part.data(), part.size() * sizeof(Digest)));
+  return f;
 }
 
 ComplexFile ComplexFile::parse(const std::string& path, const char* data, std::size_t bytes) {
@@ -246,24 +305,12 @@ ComplexFile ComplexFile::parse(const std::string& path, const char* data, std::s
   return from_bytes(path, std::move(copy), bytes);
 }
 
-ComplexFile ComplexFile::from_bytes(const std::string& path, std::shared_ptr<std::uint8_t> bytes, std::size_t size) {
-  std::uint32_t version = 0;
-  if (size >= 12 && std::memcmp(bytes.get(), kMagic, 8) == 0) std::memcpy(&version, bytes.get() + 8, 4);
-  if (version == 1) {
-    ComplexFile f = encode(parse_v1(path, reinterpret_cast<const char*>(bytes.get()), size));
-    f.path_ = path;
-    f.version_read_ = 1;
-    return f;
-  }
-  ComplexFile f;
-  f.path_ = path;
-  f.bytes_ = bytes;
-  f.size_ = size;
-  const std::uint8_t* b = bytes.get();
+FileHeader ComplexFile::check_header(const std::uint8_t* b, std::size_t size) {
+  const std::string& path = path_;
   if (size < 8 || std::memcmp(b, kMagic, 8) != 0) throw FileError(path, "magic: not a hyperslice complex file");
   if (size < kHeaderBytes)
     throw FileError(path, "truncated: " + std::to_string(size) + " bytes, shorter than the header");
-  Header h{};
+  FileHeader h{};
   std::memcpy(&h, b, sizeof h);
   if (h.version != kComplexFileVersion)
     throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads versions 1 and " +
@@ -284,40 +331,62 @@ ComplexFile ComplexFile::from_bytes(const std::string& path, std::shared_ptr<std
   else if (h.field_scale != 1.0) throw FileError(path, "field scale: must be 1 without a field (flag 8)");
   for (const std::uint8_t r : h.reserved)
     if (r != 0) throw FileError(path, "reserved: header bytes 88..127 must be zero");
-  f.vertices_ = static_cast<std::int64_t>(h.vertices);
-  f.tets_ = static_cast<std::int64_t>(h.tets);
-  f.provenance_bytes_ = h.provenance_bytes;
-  f.field_name_bytes_ = h.field_name_bytes;
-  f.lay_out(h.flags);
-  if (h.file_bytes != size || size != f.end_) {
-    if (size < f.end_)
-      throw FileError(path, "truncated: " + std::to_string(size) + " bytes, the header promises " + std::to_string(f.end_));
-    if (size > f.end_)
-      throw FileError(path, "size: " + std::to_string(size - f.end_) + " unexpected bytes after the data");
+  vertices_ = static_cast<std::int64_t>(h.vertices);
+  tets_ = static_cast<std::int64_t>(h.tets);
+  provenance_bytes_ = h.provenance_bytes;
+  field_name_bytes_ = h.field_name_bytes;
+  lay_out(h.flags);
+  if (h.file_bytes != size || size != end_) {
+    if (size < end_)
+      throw FileError(path, "truncated: " + std::to_string(size) + " bytes, the header promises " + std::to_string(end_));
+    if (size > end_) throw FileError(path, "size: " + std::to_string(size - end_) + " unexpected bytes after the data");
     throw FileError(path, "file bytes: the header says " + std::to_string(h.file_bytes) + ", the layout gives " +
-                              std::to_string(f.end_));
+                              std::to_string(end_));
   }
-  Digest d{};
-  std::memcpy(d.data(), h.digest, d.size());
-  if (tree_digest(b + kHeaderBytes, size - kHeaderBytes) != d)
+  size_ = size;
+  return h;
+}
+
+void ComplexFile::finish(const FileHeader& h, const Digest& computed) {
+  const std::string& path = path_;
+  if (std::memcmp(computed.data(), h.digest, computed.size()) != 0)
     throw FileError(path, "digest: the data does not match its digest (the file is damaged)");
-  // The padding is zero: no bytes that no reader looks at (a place to hide data in).
-  const std::size_t ends[] = {f.text_at_ + f.provenance_bytes_ + f.field_name_bytes_,
-                              f.position_at_ + 16 * std::size_t(f.vertices_),
-                              f.normal4_at_ ? f.normal4_at_ + 16 * std::size_t(f.vertices_) : 0,
-                              f.param_at_ ? f.param_at_ + 12 * std::size_t(f.vertices_) : 0,
-                              f.tets_at_ + 16 * std::size_t(f.tets_), f.glue_at_ + 16 * std::size_t(f.tets_)};
-  for (const std::size_t e : ends)
+  const std::uint8_t* b = bytes_.get();
+  // The padding is zero: no bytes that no reader looks at (a place to hide data in). The
+  // params' padding was hashed but not kept when they were left out.
+  const std::size_t ends[] = {text_at_ + provenance_bytes_ + field_name_bytes_, position_at_ + 16 * std::size_t(vertices_),
+                              normal4_at_ ? normal4_at_ + 16 * std::size_t(vertices_) : 0,
+                              param_at_ ? param_at_ + 12 * std::size_t(vertices_) : 0,
+                              tets_at_ + 16 * std::size_t(tets_), glue_at_ + 16 * std::size_t(tets_)};
+  for (const std::size_t e : ends) {
+    if (params_left_out_ && e == param_at_ + 12 * std::size_t(vertices_)) continue;
     for (std::size_t k = e; e && k < aligned(e); ++k)
       if (b[k] != 0) throw FileError(path, "padding: byte " + std::to_string(k) + " is not zero");
-  f.provenance_ = sanitized_utf8(std::string(reinterpret_cast<const char*>(b + f.text_at_), h.provenance_bytes));
-  if (h.flags & kFlagField) {
-    f.field_name_ = sanitized_utf8(
-        std::string(reinterpret_cast<const char*>(b + f.text_at_ + h.provenance_bytes), h.field_name_bytes));
-    f.field_scale_ = h.field_scale;
   }
-  f.exact_normals_ = (h.flags & kFlagExactNormals) != 0;
-  f.key_ = sha256(&h, sizeof h);
+  provenance_ = sanitized_utf8(std::string(reinterpret_cast<const char*>(b + text_at_), h.provenance_bytes));
+  if (h.flags & kFlagField) {
+    field_name_ = sanitized_utf8(
+        std::string(reinterpret_cast<const char*>(b + text_at_ + h.provenance_bytes), h.field_name_bytes));
+    field_scale_ = h.field_scale;
+  }
+  exact_normals_ = (h.flags & kFlagExactNormals) != 0;
+  key_ = sha256(&h, sizeof h);
+}
+
+ComplexFile ComplexFile::from_bytes(const std::string& path, std::shared_ptr<std::uint8_t> bytes, std::size_t size) {
+  std::uint32_t version = 0;
+  if (size >= 12 && std::memcmp(bytes.get(), kMagic, 8) == 0) std::memcpy(&version, bytes.get() + 8, 4);
+  if (version == 1) {
+    ComplexFile f = encode(parse_v1(path, reinterpret_cast<const char*>(bytes.get()), size));
+    f.path_ = path;
+    f.version_read_ = 1;
+    return f;
+  }
+  ComplexFile f;
+  f.path_ = path;
+  f.bytes_ = bytes;
+  const FileHeader h = f.check_header(bytes.get(), size);
+  f.finish(h, tree_digest(bytes.get() + kHeaderBytes, size - kHeaderBytes));
   return f;
 }
 
@@ -332,6 +401,7 @@ TetComplex ComplexFile::to_complex() const {
   c.adj.resize(4 * T);
   c.pmt.resize(4 * T);
   const std::uint32_t* g = glue();
+  if (params_left_out_) throw std::logic_error(path_ + ": opened for the engine, without its params");
   for (std::size_t k = 0; k < 4 * T; ++k) {
     if (c.tet_vertices[k] < 0 || static_cast<std::size_t>(c.tet_vertices[k]) >= V)
       throw FileError(path_, "tets: id " + std::to_string(c.tet_vertices[k]) + " out of range" + where(k));
@@ -357,7 +427,7 @@ void save_complex(const TetComplex& c, const std::string& path, OutputSet* set) 
 
 void reseal_complex_file(char* bytes, std::size_t size) {
   const Digest d = tree_digest(bytes + kHeaderBytes, size - kHeaderBytes);
-  std::memcpy(bytes + offsetof(Header, digest), d.data(), d.size());
+  std::memcpy(bytes + offsetof(FileHeader, digest), d.data(), d.size());
 }
 
 TetComplex load_complex(const std::string& path) { return ComplexFile::open(path).to_complex(); }

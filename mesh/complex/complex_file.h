@@ -36,6 +36,8 @@ namespace hs {
 
 constexpr std::uint32_t kComplexFileVersion = 2;
 
+struct FileHeader;  // the version 2 header, as it lies in the file (complex_file.cpp)
+
 // A complex file read and checked: its bytes in memory of its own (read, never mapped: a
 // mapping of a file that another process can write or truncate would change under the checks),
 // the arrays pointed to where they lie. Cheap to copy (the bytes are shared).
@@ -47,7 +49,10 @@ class ComplexFile {
   // then converts). Throws FileError naming the file and the field on the first problem. Does
   // not check the complex's structure or invariants: see check_device_structure and
   // open_valid_complex (complex/trusted_file.h).
-  static ComplexFile open(const std::string& path);
+  // With Arrays::Engine the params (a model's points of P, which no slice reads) are hashed but
+  // not kept: param() is null, to_complex() refuses (std::logic_error).
+  enum class Arrays { All, Engine };
+  static ComplexFile open(const std::string& path, Arrays arrays = Arrays::All);
   // The same checks on the bytes of a file already in memory (`path` names it in errors).
   static ComplexFile parse(const std::string& path, const char* data, std::size_t bytes);
   // The version 2 image of a complex (what save_complex writes). Throws std::length_error
@@ -73,7 +78,7 @@ class ComplexFile {
   // The arrays as they lie in the bytes; null when the file has none (param, normal4).
   const glm::vec4* position() const { return at<glm::vec4>(position_at_); }
   const glm::vec4* normal4() const { return at<glm::vec4>(normal4_at_); }
-  const glm::vec3* param() const { return at<glm::vec3>(param_at_); }
+  const glm::vec3* param() const { return params_left_out_ ? nullptr : at<glm::vec3>(param_at_); }
   const std::int32_t* tets() const { return at<std::int32_t>(tets_at_); }
   const std::uint32_t* glue() const { return at<std::uint32_t>(glue_at_); }
   const std::uint8_t* owner() const { return at<std::uint8_t>(owner_at_); }
@@ -93,6 +98,10 @@ class ComplexFile {
   }
   static ComplexFile from_bytes(const std::string& path, std::shared_ptr<std::uint8_t> bytes, std::size_t size);
   void lay_out(std::uint32_t flags);
+  // The version 2 header's checks (sets the counts and the layout); then, with the body's
+  // computed digest, its comparison, the padding, the texts and the key.
+  FileHeader check_header(const std::uint8_t* bytes, std::size_t size);
+  void finish(const FileHeader& h, const Digest& computed);
 
   std::string path_;
   std::shared_ptr<const std::uint8_t> bytes_;
@@ -106,6 +115,7 @@ class ComplexFile {
   std::size_t text_at_ = 0, position_at_ = 0, normal4_at_ = 0, param_at_ = 0, tets_at_ = 0, glue_at_ = 0,
               owner_at_ = 0, end_ = 0;
   std::uint32_t provenance_bytes_ = 0, field_name_bytes_ = 0;
+  bool params_left_out_ = false;
 };
 
 // Writes the version 2 file by the rules of files/atomic_file.h (into `set` when given).

@@ -155,15 +155,16 @@ void remember_validation(const ComplexFile& f, const Validation& v) {
   write_entry(f, j);
 }
 
-TrustedFile open_valid_complex(const std::string& path) {
-  TrustedFile t{ComplexFile::open(path), {}, false, 0.0};
+TrustedFile open_valid_complex(const std::string& path, ComplexFile::Arrays arrays) {
+  TrustedFile t{ComplexFile::open(path, arrays), {}, false, 0.0};
   if (const auto v = remembered_validation(t.file)) {
     t.validation = *v;
     t.cached = true;
     return t;
   }
   const auto start = std::chrono::steady_clock::now();
-  t.validation = validate(t.file.to_complex());
+  t.validation = validate(arrays == ComplexFile::Arrays::All ? t.file.to_complex()
+                                                             : ComplexFile::open(path).to_complex());
   t.validate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!t.validation.ok) throw FileError(path, "not a valid complex: " + t.validation.error);
   remember_validation(t.file, t.validation);

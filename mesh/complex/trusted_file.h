@@ -40,7 +40,9 @@ struct TrustedFile {
 // broken invariant>" for one that is not valid (never remembered). The cache's entries are
 // only read from a folder the user owns that nobody else may write; an unreadable or malformed
 // entry is a miss; a cache that cannot be written is skipped silently.
-TrustedFile open_valid_complex(const std::string& path);
+// With ComplexFile::Arrays::Engine (slice, timeline, view) the file comes back without its
+// params; a first validation reads them once more to check them.
+TrustedFile open_valid_complex(const std::string& path, ComplexFile::Arrays arrays = ComplexFile::Arrays::All);
 
 // The validation the cache remembers for this file (ok, with its topology), unless the policy
 // says revalidate; and remembering a valid one (an invalid one is never remembered).
