@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
 #include "files/child_process.h"
@@ -65,13 +67,23 @@ std::vector<CommandFigure> run_command_figures(const CommandOptions& o) {
   if (!o.vtu.empty())
     add("vtk read+contour+write", {"bench", "--vtk-job", o.vtu, "--vtk-offset", "2.9", "--vtk-output", vtk_vtp}, o.vtu);
   // Validated once before, as a user's second command finds the file.
+  // The peak from the child itself (VmHWM at its exit, main.cpp): wait4's maxrss would count
+  // this process's image, which the child shares between fork and exec.
+  const std::string peak_file = o.scratch + "/peak.txt";
   const auto run = [&](const std::vector<std::string>& args, double* peak) {
     ChildSpec spec;
     spec.program = o.executable;
     spec.args = args;
+    spec.env = {"HS_PEAK_REPORT=" + peak_file};
+    std::remove(peak_file.c_str());
     const ChildResult r = run_child(spec);
     if (!r.ok()) throw std::runtime_error("bench: hyperslice " + args.front() + " failed (" + r.describe(0) + ")");
-    if (peak) *peak = r.peak_rss_kib / 1024.0;
+    if (peak) {
+      std::ifstream in(peak_file);
+      double kib = 0;
+      if (!(in >> kib)) throw std::runtime_error("bench: hyperslice " + args.front() + " reported no peak memory");
+      *peak = kib / 1024.0;
+    }
     return r.wall_s;
   };
   run({"validate", o.file}, nullptr);

@@ -1,5 +1,5 @@
 // The user's figures: whole commands, each in a fresh process as a user runs it, timed from
-// fork to exit with its peak memory (wait4's maxrss), beside the same job done the way a
+// fork to exit with its peak memory (VmHWM, which the child reports at exit), beside the same job done the way a
 // ParaView user would with VTK on the same mesh (read the .vtu export, contour on n.R4 - d with
 // merged points and normals, write a zlib-compressed .vtp).
 #pragma once

@@ -1,7 +1,9 @@
 // hyperslice: cut 3-manifolds in R^4 by hyperplanes (Laszlo 1990).
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -53,7 +55,28 @@ int answer_before_parsing(const CLI::App& app, int argc, char** argv) {
 
 }  // namespace
 
+namespace {
+
+// The peak resident memory of this program since it started (VmHWM: the kernel resets it at
+// exec, where wait4's ru_maxrss also counts the image of the process that forked it), written
+// at exit to $HS_PEAK_REPORT in KiB: how `hyperslice bench` measures a command's peak
+// (benchsuite/commands.h). An internal variable of the bench; nothing else reads the file.
+void report_peak() {
+  const char* path = std::getenv("HS_PEAK_REPORT");
+  if (!path || !*path) return;
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) {
+      std::ofstream(path, std::ios::trunc) << std::strtoll(line.c_str() + 6, nullptr, 10) << "\n";
+      return;
+    }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (std::getenv("HS_PEAK_REPORT")) std::atexit(report_peak);
   // A write past a file-size limit must fail with EFBIG (reported, temporary removed), not kill
   // the process and leave the temporary behind.
   std::signal(SIGXFSZ, SIG_IGN);
