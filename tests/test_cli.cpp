@@ -17,6 +17,7 @@
 
 #include "benchsuite/spec.h"
 #include "cli_support.h"
+#include "test_support.h"
 
 namespace {
 
@@ -211,6 +212,49 @@ TEST(Cli, SliceJsonReportsTheSectionOnBothBackends) {
   r = run("slice " + file + " --offset 3 --json");  // misses the sphere: empty, not an error
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["triangles"], 0);
+}
+
+// A version 1 file (the format before the engine's resident form) still slices; `upgrade`
+// rewrites it in place as version 2, the same complex; a second upgrade has nothing to do; -o
+// leaves the original as it was. `validate` says when a file was validated before, and
+// --revalidate checks it again.
+TEST(Cli, UpgradeRewritesVersionOneFilesAndValidationIsRemembered) {
+  const std::string v1 = dir() + "/old.hsc", copy = dir() + "/new.hsc";
+  {
+    const std::vector<char> b = hs::test::version1_bytes(hs::test::torus3(600));
+    std::ofstream(v1, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+  }
+  const std::string before = slurp(v1);
+  const Result s1 = run("slice " + v1 + " --offset 0.4 --json");
+  ASSERT_EQ(s1.rc, 0) << s1.err;
+  const Result o = run("upgrade " + v1 + " -o " + copy + " --json");
+  ASSERT_EQ(o.rc, 0) << o.err;
+  EXPECT_EQ(slurp(v1), before) << "-o must not touch the original";
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j["version_read"], 1);
+  EXPECT_EQ(j["version_written"], 2);
+  const Result u = run("upgrade " + v1);
+  ASSERT_EQ(u.rc, 0) << u.err;
+  EXPECT_NE(u.out.find("version 1"), std::string::npos) << u.out;
+  EXPECT_EQ(slurp(v1), slurp(copy));
+  EXPECT_NE(run("upgrade " + v1).out.find("nothing to do"), std::string::npos);
+  const nlohmann::json info = nlohmann::json::parse(run("info " + v1 + " --json").out);
+  EXPECT_EQ(info["file_version"], 2);
+  EXPECT_TRUE(info["valid"]);
+  const Result s2 = run("slice " + v1 + " --offset 0.4 --json");
+  ASSERT_EQ(s2.rc, 0) << s2.err;
+  const nlohmann::json a = nlohmann::json::parse(s1.out), b = nlohmann::json::parse(s2.out);
+  for (const char* k : {"triangles", "vertices", "euler", "components", "active_tets"}) EXPECT_EQ(a[k], b[k]) << k;
+  // Validated once (by the commands above): remembered, and checked again on request.
+  EXPECT_NE(run("validate " + v1).out.find("validated before"), std::string::npos);
+  const Result again = run("validate " + v1 + " --revalidate");
+  EXPECT_EQ(again.rc, 0);
+  EXPECT_EQ(again.out.find("validated before"), std::string::npos) << again.out;
+  for (const char* cmd : {"slice", "timeline", "info", "validate", "selfcheck", "export"})
+    EXPECT_NE(run(std::string(cmd) + " --help").out.find("--revalidate"), std::string::npos) << cmd;
+  const Result missing = run("upgrade " + dir() + "/none.hsc");
+  EXPECT_EQ(missing.rc, 1);
+  EXPECT_EQ(lines(missing.err), 1) << missing.err;
 }
 
 TEST(Cli, SliceBadInput) {

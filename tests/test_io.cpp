@@ -32,36 +32,6 @@ void write_bytes(const std::string& path, const std::vector<char>& b) {
   f.write(b.data(), std::streamsize(b.size()));
 }
 
-// The version 1 writer as it was (48-byte header, checksum64, adj and pmt): the old files a
-// user still has.
-std::vector<char> version1_bytes(const TetComplex& c) {
-  std::vector<char> body(c.provenance.begin(), c.provenance.end());
-  const auto append = [&](const void* p, std::size_t n) {
-    body.insert(body.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n);
-  };
-  append(c.position.data(), 16 * c.position.size());
-  if (c.has_param()) append(c.param.data(), 12 * c.param.size());
-  append(c.normal4.data(), 16 * c.normal4.size());
-  append(c.tet_vertices.data(), 4 * c.tet_vertices.size());
-  append(c.adj.data(), 4 * c.adj.size());
-  append(c.pmt.data(), c.pmt.size());
-  std::vector<char> out(48, 0);
-  const std::uint32_t version = 1, flags = (c.has_param() ? 1u : 0u) | 2u | (c.exact_normals ? 4u : 0u);
-  const std::uint64_t V = c.position.size(), T = c.tet_vertices.size() / 4;
-  const std::uint32_t prov = static_cast<std::uint32_t>(c.provenance.size()), field = 0;
-  const std::uint64_t sum = checksum64(body.data(), body.size());
-  std::memcpy(out.data(), "HSLCPLX", 8);
-  std::memcpy(out.data() + 8, &version, 4);
-  std::memcpy(out.data() + 12, &flags, 4);
-  std::memcpy(out.data() + 16, &V, 8);
-  std::memcpy(out.data() + 24, &T, 8);
-  std::memcpy(out.data() + 32, &prov, 4);
-  std::memcpy(out.data() + 36, &field, 4);
-  std::memcpy(out.data() + 40, &sum, 8);
-  out.insert(out.end(), body.begin(), body.end());
-  return out;
-}
-
 void expect_refused(const std::string& path, const std::string& fragment) {
   try {
     load_complex(path);
@@ -180,7 +150,7 @@ TEST(ComplexFile, OpenedForTheEngineTheParamsAreLeftOut) {
 TEST(ComplexFile, VersionOneFilesStillLoad) {
   const TetComplex& c = test::torus3(600);
   const std::string v1 = tmp("v1.hsc");
-  write_bytes(v1, version1_bytes(c));
+  write_bytes(v1, test::version1_bytes(c));
   const ComplexFile f = ComplexFile::open(v1);
   EXPECT_EQ(f.version_read(), 1u);
   const TetComplex d = f.to_complex();

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <tuple>
 
 #include "complex/complex.h"
+#include "files/checksum.h"
 #include "meshing/description.h"
 #include "meshing/mesher.h"
 #include "meshing/sphere3.h"
@@ -46,6 +48,36 @@ inline const TetComplex& described(const std::string& name, std::int64_t sites, 
 }
 
 // torus3 (a = 4, b = 2) and klein3 (the Klein bottle times a circle).
+// The version 1 writer as it was (48-byte header, checksum64, adj and pmt): the old files a
+// user still has.
+inline std::vector<char> version1_bytes(const TetComplex& c) {
+  std::vector<char> body(c.provenance.begin(), c.provenance.end());
+  const auto append = [&](const void* p, std::size_t n) {
+    body.insert(body.end(), static_cast<const char*>(p), static_cast<const char*>(p) + n);
+  };
+  append(c.position.data(), 16 * c.position.size());
+  if (c.has_param()) append(c.param.data(), 12 * c.param.size());
+  append(c.normal4.data(), 16 * c.normal4.size());
+  append(c.tet_vertices.data(), 4 * c.tet_vertices.size());
+  append(c.adj.data(), 4 * c.adj.size());
+  append(c.pmt.data(), c.pmt.size());
+  std::vector<char> out(48, 0);
+  const std::uint32_t version = 1, flags = (c.has_param() ? 1u : 0u) | 2u | (c.exact_normals ? 4u : 0u);
+  const std::uint64_t V = c.position.size(), T = c.tet_vertices.size() / 4;
+  const std::uint32_t prov = static_cast<std::uint32_t>(c.provenance.size()), field = 0;
+  const std::uint64_t sum = checksum64(body.data(), body.size());
+  std::memcpy(out.data(), "HSLCPLX", 8);
+  std::memcpy(out.data() + 8, &version, 4);
+  std::memcpy(out.data() + 12, &flags, 4);
+  std::memcpy(out.data() + 16, &V, 8);
+  std::memcpy(out.data() + 24, &T, 8);
+  std::memcpy(out.data() + 32, &prov, 4);
+  std::memcpy(out.data() + 36, &field, 4);
+  std::memcpy(out.data() + 40, &sum, 8);
+  out.insert(out.end(), body.begin(), body.end());
+  return out;
+}
+
 inline const TetComplex& torus3(std::int64_t sites, std::uint64_t s = seed()) {
   return cached_model("torus3", [] { return make_torus3(); }, sites, s);
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include <glm/common.hpp>
 
@@ -11,6 +10,7 @@
 #include "common/ring.h"
 #include "common/slice.h"
 #include "complex/validate.h"
+#include "files/threads.h"
 
 namespace hs {
 
@@ -48,7 +48,7 @@ void finish_resident(ResidentComplex& r, hs_uint block) {
   // HS_SUB_BLOCK).
   const std::int64_t nsub = (T + HS_SUB_BLOCK - 1) / HS_SUB_BLOCK;
   std::vector<hs_float4> sub_box(2 * static_cast<std::size_t>(nsub));
-  const unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  const unsigned threads = hardware_threads();
   auto work = [&](unsigned k) {
     for (std::int64_t b = k; b < nsub; b += threads) {
       glm::vec4 lo(INFINITY), hi(-INFINITY);
@@ -61,10 +61,7 @@ void finish_resident(ResidentComplex& r, hs_uint block) {
       sub_box[2 * b + 1] = hi;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  on_threads(threads, work);
   const std::int64_t per = block / HS_SUB_BLOCK, n = (T + block - 1) / block;
   r.block_box.resize(2 * n);
   for (std::int64_t b = 0; b < n; ++b) {

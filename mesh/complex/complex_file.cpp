@@ -13,7 +13,6 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "common/tnext.h"
@@ -21,6 +20,7 @@
 #include "complex/trusted_file.h"
 #include "files/atomic_file.h"
 #include "files/checksum.h"
+#include "files/threads.h"
 
 namespace hs {
 
@@ -264,7 +264,7 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
   // left-out bytes is read into a scratch block, hashed there, and the rest copied into place.
   const std::size_t body = size - kHeaderBytes, blocks = (body + kDigestBlockBytes - 1) / kDigestBlockBytes;
   std::vector<Digest> part(blocks);
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), std::max<std::size_t>(blocks, 1)));
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(hardware_threads(), std::max<std::size_t>(blocks, 1)));
   std::vector<std::string> failure(threads);
   auto work = [&](unsigned k) {
     std::unique_ptr<std::uint8_t[]> scratch;
@@ -288,10 +288,7 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
       failure[k] = e.what();
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  on_threads(threads, work);
   for (const std::string& e : failure)
     if (!e.empty()) throw FileError(path, "read failed: " + e);
   f.bytes_ = std::move(bytes);

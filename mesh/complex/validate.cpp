@@ -5,16 +5,31 @@
 #include <sstream>
 #include <vector>
 
-#include <thread>
 
 #include "common/perm_code.h"
 #include "common/tnext.h"
 #include "complex/cell_tuple.h"
 #include "complex/union_find.h"
+#include "files/threads.h"
 
 namespace hs {
 
 namespace {
+
+// A failed check: ok false, the tetrahedron and facet, and the message "tetrahedron T, facet
+// F: what" (either part left out when -1).
+Validation& set_failure(Validation& v, std::int64_t t, int f, const std::string& what) {
+  v.ok = false;
+  v.tet = t;
+  v.facet = f;
+  std::ostringstream s;
+  if (t >= 0) s << "tetrahedron " << t;
+  if (f >= 0) s << ", facet " << f;
+  if (t >= 0) s << ": ";
+  s << what;
+  v.error = s.str();
+  return v;
+}
 
 std::string format_half(std::int64_t twice) {
   return std::to_string(twice / 2) + (twice % 2 ? ".5" : "");
@@ -58,18 +73,7 @@ class Checker {
   }
 
  private:
-  Validation fail(std::int64_t t, int f, const std::string& what) {
-    result_.ok = false;
-    result_.tet = t;
-    result_.facet = f;
-    std::ostringstream s;
-    if (t >= 0) s << "tetrahedron " << t;
-    if (f >= 0) s << ", facet " << f;
-    if (t >= 0) s << ": ";
-    s << what;
-    result_.error = s.str();
-    return result_;
-  }
+  Validation fail(std::int64_t t, int f, const std::string& what) { return set_failure(result_, t, f, what); }
 
   // What the engine relies on to stay within its arrays: sizes, ranges, codes, distinct
   // vertices, finite geometry, and glued facets that agree from both sides.
@@ -451,22 +455,11 @@ Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
   Validation r;
   r.topology.vertices = d.vertices;
   r.topology.tets = d.tets;
-  auto fail = [&](std::int64_t t, int f, const std::string& what) {
-    r.ok = false;
-    r.tet = t;
-    r.facet = f;
-    std::ostringstream s;
-    if (t >= 0) s << "tetrahedron " << t;
-    if (f >= 0) s << ", facet " << f;
-    if (t >= 0) s << ": ";
-    s << what;
-    r.error = s.str();
-    return r;
-  };
+  auto fail = [&](std::int64_t t, int f, const std::string& what) { return set_failure(r, t, f, what); };
   if (d.tets <= 0) return fail(-1, -1, "the complex has no tetrahedra");
   if (d.tets > HS_GLUE_MAX_TETS) return fail(-1, -1, "more than 2^27 tetrahedra");
   if (d.vertices <= 0 || !d.position || !d.tet_vertices || !d.glue) return fail(-1, -1, "the complex has no vertices");
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (threads == 0) threads = hardware_threads();
   const std::int64_t per = (d.tets + threads - 1) / threads;
   std::vector<DeviceProblem> found(threads);
   std::vector<std::int64_t> zero_normals(threads, 0);
@@ -491,10 +484,7 @@ Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
     }
     found[k] = check_device_range(d, k * per, std::min<std::int64_t>(d.tets, (k + 1) * per));
   };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  on_threads(threads, work);
   for (unsigned k = 0; k < threads; ++k)
     if (found[k].tet >= 0) return fail(found[k].tet, found[k].facet, found[k].what);
   for (unsigned k = 0; k < threads; ++k)

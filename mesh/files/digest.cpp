@@ -1,10 +1,11 @@
 #include "files/digest.h"
 
+#include "files/threads.h"
+
 #include <openssl/evp.h>
 
 #include <algorithm>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace hs {
@@ -21,7 +22,7 @@ Digest tree_digest(const void* data, std::size_t bytes, unsigned threads) {
   const auto* p = static_cast<const std::uint8_t*>(data);
   const std::size_t blocks = (bytes + kDigestBlockBytes - 1) / kDigestBlockBytes;
   std::vector<Digest> part(blocks);
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (threads == 0) threads = hardware_threads();
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(blocks, 1)));
   // Thread k hashes blocks k, k + threads, ...: interleaved, so each gets its share of a file
   // whose blocks are read from disk in order.
@@ -37,10 +38,7 @@ Digest tree_digest(const void* data, std::size_t bytes, unsigned threads) {
       failed[k] = 1;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work, k);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  on_threads(threads, work);
   if (std::find(failed.begin(), failed.end(), 1) != failed.end()) throw std::runtime_error("SHA-256 failed (OpenSSL)");
   return sha256(part.data(), part.size() * sizeof(Digest));
 }
