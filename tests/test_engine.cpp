@@ -176,7 +176,7 @@ TEST_P(EngineOn, OutputLiesOnTheHyperplaneAndOnCrossedEdges) {
 // The orientation of each tetrahedron of `ring` (the tetrahedra round one edge, the owner first)
 // relative to the owner's, +1 or -1, by the vertex orders alone: across a shared facet two
 // tetrahedra are coherent when they induce opposite orientations on it. Independent of tnext
-// and of the engine's routing addresses.
+// and of the engine's router.
 std::map<std::int32_t, int> orientations_round(const TetComplex& c, const std::vector<std::int32_t>& ring) {
   // The facet opposite corner i of t, as its sorted vertex ids, and the orientation t induces
   // on it: (-1)^i times the parity of sorting the other three.

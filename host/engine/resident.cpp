@@ -36,13 +36,13 @@ VertexStar make_vertex_star(const ResidentArray<hs_int4>& tets, hs_uint num_vert
 
 namespace {
 
-// The resident complex's derived arrays, from its device-form arrays (guard passed): whether
-// some gluing is even, and the culling boxes, on every hardware thread.
+// The resident complex's culling boxes, from its device-form arrays (guard passed), on every
+// hardware thread. Positions are finite (the guard checked), so plain comparisons are min and
+// max (glm's call fminf and fmaxf for NaN's sake: a tenth of a slice command's time at 800k).
 void finish_resident(ResidentComplex& r, hs_uint block) {
   if (block == 0 || block % HS_SUB_BLOCK != 0)
     throw std::invalid_argument("culling blocks must be a multiple of " + std::to_string(HS_SUB_BLOCK) + " tetrahedra");
   const std::int64_t T = r.num_tets();
-  for (const hs_uint g : r.glue) r.non_orientable = r.non_orientable || hs_glue_is_even(g);
   // Boxes of the culling blocks (on the host) and of their sub-blocks (classification): each
   // sub-block's from its tetrahedra, each block's from its sub-blocks (block is a multiple of
   // HS_SUB_BLOCK).
@@ -54,8 +54,11 @@ void finish_resident(ResidentComplex& r, hs_uint block) {
       glm::vec4 lo(INFINITY), hi(-INFINITY);
       for (std::int64_t t = b * HS_SUB_BLOCK; t < std::min<std::int64_t>(T, (b + 1) * HS_SUB_BLOCK); ++t)
         for (int i = 0; i < 4; ++i) {
-          lo = glm::min(lo, r.position[r.tets[t][i]]);
-          hi = glm::max(hi, r.position[r.tets[t][i]]);
+          const glm::vec4& x = r.position[r.tets[t][i]];
+          for (int a = 0; a < 4; ++a) {
+            lo[a] = x[a] < lo[a] ? x[a] : lo[a];
+            hi[a] = x[a] > hi[a] ? x[a] : hi[a];
+          }
         }
       sub_box[2 * b] = lo;
       sub_box[2 * b + 1] = hi;
@@ -76,7 +79,8 @@ void finish_resident(ResidentComplex& r, hs_uint block) {
   r.sub_box = ResidentArray<hs_float4>(std::move(sub_box));
 }
 
-void guard(const ResidentComplex& r) {
+// The engine's guard on the device form; whether some gluing is even.
+void guard(ResidentComplex& r) {
   DeviceArrays d;
   d.vertices = r.num_vertices();
   d.tets = r.num_tets();
@@ -86,6 +90,7 @@ void guard(const ResidentComplex& r) {
   d.glue = r.glue.data();
   const Validation v = check_device_structure(d);
   if (!v.ok) throw std::invalid_argument("the engine refuses this complex: " + v.error);
+  r.non_orientable = !v.topology.oriented;
 }
 
 }  // namespace
@@ -106,9 +111,10 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block) {
   std::vector<hs_uint> glue = pack_gluings(c);
   // Found here from the rings, whatever the complex says (its masks may predate a change).
   r.owner_mask = ResidentArray<hs_uchar>(edge_owner_masks(T, glue.data()));
+  // check_structure above was the guard (on the same arrays, packed faithfully once they pass).
+  r.non_orientable = std::any_of(glue.begin(), glue.end(), [](hs_uint g) { return hs_glue_is_even(g) != 0; });
   r.glue = ResidentArray<hs_uint>(std::move(glue));
   r.exact_normals = c.exact_normals;
-  guard(r);
   finish_resident(r, block);
   return r;
 }

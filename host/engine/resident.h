@@ -37,10 +37,6 @@ class ResidentArray {
     assert(i < size_);
     return data_[i];
   }
-  const T& back() const {
-    assert(size_ > 0);
-    return data_[size_ - 1];
-  }
   const T* begin() const { return data_; }
   const T* end() const { return data_ + size_; }
 

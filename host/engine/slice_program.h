@@ -41,9 +41,7 @@ class SliceProgram {
     path_.reserve(sub_range_, 2 * std::size_t{sub_blocks(T_)});
     path_.reserve(slot_of_, T_);
     path_.reserve(sums_, scan_blocks(T_) + 1);
-    // The active set's variables grow with the first slices that need them: reserved here for
-    // T / 8 they were ~70 MB that PoCL touches at 800k sites, more than most slices use.
-    reserve_active(1024, 1024);
+    reserve_active(std::max<std::size_t>(1024, T_ / 8), std::max<std::size_t>(1024, T_ / 8));
   }
 
   // Slices by h into out (resized); returns what the slice touched. The caller wait()s.

@@ -33,8 +33,9 @@ struct TetComplex {
   std::vector<std::int32_t> adj;
   std::vector<Perm> pmt;
   // Bit e of owner_mask[t]: t owns its local edge e, the first tetrahedron of the edge's ring in
-  // tetrahedron order (complex/device_form.h). Empty where not yet known; the complex file
-  // stores it, and validate() checks it against the rings.
+  // tetrahedron order (complex/device_form.h). Set by a loaded file (which stores them, found
+  // from the rings when it was written), checked by validate() against the rings; empty
+  // otherwise. Nothing else reads it: the writer and the engine find the owners afresh.
   std::vector<std::uint8_t> owner_mask;
 
   // Where the complex came from, e.g. "torus3 a=4 b=2 sites=6500 seed=1".

@@ -90,6 +90,24 @@ void check_field_scale(const std::string& path, double k) {
   }
 }
 
+// The header fields both versions share: known flags that agree, the field name's length, the
+// provenance's, the counts (at most 2^27 tetrahedra, the packed gluing word's limit, for a
+// version 1 file too: it is converted).
+void check_flags_and_counts(const std::string& path, std::uint32_t flags, std::uint32_t field_name_bytes,
+                            std::uint32_t provenance_bytes, std::uint64_t vertices, std::uint64_t tets) {
+  if (flags & ~kKnownFlags) throw FileError(path, "flags: unknown bits set");
+  if ((flags & kFlagExactNormals) && !(flags & kFlagNormal4)) throw FileError(path, "flags: exact normals without normals");
+  if (!(flags & kFlagField) && field_name_bytes != 0)
+    throw FileError(path, "field name: " + std::to_string(field_name_bytes) + " bytes, must be 0 without a field (flag 8)");
+  if ((flags & kFlagField) && (field_name_bytes == 0 || field_name_bytes > 4096))
+    throw FileError(path, "field name: " + std::to_string(field_name_bytes) + " bytes, must be 1..4096");
+  if (provenance_bytes > (1u << 20))
+    throw FileError(path, "provenance: " + std::to_string(provenance_bytes) + " bytes, more than 1 MiB");
+  if (vertices > kMaxVertices || tets > kMaxTets)
+    throw FileError(path, "counts: " + std::to_string(vertices) + " vertices, " + std::to_string(tets) +
+                              " tetrahedra, beyond what this format holds (2^31, 2^27)");
+}
+
 // A version 1 file's complex (its checksum, sizes and index ranges checked).
 TetComplex parse_v1(const std::string& path, const char* data, std::size_t bytes);
 
@@ -153,8 +171,7 @@ ComplexFile ComplexFile::encode(const TetComplex& c) {
   if (static_cast<std::uint64_t>(T) > kMaxTets) throw std::length_error("more than 2^27 tetrahedra do not fit the complex file");
   if (c.tet_vertices.size() != 4 * static_cast<std::size_t>(T) || c.adj.size() != c.tet_vertices.size() ||
       c.pmt.size() != c.tet_vertices.size() || (c.has_param() && c.param.size() != c.position.size()) ||
-      (!c.normal4.empty() && c.normal4.size() != c.position.size()) ||
-      (!c.owner_mask.empty() && c.owner_mask.size() != static_cast<std::size_t>(T)))
+      (!c.normal4.empty() && c.normal4.size() != c.position.size()))
     throw std::invalid_argument("encoding a complex whose arrays have inconsistent sizes");
   for (std::size_t k = 0; k < c.adj.size(); ++k)
     if (c.tet_vertices[k] < 0 || c.tet_vertices[k] >= V || c.adj[k] < -1 || c.adj[k] >= T ||
@@ -184,10 +201,9 @@ ComplexFile ComplexFile::encode(const TetComplex& c) {
   std::memcpy(b + f.tets_at_, c.tet_vertices.data(), 16 * static_cast<std::size_t>(T));
   auto* glue = reinterpret_cast<std::uint32_t*>(b + f.glue_at_);
   for (std::size_t k = 0; k < c.adj.size(); ++k) glue[k] = hs_glue_pack(c.adj[k], c.pmt[k].code());
+  // The owners from the rings, whatever c.owner_mask says (it may predate a change to c).
   auto* owner = b + f.owner_at_;
-  if (!c.owner_mask.empty()) {
-    std::memcpy(owner, c.owner_mask.data(), static_cast<std::size_t>(T));
-  } else if (T > 0 && check_structure(c).ok) {
+  if (T > 0 && check_structure(c).ok) {
     const std::vector<std::uint8_t> o = edge_owner_masks(T, glue);
     std::memcpy(owner, o.data(), o.size());
   }  // else zeros: the complex is refused by the structural check before any owner is read
@@ -312,18 +328,7 @@ FileHeader ComplexFile::check_header(const std::uint8_t* b, std::size_t size) {
   if (h.version != kComplexFileVersion)
     throw FileError(path, "version: " + std::to_string(h.version) + ", this build reads versions 1 and " +
                               std::to_string(kComplexFileVersion));
-  if (h.flags & ~kKnownFlags) throw FileError(path, "flags: unknown bits set");
-  if ((h.flags & kFlagExactNormals) && !(h.flags & kFlagNormal4))
-    throw FileError(path, "flags: exact normals without normals");
-  if (!(h.flags & kFlagField) && h.field_name_bytes != 0)
-    throw FileError(path, "field name: " + std::to_string(h.field_name_bytes) + " bytes, must be 0 without a field (flag 8)");
-  if ((h.flags & kFlagField) && (h.field_name_bytes == 0 || h.field_name_bytes > 4096))
-    throw FileError(path, "field name: " + std::to_string(h.field_name_bytes) + " bytes, must be 1..4096");
-  if (h.provenance_bytes > (1u << 20))
-    throw FileError(path, "provenance: " + std::to_string(h.provenance_bytes) + " bytes, more than 1 MiB");
-  if (h.vertices > kMaxVertices || h.tets > kMaxTets)
-    throw FileError(path, "counts: " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.tets) +
-                              " tetrahedra, beyond what this format holds (2^31, 2^27)");
+  check_flags_and_counts(path, h.flags, h.field_name_bytes, h.provenance_bytes, h.vertices, h.tets);
   if (h.flags & kFlagField) check_field_scale(path, h.field_scale);
   else if (h.field_scale != 1.0) throw FileError(path, "field scale: must be 1 without a field (flag 8)");
   for (const std::uint8_t r : h.reserved)
@@ -447,16 +452,7 @@ TetComplex parse_v1(const std::string& path, const char* data, std::size_t bytes
   if (size < kHeaderBytesV1) throw FileError(path, "truncated: " + std::to_string(size) + " bytes, shorter than the header");
   std::memcpy(&h, data, sizeof h);
   if (std::memcmp(h.magic, kMagic, 8) != 0) throw FileError(path, "magic: not a hyperslice complex file");
-  if (h.flags & ~kKnownFlags) throw FileError(path, "flags: unknown bits set");
-  if ((h.flags & kFlagExactNormals) && !(h.flags & kFlagNormal4))
-    throw FileError(path, "flags: exact normals without normals");
-  if (!(h.flags & kFlagField) && h.field_name_bytes != 0)
-    throw FileError(path, "reserved: " + std::to_string(h.field_name_bytes) + ", must be 0 without a field (flag 8)");
-  if ((h.flags & kFlagField) && (h.field_name_bytes == 0 || h.field_name_bytes > 4096))
-    throw FileError(path, "field name: " + std::to_string(h.field_name_bytes) + " bytes, must be 1..4096");
-  if (h.vertices > (1ull << 31) || h.tets > (1ull << 29))
-    throw FileError(path, "counts: " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.tets) +
-                              " tetrahedra, beyond what this format holds");
+  check_flags_and_counts(path, h.flags, h.field_name_bytes, h.provenance_bytes, h.vertices, h.tets);
   const std::uint64_t V = h.vertices, T = h.tets;
   const std::uint64_t field_bytes = (h.flags & kFlagField) ? h.field_name_bytes + 8ull : 0;
   const std::uint64_t expected = kHeaderBytesV1 + h.provenance_bytes + field_bytes + 16 * V +

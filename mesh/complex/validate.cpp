@@ -404,6 +404,7 @@ struct DeviceProblem {
   std::int64_t tet = -1;
   int facet = -1;
   std::string what;
+  std::int64_t boundary_facets = 0, even_gluings = 0;  // of the range, when no problem
 };
 
 bool finite4(const glm::vec4& x) {
@@ -412,6 +413,7 @@ bool finite4(const glm::vec4& x) {
 
 DeviceProblem check_device_range(const DeviceArrays& d, std::int64_t lo, std::int64_t hi) {
   const std::int64_t V = d.vertices, T = d.tets;
+  DeviceProblem counts;
   const std::int32_t* tv = d.tet_vertices;
   const std::uint32_t* glue = d.glue;
   for (std::int64_t t = lo; t < hi; ++t) {
@@ -425,7 +427,11 @@ DeviceProblem check_device_range(const DeviceArrays& d, std::int64_t lo, std::in
     }
     for (int i = 0; i < 4; ++i) {
       const std::uint32_t w = glue[4 * t + i];
-      if (w == HS_GLUE_BOUNDARY) continue;
+      if (w == HS_GLUE_BOUNDARY) {
+        ++counts.boundary_facets;
+        continue;
+      }
+      counts.even_gluings += hs_glue_is_even(w);
       const std::int64_t u = w >> 5;
       const hs_uint index = w & 31u;
       if (u >= T || index >= 24u) return {t, i, "gluing word " + std::to_string(w) + " names no tetrahedron and permutation"};
@@ -446,7 +452,7 @@ DeviceProblem check_device_range(const DeviceArrays& d, std::int64_t lo, std::in
                             std::to_string(u) + " (vertex " + std::to_string(x[hs_perm_image(s, static_cast<hs_uint>(j))]) + ")"};
     }
   }
-  return {};
+  return counts;
 }
 
 }  // namespace
@@ -490,9 +496,10 @@ Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
   for (unsigned k = 0; k < threads; ++k)
     if (bad_vertex[k] >= 0)
       return fail(-1, -1, "vertex " + std::to_string(bad_vertex[k]) + ": " + bad_what[k] + " is not finite");
-  std::int64_t boundary = 0;
-  for (std::int64_t k = 0; k < 4 * d.tets; ++k) boundary += d.glue[k] == HS_GLUE_BOUNDARY;
+  std::int64_t boundary = 0, even = 0;
+  for (const DeviceProblem& f : found) boundary += f.boundary_facets, even += f.even_gluings;
   for (const std::int64_t z : zero_normals) r.topology.zero_normals += z;
+  r.topology.oriented = even == 0;
   r.topology.boundary_facets = boundary;
   r.topology.closed = boundary == 0;
   r.topology.facets = (4 * d.tets + boundary) / 2;

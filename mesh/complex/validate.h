@@ -62,7 +62,8 @@ struct DeviceArrays {
 // tetrahedron and a permutation, finite positions and 4-normals, reciprocal gluings with
 // inverse permutations and matching facet vertices), in one linear pass on `threads` threads
 // (0: every hardware thread). The first problem in tetrahedron order is reported, whatever the
-// thread count. Never throws on malformed input.
+// thread count. On success the topology has the counts, boundary facets, zero 4-normals and
+// `oriented` (no even gluing word). Never throws on malformed input.
 Validation check_device_structure(const DeviceArrays& d, unsigned threads = 0);
 
 // The first checks of validate() only, up to matching facet vertices: O(T), what the engine

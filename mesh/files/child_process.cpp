@@ -4,7 +4,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -162,9 +161,7 @@ ChildResult run_child(const ChildSpec& spec) {
   int status = 0;
   for (;;) {
     if (r.timed_out) ::kill(pid, SIGKILL);
-    rusage usage {};
-    const pid_t w = ::wait4(pid, &status, r.timed_out || spec.timeout_s <= 0 ? 0 : WNOHANG, &usage);
-    if (w == pid) r.peak_rss_kib = static_cast<double>(usage.ru_maxrss);
+    const pid_t w = ::waitpid(pid, &status, r.timed_out || spec.timeout_s <= 0 ? 0 : WNOHANG);
     if (w == pid) break;
     if (w < 0 && errno != EINTR) throw std::runtime_error("cannot wait for " + spec.program + ": " + std::strerror(errno));
     if (w == 0) {

@@ -36,7 +36,6 @@ struct ChildResult {
   bool timed_out = false;  // it ran past timeout_s and was killed
   std::string out;         // its stdout, with capture_stdout
   double wall_s = 0;       // from just before it started to its exit
-  double peak_rss_kib = 0; // its peak resident memory (wait4's ru_maxrss)
   bool ok() const { return exited && exit_code == 0; }
   // "exit status 3", "killed by signal 9", "killed after 30 s (the time limit)".
   std::string describe(double timeout_s) const;
