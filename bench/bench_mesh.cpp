@@ -10,7 +10,11 @@
 // Counters: tets, per-stage seconds of the last run, peak resident memory (MiB).
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <vector>
+
 #include "complex/complex_file.h"
+#include "complex/device_form.h"
 #include "complex/validate.h"
 #include "meshing/mesher.h"
 #include "meshing/sphere3.h"
@@ -68,6 +72,35 @@ void BM_ValidateAndSave(benchmark::State& state) {
   std::remove(path.c_str());
 }
 BENCHMARK(BM_ValidateAndSave)->Arg(6500)->Arg(150000)->Unit(benchmark::kMillisecond);
+
+// validate()'s linear passes (arg 1: threads, 0 every hardware thread) against the reference
+// validator (arg 1: -1) on the same complex (docs/DESIGN.md, "Validation as linear passes").
+void BM_Validate(benchmark::State& state) {
+  hs::SiteOptions o;
+  o.sites = state.range(0);
+  static std::map<std::int64_t, hs::TetComplex> meshes;
+  auto it = meshes.find(o.sites);
+  if (it == meshes.end()) it = meshes.emplace(o.sites, hs::mesh_model(hs::make_torus3(), o)).first;
+  const hs::TetComplex& c = it->second;
+  const std::vector<std::uint32_t> glue = hs::pack_gluings(c);
+  hs::DeviceArrays d;
+  d.vertices = c.num_vertices();
+  d.tets = c.num_tets();
+  d.position = c.position.data();
+  d.normal4 = c.normal4.data();
+  d.param = c.param.data();
+  d.tet_vertices = c.tet_vertices.data();
+  d.glue = glue.data();
+  const std::int64_t threads = state.range(1);
+  for (auto _ : state) {
+    const hs::Validation v = threads < 0 ? hs::validate_reference(c) : hs::validate(d, static_cast<unsigned>(threads));
+    if (!v.ok) state.SkipWithError(v.error.c_str());
+  }
+  state.counters["tets"] = double(c.num_tets());
+  state.counters["ns_per_tet"] =
+      benchmark::Counter(double(c.num_tets()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Validate)->ArgsProduct({{6500, 150000}, {-1, 1, 0}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

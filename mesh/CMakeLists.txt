@@ -7,6 +7,7 @@ add_library(hyperslice_files STATIC
   files/checksum.cpp
   files/child_process.cpp
   files/digest.cpp
+  files/huge_pages.cpp
   files/machine.cpp
   files/messages.cpp
   files/progress_ticker.cpp
@@ -28,6 +29,7 @@ add_library(hyperslice_complex STATIC
   complex/quality.cpp
   complex/trusted_file.cpp
   complex/validate.cpp
+  complex/validate_reference.cpp
   complex/vtu_export.cpp
 )
 # Included as "complex/...".

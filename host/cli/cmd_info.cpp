@@ -43,7 +43,7 @@ void run_info(const FileArgs& a) {
 void run_validate(const FileArgs& a) {
   const ComplexFile f = or_report(a, [&] { return ComplexFile::open(a.file); });
   std::optional<Validation> remembered = remembered_validation(f);
-  const Validation v = remembered ? *remembered : or_report(a, [&] { return validate(f.to_complex()); });
+  const Validation v = remembered ? *remembered : or_report(a, [&] { return validate(f.arrays()); });
   if (!remembered) remember_validation(f, v);
   if (a.json) {
     print_json(validation_json(a.file, v));

@@ -29,7 +29,7 @@ ComplexSummary summarize_complex(const std::string& file, bool selfcheck, Backen
     s.validation = *v;
     s.validation_remembered = true;
   } else {
-    s.validation = validate(complex());
+    s.validation = validate(s.complex.arrays());
     remember_validation(s.complex, s.validation);
   }
   s.bytes_per_tet = device_bytes_per_tet(s.complex.num_vertices(), s.complex.num_tets());

@@ -20,6 +20,7 @@
 #include "complex/trusted_file.h"
 #include "files/atomic_file.h"
 #include "files/checksum.h"
+#include "files/huge_pages.h"
 #include "files/threads.h"
 
 namespace hs {
@@ -63,18 +64,9 @@ namespace {
 
 std::size_t aligned(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
 
-// Memory for a file's bytes: aligned for every array, on transparent huge pages where the
-// kernel offers them (a 2 MiB page is one fault where 4 KiB pages are 512, and faults are what
-// this VM's reads cost most).
-std::shared_ptr<std::uint8_t> allocate_bytes(std::size_t n) {
-  constexpr std::size_t kHuge = std::size_t(2) << 20;
-  const std::size_t align = n >= kHuge ? kHuge : kAlign;
-  void* p = nullptr;
-  if (::posix_memalign(&p, align, std::max<std::size_t>((n + align - 1) / align * align, align)) != 0)
-    throw std::bad_alloc();
-  if (align == kHuge) ::madvise(p, (n + align - 1) / align * align, MADV_HUGEPAGE);
-  return std::shared_ptr<std::uint8_t>(static_cast<std::uint8_t*>(p), [](std::uint8_t* q) { std::free(q); });
-}
+// Memory for a file's bytes: aligned for every array (128 bytes at least), on transparent huge
+// pages from 2 MiB on (files/huge_pages.h).
+std::shared_ptr<std::uint8_t> allocate_bytes(std::size_t n) { return allocate_on_huge_pages(n); }
 
 std::string where(std::uint64_t k) {
   return " at tetrahedron " + std::to_string(k / 4) + ", label " + std::to_string(k % 4);
@@ -203,7 +195,13 @@ ComplexFile ComplexFile::encode(const TetComplex& c) {
   for (std::size_t k = 0; k < c.adj.size(); ++k) glue[k] = hs_glue_pack(c.adj[k], c.pmt[k].code());
   // The owners from the rings, whatever c.owner_mask says (it may predate a change to c).
   auto* owner = b + f.owner_at_;
-  if (T > 0 && check_structure(c).ok) {
+  DeviceArrays arrays;
+  arrays.vertices = V;
+  arrays.tets = T;
+  arrays.position = reinterpret_cast<const glm::vec4*>(b + f.position_at_);
+  arrays.tet_vertices = reinterpret_cast<const std::int32_t*>(b + f.tets_at_);
+  arrays.glue = glue;
+  if (T > 0 && check_device_structure(arrays).ok) {
     const std::vector<std::uint8_t> o = edge_owner_masks(T, glue);
     std::memcpy(owner, o.data(), o.size());
   }  // else zeros: the complex is refused by the structural check before any owner is read
@@ -282,6 +280,8 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
   std::vector<Digest> part(blocks);
   const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(hardware_threads(), std::max<std::size_t>(blocks, 1)));
   std::vector<std::string> failure(threads);
+  std::vector<std::int64_t> nonfinite(threads, -1);
+  const std::size_t params_end = f.param_at_ + 12 * static_cast<std::size_t>(f.vertices_);
   auto work = [&](unsigned k) {
     std::unique_ptr<std::uint8_t[]> scratch;
     try {
@@ -296,6 +296,13 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
         if (read_at(path, fd, dst, n, lo) != n) throw FileError(path, "read failed (the file changed while it was read)");
         part[blk] = sha256(dst, n);
         if (touches) {
+          // The params left out are still checked (validation reads them from here): floats at
+          // offsets that are multiples of 4, as the block's start and the array's are.
+          for (std::size_t at = std::max(lo, skip_lo); nonfinite[k] < 0 && at + 4 <= std::min(lo + n, params_end); at += 4) {
+            float x;
+            std::memcpy(&x, dst + (at - lo), 4);
+            if (!std::isfinite(x)) nonfinite[k] = static_cast<std::int64_t>((at - f.param_at_) / 12);
+          }
           if (lo < skip_lo) std::memcpy(b + lo, dst, skip_lo - lo);
           if (lo + n > skip_hi) std::memcpy(b + skip_hi, dst + (skip_hi - lo), lo + n - skip_hi);
         }
@@ -307,6 +314,8 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
   on_threads(threads, work);
   for (const std::string& e : failure)
     if (!e.empty()) throw FileError(path, "read failed: " + e);
+  for (const std::int64_t v : nonfinite)
+    if (v >= 0 && (f.nonfinite_param_ < 0 || v < f.nonfinite_param_)) f.nonfinite_param_ = v;
   f.bytes_ = std::move(bytes);
   f.finish(h, sha256(part.data(), part.size() * sizeof(Digest)));
   return f;
@@ -390,6 +399,20 @@ ComplexFile ComplexFile::from_bytes(const std::string& path, std::shared_ptr<std
   const FileHeader h = f.check_header(bytes.get(), size);
   f.finish(h, tree_digest(bytes.get() + kHeaderBytes, size - kHeaderBytes));
   return f;
+}
+
+DeviceArrays ComplexFile::arrays() const {
+  DeviceArrays d;
+  d.vertices = vertices_;
+  d.tets = tets_;
+  d.position = position();
+  d.normal4 = normal4();
+  d.param = param();
+  d.nonfinite_param = params_left_out_ ? nonfinite_param_ : -1;
+  d.tet_vertices = tets();
+  d.glue = glue();
+  d.owner_mask = owner();
+  return d;
 }
 
 TetComplex ComplexFile::to_complex() const {

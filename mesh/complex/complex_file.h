@@ -29,6 +29,7 @@
 
 #include "complex/complex.h"
 #include "complex/validate.h"
+#include "complex/validate.h"
 #include "files/atomic_file.h"
 #include "files/digest.h"
 
@@ -82,6 +83,10 @@ class ComplexFile {
   const std::int32_t* tets() const { return at<std::int32_t>(tets_at_); }
   const std::uint32_t* glue() const { return at<std::uint32_t>(glue_at_); }
   const std::uint8_t* owner() const { return at<std::uint8_t>(owner_at_); }
+  // The arrays for validate() and the engine's guard (complex/validate.h), views of the bytes.
+  // Where the params were left out, they were checked as they were read: nonfinite_param is
+  // the first vertex whose param is not finite.
+  DeviceArrays arrays() const;
   // Keeps the bytes alive (for views that outlive this object).
   std::shared_ptr<const void> bytes() const { return bytes_; }
   const std::uint8_t* data() const { return bytes_.get(); }
@@ -116,6 +121,7 @@ class ComplexFile {
               owner_at_ = 0, end_ = 0;
   std::uint32_t provenance_bytes_ = 0, field_name_bytes_ = 0;
   bool params_left_out_ = false;
+  std::int64_t nonfinite_param_ = -1;  // where the params were left out
 };
 
 // Writes the version 2 file by the rules of files/atomic_file.h (into `set` when given).

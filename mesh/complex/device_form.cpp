@@ -4,6 +4,7 @@
 
 #include "common/ring.h"
 #include "common/tnext.h"
+#include "complex/ring_pass.h"
 
 namespace hs {
 
@@ -15,7 +16,12 @@ std::vector<std::uint32_t> pack_gluings(const TetComplex& c) {
   return glue;
 }
 
-std::vector<std::uint8_t> edge_owner_masks(std::int64_t T, const std::uint32_t* glue) {
+namespace {
+
+// The owners by one walk per ring in tetrahedron order, marking as it goes: what the ring pass
+// does, on one thread and without its check that no walk comes back to a flag of its own (on a
+// complex that passed only the structural check such a walk is possible, and it still ends).
+std::vector<std::uint8_t> serial_owner_masks(std::int64_t T, const std::uint32_t* glue) {
   // The first (tetrahedron, local edge) of each ring in tetrahedron order owns it: every flag
   // of an earlier tetrahedron was marked by the walk of its own ring before.
   std::vector<std::uint8_t> owner(static_cast<std::size_t>(T), 0), seen(static_cast<std::size_t>(T), 0);
@@ -33,6 +39,17 @@ std::vector<std::uint8_t> edge_owner_masks(std::int64_t T, const std::uint32_t* 
     }
   }
   return owner;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> edge_owner_masks(std::int64_t T, const std::uint32_t* glue, unsigned threads) {
+  std::vector<std::uint8_t> owner(static_cast<std::size_t>(T), 0);
+  const bool ok = for_each_ring(T, glue, threads, [&](unsigned, const Ring& r) {
+    owner[r.flags[0].tet] |= ring_pass::edge_bit(r.flags[0]);
+    return true;
+  });
+  return ok ? owner : serial_owner_masks(T, glue);
 }
 
 }  // namespace hs

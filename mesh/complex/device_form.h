@@ -14,10 +14,11 @@ namespace hs {
 std::vector<std::uint32_t> pack_gluings(const TetComplex& c);
 
 // Per tetrahedron, bit e set when it owns its local edge e: it is the first tetrahedron of
-// the edge's ring in tetrahedron order (every ring walked once with tnext, kernels/common/ring.h).
-// Precondition: the gluings pass the structural check (complex/validate.h), so every walk is
-// a cycle or a path on tetrahedra that hold the edge. Throws std::logic_error on a ring longer
-// than 6T (a broken precondition).
-std::vector<std::uint8_t> edge_owner_masks(std::int64_t tets, const std::uint32_t* glue);
+// the edge's ring in tetrahedron order (every ring walked once with tnext, kernels/common/ring.h,
+// on `threads` threads, 0: every hardware thread; complex/ring_pass.h). The same masks whatever
+// the thread count. Precondition: the gluings pass the structural check (complex/validate.h),
+// so every walk is a cycle or a path on tetrahedra that hold the edge. Throws std::logic_error
+// on a ring longer than 6T (a broken precondition).
+std::vector<std::uint8_t> edge_owner_masks(std::int64_t tets, const std::uint32_t* glue, unsigned threads = 0);
 
 }  // namespace hs

@@ -163,8 +163,7 @@ TrustedFile open_valid_complex(const std::string& path, ComplexFile::Arrays arra
     return t;
   }
   const auto start = std::chrono::steady_clock::now();
-  t.validation = validate(arrays == ComplexFile::Arrays::All ? t.file.to_complex()
-                                                             : ComplexFile::open(path).to_complex());
+  t.validation = validate(t.file.arrays());
   t.validate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (!t.validation.ok) throw FileError(path, "not a valid complex: " + t.validation.error);
   remember_validation(t.file, t.validation);

@@ -2,400 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <memory>
 #include <vector>
 
-
 #include "common/perm_code.h"
+#include "common/ring.h"
 #include "common/tnext.h"
-#include "complex/cell_tuple.h"
-#include "complex/union_find.h"
+#include "complex/device_form.h"
+#include "complex/ring_pass.h"
+#include "complex/validate_detail.h"
+#include "files/huge_pages.h"
 #include "files/threads.h"
 
 namespace hs {
 
-namespace {
+using validate_detail::loop_through;
+using validate_detail::set_failure;
 
-// A failed check: ok false, the tetrahedron and facet, and the message "tetrahedron T, facet
-// F: what" (either part left out when -1).
-Validation& set_failure(Validation& v, std::int64_t t, int f, const std::string& what) {
-  v.ok = false;
-  v.tet = t;
-  v.facet = f;
-  std::ostringstream s;
-  if (t >= 0) s << "tetrahedron " << t;
-  if (f >= 0) s << ", facet " << f;
-  if (t >= 0) s << ": ";
-  s << what;
-  v.error = s.str();
-  return v;
-}
-
-std::string format_half(std::int64_t twice) {
-  return std::to_string(twice / 2) + (twice % 2 ? ".5" : "");
-}
-
-class Checker {
- public:
-  explicit Checker(const TetComplex& c) : c_(c) {}
-
-  Validation run() {
-    Topology& top = result_.topology;
-    top.vertices = c_.num_vertices();
-    top.tets = c_.num_tets();
-    if (!structure() || !edges() || !owners() || !simplicial() || !links() || !orientation()) return result_;
-    top.euler = top.vertices - top.edges + top.facets - top.tets;
-    if (top.closed && top.euler != 0)
-      return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) +
-                              ", a closed 3-manifold has 0");
-    if (!top.closed) {
-      // The boundary is a closed surface of the boundary facets: chi = V - 3F/2 + F.
-      std::vector<char> on(static_cast<std::size_t>(c_.num_vertices()), 0);
-      for (std::int64_t t = 0; t < c_.num_tets(); ++t)
-        for (int i = 0; i < 4; ++i)
-          if (c_.neighbour(t, i) < 0)
-            for (int j = 0; j < 4; ++j)
-              if (j != i) on[c_.vertex(t, j)] = 1;
-      top.boundary_vertices = std::count(on.begin(), on.end(), 1);
-      top.boundary_euler = top.boundary_vertices - 3 * top.boundary_facets / 2 + top.boundary_facets;
-      if (2 * top.euler != top.boundary_euler)
-        return fail(-1, -1, "Euler characteristic is " + std::to_string(top.euler) + ", a 3-manifold with " +
-                                "boundary has half its boundary's (" + std::to_string(top.boundary_euler) + ")");
-    }
-    return result_;
-  }
-
-  Validation structure_only() {
-    result_.topology.vertices = c_.num_vertices();
-    result_.topology.tets = c_.num_tets();
-    structure();
-    return result_;
-  }
-
- private:
-  Validation fail(std::int64_t t, int f, const std::string& what) { return set_failure(result_, t, f, what); }
-
-  // What the engine relies on to stay within its arrays: sizes, ranges, codes, distinct
-  // vertices, finite geometry, and glued facets that agree from both sides.
-  bool structure() { return sizes() && geometry() && facets(); }
-
-  bool geometry() {
-    const std::int64_t V = c_.num_vertices();
-    auto finite = [](const glm::vec4& x) {
-      return std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(x.w);
-    };
-    for (std::int64_t v = 0; v < V; ++v) {
-      if (!finite(c_.position[v]))
-        return fail(-1, -1, "vertex " + std::to_string(v) + ": position is not finite"), false;
-      if (!c_.param.empty() && !(std::isfinite(c_.param[v].x) && std::isfinite(c_.param[v].y) &&
-                                 std::isfinite(c_.param[v].z)))
-        return fail(-1, -1, "vertex " + std::to_string(v) + ": param is not finite"), false;
-      if (!c_.normal4.empty()) {
-        if (!finite(c_.normal4[v]))
-          return fail(-1, -1, "vertex " + std::to_string(v) + ": normal4 is not finite"), false;
-        const glm::vec4& n = c_.normal4[v];
-        if (n.x * n.x + n.y * n.y + n.z * n.z + n.w * n.w < 1e-12f) ++result_.topology.zero_normals;
-      }
-    }
-    return true;
-  }
-
-  bool sizes() {
-    const std::int64_t T = c_.num_tets(), V = c_.num_vertices();
-    if (T == 0) return fail(-1, -1, "the complex has no tetrahedra"), false;
-    if (T > (std::int64_t(1) << 29)) return fail(-1, -1, "more than 2^29 tetrahedra"), false;
-    if (c_.tet_vertices.size() % 4 != 0 || c_.adj.size() != c_.tet_vertices.size() ||
-        c_.pmt.size() != c_.tet_vertices.size())
-      return fail(-1, -1, "tetrahedron arrays have inconsistent sizes"), false;
-    if ((!c_.param.empty() && static_cast<std::int64_t>(c_.param.size()) != V) ||
-        (!c_.normal4.empty() && static_cast<std::int64_t>(c_.normal4.size()) != V))
-      return fail(-1, -1, "vertex arrays have inconsistent sizes"), false;
-    for (std::int64_t t = 0; t < T; ++t) {
-      for (int i = 0; i < 4; ++i) {
-        std::int32_t v = c_.vertex(t, i), u = c_.neighbour(t, i);
-        if (v < 0 || v >= V)
-          return fail(t, i, "vertex id " + std::to_string(v) + " out of range"), false;
-        if (u < -1 || u >= T)
-          return fail(t, i, "neighbour id " + std::to_string(u) + " out of range"), false;
-        if (!Perm::is_valid_code(c_.gluing(t, i).code()))
-          return fail(t, i, "gluing code " + std::to_string(c_.gluing(t, i).code()) +
-                                " is not a permutation"), false;
-        for (int j = 0; j < i; ++j)
-          if (c_.vertex(t, j) == v)
-            return fail(t, i, "repeats vertex " + std::to_string(v) + " (labels " +
-                                  std::to_string(j) + " and " + std::to_string(i) + ")"), false;
-      }
-    }
-    return true;
-  }
-
-  bool facets() {
-    Topology& top = result_.topology;
-    const std::int64_t T = c_.num_tets();
-    for (std::int64_t t = 0; t < T; ++t) {
-      for (int i = 0; i < 4; ++i) {
-        std::int32_t u = c_.neighbour(t, i);
-        if (u < 0) { ++top.boundary_facets; continue; }
-        Perm s = c_.gluing(t, i);
-        int back = s[i];
-        if (c_.neighbour(u, back) != t)
-          return fail(t, i, "adjacency is not reciprocal: facet " + std::to_string(back) +
-                                " of neighbour " + std::to_string(u) + " points to " +
-                                std::to_string(c_.neighbour(u, back))), false;
-        if (c_.gluing(u, back) != s.inverse())
-          return fail(t, i, "gluing " + s.str() + " and the neighbour's " +
-                                c_.gluing(u, back).str() + " are not inverse"), false;
-        for (int j = 0; j < 4; ++j)
-          if (j != i && c_.vertex(u, s[j]) != c_.vertex(t, j))
-            return fail(t, i, "label " + std::to_string(j) + " (vertex " +
-                                  std::to_string(c_.vertex(t, j)) + ") meets label " +
-                                  std::to_string(s[j]) + " of neighbour " + std::to_string(u) +
-                                  " (vertex " + std::to_string(c_.vertex(u, s[j])) + ")"), false;
-      }
-    }
-    top.closed = top.boundary_facets == 0;
-    top.facets = (4 * T + top.boundary_facets) / 2;
-    return true;
-  }
-
-  // Walks every edge class with tnext; counts edge ends per vertex for the link check.
-  bool edges() {
-    Topology& top = result_.topology;
-    const std::int64_t T = c_.num_tets();
-    std::vector<std::uint8_t> seen(static_cast<std::size_t>(T), 0);
-    owners_.assign(static_cast<std::size_t>(T), 0);
-    ends_.assign(static_cast<std::size_t>(c_.num_vertices()), 0);
-    edge_ends_.reserve(static_cast<std::size_t>(T + T / 4 + 16));  // about 1.15 T edges in a 3-manifold
-    top.min_edge_degree = T > 0 ? 1 << 30 : 0;
-    auto edge_bit = [](const CellTuple& a) {
-      return static_cast<std::uint8_t>(1u << local_edge_index(a.labels[0], a.labels[1]));
-    };
-    for (std::int64_t t = 0; t < T; ++t) {
-      for (int e = 0; e < 6; ++e) {
-        if (seen[t] & (1u << e)) continue;
-        // The first flag of a ring in tetrahedron order: its owner (every earlier flag was
-        // marked by the walk of its own ring).
-        owners_[t] |= static_cast<std::uint8_t>(1u << e);
-        const CellTuple start{static_cast<std::int32_t>(t), edge_tuple_labels(e)};
-        const std::int32_t va = c_.vertex(t, start.labels[0]), vb = c_.vertex(t, start.labels[1]);
-        int degree = 0;
-        bool open = false;
-        around_.clear();
-        std::int32_t ends[2] = {-1, -1};  // the third vertices of the boundary facets at an open ring's ends
-        for (int pass = 0; pass < 2 && (pass == 0 || open); ++pass) {
-          CellTuple a = start, last = start;
-          if (pass == 1) {  // the other way from the start: its labels p2, p3 swapped
-            last = CellTuple{start.tet, start.labels * Perm(0, 1, 3, 2)};
-            a = tnext(c_, last);
-          }
-          while (a.tet >= 0) {
-            if (seen[a.tet] & edge_bit(a)) {
-              if (pass == 0 && a == start && degree > 0) break;  // the ring closed
-              return fail(t, e, "the ring of tetrahedra around edge " + std::to_string(va) +
-                                    "-" + std::to_string(vb) + " does not close (tetrahedron " +
-                                    std::to_string(a.tet) + " is reached twice)"), false;
-            }
-            if (c_.vertex(a.tet, a.labels[0]) != va || c_.vertex(a.tet, a.labels[1]) != vb)
-              return fail(a.tet, -1, "tnext around edge " + std::to_string(va) + "-" +
-                                         std::to_string(vb) + " reached a tetrahedron without "
-                                         "that edge"), false;
-            seen[a.tet] |= edge_bit(a);
-            around_.push_back(c_.vertex(a.tet, a.labels[2]));
-            around_.push_back(c_.vertex(a.tet, a.labels[3]));
-            ++degree;
-            last = a;
-            a = tnext(c_, a);
-          }
-          if (a.tet < 0) ends[pass] = c_.vertex(last.tet, last.labels[2]);
-          if (pass == 0 && a.tet < 0) open = true;
-        }
-        // The facets around the edge are (va, vb, x) for the vertices x of its tetrahedra other
-        // than va, vb; each x is in two of them (one at an end of an open ring), so an x seen
-        // more often means two different facets with the same three vertices.
-        // At an open ring's ends, the boundary facets' third vertices appear once each.
-        std::sort(around_.begin(), around_.end());
-        std::int32_t twice = -1;
-        for (std::size_t k = 2; k < around_.size(); ++k)
-          if (around_[k] == around_[k - 2]) twice = around_[k];
-        for (const std::int32_t x : ends)
-          if (x >= 0 && std::upper_bound(around_.begin(), around_.end(), x) -
-                                std::lower_bound(around_.begin(), around_.end(), x) != 1)
-            twice = x;
-        if (twice >= 0)
-          return fail(t, e, "two different facets have vertices " + std::to_string(va) + ", " + std::to_string(vb) +
-                                ", " + std::to_string(twice) + " (the engine slices simplicial complexes)"), false;
-        ++top.edges;
-        ++ends_[va];
-        ++ends_[vb];
-        edge_ends_.push_back({std::min(va, vb), static_cast<std::uint32_t>(std::max(va, vb)), t});
-        top.edge_degree_sum += degree;
-        top.min_edge_degree = std::min(top.min_edge_degree, degree);
-        top.max_edge_degree = std::max(top.max_edge_degree, degree);
-      }
-    }
-    top.mean_edge_degree = top.edges > 0 ? double(top.edge_degree_sum) / double(top.edges) : 0.0;
-    return true;
-  }
-
-  // The owner masks a loaded file holds (the engine reads them) against the rings' first flags.
-  bool owners() {
-    if (c_.owner_mask.empty()) return true;
-    if (c_.owner_mask.size() != owners_.size())
-      return fail(-1, -1, "owner masks: " + std::to_string(c_.owner_mask.size()) + " for " +
-                              std::to_string(owners_.size()) + " tetrahedra"), false;
-    for (std::size_t t = 0; t < owners_.size(); ++t)
-      if (c_.owner_mask[t] != owners_[t])
-        return fail(static_cast<std::int64_t>(t), -1, "owner mask " + std::to_string(c_.owner_mask[t]) +
-                                                          ", the first tetrahedra of its edges' rings give " +
-                                                          std::to_string(owners_[t])), false;
-    return true;
-  }
-
-  // No two edges with the same two vertices (two facets with the same three are found around
-  // their edges, in edges()): the section is welded by edge, so such a complex would give one
-  // surface edge to four triangles. The edges are bucketed by their lower vertex (a counting
-  // sort: O(T)), and each bucket, a few edges, is sorted by the higher one.
-  bool simplicial() {
-    const std::int64_t V = c_.num_vertices();
-    std::vector<std::uint32_t> start(static_cast<std::size_t>(V) + 1, 0);
-    for (const EdgeEnds& e : edge_ends_) ++start[e.lo + 1];
-    for (std::int64_t v = 0; v < V; ++v) start[v + 1] += start[v];
-    std::vector<std::uint32_t> order(edge_ends_.size());
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::uint32_t k = 0; k < order.size(); ++k) order[fill[edge_ends_[k].lo]++] = k;
-    }
-    const auto by_hi = [&](std::uint32_t x, std::uint32_t y) { return edge_ends_[x].hi < edge_ends_[y].hi; };
-    const auto same_hi = [&](std::uint32_t x, std::uint32_t y) { return edge_ends_[x].hi == edge_ends_[y].hi; };
-    for (std::int64_t v = 0; v < V; ++v) {
-      const auto first = order.begin() + start[v], last = order.begin() + start[v + 1];
-      std::sort(first, last, by_hi);
-      const auto it = std::adjacent_find(first, last, same_hi);
-      if (it == last) continue;
-      const EdgeEnds& e = edge_ends_[*(it + 1)];
-      return fail(e.tet, -1, "two different edges join vertices " + std::to_string(e.lo) + " and " +
-                                 std::to_string(e.hi) + " (the engine slices simplicial complexes)"), false;
-    }
-    edge_ends_.clear();
-    edge_ends_.shrink_to_fit();
-    return true;
-  }
-
-  // Link of vertex v: its corners (tetrahedron, label) joined across facets. It must be one
-  // component with Euler characteristic 2 (a sphere), or 1 with boundary (a disc).
-  bool links() {
-    const std::int64_t T = c_.num_tets(), V = c_.num_vertices();
-    // 4T corners; ids fit 32 bits since the file format holds at most 2^29 tetrahedra.
-    BasicDisjointSets<std::int32_t> corners(4 * T);
-    std::vector<std::int64_t> link_tris(V, 0), link_boundary_edges(V, 0);
-    for (std::int64_t t = 0; t < T; ++t)
-      for (int i = 0; i < 4; ++i) {
-        ++link_tris[c_.vertex(t, i)];
-        std::int32_t u = c_.neighbour(t, i);
-        for (int j = 0; j < 4; ++j) {
-          if (j == i) continue;
-          if (u < 0) ++link_boundary_edges[c_.vertex(t, j)];
-          else corners.unite(4 * t + j, 4 * static_cast<std::int64_t>(u) + c_.gluing(t, i)[j]);
-        }
-      }
-    std::vector<std::int64_t> root(V, -1);
-    for (std::int64_t t = 0; t < T; ++t)
-      for (int i = 0; i < 4; ++i) {
-        std::int32_t v = c_.vertex(t, i);
-        std::int64_t r = corners.find(4 * t + i);
-        if (root[v] < 0) root[v] = r;
-        else if (root[v] != r)
-          return fail(t, i, "the link of vertex " + std::to_string(v) +
-                                " is not connected"), false;
-      }
-    for (std::int64_t v = 0; v < V; ++v) {
-      if (root[v] < 0) return fail(-1, -1, "vertex " + std::to_string(v) + " is in no tetrahedron"), false;
-      // chi = V_link - E_link + F_link with E_link = (3 F_link + boundary edges) / 2.
-      std::int64_t twice_chi = 2 * ends_[v] - link_tris[v] - link_boundary_edges[v];
-      std::int64_t expected = link_boundary_edges[v] > 0 ? 2 : 4;
-      if (twice_chi != expected)
-        return fail(-1, -1, "the link of vertex " + std::to_string(v) + " has Euler characteristic " +
-                                format_half(twice_chi) + ", not that of a " +
-                                (expected == 4 ? "sphere" : "disc")), false;
-    }
-    result_.topology.manifold = true;
-    return true;
-  }
-
-  // Orientable: a 2-colouring of tetrahedra (flip or not) that makes every gluing odd. An
-  // orientable complex must be oriented as stored (every gluing odd: the section's triangles
-  // follow each tetrahedron's own orientation); a non-orientable one is accepted, with a loop
-  // of tetrahedra around which orientation reverses as the witness.
-  bool orientation() {
-    Topology& top = result_.topology;
-    const std::int64_t T = c_.num_tets();
-    std::vector<std::int8_t> flip(T, -1);
-    std::vector<std::int64_t> parent(T, -1), queue;
-    top.orientable = true;
-    for (std::int64_t r = 0; r < T && top.orientable; ++r) {
-      if (flip[r] >= 0) continue;
-      flip[r] = 0;
-      queue.assign(1, r);
-      for (std::size_t head = 0; head < queue.size() && top.orientable; ++head) {
-        const std::int64_t t = queue[head];
-        for (int i = 0; i < 4 && top.orientable; ++i) {
-          const std::int32_t u = c_.neighbour(t, i);
-          if (u < 0) continue;
-          const std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (c_.gluing(t, i).sign() > 0));
-          if (flip[u] < 0) {
-            flip[u] = want;
-            parent[u] = t;
-            queue.push_back(u);
-          } else if (flip[u] != want) {
-            top.orientable = false;
-            top.orientation_loop = loop_through(parent, t, u);
-          }
-        }
-      }
-    }
-    std::int64_t even = 0, first_t = -1;
-    int first_i = -1;
-    for (std::int64_t t = 0; t < T; ++t)
-      for (int i = 0; i < 4; ++i)
-        if (c_.neighbour(t, i) >= 0 && c_.gluing(t, i).sign() > 0 && even++ == 0) first_t = t, first_i = i;
-    top.oriented = even == 0;
-    if (top.orientable && !top.oriented)
-      return fail(first_t, first_i, "orientation is not consistent: gluing " + c_.gluing(first_t, first_i).str() +
-                                        " is even"), false;
-    return true;
-  }
-
-  // The loop root .. t, u .. root of the search tree, through the gluing t-u that closed it.
-  static std::vector<std::int64_t> loop_through(const std::vector<std::int64_t>& parent, std::int64_t t, std::int64_t u) {
-    std::vector<std::int64_t> up_t, up_u;
-    for (std::int64_t x = t; x >= 0; x = parent[x]) up_t.push_back(x);
-    for (std::int64_t x = u; x >= 0; x = parent[x]) up_u.push_back(x);
-    // Drop the common ancestors but the last.
-    while (up_t.size() > 1 && up_u.size() > 1 && up_t[up_t.size() - 2] == up_u[up_u.size() - 2]) {
-      up_t.pop_back();
-      up_u.pop_back();
-    }
-    std::vector<std::int64_t> loop(up_t.rbegin(), up_t.rend());  // ancestor .. t
-    for (std::size_t k = 0; k + 1 < up_u.size(); ++k) loop.push_back(up_u[k]);  // u .. below the ancestor
-    return loop;
-  }
-
-  const TetComplex& c_;
-  Validation result_;
-  std::vector<std::int64_t> ends_;
-  std::vector<std::uint8_t> owners_;  // per tetrahedron: the edges whose ring starts there
-  struct EdgeEnds {
-    std::int32_t lo;
-    std::uint32_t hi;
-    std::int64_t tet;
-  };
-  std::vector<EdgeEnds> edge_ends_;  // one per edge ring: its vertices and a tetrahedron on it
-  std::vector<std::int32_t> around_;  // the other vertices of the tetrahedra around one edge
-};
-
-}  // namespace
-
-Validation validate(const TetComplex& c) { return Checker(c).run(); }
 
 namespace {
 
@@ -479,6 +102,10 @@ Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
         bad_vertex[k] = v, bad_what[k] = "position";
         break;
       }
+      if (d.param && !(std::isfinite(d.param[v].x) && std::isfinite(d.param[v].y) && std::isfinite(d.param[v].z))) {
+        bad_vertex[k] = v, bad_what[k] = "param";
+        break;
+      }
       if (d.normal4) {
         const glm::vec4& n = d.normal4[v];
         if (!finite4(n)) {
@@ -494,8 +121,10 @@ Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
   for (unsigned k = 0; k < threads; ++k)
     if (found[k].tet >= 0) return fail(found[k].tet, found[k].facet, found[k].what);
   for (unsigned k = 0; k < threads; ++k)
-    if (bad_vertex[k] >= 0)
+    if (bad_vertex[k] >= 0 && (d.nonfinite_param < 0 || bad_vertex[k] <= d.nonfinite_param))
       return fail(-1, -1, "vertex " + std::to_string(bad_vertex[k]) + ": " + bad_what[k] + " is not finite");
+  if (d.nonfinite_param >= 0)
+    return fail(-1, -1, "vertex " + std::to_string(d.nonfinite_param) + ": param is not finite");
   std::int64_t boundary = 0, even = 0;
   for (const DeviceProblem& f : found) boundary += f.boundary_facets, even += f.even_gluings;
   for (const std::int64_t z : zero_normals) r.topology.zero_normals += z;
@@ -506,6 +135,324 @@ Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
   return r;
 }
 
-Validation check_structure(const TetComplex& c) { return Checker(c).structure_only(); }
+
+
+namespace {
+
+// What one thread's share of the ring pass found.
+struct RingTally {
+  HugeArray<std::uint32_t> ends;  // per vertex: the edges (rings) that end there
+  std::int64_t edges = 0, degree_sum = 0;
+  int min_degree = 1 << 30, max_degree = 0;
+  std::vector<std::int32_t> around;  // scratch: the third vertices of one ring's facets
+  std::string problem;               // the first problem this thread saw (only a message)
+};
+
+// What one thread's share of the link pass found.
+struct LinkTally {
+  std::int64_t boundary_vertices = 0;
+  std::string problem;
+};
+
+std::int32_t label_vertex(const std::int32_t* tv, RingFlag f, unsigned k) {
+  return tv[4 * std::size_t(f.tet) + hs_perm_image(HS_PERM_BY_INDEX[f.labels], k)];
+}
+
+// The linear passes; `problem` is set to what the first failed check saw, and the result is
+// then only partly filled (the caller has the reference name the failure).
+Validation linear_passes(const DeviceArrays& d, unsigned threads, std::string& problem) {
+  Validation r = check_device_structure(d, threads);
+  if (!r.ok) {
+    problem = r.error;
+    return r;
+  }
+  Topology& top = r.topology;
+  const std::int64_t T = d.tets, V = d.vertices;
+  const std::int32_t* tv = d.tet_vertices;
+  const std::uint32_t* glue = d.glue;
+  // As the ring pass counts them (complex/ring_pass.h).
+  if (threads == 0) threads = static_cast<unsigned>(std::clamp<std::int64_t>(T / 65536, 1, hardware_threads()));
+  threads = static_cast<unsigned>(std::clamp<std::int64_t>(std::min(T, V), 1, threads));
+
+  // Pass 1: every edge ring walked once (complex/ring_pass.h). Each ring must be a cycle or a
+  // path of distinct flags, and the facets around it distinct.
+  std::vector<RingTally> rings(threads);
+  for (RingTally& k : rings) k.ends = HugeArray<std::uint32_t>(static_cast<std::size_t>(V), 0);
+  std::vector<std::uint8_t> owners(static_cast<std::size_t>(T), 0);
+  const bool walked = for_each_ring(T, glue, threads, [&](unsigned k, const Ring& ring) {
+    RingTally& tally = rings[k];
+    const RingFlag first = ring.flags[0];
+    owners[first.tet] |= ring_pass::edge_bit(first);
+    // The facets around the edge are (va, vb, x), x the vertex p2 of each flag (the facet its
+    // tnext step crosses, opposite p3); an open ring has one more, the owner's other facet on
+    // the edge (x its p3). Each other vertex of the ring's tetrahedra is in two of them by the
+    // guard's matching facets, so distinct facets are distinct x.
+    std::vector<std::int32_t>& around = tally.around;
+    around.clear();
+    for (std::size_t f = 0; f < ring.size; ++f) around.push_back(label_vertex(tv, ring.flags[f], 2));
+    if (ring.open) around.push_back(label_vertex(tv, first, 3));
+    bool repeated = false;
+    if (around.size() <= 24) {
+      for (std::size_t j = 1; j < around.size() && !repeated; ++j)
+        for (std::size_t l = 0; l < j && !repeated; ++l) repeated = around[j] == around[l];
+    } else {
+      std::sort(around.begin(), around.end());
+      repeated = std::adjacent_find(around.begin(), around.end()) != around.end();
+    }
+    const std::int32_t va = label_vertex(tv, first, 0), vb = label_vertex(tv, first, 1);
+    if (repeated) {
+      tally.problem = "two different facets share three vertices around edge " + std::to_string(va) + "-" +
+                      std::to_string(vb);
+      return false;
+    }
+    const int degree = static_cast<int>(ring.size);
+    ++tally.edges;
+    ++tally.ends[va];
+    ++tally.ends[vb];
+    tally.degree_sum += degree;
+    tally.min_degree = std::min(tally.min_degree, degree);
+    tally.max_degree = std::max(tally.max_degree, degree);
+    return true;
+  }, tv);
+  if (!walked) {
+    problem = "an edge ring does not close";
+    for (const RingTally& k : rings)
+      if (!k.problem.empty()) problem = k.problem;
+    return r;
+  }
+  if (d.owner_mask && !std::equal(owners.begin(), owners.end(), d.owner_mask)) {
+    problem = "owner masks do not name each ring's first tetrahedron";
+    return r;
+  }
+  HugeArray<std::uint32_t>& ends = rings[0].ends;
+  top.min_edge_degree = 1 << 30;
+  for (RingTally& k : rings) {
+    top.edges += k.edges;
+    top.edge_degree_sum += k.degree_sum;
+    top.min_edge_degree = std::min(top.min_edge_degree, k.min_degree);
+    top.max_edge_degree = std::max(top.max_edge_degree, k.max_degree);
+  }
+  for (unsigned k = 1; k < threads; ++k)
+    for (std::int64_t v = 0; v < V; ++v) ends[v] += rings[k].ends[v];
+  for (unsigned k = 1; k < threads; ++k) rings[k].ends = HugeArray<std::uint32_t>();
+  top.mean_edge_degree = top.edges > 0 ? double(top.edge_degree_sum) / double(top.edges) : 0.0;
+
+  // Pass 2: the first corner (4t + i) of each vertex in tetrahedron order, where its link's
+  // search starts.
+  HugeArray<std::int32_t> first(static_cast<std::size_t>(V), -1);
+  {
+    std::vector<HugeArray<std::int32_t>> later(threads > 1 ? threads - 1 : 0);
+    const std::int64_t per = (T + threads - 1) / threads;
+    on_threads(threads, [&](unsigned k) {
+      if (k > 0) later[k - 1] = HugeArray<std::int32_t>(static_cast<std::size_t>(V), -1);
+      HugeArray<std::int32_t>& mine = k == 0 ? first : later[k - 1];
+      for (std::int64_t c = 4 * k * per; c < 4 * std::min<std::int64_t>(T, (k + 1) * per); ++c)
+        if (mine[tv[c]] < 0) mine[tv[c]] = static_cast<std::int32_t>(c);
+    });
+    for (const HugeArray<std::int32_t>& mine : later)
+      for (std::int64_t v = 0; v < V; ++v)
+        if (first[v] < 0) first[v] = mine[v];
+  }
+
+  // Pass 3: each vertex's link searched from its first corner across the facets at the vertex.
+  // The search must list as many distinct other vertices as there are edges at the vertex: the
+  // edges it meets are those of the link's component it searched, so fewer means a link in
+  // pieces or two edges that join the same two vertices (a link's vertices are its vertex's
+  // edges, each to a distinct vertex in a simplicial complex). That every link is a sphere, or
+  // a disc on the boundary, then follows from the Euler characteristic checked last: with the
+  // rings checked every link is a connected surface, and 2 chi(M) - chi(boundary) is the sum of
+  // 2 - chi(link) over the interior vertices and of 1 - chi(link) over the boundary ones, each
+  // term positive unless the link is a sphere or a disc. (The reference checks each of these
+  // itself, and so names the vertex and the failure.) The vertices are shared out in ranges; a
+  // corner belongs to one vertex, so a thread reads and writes only the marks of its own
+  // vertices' corners.
+  HugeArray<std::uint8_t> reached(4 * static_cast<std::size_t>(T), 0);
+  std::vector<LinkTally> links(threads);
+  const std::int64_t vper = (V + threads - 1) / threads;
+  on_threads(threads, [&](unsigned k) {
+    LinkTally& tally = links[k];
+    // Locals, not the tally's members: plain arrays the compiler keeps in registers.
+    HugeArray<std::int32_t> stamp_of(static_cast<std::size_t>(V), -1);  // the last vertex whose link listed it
+    std::vector<std::int32_t> stack_of(4096);
+    std::int32_t* stamp = stamp_of.data();
+    std::uint8_t* mark = reached.data();
+    std::int64_t boundary_vertices = 0;
+    for (std::int64_t v = k * vper; v < std::min<std::int64_t>(V, (k + 1) * vper); ++v) {
+      if (first[v] < 0) {
+        tally.problem = "vertex " + std::to_string(v) + " is in no tetrahedron";
+        return;
+      }
+      std::int64_t boundary_edges = 0, others = 0;
+      std::int32_t* stack = stack_of.data();
+      std::size_t top_of_stack = 0;
+      stack[top_of_stack++] = first[v];
+      mark[first[v]] = 1;
+      while (top_of_stack > 0) {
+        const std::uint32_t c = static_cast<std::uint32_t>(stack[--top_of_stack]);
+        const std::size_t t = c >> 2;
+        const unsigned i = c & 3u;
+        for (unsigned j = (i + 1) & 3u; j != i; j = (j + 1) & 3u) {
+          const std::int32_t x = tv[4 * t + j];
+          if (stamp[x] != v) stamp[x] = static_cast<std::int32_t>(v), ++others;
+          const std::uint32_t w = glue[4 * t + j];
+          if (w == HS_GLUE_BOUNDARY) {
+            ++boundary_edges;
+            continue;
+          }
+          const std::uint32_t next = 4 * (w >> 5) + hs_perm_image(HS_PERM_BY_INDEX[w & 31u], i);
+          if (mark[next]) continue;
+          mark[next] = 1;
+          if (top_of_stack == stack_of.size()) {  // a vertex in more than 4096 tetrahedra
+            stack_of.resize(2 * stack_of.size());
+            stack = stack_of.data();
+          }
+          stack[top_of_stack++] = static_cast<std::int32_t>(next);
+          __builtin_prefetch(tv + 4 * (w >> 5));
+          __builtin_prefetch(glue + 4 * (w >> 5));
+        }
+      }
+      if (others != ends[v]) {
+        tally.problem = "the link of vertex " + std::to_string(v) + " is in pieces, or two edges join it to one vertex";
+        return;
+      }
+      boundary_vertices += boundary_edges > 0;
+    }
+    tally.boundary_vertices = boundary_vertices;
+  });
+  for (const LinkTally& k : links)
+    if (!k.problem.empty()) {
+      problem = k.problem;
+      return r;
+    }
+  top.manifold = true;
+  for (const LinkTally& k : links) top.boundary_vertices += k.boundary_vertices;
+
+  // Orientation: with no even gluing the complex is oriented as stored, hence orientable.
+  // Otherwise a search colours the tetrahedra (flipped or not) to make every gluing odd; the
+  // gluing that cannot be made so closes a loop that reverses orientation.
+  top.orientable = true;
+  if (!top.oriented) {
+    std::vector<std::int8_t> flip(static_cast<std::size_t>(T), -1);
+    std::vector<std::int64_t> parent(static_cast<std::size_t>(T), -1), queue;
+    for (std::int64_t root = 0; root < T && top.orientable; ++root) {
+      if (flip[root] >= 0) continue;
+      flip[root] = 0;
+      queue.assign(1, root);
+      for (std::size_t head = 0; head < queue.size() && top.orientable; ++head) {
+        const std::int64_t t = queue[head];
+        for (int i = 0; i < 4 && top.orientable; ++i) {
+          const std::uint32_t w = glue[4 * t + i];
+          if (w == HS_GLUE_BOUNDARY) continue;
+          const std::int64_t u = w >> 5;
+          const std::int8_t want = static_cast<std::int8_t>(flip[t] ^ hs_glue_is_even(w));
+          if (flip[u] < 0) {
+            flip[u] = want;
+            parent[u] = t;
+            queue.push_back(u);
+          } else if (flip[u] != want) {
+            top.orientable = false;
+            top.orientation_loop = loop_through(parent, t, u);
+          }
+        }
+      }
+    }
+    if (top.orientable) {
+      problem = "orientation is not consistent: some gluing is even";
+      return r;
+    }
+  }
+
+  // Euler characteristic: 0 for a closed 3-manifold, half its boundary's with boundary.
+  top.euler = top.vertices - top.edges + top.facets - top.tets;
+  if (top.closed && top.euler != 0) {
+    problem = "Euler characteristic is " + std::to_string(top.euler) + ", a closed 3-manifold has 0";
+    return r;
+  }
+  if (!top.closed) {
+    top.boundary_euler = top.boundary_vertices - 3 * top.boundary_facets / 2 + top.boundary_facets;
+    if (2 * top.euler != top.boundary_euler) {
+      problem = "Euler characteristic is " + std::to_string(top.euler) + ", half its boundary's is not";
+      return r;
+    }
+  }
+  return r;
+}
+
+TetComplex complex_of(const DeviceArrays& d) {
+  TetComplex c;
+  const std::size_t V = static_cast<std::size_t>(d.vertices), T = static_cast<std::size_t>(d.tets);
+  c.position.assign(d.position, d.position + V);
+  if (d.normal4) c.normal4.assign(d.normal4, d.normal4 + V);
+  if (d.param) c.param.assign(d.param, d.param + V);
+  c.tet_vertices.assign(d.tet_vertices, d.tet_vertices + 4 * T);
+  c.adj.resize(4 * T);
+  c.pmt.resize(4 * T);
+  for (std::size_t k = 0; k < 4 * T; ++k) {
+    c.adj[k] = hs_glue_tet(d.glue[k]);
+    c.pmt[k] = d.glue[k] == HS_GLUE_BOUNDARY ? Perm() : Perm::from_index(d.glue[k] & 31u);
+  }
+  if (d.owner_mask) c.owner_mask.assign(d.owner_mask, d.owner_mask + T);
+  return c;
+}
+
+// A refusal of the passes named by the reference; should the reference pass what the passes
+// refused (a defect: the tests hold them to agree), the passes' own words.
+Validation refusal(const Validation& passes, const std::string& problem, const TetComplex& c) {
+  Validation v = validate_reference(c);
+  if (!v.ok) return v;
+  v = passes;
+  set_failure(v, -1, -1, problem + " (the reference validator did not refuse it: please report)");
+  return v;
+}
+
+}  // namespace
+
+Validation validate(const DeviceArrays& d, unsigned threads) {
+  std::string problem;
+  const Validation v = linear_passes(d, threads, problem);
+  if (problem.empty()) return v;
+  if (!v.ok) {
+    // The guard's refusal: where the arrays still make a complex (every index in range), the
+    // reference names the failure in its own order (ranges and repeats before facets);
+    // otherwise the guard's words do.
+    bool in_range = d.tets > 0 && d.tets <= HS_GLUE_MAX_TETS && d.vertices > 0 && d.position && d.tet_vertices && d.glue;
+    for (std::int64_t k = 0; in_range && k < 4 * d.tets; ++k)
+      in_range = d.tet_vertices[k] >= 0 && d.tet_vertices[k] < d.vertices &&
+                 (d.glue[k] == HS_GLUE_BOUNDARY || ((d.glue[k] >> 5) < d.tets && (d.glue[k] & 31u) < 24u));
+    if (!in_range) return v;
+    TetComplex c = complex_of(d);
+    const Validation named = validate_reference(c);
+    return named.ok ? v : named;
+  }
+  return refusal(v, problem, complex_of(d));
+}
+
+Validation validate(const TetComplex& c) {
+  // The device form needs what the guard checks first: sizes, index ranges and permutation
+  // codes; a complex without them is the reference's to name.
+  const std::int64_t T = c.num_tets(), V = c.num_vertices();
+  bool packable = T > 0 && T <= HS_GLUE_MAX_TETS && c.tet_vertices.size() % 4 == 0 &&
+                  c.adj.size() == c.tet_vertices.size() && c.pmt.size() == c.tet_vertices.size() &&
+                  (c.param.empty() || c.num_vertices() == static_cast<std::int64_t>(c.param.size())) &&
+                  (c.normal4.empty() || c.num_vertices() == static_cast<std::int64_t>(c.normal4.size())) &&
+                  (c.owner_mask.empty() || static_cast<std::int64_t>(c.owner_mask.size()) == T);
+  for (std::size_t k = 0; packable && k < c.adj.size(); ++k)
+    packable = c.adj[k] >= -1 && c.adj[k] < T && Perm::is_valid_code(c.pmt[k].code()) && c.tet_vertices[k] >= 0 &&
+               c.tet_vertices[k] < V;
+  if (!packable) return validate_reference(c);
+  const std::vector<std::uint32_t> glue = pack_gluings(c);
+  DeviceArrays d;
+  d.vertices = V;
+  d.tets = T;
+  d.position = c.position.data();
+  d.normal4 = c.normal4.empty() ? nullptr : c.normal4.data();
+  d.param = c.param.empty() ? nullptr : c.param.data();
+  d.tet_vertices = c.tet_vertices.data();
+  d.glue = glue.data();
+  d.owner_mask = c.owner_mask.empty() ? nullptr : c.owner_mask.data();
+  std::string problem;
+  const Validation v = linear_passes(d, 0, problem);
+  return problem.empty() ? v : refusal(v, problem, c);
+}
 
 }  // namespace hs

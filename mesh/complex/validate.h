@@ -45,21 +45,41 @@ struct Validation {
 // where the complex has owner masks (a loaded file's), that they name each ring's first
 // tetrahedron.
 // Never throws on malformed input.
+//
+// The checks run as linear passes on the device form (docs/DESIGN.md, "Validation as linear
+// passes": the engine's guard, one walk per edge ring, one search of each vertex link, on every
+// hardware thread); a complex they refuse is handed to validate_reference, so that the failure
+// named is the same first one whatever the thread count.
 Validation validate(const TetComplex& c);
 
+// The same checks one at a time on one thread, on the complex's own arrays: the reference the
+// linear passes are tested against, and what names their refusals.
+Validation validate_reference(const TetComplex& c);
+
 // The complex in the device form (complex/device_form.h, the complex file's arrays): counts
-// and pointers to position[V], normal4[V] (may be null), tets[4T], glue[4T].
+// and pointers to position[V], normal4[V] (may be null), tets[4T], glue[4T]; for validate()
+// also param[V] and owner_mask[T] (either may be null: no params, owners not stored).
 struct DeviceArrays {
   std::int64_t vertices = 0, tets = 0;
   const glm::vec4* position = nullptr;
   const glm::vec4* normal4 = nullptr;
   const std::int32_t* tet_vertices = nullptr;
   const std::uint32_t* glue = nullptr;
+  const glm::vec3* param = nullptr;
+  // Params checked where they were read and not kept (a complex file opened for the engine):
+  // the first vertex whose param is not finite, -1 for none.
+  std::int64_t nonfinite_param = -1;
+  const std::uint8_t* owner_mask = nullptr;
 };
+
+// validate() on the device form: the same checks, the same topology, the same first failure
+// (named by validate_reference on the complex the arrays make; by the guard, where they fail it
+// and so make none), on `threads` threads (0: every hardware thread). A null param with nonfinite_param -1 is a complex without params.
+Validation validate(const DeviceArrays& d, unsigned threads = 0);
 
 // The engine's guard on the device form, the same checks as check_structure (at least one
 // tetrahedron and at most 2^27, vertex ids in range and distinct, gluing words that name a
-// tetrahedron and a permutation, finite positions and 4-normals, reciprocal gluings with
+// tetrahedron and a permutation, finite positions, params (where given) and 4-normals, reciprocal gluings with
 // inverse permutations and matching facet vertices), in one linear pass on `threads` threads
 // (0: every hardware thread). The first problem in tetrahedron order is reported, whatever the
 // thread count. On success the topology has the counts, boundary facets, zero 4-normals and
