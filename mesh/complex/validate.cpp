@@ -1,8 +1,10 @@
+// validate() as linear passes on the device form, on every hardware thread (docs/DESIGN.md,
+// "Validation as linear passes"), and the engine's guard they start with,
+// check_device_structure. The serial reference is complex/validate_reference.cpp.
 #include "complex/validate.h"
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <vector>
 
 #include "common/perm_code.h"
@@ -134,8 +136,6 @@ Validation check_device_structure(const DeviceArrays& d, unsigned threads) {
   r.topology.facets = (4 * d.tets + boundary) / 2;
   return r;
 }
-
-
 
 namespace {
 
