@@ -3,6 +3,7 @@
 #
 #   cl          hyperslice_cl          OpenCL runtime: devices, context, queue, program builds
 #   engine      hyperslice_engine      resident complex, virtual-processor layer, both slicing paths
+#   cluster     hyperslice_cluster     the tetrahedra dealt out to ranks: work and ghost layers
 #   io          hyperslice_io          section writers (PLY, OBJ, VTP)
 #   perf        hyperslice_perf        stopwatch, median-of-repeats, peak memory
 #   vtkpeer     hyperslice_vtkpeer     VTK's contour filter: the tests' oracle, bench's peer  (VTK)
@@ -41,6 +42,10 @@ target_link_libraries(hyperslice_engine PUBLIC hyperslice_complex hyperslice_cl 
 # C++17, as VTK 9.1's headers do not compile as C++20.
 target_compile_options(hyperslice_engine PRIVATE -ffp-contract=off)
 set_target_properties(hyperslice_engine PROPERTIES CXX_STANDARD 20)
+
+add_library(hyperslice_cluster STATIC cluster/deal.cpp)
+target_include_directories(hyperslice_cluster PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_cluster PUBLIC hyperslice_engine PRIVATE hs_kernel_headers hs_warnings)
 
 add_library(hyperslice_io STATIC io/surface_writers.cpp)
 target_include_directories(hyperslice_io PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -7,6 +7,7 @@ if(HS_BUILD_TESTS)
     test_cli_safety.cpp
     test_complex.cpp
     test_curvature.cpp
+    test_deal.cpp
     test_delaunay2d.cpp
     test_description.cpp
     test_design_doc.cpp
@@ -24,7 +25,7 @@ if(HS_BUILD_TESTS)
     test_untrusted_inputs.cpp
     test_validate.cpp
   )
-  set(HS_TEST_LIBS hyperslice_jobs hyperslice_io hyperslice_meshing hyperslice_benchsuite hyperslice_topology nlohmann_json::nlohmann_json)
+  set(HS_TEST_LIBS hyperslice_jobs hyperslice_cluster hyperslice_io hyperslice_meshing hyperslice_benchsuite hyperslice_topology nlohmann_json::nlohmann_json)
   if(HS_WITH_GRAPHICS)
     list(APPEND HS_TEST_SOURCES test_cli_graphics.cpp test_demo.cpp test_render.cpp)
     list(APPEND HS_TEST_LIBS hyperslice_render hyperslice_demo)
