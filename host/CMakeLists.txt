@@ -43,7 +43,7 @@ target_link_libraries(hyperslice_engine PUBLIC hyperslice_complex hyperslice_cl 
 target_compile_options(hyperslice_engine PRIVATE -ffp-contract=off)
 set_target_properties(hyperslice_engine PROPERTIES CXX_STANDARD 20)
 
-add_library(hyperslice_cluster STATIC cluster/deal.cpp)
+add_library(hyperslice_cluster STATIC cluster/deal.cpp cluster/share.cpp)
 target_include_directories(hyperslice_cluster PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_cluster PUBLIC hyperslice_engine PRIVATE hs_kernel_headers hs_warnings)
 

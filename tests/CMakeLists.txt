@@ -20,6 +20,7 @@ if(HS_BUILD_TESTS)
     test_seams.cpp
     test_sites.cpp
     test_selfcheck.cpp
+    test_share.cpp
     test_timeline.cpp
     test_trusted_file.cpp
     test_untrusted_inputs.cpp
