@@ -14,6 +14,7 @@ option(HS_WITH_GRAPHICS "Build render, demo and view (EGL, OpenGL, GLFW, Dear Im
 option(HS_WITH_VTK "Read .vtu and .vtk meshes through VTK; VTK's contour filter as the tests' oracle and bench's peer" ON)
 option(HS_WITH_GMSH "Read Gmsh .msh meshes through Gmsh's SDK" ON)
 option(HS_WITH_REGINA "Export complexes to Regina (data files, isomorphism signatures, homology) through Regina's library" ON)
+option(HS_WITH_MPI "Run slice under mpirun with the complex dealt out to the ranks (OpenMPI)" ON)
 option(HS_WITH_CGAL_ORACLE "Test the seam triangulation against CGAL's periodic Delaunay triangulation (tests only)" ON)
 
 # One place for the warning flags every target of ours uses.

@@ -3,7 +3,8 @@
 #
 #   cl          hyperslice_cl          OpenCL runtime: devices, context, queue, program builds
 #   engine      hyperslice_engine      resident complex, virtual-processor layer, both slicing paths
-#   cluster     hyperslice_cluster     the tetrahedra dealt out to ranks: work and ghost layers
+#   cluster     hyperslice_cluster     the tetrahedra dealt out to ranks: deals, shares, their pieces merged
+#               hyperslice_mpi         slice under mpirun                     (MPI)
 #   io          hyperslice_io          section writers (PLY, OBJ, VTP)
 #   perf        hyperslice_perf        stopwatch, median-of-repeats, peak memory
 #   vtkpeer     hyperslice_vtkpeer     VTK's contour filter: the tests' oracle, bench's peer  (VTK)
@@ -43,7 +44,7 @@ target_link_libraries(hyperslice_engine PUBLIC hyperslice_complex hyperslice_cl 
 target_compile_options(hyperslice_engine PRIVATE -ffp-contract=off)
 set_target_properties(hyperslice_engine PROPERTIES CXX_STANDARD 20)
 
-add_library(hyperslice_cluster STATIC cluster/deal.cpp cluster/share.cpp)
+add_library(hyperslice_cluster STATIC cluster/deal.cpp cluster/file_rows.cpp cluster/share.cpp)
 target_include_directories(hyperslice_cluster PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_cluster PUBLIC hyperslice_engine PRIVATE hs_kernel_headers hs_warnings)
 
@@ -85,6 +86,12 @@ add_library(hyperslice_jobs STATIC jobs/import_job.cpp jobs/info_job.cpp jobs/me
 target_include_directories(hyperslice_jobs PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_jobs PUBLIC hyperslice_engine hyperslice_topology hyperslice_io hyperslice_meshing
                       hyperslice_import hyperslice_perf nlohmann_json::nlohmann_json PRIVATE hs_warnings)
+
+# slice under mpirun: the MPI world, the ranks' digest check and gathering (cluster/mpi_run.h).
+if(HS_WITH_MPI)
+  add_library(hyperslice_mpi STATIC cluster/mpi_run.cpp)
+  target_link_libraries(hyperslice_mpi PUBLIC hyperslice_jobs hyperslice_cluster PRIVATE MPI::MPI_CXX hs_warnings)
+endif()
 
 set(HS_CLI_SOURCES
   cli/main.cpp
@@ -148,6 +155,10 @@ endif()
 
 add_executable(hyperslice ${HS_CLI_SOURCES})
 target_link_libraries(hyperslice PRIVATE ${HS_CLI_LIBS} hs_warnings)
+if(HS_WITH_MPI)
+  target_compile_definitions(hyperslice PRIVATE HS_WITH_MPI)
+  target_link_libraries(hyperslice PRIVATE hyperslice_mpi)
+endif()
 if(HS_WITH_GRAPHICS)
   target_compile_definitions(hyperslice PRIVATE HS_WITH_GRAPHICS)
 endif()

@@ -20,6 +20,7 @@ packages=(
   libvtk9-dev libgmsh-dev             # VTK (.vtu, .vtk, the contour oracle) and Gmsh (.msh)
   regina-normal-dev                   # Regina: export, isomorphism signatures, homology
   libcgal-dev                         # CGAL's periodic Delaunay: the tests' oracle of the seams
+  libopenmpi-dev openmpi-bin          # slice under mpirun (OpenMPI)
   libglfw3-dev libimgui-dev           # the interactive viewer
   ffmpeg                              # render --sweep's MP4 and GIF (optional at run time; tested)
   xvfb xauth                          # its tests run under a virtual X server

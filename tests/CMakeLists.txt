@@ -42,6 +42,10 @@ if(HS_BUILD_TESTS)
     list(APPEND HS_TEST_LIBS hs_cgal)
   endif()
 
+  if(HS_WITH_MPI)
+    list(APPEND HS_TEST_SOURCES test_mpi.cpp)
+  endif()
+
   if(HS_WITH_REGINA)
     list(APPEND HS_TEST_SOURCES test_regina.cpp)
     list(APPEND HS_TEST_LIBS hyperslice_regina Regina::engine)
@@ -56,7 +60,8 @@ if(HS_BUILD_TESTS)
     HS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HS_WITH_GRAPHICS=$<BOOL:${HS_WITH_GRAPHICS}>
     HS_WITH_GMSH=$<BOOL:${HS_WITH_GMSH}>
-    HS_WITH_VTK=$<BOOL:${HS_WITH_VTK}>)
+    HS_WITH_VTK=$<BOOL:${HS_WITH_VTK}>
+    HS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(hs_tests hyperslice)
   set(HS_TEST_ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-cache;HOME=${CMAKE_BINARY_DIR};XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/xdg-cache")
   # The suite runs a few cases per process: one ctest per GoogleTest suite, the larger suites

@@ -1,5 +1,6 @@
 // hyperslice slice: cut a complex by hyperplanes, report the sections, write surfaces
 // (jobs/slice_job.h does the work).
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -8,6 +9,9 @@
 #include "cli/options.h"
 #include "files/error.h"
 #include "jobs/slice_job.h"
+#ifdef HS_WITH_MPI
+#include "cluster/mpi_run.h"
+#endif
 
 namespace hs::cli {
 
@@ -55,10 +59,18 @@ void run_slice(const SliceArgs& a) {
   job.repeat = a.repeat;
   job.crossings = a.crossings;
   job.near_miss = a.near_miss;
-  run_slice_job(job, [&](const SectionReport& r) {
+  const auto report = [&](const SectionReport& r) {
     if (a.json) print_json(to_json(r));
     else std::cout << describe(r);
-  });
+  };
+#ifdef HS_WITH_MPI
+  if (mpi_size() > 1) return run_distributed_slice(job, report);
+#else
+  // Started by mpirun, a build without MPI would run the whole job once per rank.
+  if (const char* ranks = std::getenv("OMPI_COMM_WORLD_SIZE"); ranks && std::atoi(ranks) > 1)
+    throw ArgumentError("this hyperslice was built without MPI (-DHS_WITH_MPI=OFF): run slice without mpirun");
+#endif
+  run_slice_job(job, report);
 }
 
 }  // namespace

@@ -10,6 +10,9 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "files/signal_cleanup.h"
+#ifdef HS_WITH_MPI
+#include "cluster/mpi_run.h"
+#endif
 
 namespace {
 
@@ -87,6 +90,20 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hyperslice 0.1");
   add_commands(app);
   if (const int status = answer_before_parsing(app, argc, argv); status >= 0) return status;
+#ifdef HS_WITH_MPI
+  // Under mpirun: MPI for the run's length; only `slice` runs distributed, and only rank 0
+  // says anything (cluster/mpi_run.h).
+  hs::MpiSession mpi(argc, argv);
+  const bool quiet = hs::mpi_rank() != 0;
+  if (hs::mpi_size() > 1 && (argc < 2 || std::string(argv[1]) != "slice")) {
+    if (!quiet)
+      std::cerr << "hyperslice: only 'slice' runs under mpirun (" << hs::mpi_size()
+                << " ranks); run the other commands in one process\n";
+    return 2;
+  }
+#else
+  const bool quiet = false;
+#endif
   // An output named as stdout itself (-o /dev/stdout, or the file stdout is redirected to):
   // the data goes there, and the command's report to stderr, so the two never mix.
   if (hs::names_stdout(argc, argv)) std::cout.rdbuf(std::cerr.rdbuf());
@@ -101,10 +118,10 @@ int main(int argc, char** argv) {
   } catch (const hs::cli::ExitStatus& e) {
     return e.code;  // the command has said what it had to say
   } catch (const CLI::ParseError& e) {
-    std::cerr << "hyperslice: " << hs::one_line(e.what()) << " (see hyperslice --help)\n";
+    if (!quiet) std::cerr << "hyperslice: " << hs::one_line(e.what()) << " (see hyperslice --help)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hyperslice: error: " << hs::one_line(e.what()) << "\n";
+    if (!quiet) std::cerr << "hyperslice: error: " << hs::one_line(e.what()) << "\n";
     return 1;
   }
   return 0;

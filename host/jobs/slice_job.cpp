@@ -100,38 +100,76 @@ std::vector<double> isovalue_offsets(const ComplexFile& f, const std::string& fi
   return scaled_isovalues(!f.field_name().empty(), f.field_scale(), file, std::move(values));
 }
 
+namespace {
+
+// The whole complex's engine as a section source.
+class EngineSource final : public SectionSource {
+ public:
+  explicit EngineSource(Engine& e) : e_(e) {}
+  void slice(const Hyperplane& h, Surface& out) override { e_.slice(h, out); }
+  std::string backend() const override { return e_.backend(); }
+  std::string device() const override { return e_.device(); }
+  std::vector<StageTime> last_stages() const override { return e_.last_stages(); }
+  std::optional<SelfCheck> selfcheck() override { return run_selfcheck(e_); }
+
+ private:
+  Engine& e_;
+};
+
+}  // namespace
+
 void run_slice_job(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
   if (job.offsets.empty()) throw ArgumentError("slice: no offset to cut at");
   if (job.repeat < 1) throw ArgumentError("--repeat must be at least 1");
-  std::string pvd;
-  const std::vector<std::string> paths = output_paths(job, job.offsets.size(), pvd);
+  check_slice_outputs(job);
   // The file's arrays go to the engine as they lie in its bytes: no TetComplex is made.
   const TrustedFile trusted = open_valid_complex(job.file, ComplexFile::Arrays::Engine);
   const ComplexFile& c = trusted.file;
-  const std::vector<double> offsets = job.isovalues ? isovalue_offsets(c, job.file, job.offsets) : job.offsets;
+  SliceSubject subject{c.provenance(), c.field_name(), c.field_scale(), c.num_tets()};
+  std::unique_ptr<Engine> engine = make_engine(c, job.engine);
+  EngineSource source(*engine);
+  run_slice_job_on(job, subject, source, true, on_section);
+}
+
+void check_slice_outputs(const SliceJob& job) {
+  std::string pvd;
+  output_paths(job, job.offsets.size(), pvd);
+}
+
+void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource& source, bool writes,
+                      const std::function<void(const SectionReport&)>& on_section) {
+  if (job.offsets.empty()) throw ArgumentError("slice: no offset to cut at");
+  if (job.repeat < 1) throw ArgumentError("--repeat must be at least 1");
+  std::string pvd;
+  const std::vector<std::string> paths = writes ? output_paths(job, job.offsets.size(), pvd) : std::vector<std::string>{};
+  const std::vector<double> offsets =
+      job.isovalues ? scaled_isovalues(!c.field_name.empty(), c.field_scale, job.file, job.offsets) : job.offsets;
   for (double d : offsets) Hyperplane::make(job.normal, d);  // refuses a bad hyperplane before slicing
   OutputSet outputs;
   std::vector<TimeStep> steps;
-  std::unique_ptr<Engine> engine = make_engine(c, job.engine);
   std::optional<SelfCheck> check;  // the double points once, for every section of the run
-  if (job.crossings) check = run_selfcheck(*engine);
+  if (job.crossings) {
+    check = source.selfcheck();
+    if (!check) throw ArgumentError("--crossings: the self-check needs the whole complex; not in a distributed run");
+  }
   Surface s;
   // One slice before timing: PoCL compiles each kernel's work-group function on first use.
-  engine->slice(Hyperplane::make(job.normal, offsets[0]), s);
-  const bool isosurface = !c.field_name().empty() && job.normal == glm::dvec4(0, 0, 0, 1);
+  source.slice(Hyperplane::make(job.normal, offsets[0]), s);
+  const bool isosurface = !c.field_name.empty() && job.normal == glm::dvec4(0, 0, 0, 1);
   for (std::size_t k = 0; k < offsets.size(); ++k) {
     const Hyperplane h = Hyperplane::make(job.normal, offsets[k]);
     SectionReport r;
-    r.time = time_repeated(job.repeat, [&] { engine->slice(h, s); });
+    r.time = time_repeated(job.repeat, [&] { source.slice(h, s); });
     r.offset = offsets[k];
     r.normal_text = job.normal_text;
-    if (isosurface) r.isovalue = offsets[k] / c.field_scale(), r.field = c.field_name();
-    r.tets = static_cast<std::size_t>(c.num_tets());
+    if (isosurface) r.isovalue = offsets[k] / c.field_scale, r.field = c.field_name;
+    r.tets = static_cast<std::size_t>(c.tets);
     r.surface = &s;
+    if (!writes) continue;  // a rank other than the first: its slices only take part
     r.topology = analyze(s);
-    r.backend = engine->backend();
-    r.device = engine->device();
-    if (job.engine.profile) r.stages = engine->last_stages();
+    r.backend = source.backend();
+    r.device = source.device();
+    if (job.engine.profile) r.stages = source.last_stages();
     r.near_miss = job.near_miss;
     if (check) {
       r.embedded = check->embedded();
@@ -139,7 +177,7 @@ void run_slice_job(const SliceJob& job, const std::function<void(const SectionRe
       r.near = find_near_misses(s, job.near_miss, &r.crossing);
     }
     if (!paths.empty()) {
-      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance(), h), check ? &r.crossing.lines : nullptr);
+      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr);
       if (!pvd.empty())
         steps.push_back({r.isovalue ? *r.isovalue : offsets[k], std::filesystem::path(paths[k]).filename().string()});
     }

@@ -64,6 +64,35 @@ std::vector<double> isovalue_offsets(const ComplexFile& f, const std::string& fi
 // engine.
 void run_slice_job(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section);
 
+// What a slice job cuts with: the whole complex's engine, or a distributed run's ranks
+// (cluster/distributed_slice.h), each slice a collective step of them all.
+class SectionSource {
+ public:
+  virtual ~SectionSource() = default;
+  virtual void slice(const Hyperplane& h, Surface& out) = 0;
+  virtual std::string backend() const = 0;
+  virtual std::string device() const = 0;
+  virtual std::vector<StageTime> last_stages() const { return {}; }
+  // The self-check of the whole complex (--crossings); none where the source holds only a part.
+  virtual std::optional<SelfCheck> selfcheck() { return std::nullopt; }
+};
+
+// What the reports and the files say of the complex.
+struct SliceSubject {
+  std::string provenance, field_name;
+  double field_scale = 1.0;
+  std::int64_t tets = 0;
+};
+
+// Every output of the job checked before any work (as run_slice_job does first).
+void check_slice_outputs(const SliceJob& job);
+
+// run_slice_job's slicing, reporting and writing over any source. With `writes` false (every
+// rank of a distributed run but the first) it slices as often as the job asks and neither
+// reports nor writes.
+void run_slice_job_on(const SliceJob& job, const SliceSubject& subject, SectionSource& source, bool writes,
+                      const std::function<void(const SectionReport&)>& on_section);
+
 // The report as one JSON object (the slice command's --json line) and as text (its line, and a
 // second with the crossings).
 nlohmann::ordered_json to_json(const SectionReport& r);

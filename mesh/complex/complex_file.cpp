@@ -321,6 +321,48 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
   return f;
 }
 
+ComplexFile::Layout ComplexFile::read_layout(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
+  const std::size_t size = static_cast<std::size_t>(st.st_size);
+  std::uint8_t head[kHeaderBytes] = {};
+  const std::size_t got = read_at(path, fd, head, std::min(size, kHeaderBytes), 0);
+  std::uint32_t version = 0;
+  if (got >= 12 && std::memcmp(head, kMagic, 8) == 0) std::memcpy(&version, head + 8, 4);
+  if (version == 1) throw FileError(path, "version 1: upgrade it first ('hyperslice upgrade FILE')");
+  ComplexFile f;
+  f.path_ = path;
+  const FileHeader h = f.check_header(head, size);
+  Layout l;
+  l.vertices = f.vertices_;
+  l.tets = f.tets_;
+  l.file_bytes = size;
+  l.position = f.position_at_;
+  l.normal4 = f.normal4_at_;
+  l.tet_rows = f.tets_at_;
+  l.glue = f.glue_at_;
+  l.owner = f.owner_at_;
+  l.exact_normals = (h.flags & kFlagExactNormals) != 0;
+  std::string text(h.provenance_bytes + h.field_name_bytes, '\0');
+  if (read_at(path, fd, reinterpret_cast<std::uint8_t*>(text.data()), text.size(), f.text_at_) != text.size())
+    throw FileError(path, "read failed (the file changed while it was read)");
+  l.provenance = sanitized_utf8(text.substr(0, h.provenance_bytes));
+  if (h.flags & kFlagField) {
+    l.field_name = sanitized_utf8(text.substr(h.provenance_bytes));
+    l.field_scale = h.field_scale;
+  }
+  std::memcpy(l.digest.data(), h.digest, l.digest.size());
+  l.key = sha256(&h, sizeof h);
+  return l;
+}
+
 ComplexFile ComplexFile::parse(const std::string& path, const char* data, std::size_t bytes) {
   std::shared_ptr<std::uint8_t> copy = allocate_bytes(bytes);
   if (bytes) std::memcpy(copy.get(), data, bytes);

@@ -54,6 +54,20 @@ class ComplexFile {
   // not kept: param() is null, to_complex() refuses (std::logic_error).
   enum class Arrays { All, Engine };
   static ComplexFile open(const std::string& path, Arrays arrays = Arrays::All);
+  // Where a version 2 file's arrays lie, from its header alone: for a reader of some of its rows
+  // (a rank of a distributed run, cluster/file_rows.h), which checks the digest over the
+  // blocks itself. The header's checks as open makes them (magic, version, flags, counts, the
+  // size against the layout); a version 1 file is refused ("upgrade it first").
+  struct Layout {
+    std::int64_t vertices = 0, tets = 0;
+    std::size_t file_bytes = 0, position = 0, normal4 = 0, tet_rows = 0, glue = 0, owner = 0;  // byte offsets
+    bool exact_normals = false;
+    std::string provenance, field_name;
+    double field_scale = 1.0;
+    Digest digest{};  // of the body (files/digest.h), as the header states it
+    Digest key{};     // as key() would be
+  };
+  static Layout read_layout(const std::string& path);
   // The same checks on the bytes of a file already in memory (`path` names it in errors).
   static ComplexFile parse(const std::string& path, const char* data, std::size_t bytes);
   // The version 2 image of a complex (what save_complex writes). Throws std::length_error

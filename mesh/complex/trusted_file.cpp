@@ -42,26 +42,28 @@ bool trusted_dir(const std::string& dir) {
          (st.st_mode & (S_IWGRP | S_IWOTH)) == 0;
 }
 
-std::string entry_path(const ComplexFile& f) {
+std::string entry_path(const Digest& key) {
   const std::string dir = validation_cache_dir();
   if (dir.empty()) return {};
-  return dir + "/" + to_hex(f.key()) + "-r" + std::to_string(kValidationRules) + ".json";
+  return dir + "/" + to_hex(key) + "-r" + std::to_string(kValidationRules) + ".json";
 }
+std::string entry_path(const ComplexFile& f) { return entry_path(f.key()); }
 
-// The entry of `f`; with `trusting`, none when the policy says revalidate.
-std::optional<nlohmann::json> read_entry(const ComplexFile& f, bool trusting = true) {
+// The entry of the file with this key; with `trusting`, none when the policy says revalidate.
+std::optional<nlohmann::json> read_entry(const Digest& key, bool trusting = true) {
   const TrustPolicy p = trust_policy();
   if (!p.use_cache || (trusting && p.revalidate)) return std::nullopt;
-  const std::string path = entry_path(f);
+  const std::string path = entry_path(key);
   if (path.empty() || !trusted_dir(validation_cache_dir())) return std::nullopt;
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != ::geteuid() || st.st_size > (1 << 20))
     return std::nullopt;
   std::ifstream in(path);
   nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || j.value("key", std::string()) != to_hex(f.key())) return std::nullopt;
+  if (j.is_discarded() || !j.is_object() || j.value("key", std::string()) != to_hex(key)) return std::nullopt;
   return j;
 }
+std::optional<nlohmann::json> read_entry(const ComplexFile& f, bool trusting = true) { return read_entry(f.key(), trusting); }
 
 void write_entry(const ComplexFile& f, const nlohmann::json& j) {
   if (!trust_policy().use_cache) return;
@@ -134,12 +136,16 @@ std::string validation_cache_dir() {
 }
 
 std::optional<Validation> remembered_validation(const ComplexFile& f) {
-  const auto entry = read_entry(f);
+  return remembered_validation(f.key(), f.num_vertices(), f.num_tets());
+}
+
+std::optional<Validation> remembered_validation(const Digest& key, std::int64_t vertices, std::int64_t tets) {
+  const auto entry = read_entry(key);
   if (!entry || !entry->contains("validation")) return std::nullopt;
   const auto top = topology_from(entry->at("validation"));
   // The counts must be this file's: an entry is keyed by the digest, so they are unless the
   // cache was tampered with; then the file is validated again.
-  if (!top || top->tets != f.num_tets() || top->vertices != f.num_vertices()) return std::nullopt;
+  if (!top || top->tets != tets || top->vertices != vertices) return std::nullopt;
   Validation v;
   v.topology = *top;
   return v;

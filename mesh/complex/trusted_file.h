@@ -47,6 +47,9 @@ TrustedFile open_valid_complex(const std::string& path, ComplexFile::Arrays arra
 // The validation the cache remembers for this file (ok, with its topology), unless the policy
 // says revalidate; and remembering a valid one (an invalid one is never remembered).
 std::optional<Validation> remembered_validation(const ComplexFile& f);
+// The same by a file's key (ComplexFile::key, or Layout::key read from its header alone) and
+// counts: for a reader that holds only some of the file's bytes.
+std::optional<Validation> remembered_validation(const Digest& key, std::int64_t vertices, std::int64_t tets);
 void remember_validation(const ComplexFile& f, const Validation& v);
 
 // Facts computed from a validated file and remembered beside its validation (info's shape

@@ -1,0 +1,207 @@
+#include "cluster/mpi_run.h"
+
+#include <mpi.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "cluster/deal.h"
+#include "cluster/file_rows.h"
+#include "cluster/share.h"
+#include "complex/trusted_file.h"
+#include "files/error.h"
+#include "files/messages.h"
+
+namespace hs {
+
+namespace {
+
+bool launched_by_mpirun() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
+    if (std::getenv(name)) return true;
+  return false;
+}
+
+int world_rank = 0, world_size = 1;
+bool started = false;
+
+// The error a step of the run met on some rank, the same on every rank: each rank runs `step`,
+// then all learn whether one failed and the lowest such rank's message, which every rank throws.
+template <class Step>
+void together(Step&& step) {
+  std::string what;
+  try {
+    step();
+  } catch (const std::exception& e) {
+    what = e.what();
+    if (what.empty()) what = "error";
+  }
+  int failed = what.empty() ? world_size : world_rank, first = world_size;
+  MPI_Allreduce(&failed, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (first == world_size) return;
+  int length = first == world_rank ? static_cast<int>(what.size()) : 0;
+  MPI_Bcast(&length, 1, MPI_INT, first, MPI_COMM_WORLD);
+  std::string message(static_cast<std::size_t>(length), '\0');
+  if (first == world_rank) message = what;
+  MPI_Bcast(message.data(), length, MPI_CHAR, first, MPI_COMM_WORLD);
+  throw Error(message);
+}
+
+// A piece as bytes: counts, then each array.
+std::vector<char> pack(const SectionPiece& p) {
+  const std::uint64_t counts[4] = {p.key.size(), p.triangles.size(), p.triangle_tet.size(), p.active_tets.size()};
+  std::vector<char> out;
+  auto put = [&](const void* data, std::size_t n) {
+    const char* c = static_cast<const char*>(data);
+    out.insert(out.end(), c, c + n);
+  };
+  put(counts, sizeof counts);
+  put(p.key.data(), 8 * p.key.size());
+  put(p.position.data(), 16 * p.position.size());
+  put(p.normal.data(), 16 * p.normal.size());
+  put(p.rgba.data(), 4 * p.rgba.size());
+  put(p.triangles.data(), 4 * p.triangles.size());
+  put(p.triangle_tet.data(), 8 * p.triangle_tet.size());
+  put(p.active_tets.data(), 8 * p.active_tets.size());
+  return out;
+}
+
+SectionPiece unpack(const char* at) {
+  std::uint64_t counts[4];
+  std::memcpy(counts, at, sizeof counts);
+  at += sizeof counts;
+  SectionPiece p;
+  auto get = [&](auto& v, std::size_t n) {
+    v.resize(n);
+    std::memcpy(v.data(), at, n * sizeof(v[0]));
+    at += n * sizeof(v[0]);
+  };
+  get(p.key, counts[0]);
+  get(p.position, counts[0]);
+  get(p.normal, counts[0]);
+  get(p.rgba, counts[0]);
+  get(p.triangles, counts[1]);
+  get(p.triangle_tet, counts[2]);
+  get(p.active_tets, counts[3]);
+  return p;
+}
+
+// Every rank's share sliced by h, merged on rank 0 (others get an empty section).
+class DistributedSource final : public SectionSource {
+ public:
+  DistributedSource(RankShare share, const EngineOptions& options) : share_(std::move(share)) {
+    if (share_.own > 0) engine_ = make_share_engine(share_, options);
+  }
+  void slice(const Hyperplane& h, Surface& out) override {
+    SectionPiece mine;
+    if (engine_) {
+      engine_->slice(h, local_);
+      mine = own_piece(share_, local_, h);
+    }
+    const std::vector<char> bytes = pack(mine);
+    long long n = static_cast<long long>(bytes.size());
+    std::vector<long long> sizes(world_rank == 0 ? world_size : 0);
+    MPI_Gather(&n, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    std::vector<int> counts, displs;
+    std::vector<char> all;
+    if (world_rank == 0) {
+      long long total = 0;
+      for (const long long s : sizes) {
+        if (total + s > (1ll << 31) - 1) throw std::length_error("a section of more than 2 GiB gathered to rank 0");
+        displs.push_back(static_cast<int>(total));
+        counts.push_back(static_cast<int>(s));
+        total += s;
+      }
+      all.resize(static_cast<std::size_t>(total));
+    }
+    MPI_Gatherv(bytes.data(), static_cast<int>(n), MPI_CHAR, all.data(), counts.data(), displs.data(), MPI_CHAR, 0,
+                MPI_COMM_WORLD);
+    out = Surface{};
+    if (world_rank != 0) return;
+    std::vector<SectionPiece> pieces;
+    for (int r = 0; r < world_size; ++r) pieces.push_back(unpack(all.data() + displs[r]));
+    out = merge_pieces(pieces);
+  }
+  std::string backend() const override { return engine_ ? engine_->backend() : "serial"; }
+  std::string device() const override {
+    return (engine_ ? engine_->device() : std::string("none")) + ", " + std::to_string(world_size) + " MPI ranks";
+  }
+
+ private:
+  RankShare share_;
+  std::unique_ptr<Engine> engine_;
+  Surface local_;
+};
+
+}  // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  if (!launched_by_mpirun()) return;
+  MPI_Init(&argc, &argv);
+  started = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &world_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &world_size);
+}
+
+MpiSession::~MpiSession() {
+  if (started) MPI_Finalize();
+}
+
+int mpi_rank() { return world_rank; }
+int mpi_size() { return world_size; }
+
+void run_distributed_slice(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
+  together([&] {
+    if (job.crossings) throw ArgumentError("--crossings: the self-check needs the whole complex; not under mpirun");
+    if (world_rank == 0) check_slice_outputs(job);
+  });
+  // The file's validation, remembered by rank 0 (the cache is the user's, perhaps on its node
+  // only), and its orientation, which every rank's hue needs.
+  ComplexFile::Layout layout;
+  int non_orientable = 0;
+  together([&] {
+    layout = ComplexFile::read_layout(job.file);
+    if (world_rank == 0) {
+      const auto v = remembered_validation(layout.key, layout.vertices, layout.tets);
+      if (!v)
+        throw FileError(job.file, "not validated on this machine: run 'hyperslice validate " + job.file +
+                                      "' once in one process (a full validation needs the whole complex)");
+      non_orientable = v->topology.oriented ? 0 : 1;
+    }
+  });
+  MPI_Bcast(&non_orientable, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::unique_ptr<FileRows> rows;
+  together([&] { rows = std::make_unique<FileRows>(job.file, non_orientable != 0); });
+  // The digest: each rank hashes blocks rank, rank + N, ...; all learn every block's digest.
+  const std::size_t blocks = rows->blocks();
+  std::vector<unsigned char> digests(32 * blocks, 0), mine(32 * blocks, 0);
+  together([&] {
+    for (const auto& [b, d] : rows->block_digests(static_cast<std::size_t>(world_rank), static_cast<std::size_t>(world_size)))
+      std::memcpy(mine.data() + 32 * b, d.data(), 32);
+  });
+  MPI_Allreduce(mine.data(), digests.data(), static_cast<int>(digests.size()), MPI_UNSIGNED_CHAR, MPI_BOR, MPI_COMM_WORLD);
+  together([&] {
+    if (sha256(digests.data(), digests.size()) != layout.digest)
+      throw FileError(job.file, "digest: the data does not match its digest (the file is damaged)");
+  });
+  const Deal deal = deal_round_robin(layout.tets, world_size);
+  std::unique_ptr<DistributedSource> source;
+  together([&] { source = std::make_unique<DistributedSource>(make_share(*rows, deal, world_rank), job.engine); });
+  rows.reset();  // the share holds its own copy of what it read
+  const SliceSubject subject{layout.provenance, layout.field_name, layout.field_scale, layout.tets};
+  try {
+    run_slice_job_on(job, subject, *source, world_rank == 0, on_section);
+  } catch (const std::exception& e) {
+    // A failure among the collective slices (an output that cannot be written after all): the
+    // other ranks wait in a gather this rank will not join, so the run ends here, the outputs
+    // staged so far removed as the error unwound.
+    std::cerr << "hyperslice: error: " << one_line(e.what()) << "\n";
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+}
+
+}  // namespace hs
