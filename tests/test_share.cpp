@@ -72,7 +72,7 @@ TEST(Share, TheRanksPiecesMergeIntoTheWholeSectionBitForBit) {
         engines.push_back(shares.back().own > 0 ? make_share_engine(shares.back(), o) : nullptr);
         own += shares.back().own;
         if (deal.ranks > 1) {
-          EXPECT_LT(shares.back().complex.num_tets(), c.num_tets()) << k.name << ": a rank holds the whole";
+          EXPECT_LT(shares.back().num_tets(), c.num_tets()) << k.name << ": a rank holds the whole";
         }
       }
       EXPECT_EQ(own, c.num_tets()) << k.name;

@@ -44,13 +44,22 @@ void FileRows::read(std::size_t offset, void* out, std::size_t n) const {
     const std::size_t chunk = offset / kChunk, within = offset % kChunk, take = std::min(n, kChunk - within);
     auto it = chunks_.find(chunk);
     if (it == chunks_.end()) {
-      std::vector<std::uint8_t> bytes(kChunk, 0);
+      std::vector<std::uint8_t> bytes;
+      if (chunks_.size() >= kKeep) {  // the chunk used longest ago makes room (its buffer reused)
+        auto oldest = chunks_.begin();
+        for (auto c = chunks_.begin(); c != chunks_.end(); ++c)
+          if (c->second.used < oldest->second.used) oldest = c;
+        bytes = std::move(oldest->second.bytes);
+        chunks_.erase(oldest);
+      }
+      bytes.resize(kChunk);
       const std::size_t want = std::min(kChunk, layout_.file_bytes - chunk * kChunk);
       if (pread_all(fd_, bytes.data(), want, chunk * kChunk) != want)
         throw FileError(path_, "read failed (the file changed while it was read)");
-      it = chunks_.emplace(chunk, std::move(bytes)).first;
+      it = chunks_.emplace(chunk, Chunk{std::move(bytes), 0}).first;
     }
-    std::memcpy(dst, it->second.data() + within, take);
+    it->second.used = ++clock_;
+    std::memcpy(dst, it->second.bytes.data() + within, take);
     dst += take;
     offset += take;
     n -= take;

@@ -1,5 +1,6 @@
 // The rows of a complex file read as a rank asks for them (cluster/share.h): its own
-// tetrahedra, its ghost layer and their vertices, in chunks of 64 KiB, never the whole arrays;
+// tetrahedra, its ghost layer and their vertices, in chunks of 64 KiB of which it keeps the 512
+// used last (32 MiB), never the whole arrays;
 // and the digests of a share of the file's blocks, so that the ranks together check the
 // file's digest while each reads a part of it.
 #pragma once
@@ -26,6 +27,7 @@ class FileRows final : public ComplexRows {
 
   const ComplexFile::Layout& layout() const { return layout_; }
   std::int64_t num_tets() const override { return layout_.tets; }
+  std::int64_t num_vertices() const override { return layout_.vertices; }
   // Throws FileError for a read that fails or comes short (the file changed).
   void tet(std::int64_t t, std::int32_t vertices[4], std::uint32_t glue[4]) const override;
   void vertex(std::int64_t v, glm::vec4& position, glm::vec4& normal4) const override;
@@ -36,18 +38,23 @@ class FileRows final : public ComplexRows {
   // the file one block at a time.
   std::vector<std::pair<std::size_t, Digest>> block_digests(std::size_t first, std::size_t step) const;
   std::size_t blocks() const;
-  // Bytes read for rows so far (the chunks held).
+  // Bytes of rows held now (the chunks kept).
   std::size_t bytes_held() const { return chunks_.size() * kChunk; }
 
  private:
-  static constexpr std::size_t kChunk = 64 * 1024;
+  static constexpr std::size_t kChunk = 64 * 1024, kKeep = 512;
+  struct Chunk {
+    std::vector<std::uint8_t> bytes;
+    std::uint64_t used = 0;
+  };
   void read(std::size_t offset, void* out, std::size_t n) const;
 
   std::string path_;
   int fd_ = -1;
   ComplexFile::Layout layout_;
   bool non_orientable_ = false;
-  mutable std::unordered_map<std::size_t, std::vector<std::uint8_t>> chunks_;
+  mutable std::unordered_map<std::size_t, Chunk> chunks_;
+  mutable std::uint64_t clock_ = 0;
 };
 
 }  // namespace hs

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 #include "common/ring.h"
 #include "common/slice.h"
@@ -20,6 +19,7 @@ class ArrayRows final : public ComplexRows {
     for (std::int64_t k = 0; k < 4 * d.tets && !non_orientable_; ++k) non_orientable_ = hs_glue_is_even(d.glue[k]) != 0;
   }
   std::int64_t num_tets() const override { return d_.tets; }
+  std::int64_t num_vertices() const override { return d_.vertices; }
   void tet(std::int64_t t, std::int32_t vertices[4], std::uint32_t glue[4]) const override {
     for (int i = 0; i < 4; ++i) vertices[i] = d_.tet_vertices[4 * t + i], glue[i] = d_.glue[4 * t + i];
   }
@@ -36,35 +36,51 @@ class ArrayRows final : public ComplexRows {
   bool non_orientable_ = false;
 };
 
-struct Row {
-  std::int32_t vertex[4];
-  std::uint32_t glue[4];
-};
-
-// The rows read so far, by global tetrahedron.
-class RowCache {
+// A bit per tetrahedron (or vertex) of the whole complex, and each set bit's rank among them:
+// what a share holds, and its local ids, without a map.
+class BitSet {
  public:
-  explicit RowCache(const ComplexRows& rows) : rows_(rows) {}
-  const Row& operator()(std::int64_t t) {
-    auto it = held_.find(t);
-    if (it == held_.end()) {
-      Row r;
-      rows_.tet(t, r.vertex, r.glue);
-      it = held_.emplace(t, r).first;
-    }
-    return it->second;
+  explicit BitSet(std::int64_t n) : words_(static_cast<std::size_t>((n + 63) / 64), 0) {}
+  void set(std::int64_t k) { words_[k >> 6] |= std::uint64_t(1) << (k & 63); }
+  bool test(std::int64_t k) const { return (words_[k >> 6] >> (k & 63)) & 1u; }
+  // After the last set: the prefix counts for rank().
+  void index() {
+    before_.resize(words_.size());
+    std::uint32_t n = 0;
+    for (std::size_t w = 0; w < words_.size(); ++w) before_[w] = n, n += static_cast<std::uint32_t>(__builtin_popcountll(words_[w]));
+    count_ = n;
   }
-  const std::unordered_map<std::int64_t, Row>& held() const { return held_; }
+  std::int32_t rank(std::int64_t k) const {
+    const std::uint64_t below = words_[k >> 6] & ((std::uint64_t(1) << (k & 63)) - 1);
+    return static_cast<std::int32_t>(before_[k >> 6] + static_cast<std::uint32_t>(__builtin_popcountll(below)));
+  }
+  std::int64_t count() const { return count_; }
+  std::vector<std::int64_t> members() const {
+    std::vector<std::int64_t> out;
+    out.reserve(static_cast<std::size_t>(count_));
+    for (std::size_t w = 0; w < words_.size(); ++w)
+      for (std::uint64_t x = words_[w]; x; x &= x - 1) out.push_back(std::int64_t(w) * 64 + __builtin_ctzll(x));
+    return out;
+  }
 
  private:
-  const ComplexRows& rows_;
-  std::unordered_map<std::int64_t, Row> held_;
+  std::vector<std::uint64_t> words_;
+  std::vector<std::uint32_t> before_;
+  std::int64_t count_ = 0;
 };
+
+// The gluing word of facet f of t, read from the rows.
+std::uint32_t glue_of(const ComplexRows& rows, std::int64_t t, unsigned f) {
+  std::int32_t v[4];
+  std::uint32_t g[4];
+  rows.tet(t, v, g);
+  return g[f];
+}
 
 // visit(tetrahedron, labels) for each flag of the ring round local edge e of t (ring.h's walk,
 // on rows read one at a time).
 template <class Visit>
-void walk_ring(RowCache& row, std::int64_t t, unsigned e, std::int64_t bound, Visit&& visit) {
+void walk_ring(const ComplexRows& rows, std::int64_t t, unsigned e, std::int64_t bound, Visit&& visit) {
   const std::uint32_t l0 = HS_EDGE_TUPLE_INDEX[e];
   std::int64_t tet = t;
   std::uint32_t labels = l0;
@@ -72,7 +88,7 @@ void walk_ring(RowCache& row, std::int64_t t, unsigned e, std::int64_t bound, Vi
   std::int64_t steps = 0;
   visit(tet, labels);
   for (;;) {
-    const std::uint32_t word = row(tet).glue[HS_LABELS_FACET[labels]];
+    const std::uint32_t word = glue_of(rows, tet, HS_LABELS_FACET[labels]);
     if (word == HS_GLUE_BOUNDARY) {
       open = true;
       break;
@@ -89,7 +105,7 @@ void walk_ring(RowCache& row, std::int64_t t, unsigned e, std::int64_t bound, Vi
   tet = t;
   labels = l0 ^ 1u;
   for (;;) {
-    const std::uint32_t word = row(tet).glue[HS_LABELS_FACET[labels]];
+    const std::uint32_t word = glue_of(rows, tet, HS_LABELS_FACET[labels]);
     if (word == HS_GLUE_BOUNDARY) return;
     if (++steps > bound) throw std::logic_error("a ring longer than 6T: the rows fail the structural check");
     labels = HS_TNEXT_BY_INDEX[labels][word & 31u];
@@ -112,86 +128,92 @@ RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank) {
   s.rank = rank;
   s.deal = deal;
   s.non_orientable = rows.non_orientable();
-  RowCache row(rows);
-  // Every ring round an edge of an own tetrahedron, walked once (its flags marked), gives the
-  // ghost layer.
-  std::unordered_map<std::int64_t, std::uint8_t> seen;
-  const std::int64_t bound = 6 * rows.num_tets();
+  const std::int64_t T = rows.num_tets(), V = rows.num_vertices();
+  // The own tetrahedra's flags walked (a ring once), by their index among the own ones.
+  const std::int64_t period = std::int64_t(deal.ranks) * deal.chunk;
+  auto own_index = [&](std::int64_t t) { return (t / period) * deal.chunk + t % deal.chunk; };
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(deal.tets_of(rank)), 0);
+  BitSet held(T);
+  const std::int64_t bound = 6 * T;
   for (const auto& [lo, hi] : deal.ranges(rank))
-    for (std::int64_t t = lo; t < hi; ++t)
+    for (std::int64_t t = lo; t < hi; ++t) {
+      held.set(t);
       for (unsigned e = 0; e < 6; ++e) {
-        if (seen[t] & (1u << e)) continue;
-        walk_ring(row, t, e, bound, [&](std::int64_t u, std::uint32_t labels) { seen[u] |= edge_bit_of(labels); });
+        if (seen[own_index(t)] & (1u << e)) continue;
+        walk_ring(rows, t, e, bound, [&](std::int64_t u, std::uint32_t labels) {
+          held.set(u);
+          if (deal.rank_of(u) == rank) seen[own_index(u)] |= edge_bit_of(labels);
+        });
       }
-  s.global_tet.reserve(row.held().size());
-  for (const auto& [t, r] : row.held()) s.global_tet.push_back(t);
-  std::sort(s.global_tet.begin(), s.global_tet.end());
-  std::unordered_map<std::int64_t, std::int32_t> local_tet;
-  local_tet.reserve(s.global_tet.size());
-  for (std::size_t k = 0; k < s.global_tet.size(); ++k) local_tet.emplace(s.global_tet[k], static_cast<std::int32_t>(k));
+    }
+  std::vector<std::uint8_t>().swap(seen);
+  held.index();
+  s.global_tet = held.members();
+  BitSet vertices(V);
   for (const std::int64_t t : s.global_tet) {
-    const Row& r = row(t);
-    for (const std::int32_t v : r.vertex) s.global_vertex.push_back(v);
+    std::int32_t v[4];
+    std::uint32_t g[4];
+    rows.tet(t, v, g);
+    for (const std::int32_t x : v) vertices.set(x);
   }
-  std::sort(s.global_vertex.begin(), s.global_vertex.end());
-  s.global_vertex.erase(std::unique(s.global_vertex.begin(), s.global_vertex.end()), s.global_vertex.end());
-  TetComplex& c = s.complex;
-  c.position.resize(s.global_vertex.size());
-  c.normal4.resize(s.global_vertex.size());
-  for (std::size_t v = 0; v < s.global_vertex.size(); ++v) rows.vertex(s.global_vertex[v], c.position[v], c.normal4[v]);
-  c.exact_normals = rows.exact_normals();
-  const std::size_t T = s.global_tet.size();
-  c.tet_vertices.resize(4 * T);
-  c.adj.assign(4 * T, -1);
-  c.pmt.assign(4 * T, Perm());
-  for (std::size_t k = 0; k < T; ++k) {
-    const Row& r = row(s.global_tet[k]);
+  vertices.index();
+  s.global_vertex = vertices.members();
+  DeviceForm d;
+  d.position.resize(s.global_vertex.size());
+  d.vertex_normal4.resize(s.global_vertex.size());
+  for (std::size_t v = 0; v < s.global_vertex.size(); ++v) rows.vertex(s.global_vertex[v], d.position[v], d.vertex_normal4[v]);
+  d.exact_normals = rows.exact_normals();
+  d.tets.resize(s.global_tet.size());
+  d.glue.resize(4 * s.global_tet.size());
+  for (std::size_t k = 0; k < s.global_tet.size(); ++k) {
+    std::int32_t v[4];
+    std::uint32_t g[4];
+    rows.tet(s.global_tet[k], v, g);
     s.own += deal.rank_of(s.global_tet[k]) == rank;
+    d.tets[k] = hs_int4(vertices.rank(v[0]), vertices.rank(v[1]), vertices.rank(v[2]), vertices.rank(v[3]));
     for (int i = 0; i < 4; ++i) {
-      c.tet_vertices[4 * k + i] = static_cast<std::int32_t>(
-          std::lower_bound(s.global_vertex.begin(), s.global_vertex.end(), r.vertex[i]) - s.global_vertex.begin());
-      if (r.glue[i] == HS_GLUE_BOUNDARY) continue;
-      const auto it = local_tet.find(r.glue[i] >> 5);
-      if (it == local_tet.end()) continue;  // a tetrahedron of the whole complex this share does not hold
-      c.adj[4 * k + i] = it->second;
-      c.pmt[4 * k + i] = Perm::from_index(r.glue[i] & 31u);
+      const bool kept = g[i] != HS_GLUE_BOUNDARY && held.test(g[i] >> 5);
+      // A tetrahedron of the whole complex that this share does not hold: a boundary facet.
+      d.glue[4 * k + i] = kept ? (static_cast<std::uint32_t>(held.rank(g[i] >> 5)) << 5) | (g[i] & 31u) : HS_GLUE_BOUNDARY;
     }
   }
-  c.provenance = "rank " + std::to_string(rank) + " of " + std::to_string(deal.ranks);
+  if (s.global_tet.empty()) return s;
+  ResidentComplex r = make_resident(std::move(d), HS_SCAN_BLOCK);
+  r.non_orientable = s.non_orientable;
+  s.resident = std::make_shared<const ResidentComplex>(std::move(r));
   return s;
 }
 
 std::unique_ptr<Engine> make_share_engine(const RankShare& share, const EngineOptions& options) {
-  ResidentComplex r = make_resident(share.complex, HS_SCAN_BLOCK);
-  r.non_orientable = share.non_orientable;
-  return make_engine(std::make_shared<const ResidentComplex>(std::move(r)), options);
+  if (!share.resident) throw std::invalid_argument("rank " + std::to_string(share.rank) + " holds no tetrahedra");
+  return make_engine(share.resident, options);
 }
 
 SectionPiece own_piece(const RankShare& share, const Surface& s, const Hyperplane& h) {
-  const TetComplex& c = share.complex;
   SectionPiece p;
+  if (!share.resident) return p;
+  const ResidentComplex& c = *share.resident;
+  const hs_int4* tets = c.tets.data();
+  const hs_uint* glue = c.glue.data();
   // Each surface vertex's edge: the (tetrahedron, local edge) of a triangle corner on it, as
   // hs_triangles (kernels/common/slice.h) reads them; its key is the edge's owner in the whole
   // complex, the first tetrahedron of its ring (every ring round an edge of an own tetrahedron
   // is whole in the share, and the share keeps the whole complex's order).
   const std::uint32_t flip = h.left_handed ? 1u : 0u, one = 1u + flip, two = 2u - flip;
   std::vector<std::int64_t> piece_of(s.num_vertices(), -1);
-  std::vector<std::uint32_t> glue(c.adj.size());
-  for (std::size_t k = 0; k < glue.size(); ++k) glue[k] = hs_glue_pack(c.adj[k], c.pmt[k].code());
   auto key_of = [&](std::int64_t t, std::uint32_t e) {
     hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
     std::int64_t first = t;
     std::uint32_t first_edge = e;
     do {
       if (w.tet < first) first = w.tet, first_edge = hs_ring_edge(&w);
-    } while (hs_ring_step(&w, glue.data()));
+    } while (hs_ring_step(&w, glue));
     return (static_cast<std::uint64_t>(share.global_tet[first]) << 3) | first_edge;
   };
   for (std::size_t tri = 0; tri < s.num_triangles(); ++tri) {
     const std::int64_t t = s.triangle_tet[tri];
     if (!share.owns(t)) continue;
-    const std::int32_t* v = &c.tet_vertices[4 * t];
-    const hs_uint code = hs_case_of(hs_int4(v[0], v[1], v[2], v[3]), c.position.data(), h.normal, h.offset);
+    const hs_uint code = hs_case_of(tets[t], c.position.data(), h.normal, h.offset);
     const std::uint32_t word = HS_CASE_TRIANGLE_WORD[code];
     // A tetrahedron's second triangle follows its first.
     const bool second = tri > 0 && s.triangle_tet[tri - 1] == t;

@@ -17,6 +17,7 @@
 #include "cluster/deal.h"
 #include "complex/complex.h"
 #include "engine/engine.h"
+#include "engine/resident.h"
 #include "engine/surface.h"
 
 namespace hs {
@@ -26,6 +27,7 @@ class ComplexRows {
  public:
   virtual ~ComplexRows() = default;
   virtual std::int64_t num_tets() const = 0;
+  virtual std::int64_t num_vertices() const = 0;
   // Tetrahedron t's vertex ids and gluing words (complex/device_form.h).
   virtual void tet(std::int64_t t, std::int32_t vertices[4], std::uint32_t glue[4]) const = 0;
   // Vertex v's position and 4-normal.
@@ -44,19 +46,24 @@ struct RankShare {
   int rank = 0;
   Deal deal;
   // Its own tetrahedra and the ghost layer (every tetrahedron around an edge of its own), in
-  // the whole complex's order; a gluing to a tetrahedron it does not hold is a boundary facet.
-  TetComplex complex;
+  // the whole complex's order, resident in the device form as the engine holds a complex (34
+  // bytes per tetrahedron, 32 per vertex); a gluing to a tetrahedron it does not hold is a
+  // boundary facet. Null for a rank the deal gave nothing.
+  std::shared_ptr<const ResidentComplex> resident;
   std::vector<std::int64_t> global_tet;     // of each local tetrahedron
   std::vector<std::int64_t> global_vertex;  // of each local vertex
   std::int64_t own = 0;                      // how many of its tetrahedra are its own
   bool non_orientable = false;               // of the whole complex
 
+  std::int64_t num_tets() const { return static_cast<std::int64_t>(global_tet.size()); }
   bool owns(std::int64_t local_tet) const { return deal.rank_of(global_tet[local_tet]) == rank; }
 };
 
 // The share of `rank`: its tetrahedra by the deal, then the rings around each of their edges
 // walked on the rows (every tetrahedron met joins the ghost layer), then the vertices of all of
-// them. Precondition: the rows passed check_device_structure.
+// them; what it holds is marked in bitmaps over the whole complex's tetrahedra and vertices (a
+// bit each), the rows read as the walks ask for them. Throws std::invalid_argument where the
+// share fails the engine's guard. Precondition: the rows passed check_device_structure.
 RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank);
 
 // An engine over the share (the whole complex's orientation kept: see ComplexRows).

@@ -135,6 +135,21 @@ ResidentComplex make_resident(const ComplexFile& f, hs_uint block) {
   return r;
 }
 
+ResidentComplex make_resident(DeviceForm&& d, hs_uint block) {
+  if (d.vertex_normal4.size() != d.position.size()) throw std::invalid_argument("the complex has no vertex 4-normals");
+  if (d.glue.size() != 4 * d.tets.size()) throw std::invalid_argument("gluing words of another complex");
+  ResidentComplex r;
+  r.position = ResidentArray<hs_float4>(std::move(d.position));
+  r.vertex_normal4 = ResidentArray<hs_float4>(std::move(d.vertex_normal4));
+  r.tets = ResidentArray<hs_int4>(std::move(d.tets));
+  r.glue = ResidentArray<hs_uint>(std::move(d.glue));
+  r.exact_normals = d.exact_normals;
+  guard(r);
+  r.owner_mask = ResidentArray<hs_uchar>(edge_owner_masks(r.num_tets(), r.glue.data()));
+  finish_resident(r, block);
+  return r;
+}
+
 double device_bytes_per_tet(const TetComplex& c) { return device_bytes_per_tet(c.num_vertices(), c.num_tets()); }
 
 double device_bytes_per_tet(std::int64_t vertices, std::int64_t tets) {

@@ -79,6 +79,18 @@ ResidentComplex make_resident(const TetComplex& c, hs_uint block);
 // no vertex 4-normals.
 ResidentComplex make_resident(const ComplexFile& f, hs_uint block);
 
+// Arrays in the device form, owned: what make_resident(DeviceForm) takes over.
+struct DeviceForm {
+  std::vector<hs_float4> position, vertex_normal4;
+  std::vector<hs_int4> tets;
+  std::vector<hs_uint> glue;
+  bool exact_normals = false;
+};
+// The resident complex of arrays built elsewhere in the device form (a rank's share,
+// cluster/share.h), moved in as they are: the guard, the owner masks from the rings and the
+// culling boxes as make_resident(file) makes them. Throws as that does.
+ResidentComplex make_resident(DeviceForm&& d, hs_uint block);
+
 // The vertex star: the tetrahedra around each vertex, as corners 4t + label (the label of the
 // vertex in t), those of vertex v at corner[begin[v] .. begin[v + 1]) in increasing order. The
 // lower links of the timeline walk it (kernels/common/lower_link.h); 4 bytes per corner, so 16
