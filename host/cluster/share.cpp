@@ -200,7 +200,6 @@ SectionPiece own_piece(const RankShare& share, const Surface& s, const Hyperplan
   // complex, the first tetrahedron of its ring (every ring round an edge of an own tetrahedron
   // is whole in the share, and the share keeps the whole complex's order).
   const std::uint32_t flip = h.left_handed ? 1u : 0u, one = 1u + flip, two = 2u - flip;
-  std::vector<std::int64_t> piece_of(s.num_vertices(), -1);
   auto key_of = [&](std::int64_t t, std::uint32_t e) {
     hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
     std::int64_t first = t;
@@ -210,25 +209,37 @@ SectionPiece own_piece(const RankShare& share, const Surface& s, const Hyperplan
     } while (hs_ring_step(&w, glue));
     return (static_cast<std::uint64_t>(share.global_tet[first]) << 3) | first_edge;
   };
+  // The vertices the own triangles use, each with a corner on it (4 t + slot of the corner).
+  std::vector<std::int64_t> corner_of(s.num_vertices(), -1);
   for (std::size_t tri = 0; tri < s.num_triangles(); ++tri) {
     const std::int64_t t = s.triangle_tet[tri];
     if (!share.owns(t)) continue;
+    for (int k = 0; k < 3; ++k)
+      if (corner_of[s.triangles[3 * tri + k]] < 0) corner_of[s.triangles[3 * tri + k]] = std::int64_t(3 * tri + k);
+  }
+  // In the engine's order, which is their keys' (a surface vertex is numbered by its owner, the
+  // first tetrahedron of its edge's ring, whole in the share and in the whole complex's order):
+  // the pieces come sorted, and merge in one pass.
+  std::vector<std::uint32_t> piece_of(s.num_vertices(), 0);
+  for (std::size_t id = 0; id < s.num_vertices(); ++id) {
+    if (corner_of[id] < 0) continue;
+    const std::size_t tri = static_cast<std::size_t>(corner_of[id]) / 3;
+    const int k = static_cast<int>(corner_of[id] % 3);
+    const std::int64_t t = s.triangle_tet[tri];
     const hs_uint code = hs_case_of(tets[t], c.position.data(), h.normal, h.offset);
     const std::uint32_t word = HS_CASE_TRIANGLE_WORD[code];
-    // A tetrahedron's second triangle follows its first.
-    const bool second = tri > 0 && s.triangle_tet[tri - 1] == t;
+    const bool second = tri > 0 && s.triangle_tet[tri - 1] == t;  // a tetrahedron's second triangle follows its first
     const std::uint32_t base = second ? 3u : 0u, corner_slot[3] = {base, base + one, base + two};
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t id = s.triangles[3 * tri + k];
-      if (piece_of[id] < 0) {
-        piece_of[id] = static_cast<std::int64_t>(p.key.size());
-        p.key.push_back(key_of(t, hs_word_edge(word, corner_slot[k])));
-        p.position.push_back(s.position[id]);
-        p.normal.push_back(s.normal[id]);
-        p.rgba.push_back(s.rgba[id]);
-      }
-      p.triangles.push_back(static_cast<std::uint32_t>(piece_of[id]));
-    }
+    piece_of[id] = static_cast<std::uint32_t>(p.key.size());
+    p.key.push_back(key_of(t, hs_word_edge(word, corner_slot[k])));
+    p.position.push_back(s.position[id]);
+    p.normal.push_back(s.normal[id]);
+    p.rgba.push_back(s.rgba[id]);
+  }
+  for (std::size_t tri = 0; tri < s.num_triangles(); ++tri) {
+    const std::int64_t t = s.triangle_tet[tri];
+    if (!share.owns(t)) continue;
+    for (int k = 0; k < 3; ++k) p.triangles.push_back(piece_of[s.triangles[3 * tri + k]]);
     p.triangle_tet.push_back(share.global_tet[t]);
   }
   for (const std::int32_t t : s.active_tets)
@@ -237,47 +248,47 @@ SectionPiece own_piece(const RankShare& share, const Surface& s, const Hyperplan
 }
 
 Surface merge_pieces(const std::vector<SectionPiece>& pieces) {
-  // Vertices by key, one per key.
-  struct At {
-    std::uint64_t key;
-    std::size_t piece, vertex;
-  };
-  std::vector<At> all;
-  for (std::size_t p = 0; p < pieces.size(); ++p)
-    for (std::size_t v = 0; v < pieces[p].key.size(); ++v) all.push_back({pieces[p].key[v], p, v});
-  std::sort(all.begin(), all.end(), [](const At& a, const At& b) {
-    return a.key != b.key ? a.key < b.key : a.piece < b.piece;
-  });
+  // Each piece's vertices are in key order and its triangles in tetrahedron order (own_piece):
+  // one pass over the heads of the pieces merges them.
   Surface out;
-  std::vector<std::vector<std::uint32_t>> id(pieces.size());
-  for (std::size_t p = 0; p < pieces.size(); ++p) id[p].resize(pieces[p].key.size());
-  for (std::size_t k = 0; k < all.size(); ++k) {
-    const SectionPiece& from = pieces[all[k].piece];
-    const std::size_t v = all[k].vertex;
-    if (k == 0 || all[k].key != all[k - 1].key) {
-      out.position.push_back(from.position[v]);
-      out.normal.push_back(from.normal[v]);
-      out.rgba.push_back(from.rgba[v]);
-    } else {
-      const std::size_t u = out.position.size() - 1;
-      if (out.position[u] != from.position[v] || out.normal[u] != from.normal[v] || out.rgba[u] != from.rgba[v])
-        throw std::logic_error("two ranks computed the surface vertex of edge key " + std::to_string(all[k].key) +
-                               " differently");
+  const std::size_t n = pieces.size();
+  std::vector<std::vector<std::uint32_t>> id(n);
+  for (std::size_t p = 0; p < n; ++p) id[p].resize(pieces[p].key.size());
+  std::vector<std::size_t> at(n, 0);
+  for (;;) {
+    std::size_t best = n;
+    for (std::size_t p = 0; p < n; ++p)
+      if (at[p] < pieces[p].key.size() && (best == n || pieces[p].key[at[p]] < pieces[best].key[at[best]])) best = p;
+    if (best == n) break;
+    const std::uint64_t key = pieces[best].key[at[best]];
+    const std::uint32_t v = static_cast<std::uint32_t>(out.position.size());
+    out.position.push_back(pieces[best].position[at[best]]);
+    out.normal.push_back(pieces[best].normal[at[best]]);
+    out.rgba.push_back(pieces[best].rgba[at[best]]);
+    for (std::size_t p = 0; p < n; ++p) {
+      if (at[p] >= pieces[p].key.size() || pieces[p].key[at[p]] != key) continue;
+      const std::size_t k = at[p]++;
+      if (pieces[p].position[k] != out.position[v] || pieces[p].normal[k] != out.normal[v] || pieces[p].rgba[k] != out.rgba[v])
+        throw std::logic_error("two ranks computed the surface vertex of edge key " + std::to_string(key) + " differently");
+      id[p][k] = v;
     }
-    id[all[k].piece][v] = static_cast<std::uint32_t>(out.position.size() - 1);
   }
-  // Triangles by their tetrahedron (no tetrahedron is two ranks' own), in each its order.
-  struct Tri {
-    std::int64_t tet;
-    std::size_t piece, index;
-  };
-  std::vector<Tri> tris;
-  for (std::size_t p = 0; p < pieces.size(); ++p)
-    for (std::size_t t = 0; t < pieces[p].triangle_tet.size(); ++t) tris.push_back({pieces[p].triangle_tet[t], p, t});
-  std::stable_sort(tris.begin(), tris.end(), [](const Tri& a, const Tri& b) { return a.tet < b.tet; });
-  for (const Tri& t : tris) {
-    for (int k = 0; k < 3; ++k) out.triangles.push_back(id[t.piece][pieces[t.piece].triangles[3 * t.index + k]]);
-    out.triangle_tet.push_back(static_cast<std::int32_t>(t.tet));
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t k = 1; k < pieces[p].key.size(); ++k)
+      if (pieces[p].key[k] <= pieces[p].key[k - 1]) throw std::logic_error("a piece's vertices out of key order");
+  // Triangles by their tetrahedron (no tetrahedron is two ranks' own), each piece's in order.
+  std::fill(at.begin(), at.end(), 0);
+  for (;;) {
+    std::size_t best = n;
+    for (std::size_t p = 0; p < n; ++p)
+      if (at[p] < pieces[p].triangle_tet.size() &&
+          (best == n || pieces[p].triangle_tet[at[p]] < pieces[best].triangle_tet[at[best]]))
+        best = p;
+    if (best == n) break;
+    const SectionPiece& from = pieces[best];
+    const std::size_t t = at[best]++;
+    for (int k = 0; k < 3; ++k) out.triangles.push_back(id[best][from.triangles[3 * t + k]]);
+    out.triangle_tet.push_back(static_cast<std::int32_t>(from.triangle_tet[t]));
   }
   for (const SectionPiece& p : pieces) out.active_tets.insert(out.active_tets.end(), p.active_tets.begin(), p.active_tets.end());
   std::sort(out.active_tets.begin(), out.active_tets.end());

@@ -70,9 +70,10 @@ RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank);
 // Precondition: own > 0 (a rank the deal gave no tetrahedra slices nothing).
 std::unique_ptr<Engine> make_share_engine(const RankShare& share, const EngineOptions& options = {});
 
-// A rank's piece of a section: the triangles of its own tetrahedra, their vertices keyed by
-// the edge each lies on, as its owner names it in the whole complex (owner tetrahedron << 3 |
-// local edge: the order in which the single process numbers them).
+// A rank's piece of a section: the triangles of its own tetrahedra (in tetrahedron order), their
+// vertices keyed by the edge each lies on, as its owner names it in the whole complex (owner
+// tetrahedron << 3 | local edge: the order in which the single process numbers them), in key
+// order.
 struct SectionPiece {
   std::vector<std::uint64_t> key;       // per vertex of the piece
   std::vector<glm::vec4> position, normal;
@@ -87,7 +88,8 @@ SectionPiece own_piece(const RankShare& share, const Surface& s, const Hyperplan
 
 // The pieces of all ranks as the single process's section: vertices in key order (one per key,
 // the ranks that share an edge compute it alike), triangles and cut tetrahedra in the order of
-// their tetrahedra. Throws std::logic_error where two pieces disagree on a shared vertex.
+// their tetrahedra, in one pass over the pieces. Throws std::logic_error where two pieces
+// disagree on a shared vertex or a piece is out of order.
 Surface merge_pieces(const std::vector<SectionPiece>& pieces);
 
 }  // namespace hs
