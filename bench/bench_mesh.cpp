@@ -83,14 +83,7 @@ void BM_Validate(benchmark::State& state) {
   if (it == meshes.end()) it = meshes.emplace(o.sites, hs::mesh_model(hs::make_torus3(), o)).first;
   const hs::TetComplex& c = it->second;
   const std::vector<std::uint32_t> glue = hs::pack_gluings(c);
-  hs::DeviceArrays d;
-  d.vertices = c.num_vertices();
-  d.tets = c.num_tets();
-  d.position = c.position.data();
-  d.normal4 = c.normal4.data();
-  d.param = c.param.data();
-  d.tet_vertices = c.tet_vertices.data();
-  d.glue = glue.data();
+  const hs::DeviceArrays d = hs::device_arrays(c, glue);
   const std::int64_t threads = state.range(1);
   for (auto _ : state) {
     const hs::Validation v = threads < 0 ? hs::validate_reference(c) : hs::validate(d, static_cast<unsigned>(threads));

@@ -16,17 +16,6 @@
 namespace hs {
 namespace {
 
-DeviceArrays arrays_of(const TetComplex& c, const std::vector<std::uint32_t>& glue) {
-  DeviceArrays d;
-  d.vertices = c.num_vertices();
-  d.tets = c.num_tets();
-  d.position = c.position.data();
-  d.normal4 = c.normal4.data();
-  d.tet_vertices = c.tet_vertices.data();
-  d.glue = glue.data();
-  return d;
-}
-
 TEST(Deal, EveryTetrahedronGoesToOneRank) {
   for (const std::int64_t T : {1, 7, 4096, 10000, 41809})
     for (const int ranks : {1, 2, 3, 8, 64})
@@ -58,7 +47,7 @@ TEST(Deal, EveryTetrahedronGoesToOneRank) {
 TEST(Deal, TheCutTetrahedraPerRankAreTheSlicesActiveSet) {
   const TetComplex& c = test::torus3(6500);
   const std::vector<std::uint32_t> glue = pack_gluings(c);
-  const DeviceArrays d = arrays_of(c, glue);
+  const DeviceArrays d = device_arrays(c, glue);
   EngineOptions o;
   o.backend = Backend::Serial;
   const std::unique_ptr<Engine> engine = make_engine(c, o);
@@ -90,7 +79,7 @@ TEST(Deal, TheCutTetrahedraPerRankAreTheSlicesActiveSet) {
 TEST(Deal, TheGhostLayerIsEveryOtherRanksTetrahedronOnAnEdgeOfTheRank) {
   for (const TetComplex* c : {&test::torus3(1000), &test::graph3(600)}) {
     const std::vector<std::uint32_t> glue = pack_gluings(*c);
-    const DeviceArrays d = arrays_of(*c, glue);
+    const DeviceArrays d = device_arrays(*c, glue);
     for (const Deal& deal : {deal_round_robin(c->num_tets(), 3, 64), deal_blocks(c->num_tets(), 4)}) {
       std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::int64_t>> around;
       for (std::int64_t t = 0; t < c->num_tets(); ++t)

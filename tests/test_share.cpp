@@ -44,13 +44,7 @@ TEST(Share, TheRanksPiecesMergeIntoTheWholeSectionBitForBit) {
   for (const Case& k : cases) {
     const TetComplex& c = *k.complex;
     const std::vector<std::uint32_t> glue = pack_gluings(c);
-    DeviceArrays d;
-    d.vertices = c.num_vertices();
-    d.tets = c.num_tets();
-    d.position = c.position.data();
-    d.normal4 = c.normal4.data();
-    d.tet_vertices = c.tet_vertices.data();
-    d.glue = glue.data();
+    const DeviceArrays d = device_arrays(c, glue);
     const std::unique_ptr<ComplexRows> rows = rows_of(d, c.exact_normals);
     const std::unique_ptr<Engine> whole = make_engine(c, o);
     // The bounding box's middle in each axis, and an oblique plane through it.

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "complex/complex.h"
+#include "complex/validate.h"
 #include "files/checksum.h"
 #include "meshing/description.h"
 #include "meshing/mesher.h"

@@ -213,20 +213,6 @@ TEST(Validate, TheOrientingSearchRefusesConflictingParities) {
   }
 }
 
-// The device form of c (its gluings packed into `glue`), params and owner masks included.
-DeviceArrays arrays_of(const TetComplex& c, const std::vector<std::uint32_t>& glue) {
-  DeviceArrays d;
-  d.vertices = c.num_vertices();
-  d.tets = c.num_tets();
-  d.position = c.position.data();
-  d.normal4 = c.normal4.empty() ? nullptr : c.normal4.data();
-  d.param = c.param.empty() ? nullptr : c.param.data();
-  d.tet_vertices = c.tet_vertices.data();
-  d.glue = glue.data();
-  d.owner_mask = c.owner_mask.empty() ? nullptr : c.owner_mask.data();
-  return d;
-}
-
 // The same verdict, the same first failure and, on success, every field of the topology.
 void expect_same(const Validation& got, const Validation& want, const std::string& what) {
   ASSERT_EQ(got.ok, want.ok) << what << ": got '" << got.error << "', the reference '" << want.error << "'";
@@ -268,7 +254,7 @@ void expect_passes_agree(const TetComplex& c, const std::string& what) {
   if (!packable) return;
   const std::vector<std::uint32_t> glue = pack_gluings(c);
   for (const unsigned threads : {1u, 2u, 3u, 7u}) {
-    const DeviceArrays d = arrays_of(c, glue);
+    const DeviceArrays d = device_arrays(c, glue);
     const Validation guard = check_device_structure(d, threads);
     const Validation got = validate(d, threads);
     // Where the guard refuses, the reference names the failure if the arrays still make a

@@ -240,24 +240,43 @@ std::size_t read_at(const std::string& path, int fd, std::uint8_t* dst, std::siz
   return at;
 }
 
+// A file opened for reading: its descriptor (closed with it), size, and first bytes (up to the
+// header's) with the version they name (0 without the magic). Refuses anything but a regular
+// file at once (a FIFO or a device would block).
+struct OpenedFile {
+  int fd = -1;
+  std::size_t size = 0, head_bytes = 0;
+  std::uint8_t head[kHeaderBytes] = {};
+  std::uint32_t version = 0;
+
+  explicit OpenedFile(const std::string& path) {
+    fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+    try {  // a constructor that throws runs no destructor: the descriptor is closed here
+      struct stat st {};
+      if (::fstat(fd, &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
+      if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
+      size = static_cast<std::size_t>(st.st_size);
+      head_bytes = read_at(path, fd, head, std::min(size, kHeaderBytes), 0);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    if (head_bytes >= 12 && std::memcmp(head, kMagic, 8) == 0) std::memcpy(&version, head + 8, 4);
+  }
+  ~OpenedFile() { ::close(fd); }
+  OpenedFile(const OpenedFile&) = delete;
+  OpenedFile& operator=(const OpenedFile&) = delete;
+};
+
 }  // namespace
 
 ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
-  const std::size_t size = static_cast<std::size_t>(st.st_size);
-  std::uint8_t head[kHeaderBytes] = {};
-  const std::size_t head_bytes = read_at(path, fd, head, std::min(size, kHeaderBytes), 0);
-  std::uint32_t version = 0;
-  if (head_bytes >= 12 && std::memcmp(head, kMagic, 8) == 0) std::memcpy(&version, head + 8, 4);
-  if (version != kComplexFileVersion || size < kHeaderBytes) {
+  const OpenedFile opened(path);
+  const int fd = opened.fd;
+  const std::size_t size = opened.size;
+  const std::uint8_t* head = opened.head;
+  if (opened.version != kComplexFileVersion || size < kHeaderBytes) {
     // Version 1 (converted), or a file the header check refuses: read whole, as parse() does.
     std::shared_ptr<std::uint8_t> bytes = allocate_bytes(size);
     if (read_at(path, fd, bytes.get(), size, 0) != size) throw FileError(path, "read failed (the file changed while it was read)");
@@ -322,24 +341,13 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
 }
 
 ComplexFile::Layout ComplexFile::read_layout(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st {};
-  if (::fstat(fd, &st) != 0) throw FileError(path, std::string("cannot open: ") + std::strerror(errno));
-  if (!S_ISREG(st.st_mode)) throw FileError(path, std::string("not a regular file (") + file_kind(st.st_mode) + ")");
-  const std::size_t size = static_cast<std::size_t>(st.st_size);
-  std::uint8_t head[kHeaderBytes] = {};
-  const std::size_t got = read_at(path, fd, head, std::min(size, kHeaderBytes), 0);
-  std::uint32_t version = 0;
-  if (got >= 12 && std::memcmp(head, kMagic, 8) == 0) std::memcpy(&version, head + 8, 4);
-  if (version == 1) throw FileError(path, "version 1: upgrade it first ('hyperslice upgrade FILE')");
+  const OpenedFile opened(path);
+  const int fd = opened.fd;
+  if (opened.version == 1) throw FileError(path, "version 1: upgrade it first ('hyperslice upgrade FILE')");
   ComplexFile f;
   f.path_ = path;
-  const FileHeader h = f.check_header(head, size);
+  const std::size_t size = opened.size;
+  const FileHeader h = f.check_header(opened.head, size);
   Layout l;
   l.vertices = f.vertices_;
   l.tets = f.tets_;

@@ -16,6 +16,19 @@ std::vector<std::uint32_t> pack_gluings(const TetComplex& c) {
   return glue;
 }
 
+DeviceArrays device_arrays(const TetComplex& c, const std::vector<std::uint32_t>& glue) {
+  DeviceArrays d;
+  d.vertices = c.num_vertices();
+  d.tets = c.num_tets();
+  d.position = c.position.data();
+  d.normal4 = c.normal4.empty() ? nullptr : c.normal4.data();
+  d.param = c.param.empty() ? nullptr : c.param.data();
+  d.tet_vertices = c.tet_vertices.data();
+  d.glue = glue.data();
+  d.owner_mask = c.owner_mask.empty() ? nullptr : c.owner_mask.data();
+  return d;
+}
+
 namespace {
 
 // The owners by one walk per ring in tetrahedron order, marking as it goes: what the ring pass

@@ -6,12 +6,17 @@
 #include <vector>
 
 #include "complex/complex.h"
+#include "complex/validate.h"
 
 namespace hs {
 
 // One word per facet, (neighbour << 5) | permutation index, HS_GLUE_BOUNDARY on a boundary
 // facet (kernels/common/tnext.h). Throws std::length_error beyond 2^27 tetrahedra.
 std::vector<std::uint32_t> pack_gluings(const TetComplex& c);
+
+// The device form of c with its gluings packed into `glue` (pack_gluings(c)), views of both:
+// position, normal4, param and owner masks where c has them.
+DeviceArrays device_arrays(const TetComplex& c, const std::vector<std::uint32_t>& glue);
 
 // Per tetrahedron, bit e set when it owns its local edge e: it is the first tetrahedron of
 // the edge's ring in tetrahedron order (every ring walked once with tnext, kernels/common/ring.h,

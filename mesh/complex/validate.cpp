@@ -18,7 +18,7 @@
 
 namespace hs {
 
-using validate_detail::loop_through;
+using validate_detail::search_orientation;
 using validate_detail::set_failure;
 
 
@@ -332,30 +332,13 @@ Validation linear_passes(const DeviceArrays& d, unsigned threads, std::string& p
   // gluing that cannot be made so closes a loop that reverses orientation.
   top.orientable = true;
   if (!top.oriented) {
-    std::vector<std::int8_t> flip(static_cast<std::size_t>(T), -1);
-    std::vector<std::int64_t> parent(static_cast<std::size_t>(T), -1), queue;
-    for (std::int64_t root = 0; root < T && top.orientable; ++root) {
-      if (flip[root] >= 0) continue;
-      flip[root] = 0;
-      queue.assign(1, root);
-      for (std::size_t head = 0; head < queue.size() && top.orientable; ++head) {
-        const std::int64_t t = queue[head];
-        for (int i = 0; i < 4 && top.orientable; ++i) {
-          const std::uint32_t w = glue[4 * t + i];
-          if (w == HS_GLUE_BOUNDARY) continue;
-          const std::int64_t u = w >> 5;
-          const std::int8_t want = static_cast<std::int8_t>(flip[t] ^ hs_glue_is_even(w));
-          if (flip[u] < 0) {
-            flip[u] = want;
-            parent[u] = t;
-            queue.push_back(u);
-          } else if (flip[u] != want) {
-            top.orientable = false;
-            top.orientation_loop = loop_through(parent, t, u);
-          }
-        }
-      }
-    }
+    search_orientation(T, [&](std::int64_t t, int i, std::int64_t& u, bool& even) {
+      const std::uint32_t w = glue[4 * t + i];
+      if (w == HS_GLUE_BOUNDARY) return false;
+      u = w >> 5;
+      even = hs_glue_is_even(w) != 0;
+      return true;
+    }, top);
     if (top.orientable) {
       problem = "orientation is not consistent: some gluing is even";
       return r;
@@ -441,15 +424,7 @@ Validation validate(const TetComplex& c) {
                c.tet_vertices[k] < V;
   if (!packable) return validate_reference(c);
   const std::vector<std::uint32_t> glue = pack_gluings(c);
-  DeviceArrays d;
-  d.vertices = V;
-  d.tets = T;
-  d.position = c.position.data();
-  d.normal4 = c.normal4.empty() ? nullptr : c.normal4.data();
-  d.param = c.param.empty() ? nullptr : c.param.data();
-  d.tet_vertices = c.tet_vertices.data();
-  d.glue = glue.data();
-  d.owner_mask = c.owner_mask.empty() ? nullptr : c.owner_mask.data();
+  const DeviceArrays d = device_arrays(c, glue);
   std::string problem;
   const Validation v = linear_passes(d, 0, problem);
   return problem.empty() ? v : refusal(v, problem, c);

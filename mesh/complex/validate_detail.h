@@ -45,4 +45,37 @@ inline std::vector<std::int64_t> loop_through(const std::vector<std::int64_t>& p
   return loop;
 }
 
+// Orientable: a search colours the tetrahedra (flipped or not) to make every gluing odd; the
+// gluing that cannot be made so closes a loop that reverses orientation, which goes to
+// top.orientation_loop (top.orientable false). glued(t, i, u, even) gives the neighbour across
+// facet i of t and whether that gluing is even, false on a boundary facet.
+template <class Glued>
+void search_orientation(std::int64_t tets, Glued&& glued, Topology& top) {
+  std::vector<std::int8_t> flip(static_cast<std::size_t>(tets), -1);
+  std::vector<std::int64_t> parent(static_cast<std::size_t>(tets), -1), queue;
+  top.orientable = true;
+  for (std::int64_t root = 0; root < tets && top.orientable; ++root) {
+    if (flip[root] >= 0) continue;
+    flip[root] = 0;
+    queue.assign(1, root);
+    for (std::size_t head = 0; head < queue.size() && top.orientable; ++head) {
+      const std::int64_t t = queue[head];
+      for (int i = 0; i < 4 && top.orientable; ++i) {
+        std::int64_t u = -1;
+        bool even = false;
+        if (!glued(t, i, u, even)) continue;
+        const std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (even ? 1 : 0));
+        if (flip[u] < 0) {
+          flip[u] = want;
+          parent[u] = t;
+          queue.push_back(u);
+        } else if (flip[u] != want) {
+          top.orientable = false;
+          top.orientation_loop = loop_through(parent, t, u);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace hs::validate_detail

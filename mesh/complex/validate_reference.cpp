@@ -19,7 +19,7 @@ namespace hs {
 namespace {
 
 using validate_detail::format_half;
-using validate_detail::loop_through;
+using validate_detail::search_orientation;
 using validate_detail::set_failure;
 
 class Checker {
@@ -316,30 +316,11 @@ class Checker {
   bool orientation() {
     Topology& top = result_.topology;
     const std::int64_t T = c_.num_tets();
-    std::vector<std::int8_t> flip(T, -1);
-    std::vector<std::int64_t> parent(T, -1), queue;
-    top.orientable = true;
-    for (std::int64_t r = 0; r < T && top.orientable; ++r) {
-      if (flip[r] >= 0) continue;
-      flip[r] = 0;
-      queue.assign(1, r);
-      for (std::size_t head = 0; head < queue.size() && top.orientable; ++head) {
-        const std::int64_t t = queue[head];
-        for (int i = 0; i < 4 && top.orientable; ++i) {
-          const std::int32_t u = c_.neighbour(t, i);
-          if (u < 0) continue;
-          const std::int8_t want = static_cast<std::int8_t>(flip[t] ^ (c_.gluing(t, i).sign() > 0));
-          if (flip[u] < 0) {
-            flip[u] = want;
-            parent[u] = t;
-            queue.push_back(u);
-          } else if (flip[u] != want) {
-            top.orientable = false;
-            top.orientation_loop = loop_through(parent, t, u);
-          }
-        }
-      }
-    }
+    search_orientation(T, [&](std::int64_t t, int i, std::int64_t& u, bool& even) {
+      u = c_.neighbour(t, i);
+      even = u >= 0 && c_.gluing(t, i).sign() > 0;
+      return u >= 0;
+    }, top);
     std::int64_t even = 0, first_t = -1;
     int first_i = -1;
     for (std::int64_t t = 0; t < T; ++t)
