@@ -157,7 +157,7 @@ int mpi_size() { return world_size; }
 void run_distributed_slice(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
   together([&] {
     if (job.crossings) throw ArgumentError("--crossings: the self-check needs the whole complex; not under mpirun");
-    if (world_rank == 0) check_slice_outputs(job);
+    if (world_rank == 0) check_slice_job(job);
   });
   // The file's validation, remembered by rank 0 (the cache is the user's, perhaps on its node
   // only), and its orientation, which every rank's hue needs.

@@ -78,7 +78,9 @@ std::uint32_t glue_of(const ComplexRows& rows, std::int64_t t, unsigned f) {
 }
 
 // visit(tetrahedron, labels) for each flag of the ring round local edge e of t (ring.h's walk,
-// on rows read one at a time).
+// on rows read one at a time). A walker of its own: the ring pass's (complex/ring_pass.h) reads
+// the gluing array directly, and made to read through an accessor it ran the validation at 1.27
+// s instead of 0.74 (alternating runs at 800k).
 template <class Visit>
 void walk_ring(const ComplexRows& rows, std::int64_t t, unsigned e, std::int64_t bound, Visit&& visit) {
   const std::uint32_t l0 = HS_EDGE_TUPLE_INDEX[e];

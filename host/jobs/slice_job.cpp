@@ -119,9 +119,7 @@ class EngineSource final : public SectionSource {
 }  // namespace
 
 void run_slice_job(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
-  if (job.offsets.empty()) throw ArgumentError("slice: no offset to cut at");
-  if (job.repeat < 1) throw ArgumentError("--repeat must be at least 1");
-  check_slice_outputs(job);
+  check_slice_job(job);
   // The file's arrays go to the engine as they lie in its bytes: no TetComplex is made.
   const TrustedFile trusted = open_valid_complex(job.file, ComplexFile::Arrays::Engine);
   const ComplexFile& c = trusted.file;
@@ -131,15 +129,15 @@ void run_slice_job(const SliceJob& job, const std::function<void(const SectionRe
   run_slice_job_on(job, subject, source, true, on_section);
 }
 
-void check_slice_outputs(const SliceJob& job) {
+void check_slice_job(const SliceJob& job) {
+  if (job.offsets.empty()) throw ArgumentError("slice: no offset to cut at");
+  if (job.repeat < 1) throw ArgumentError("--repeat must be at least 1");
   std::string pvd;
   output_paths(job, job.offsets.size(), pvd);
 }
 
 void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource& source, bool writes,
                       const std::function<void(const SectionReport&)>& on_section) {
-  if (job.offsets.empty()) throw ArgumentError("slice: no offset to cut at");
-  if (job.repeat < 1) throw ArgumentError("--repeat must be at least 1");
   std::string pvd;
   const std::vector<std::string> paths = writes ? output_paths(job, job.offsets.size(), pvd) : std::vector<std::string>{};
   const std::vector<double> offsets =

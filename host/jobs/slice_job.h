@@ -84,12 +84,14 @@ struct SliceSubject {
   std::int64_t tets = 0;
 };
 
-// Every output of the job checked before any work (as run_slice_job does first).
-void check_slice_outputs(const SliceJob& job);
+// The job's arguments (an offset, --repeat) and every output checked before any work, as
+// run_slice_job does first. Throws ArgumentError, FileError.
+void check_slice_job(const SliceJob& job);
 
-// run_slice_job's slicing, reporting and writing over any source. With `writes` false (every
-// rank of a distributed run but the first) it slices as often as the job asks and neither
-// reports nor writes.
+// run_slice_job's slicing, reporting and writing over any source. Precondition: check_slice_job
+// passed (on the rank that writes, for a distributed run). With `writes` false (every rank of a
+// distributed run but the first) it slices as often as the job asks and neither reports nor
+// writes.
 void run_slice_job_on(const SliceJob& job, const SliceSubject& subject, SectionSource& source, bool writes,
                       const std::function<void(const SectionReport&)>& on_section);
 

@@ -64,10 +64,6 @@ namespace {
 
 std::size_t aligned(std::size_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
 
-// Memory for a file's bytes: aligned for every array (128 bytes at least), on transparent huge
-// pages from 2 MiB on (files/huge_pages.h).
-std::shared_ptr<std::uint8_t> allocate_bytes(std::size_t n) { return allocate_on_huge_pages(n); }
-
 std::string where(std::uint64_t k) {
   return " at tetrahedron " + std::to_string(k / 4) + ", label " + std::to_string(k % 4);
 }
@@ -182,7 +178,7 @@ ComplexFile ComplexFile::encode(const TetComplex& c) {
                               (f.exact_normals_ ? kFlagExactNormals : 0) | (c.is_graph() ? kFlagField : 0);
   f.lay_out(flags);
   f.size_ = f.end_;
-  std::shared_ptr<std::uint8_t> bytes = allocate_bytes(f.size_);
+  std::shared_ptr<std::uint8_t> bytes = allocate_on_huge_pages(f.size_);
   std::uint8_t* b = bytes.get();
   std::memset(b, 0, f.size_);
   std::memcpy(b + f.text_at_, c.provenance.data(), c.provenance.size());
@@ -278,14 +274,14 @@ ComplexFile ComplexFile::open(const std::string& path, Arrays arrays) {
   const std::uint8_t* head = opened.head;
   if (opened.version != kComplexFileVersion || size < kHeaderBytes) {
     // Version 1 (converted), or a file the header check refuses: read whole, as parse() does.
-    std::shared_ptr<std::uint8_t> bytes = allocate_bytes(size);
+    std::shared_ptr<std::uint8_t> bytes = allocate_on_huge_pages(size);
     if (read_at(path, fd, bytes.get(), size, 0) != size) throw FileError(path, "read failed (the file changed while it was read)");
     return from_bytes(path, std::move(bytes), size);
   }
   ComplexFile f;
   f.path_ = path;
   const FileHeader h = f.check_header(head, size);
-  std::shared_ptr<std::uint8_t> bytes = allocate_bytes(size);
+  std::shared_ptr<std::uint8_t> bytes = allocate_on_huge_pages(size);
   std::uint8_t* b = bytes.get();
   std::memcpy(b, head, kHeaderBytes);
   // Left out (hashed, not kept): the params and their padding, which the engine never reads;
@@ -372,7 +368,7 @@ ComplexFile::Layout ComplexFile::read_layout(const std::string& path) {
 }
 
 ComplexFile ComplexFile::parse(const std::string& path, const char* data, std::size_t bytes) {
-  std::shared_ptr<std::uint8_t> copy = allocate_bytes(bytes);
+  std::shared_ptr<std::uint8_t> copy = allocate_on_huge_pages(bytes);
   if (bytes) std::memcpy(copy.get(), data, bytes);
   return from_bytes(path, std::move(copy), bytes);
 }
