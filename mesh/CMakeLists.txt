@@ -45,6 +45,7 @@ add_library(hyperslice_meshing STATIC
   meshing/box_sites.cpp
   meshing/curvature.cpp
   meshing/delaunay2d.cpp
+  meshing/delaunay3d.cpp
   meshing/description.cpp
   meshing/memory_estimate.cpp
   meshing/mesher.cpp
@@ -59,6 +60,12 @@ target_include_directories(hyperslice_meshing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(hyperslice_meshing PRIVATE HS_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 target_link_libraries(hyperslice_meshing PUBLIC hyperslice_complex
                       PRIVATE TetGen::tet tomlplusplus::tomlplusplus muparser::muparser hs_warnings)
+if(HS_WITH_CGAL)
+  target_link_libraries(hyperslice_meshing PRIVATE hs_cgal)
+  target_compile_definitions(hyperslice_meshing PRIVATE HS_HAVE_CGAL=1)
+else()
+  target_compile_definitions(hyperslice_meshing PRIVATE HS_HAVE_CGAL=0)
+endif()
 
 # mesh/import: tetrahedral meshes with point fields from VTK (.vtu, .vtk) and Gmsh (.msh) files,
 # read by those libraries, into complexes (a field's graph, or an immersion). Included as

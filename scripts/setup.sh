@@ -19,7 +19,8 @@ packages=(
   libcairo2-dev fonts-dejavu-core     # timeline pictures (PNG, SVG) and their text
   libvtk9-dev libgmsh-dev             # VTK (.vtu, .vtk, the contour oracle) and Gmsh (.msh)
   regina-normal-dev                   # Regina: export, isomorphism signatures, homology
-  libcgal-dev                         # CGAL's periodic Delaunay: the tests' oracle of the seams
+  libcgal-dev                         # CGAL: the seams' Delaunay step, and the tests' oracle of them
+  libtbb-dev                          # TBB: CGAL's Delaunay step on every thread
   libopenmpi-dev openmpi-bin          # slice under mpirun (OpenMPI)
   libglfw3-dev libimgui-dev           # the interactive viewer
   ffmpeg                              # render --sweep's MP4 and GIF (optional at run time; tested)

@@ -9,6 +9,7 @@ if(HS_BUILD_TESTS)
     test_curvature.cpp
     test_deal.cpp
     test_delaunay2d.cpp
+    test_delaunay3d.cpp
     test_description.cpp
     test_design_doc.cpp
     test_engine.cpp
@@ -37,7 +38,7 @@ if(HS_BUILD_TESTS)
     list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkfile hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
   endif()
 
-  if(HS_WITH_CGAL_ORACLE)
+  if(HS_WITH_CGAL)
     list(APPEND HS_TEST_SOURCES test_seams_cgal.cpp)
     list(APPEND HS_TEST_LIBS hs_cgal)
   endif()

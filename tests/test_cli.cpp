@@ -49,6 +49,34 @@ TEST(Cli, MeshThenInfoJsonReportsAClosedOrientableManifold) {
   EXPECT_EQ(r.rc, 0) << r.err;
 }
 
+// Either library triangulates the seams; for sites in general position both give the same
+// complex, and the provenance names the one that is not the default.
+TEST(Cli, MeshWithEitherTriangulator) {
+  std::string body[2];
+  int k = 0;
+  for (const char* with : {"cgal", "tetgen"}) {
+    const std::string file = dir() + "/tri_" + with + ".hsc";
+    Result r = run(std::string("mesh --sites 1500 --relax 1 --slivers 1 -q --json --triangulator ") + with + " -o " + file);
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["provenance"].get<std::string>().find("triangulator=tetgen") != std::string::npos,
+              std::string(with) == "tetgen")
+        << j["provenance"];
+    r = run("slice " + file + " --offset 2.9 -o " + dir() + "/tri_" + with + ".obj");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const std::string obj = slurp(dir() + "/tri_" + with + ".obj");
+    const std::size_t provenance = obj.find("# complex ");
+    ASSERT_NE(provenance, std::string::npos);
+    body[k++] = obj.substr(obj.find('\n', provenance));  // all but the header's provenance line
+  }
+  EXPECT_FALSE(body[0].empty());
+  EXPECT_EQ(body[0], body[1]);
+  const Result bad = run("mesh --sites 1500 -q --triangulator qhull -o " + dir() + "/tri_bad.hsc");
+  EXPECT_NE(bad.rc, 0);
+  EXPECT_NE(bad.err.find("--triangulator"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir() + "/tri_bad.hsc"));
+}
+
 TEST(Cli, Sphere3AndMeshJson) {
   const std::string file = dir() + "/s.hsc";
   Result r = run("mesh --model sphere3 --level 2 -q --json -o " + file);

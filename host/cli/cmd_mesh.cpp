@@ -22,6 +22,7 @@ struct MeshArgs {
   std::vector<std::string> params;
   std::string curvature = "max", density = "image", seams = "delaunay";
   int lattice = 0, relax = -1, slivers = -1;
+  std::string triangulator;
   std::string output, vtu, vtu_projection = "xyz";
   bool json = false, quiet = false;
 };
@@ -40,6 +41,7 @@ void run_mesh(const MeshArgs& a) {
   job.seams = a.seams;
   job.relax = a.relax;
   job.slivers = a.slivers;
+  job.triangulator = a.triangulator;
   job.output = a.output;
   job.vtu = a.vtu;
   job.vtu_projection = a.vtu_projection;
@@ -111,6 +113,10 @@ void add_mesh_command(CLI::App& app) {
                   "they help (-1: 3, none above 50,000 sites; --seams delaunay)")
       ->capture_default_str()
       ->check(CLI::Range(-1, 100));
+  cmd->add_option("--triangulator", a->triangulator,
+                  "the library that triangulates the sites and their copies (--seams delaunay): cgal (the default, "
+                  "on every thread) or tetgen (one thread); the same tetrahedra for sites in general position")
+      ->check(CLI::IsMember({"cgal", "tetgen"}));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
   cmd->add_option("--vtu-projection", a->vtu_projection,

@@ -1,5 +1,6 @@
 #include "jobs/mesh_job.h"
 
+#include <chrono>
 #include <iomanip>
 #include <sstream>
 
@@ -61,6 +62,13 @@ TetComplex mesh_requested(const MeshJob& job, MeshReport& report) {
   if (job.slivers > 0 && o.seams == Seams::Constrained)
     throw ArgumentError("--slivers needs --seams delaunay (the constrained faces' sites are fixed)");
   o.sliver_rounds = job.slivers;
+  if (!job.triangulator.empty()) {
+    try {
+      o.triangulator = parse_triangulator(job.triangulator);
+    } catch (const std::invalid_argument& e) {
+      throw ArgumentError(std::string("--triangulator: ") + e.what());
+    }
+  }
   check_memory(estimate_mesh_bytes(o),
                "meshing " + std::to_string(job.sites) + " sites (lattice " + std::to_string(lattice_size(o)) + "^3)");
   return mesh_model(m, o, &report, job.progress);
@@ -107,11 +115,15 @@ nlohmann::ordered_json to_json(const MeshResult& r) {
   j["euler"] = top.euler;
   j["closed"] = top.closed;
   j["orientable"] = top.orientable;
+  // The quality is measured here, for the JSON only: timed as a stage of its own.
+  const auto start = std::chrono::steady_clock::now();
   j["quality"] = to_json(measure_quality(r.complex));
-  j["seconds"] = r.report.total_seconds();
+  const double quality_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  j["seconds"] = r.report.total_seconds() + quality_seconds;
   j["peak_rss_mib"] = r.peak_rss_mib;
   nlohmann::ordered_json stages = nlohmann::ordered_json::object();
   for (const auto& s : r.report.stages) stages[s.name] = s.seconds;
+  stages["quality"] = quality_seconds;
   j["stages"] = stages;
   return j;
 }

@@ -26,6 +26,7 @@ struct MeshJob {
   std::string seams = "delaunay";   // delaunay or constrained
   int relax = -1;                   // Lloyd iterations; -1: the density's default
   int slivers = -1;                 // rounds of sliver removal; -1: the default
+  std::string triangulator;         // the seams' Delaunay step: cgal or tetgen; empty: the default
   std::string output, vtu, vtu_projection = "xyz";
   ProgressFn progress;  // a line at the start of each long step (and the save)
 };

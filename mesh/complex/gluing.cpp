@@ -1,7 +1,11 @@
 #include "complex/gluing.h"
 
+#include "files/huge_pages.h"
+#include "files/threads.h"
+
 #include <algorithm>
 #include <deque>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -63,7 +67,8 @@ std::vector<std::int32_t> neighbours_by_points(const std::vector<std::int32_t>& 
   std::vector<std::uint32_t> start(static_cast<std::size_t>(V) + 1, 0);
   for (std::int64_t f = 0; f < 4 * T; ++f) ++start[facet_key(&tet_points[4 * (f / 4)], static_cast<int>(f % 4)).a + 1];
   for (std::int64_t v = 0; v < V; ++v) start[v + 1] += start[v];
-  std::vector<Entry> entries(static_cast<std::size_t>(4 * T));
+  // 16 bytes per facet (340 MB at five million tetrahedra), written in scattered order.
+  HugeArray<Entry> entries(static_cast<std::size_t>(4 * T), Entry{});
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::int64_t f = 0; f < 4 * T; ++f) {
@@ -72,26 +77,38 @@ std::vector<std::int32_t> neighbours_by_points(const std::vector<std::int32_t>& 
                               static_cast<std::uint32_t>(f)};
     }
   }
+  // The buckets on every thread: each writes only its own facets' neighbours, and the first
+  // refusal of the lowest range is the one a serial pass would meet first.
   std::vector<std::int32_t> nb(tet_points.size(), -1);
-  for (std::int64_t v = 0; v < V; ++v) {
-    const auto first = entries.begin() + start[v], last = entries.begin() + start[v + 1];
-    std::sort(first, last);
-    for (auto it = first; it != last;) {
-      auto run = it + 1;
-      while (run != last && run->bc == it->bc) ++run;
-      if (run - it > 2)
-        throw GluingError(GluingError::NonManifoldFacet,
-                          "facet " + std::to_string(it[2].facet % 4) + " of tetrahedron " + std::to_string(it[2].facet / 4) +
-                              " is shared by more than two tetrahedra (vertices " + std::to_string(v) + ", " +
-                              std::to_string(it->bc >> 32) + ", " + std::to_string(it->bc & 0xFFFFFFFFu) + ")",
-                          it[2].facet / 4);
-      if (run - it == 2) {
-        nb[it[0].facet] = static_cast<std::int32_t>(it[1].facet / 4);
-        nb[it[1].facet] = static_cast<std::int32_t>(it[0].facet / 4);
+  const unsigned threads = static_cast<unsigned>(std::clamp<std::int64_t>(T / 65536, 1, hardware_threads()));
+  std::vector<std::unique_ptr<GluingError>> refused(threads);
+  on_threads(threads, [&](unsigned k) {
+    for (std::int64_t v = V * k / threads; v < V * (k + 1) / threads; ++v) {
+      Entry* const first = entries.data() + start[v];
+      Entry* const last = entries.data() + start[v + 1];
+      std::sort(first, last);
+      for (Entry* it = first; it != last;) {
+        Entry* run = it + 1;
+        while (run != last && run->bc == it->bc) ++run;
+        if (run - it > 2) {
+          refused[k] = std::make_unique<GluingError>(
+              GluingError::NonManifoldFacet,
+              "facet " + std::to_string(it[2].facet % 4) + " of tetrahedron " + std::to_string(it[2].facet / 4) +
+                  " is shared by more than two tetrahedra (vertices " + std::to_string(v) + ", " +
+                  std::to_string(it->bc >> 32) + ", " + std::to_string(it->bc & 0xFFFFFFFFu) + ")",
+              it[2].facet / 4);
+          return;
+        }
+        if (run - it == 2) {
+          nb[it[0].facet] = static_cast<std::int32_t>(it[1].facet / 4);
+          nb[it[1].facet] = static_cast<std::int32_t>(it[0].facet / 4);
+        }
+        it = run;
       }
-      it = run;
     }
-  }
+  });
+  for (const auto& e : refused)
+    if (e) throw *e;
   return nb;
 }
 
@@ -100,30 +117,37 @@ void glue_by_points(TetComplex& c, const std::vector<std::int32_t>& tet_points,
   const std::int64_t T = c.num_tets();
   c.adj.assign(4 * T, -1);
   c.pmt.assign(4 * T, Perm());
-  for (std::int64_t t = 0; t < T; ++t) {
-    const std::int32_t* v = &tet_points[4 * t];
-    for (int i = 0; i < 4; ++i) {
-      std::int32_t u = neighbours[4 * t + i];
-      if (u < 0) continue;
-      const std::int32_t* w = &tet_points[4 * static_cast<std::int64_t>(u)];
-      int img[4];
-      int used = 0;
-      for (int j = 0; j < 4; ++j) {
-        if (j == i) continue;
-        img[j] = label_of(w, v[j]);
-        if (img[j] < 0)
-          throw std::runtime_error("tetrahedron " + std::to_string(u) + " is given as the "
-                                   "neighbour across facet " + std::to_string(i) +
-                                   " of tetrahedron " + std::to_string(t) +
-                                   " but does not share that facet");
-        used |= 1 << img[j];
+  // On every thread, each its own tetrahedra; the lowest range's refusal is the serial one.
+  const unsigned threads = static_cast<unsigned>(std::clamp<std::int64_t>(T / 65536, 1, hardware_threads()));
+  std::vector<std::string> refused(threads);
+  on_threads(threads, [&](unsigned k) {
+    for (std::int64_t t = T * k / threads; t < T * (k + 1) / threads; ++t) {
+      const std::int32_t* v = &tet_points[4 * t];
+      for (int i = 0; i < 4; ++i) {
+        std::int32_t u = neighbours[4 * t + i];
+        if (u < 0) continue;
+        const std::int32_t* w = &tet_points[4 * static_cast<std::int64_t>(u)];
+        int img[4];
+        int used = 0;
+        for (int j = 0; j < 4; ++j) {
+          if (j == i) continue;
+          img[j] = label_of(w, v[j]);
+          if (img[j] < 0) {
+            refused[k] = "tetrahedron " + std::to_string(u) + " is given as the neighbour across facet " +
+                         std::to_string(i) + " of tetrahedron " + std::to_string(t) + " but does not share that facet";
+            return;
+          }
+          used |= 1 << img[j];
+        }
+        img[i] = 0;
+        while (used & (1 << img[i])) ++img[i];
+        c.adj[4 * t + i] = u;
+        c.pmt[4 * t + i] = Perm(img[0], img[1], img[2], img[3]);
       }
-      img[i] = 0;
-      while (used & (1 << img[i])) ++img[i];
-      c.adj[4 * t + i] = u;
-      c.pmt[4 * t + i] = Perm(img[0], img[1], img[2], img[3]);
     }
-  }
+  });
+  for (const std::string& e : refused)
+    if (!e.empty()) throw std::runtime_error(e);
 }
 
 void glue_facets(TetComplex& c, std::int32_t ta, int fa, std::int32_t tb, int fb, Perm s) {

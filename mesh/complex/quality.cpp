@@ -8,6 +8,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "files/threads.h"
+
 namespace hs {
 
 namespace {
@@ -98,25 +100,44 @@ MeshQuality measure_quality(const TetComplex& c) {
   q.tets = c.num_tets();
   if (q.tets == 0) return q;
   std::vector<float> min_angle(static_cast<std::size_t>(q.tets)), ratio(static_cast<std::size_t>(q.tets));
+  // Ranges of tetrahedra on every thread; minima, maxima and counts do not depend on the split.
+  struct Part {
+    std::int64_t under_10 = 0, under_5 = 0;
+    double min_dihedral = 180.0, radius_edge_max = 0.0;
+    double edge_min = std::numeric_limits<double>::infinity(), edge_max = 0.0;
+  };
+  const unsigned threads = static_cast<unsigned>(std::clamp<std::int64_t>(q.tets / 65536, 1, hardware_threads()));
+  std::vector<Part> parts(threads);
+  on_threads(threads, [&](unsigned k) {
+    Part& r = parts[k];
+    for (std::int64_t t = q.tets * k / threads; t < q.tets * (k + 1) / threads; ++t) {
+      glm::dvec4 p[4];
+      for (int i = 0; i < 4; ++i) p[i] = glm::dvec4(c.position[c.vertex(t, i)]);
+      const TetShape s = tet_shape(p[0], p[1], p[2], p[3]);
+      min_angle[t] = static_cast<float>(s.min_dihedral);
+      ratio[t] = static_cast<float>(s.radius_edge);
+      r.min_dihedral = std::min(r.min_dihedral, s.min_dihedral);
+      r.radius_edge_max = std::max(r.radius_edge_max, s.radius_edge);
+      r.under_10 += s.min_dihedral < 10.0;
+      r.under_5 += s.min_dihedral < 5.0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const double l = glm::length(p[j] - p[i]);
+          r.edge_min = std::min(r.edge_min, l);
+          r.edge_max = std::max(r.edge_max, l);
+        }
+    }
+  });
   std::int64_t under_10 = 0, under_5 = 0;
   q.min_dihedral = 180.0;
   q.edge_min = std::numeric_limits<double>::infinity();
-  for (std::int64_t t = 0; t < q.tets; ++t) {
-    glm::dvec4 p[4];
-    for (int i = 0; i < 4; ++i) p[i] = glm::dvec4(c.position[c.vertex(t, i)]);
-    const TetShape s = tet_shape(p[0], p[1], p[2], p[3]);
-    min_angle[t] = static_cast<float>(s.min_dihedral);
-    ratio[t] = static_cast<float>(s.radius_edge);
-    q.min_dihedral = std::min(q.min_dihedral, s.min_dihedral);
-    q.radius_edge_max = std::max(q.radius_edge_max, s.radius_edge);
-    under_10 += s.min_dihedral < 10.0;
-    under_5 += s.min_dihedral < 5.0;
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) {
-        const double l = glm::length(p[j] - p[i]);
-        q.edge_min = std::min(q.edge_min, l);
-        q.edge_max = std::max(q.edge_max, l);
-      }
+  for (const Part& r : parts) {
+    under_10 += r.under_10;
+    under_5 += r.under_5;
+    q.min_dihedral = std::min(q.min_dihedral, r.min_dihedral);
+    q.radius_edge_max = std::max(q.radius_edge_max, r.radius_edge_max);
+    q.edge_min = std::min(q.edge_min, r.edge_min);
+    q.edge_max = std::max(q.edge_max, r.edge_max);
   }
   // The percentiles in single precision (a percentile, not a bit, is what they report).
   q.p1_dihedral = quantile(min_angle, 0.01);

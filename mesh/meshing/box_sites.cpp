@@ -258,11 +258,12 @@ BoxSiteSet generate_box_sites(const Model& model, const SiteOptions& options) {
   return BoxSiteBuilder(model, options).build();
 }
 
-void relax_box_sites(const BoxFaces& box, BoxSiteSet& sites, int iterations) {
+void relax_box_sites(const BoxFaces& box, BoxSiteSet& sites, int iterations, Triangulator triangulator) {
   const glm::dvec3 S = sites.sizing.scale;
   const double metric_volume = S.x * S.y * S.z;
   SeamOptions o;
   o.scale = S;
+  o.triangulator = triangulator;
   o.centroid_weight = [&](const glm::dvec3& p) { return std::pow(sites.density(p), 5.0 / 3.0); };
   for (int it = 0; it < iterations; ++it) {
     const SeamTriangulation t = delaunay_across_seams(box, sites.points, o);
@@ -302,6 +303,7 @@ std::int64_t perturb_slivers(const Model& model, BoxSiteSet& sites, SeamTriangul
   const double metric_volume = S.x * S.y * S.z;
   SeamOptions o;
   o.scale = S;
+  o.triangulator = t.triangulator;  // each round as the triangulation it refines
   std::vector<glm::dvec4> image(sites.points.size());
   for (std::size_t v = 0; v < image.size(); ++v) image[v] = model.phi->eval(sites.points[v]);
   Rng rng(seed ^ 0x5eed511e7ull);

@@ -56,7 +56,8 @@ BoxSiteSet generate_box_sites(const Model& model, const SiteOptions& options);
 // follow its weight to the power 3/5, so they follow the density), wrapped back into P through
 // the identified faces and kept a third of a spacing from free faces. Throws what
 // delaunay_across_seams throws.
-void relax_box_sites(const BoxFaces& box, BoxSiteSet& sites, int iterations);
+void relax_box_sites(const BoxFaces& box, BoxSiteSet& sites, int iterations,
+                     Triangulator triangulator = default_triangulator());
 
 // Sliver removal by perturbation, as measured in R^4 (each tetrahedron of phi's image in its
 // own 3-space, complex/quality.h): up to `rounds` times, every site of a tetrahedron whose

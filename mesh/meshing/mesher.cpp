@@ -260,12 +260,13 @@ TetComplex mesh_across_seams(const Model& model, const SiteOptions& options, Mes
   const int relax = default_relax(options), sliver_rounds = default_sliver_rounds(options);
   SeamOptions seam;
   seam.scale = sites.sizing.scale;
+  seam.triangulator = options.triangulator;
   SeamTriangulation tri;
   try {
     if (relax > 0) {
       timer.start("relax", std::to_string(relax) + " Lloyd iterations, " + std::to_string(sites.points.size()) + " sites");
       ProgressTicker ticker(progress, "relax", 1.6e-5 * relax * double(sites.points.size()));
-      relax_box_sites(box, sites, relax);
+      relax_box_sites(box, sites, relax, options.triangulator);
     }
     timer.start("delaunay", std::to_string(sites.points.size()) + " sites and their copies across the seams");
     ProgressTicker ticker(progress, "delaunay", 1.2e-5 * double(sites.points.size()));
@@ -360,7 +361,8 @@ std::string mesh_provenance(const Model& model, const SiteOptions& options) {
                   " density=" + (options.density == SiteDensity::Image ? "image" : "paper");
   if (options.seams == Seams::Delaunay && model.domain.box)
     return p + " seams=delaunay relax=" + std::to_string(default_relax(options)) +
-           " slivers=" + std::to_string(default_sliver_rounds(options));
+           " slivers=" + std::to_string(default_sliver_rounds(options)) +
+           (options.triangulator == default_triangulator() ? "" : " triangulator=" + triangulator_name(options.triangulator));
   return p + " seams=constrained";
 }
 

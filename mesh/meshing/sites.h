@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "meshing/curvature.h"
+#include "meshing/delaunay3d.h"
 #include "meshing/model.h"
 
 namespace hs {
@@ -47,6 +48,8 @@ struct SiteOptions {
   // Density floor: a node's sample is raised to at least this fraction of the mean sample, so
   // flat regions (zero curvature) still get about a quarter of the average site density.
   double floor_fraction = 0.25;
+  // The seams' Delaunay step (Seams::Delaunay): every Lloyd iteration and sliver round too.
+  Triangulator triangulator = default_triangulator();
 };
 
 // Each iteration and each round costs a Delaunay triangulation or two (1.5 s at 150,000 sites

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
 
 #include <glm/common.hpp>
+
+#include "files/huge_pages.h"
+
 
 namespace hs {
 
@@ -58,24 +60,24 @@ std::vector<std::int32_t> hilbert_vertex_order(const std::vector<glm::dvec4>& po
 }
 
 std::vector<std::int64_t> tet_order_by_vertices(const std::vector<std::int32_t>& tet_vertices) {
-  const std::size_t T = tet_vertices.size() / 4;
-  struct Key {
-    std::uint64_t hi, lo;  // sorted vertex ids, two per word
+  struct Keyed {
+    Quad v;  // the vertex ids ascending
     std::int64_t tet;
+    bool operator<(const Keyed& o) const { return v != o.v ? v < o.v : tet < o.tet; }
   };
-  std::vector<Key> keys(T);
+  const std::size_t T = tet_vertices.size() / 4;
+  HugeArray<Keyed> keyed(T, Keyed{}), sorted(T, Keyed{});
+  std::int32_t ids = 0;
   for (std::size_t t = 0; t < T; ++t) {
-    std::array<std::uint32_t, 4> v;
-    for (int i = 0; i < 4; ++i) v[i] = static_cast<std::uint32_t>(tet_vertices[4 * t + i]);
-    std::sort(v.begin(), v.end());
-    keys[t] = {(std::uint64_t(v[0]) << 32) | v[1], (std::uint64_t(v[2]) << 32) | v[3],
-               static_cast<std::int64_t>(t)};
+    for (int i = 0; i < 4; ++i) keyed[t].v[i] = tet_vertices[4 * t + i];
+    std::sort(keyed[t].v.begin(), keyed[t].v.end());
+    keyed[t].tet = static_cast<std::int64_t>(t);
+    ids = std::max(ids, keyed[t].v[3] + 1);
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return a.hi != b.hi ? a.hi < b.hi : a.lo != b.lo ? a.lo < b.lo : a.tet < b.tet;
-  });
+  bucket_sort(keyed.data(), T, static_cast<std::size_t>(ids), [](const Keyed& k) { return k.v[0]; }, sorted.data(),
+              hardware_threads());
   std::vector<std::int64_t> order(T);
-  for (std::size_t k = 0; k < T; ++k) order[k] = keys[k].tet;
+  for (std::size_t k = 0; k < T; ++k) order[k] = sorted[k].tet;
   return order;
 }
 
