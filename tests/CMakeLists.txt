@@ -35,7 +35,7 @@ if(HS_BUILD_TESTS)
 
   if(HS_WITH_VTK)
     list(APPEND HS_TEST_SOURCES test_import.cpp)
-    list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkfile hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+    list(APPEND HS_TEST_LIBS hyperslice_import hyperslice_vtkfile hyperslice_vtkpeer VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML VTK::IOParallelXML)
   endif()
 
   if(HS_WITH_CGAL)

@@ -11,6 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
+#if HS_WITH_VTK
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPPolyDataReader.h>
+#endif
+
 #include "cli_support.h"
 
 namespace hs {
@@ -92,12 +99,71 @@ TEST(Mpi, SliceUnderMpirunWritesTheSingleProcessFilesByteForByte) {
   }
 }
 
+// The count of triangles in a .vtp piece, from its own field data ("triangles").
+int piece_triangles(const std::string& path) {
+  const std::string text = slurp(path);
+  const std::size_t at = text.find("Name=\"triangles\"");
+  if (at == std::string::npos) return -1;
+  const std::size_t value = text.find('>', at) + 1;
+  return std::stoi(text.substr(value, text.find('<', value) - value));
+}
+
+// -o OUT.pvtp: a ParaView parallel file, each rank's piece written by that rank (OUT_R.vtp),
+// rank 0 writing the index; in one process, one piece. VTK's own parallel reader reads every
+// one as the single process's section: the same triangles (the pieces' vertices on shared
+// edges are repeated, one per piece).
+TEST(Mpi, ParallelFilesHaveOnePiecePerRankThatVtkReadsAsTheSection) {
+  ASSERT_EQ(here("mesh --sites 2000 -q -o p.hsc").rc, 0);
+  ASSERT_EQ(here("validate p.hsc").rc, 0);
+  const test::Result one = here("slice p.hsc --offset 2.9 --json");
+  ASSERT_EQ(one.rc, 0) << one.err;
+  const int triangles = nlohmann::json::parse(one.out)["triangles"];
+  ASSERT_GT(triangles, 1000);
+  for (const int ranks : {1, 3}) {
+    const std::string out = "par" + std::to_string(ranks);
+    const test::Result r = ranks == 1 ? here("slice p.hsc --offset 2.9 -o " + out + ".pvtp")
+                                      : mpirun(ranks, "slice p.hsc --offset 2.9 -o " + out + ".pvtp");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    int sum = 0;
+    for (int k = 0; k < ranks; ++k) {
+      const std::string piece = dir() + "/" + out + "_" + std::to_string(k) + ".vtp";
+      ASSERT_TRUE(std::filesystem::exists(piece)) << piece;
+      const int n = piece_triangles(piece);
+      EXPECT_GT(n, 0) << piece;
+      sum += n;
+      EXPECT_NE(slurp(dir() + "/" + out + ".pvtp").find("<Piece Source=\"" + out + "_" + std::to_string(k) + ".vtp\"/>"),
+                std::string::npos);
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir() + "/" + out + "_" + std::to_string(ranks) + ".vtp"));
+    EXPECT_EQ(sum, triangles) << ranks << " ranks";
+#if HS_WITH_VTK
+    vtkNew<vtkXMLPPolyDataReader> reader;
+    reader->SetFileName((dir() + "/" + out + ".pvtp").c_str());
+    reader->Update();
+    vtkPolyData* data = reader->GetOutput();
+    EXPECT_EQ(data->GetNumberOfPolys(), triangles) << ranks << " ranks";
+    EXPECT_GE(data->GetNumberOfPoints(), nlohmann::json::parse(one.out)["vertices"].get<int>());
+    for (const char* name : {"Normals", "angle", "rgb"}) EXPECT_NE(data->GetPointData()->GetArray(name), nullptr) << name;
+#endif
+  }
+  // A sweep: one parallel file per offset, and the collection names them.
+  ASSERT_EQ(mpirun(2, "slice p.hsc --sweep 1:3:3 -o sw.pvtp").rc, 0);
+  const std::string pvd = slurp(dir() + "/sw.pvd");
+  for (const char* f : {"sw_0000.pvtp", "sw_0001.pvtp", "sw_0002.pvtp"}) EXPECT_NE(pvd.find(f), std::string::npos) << f;
+  EXPECT_TRUE(std::filesystem::exists(dir() + "/sw_0002_1.vtp"));
+  // An output that cannot be written: nothing lands, on any rank.
+  const test::Result bad = mpirun(2, "slice p.hsc --offset 2.9 -o nowhere/x.pvtp");
+  EXPECT_NE(bad.rc, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir() + "/nowhere"));
+}
+
 TEST(Mpi, WhatItCannotDoIsRefusedOnceWithTheSameStatusOnEveryRank) {
   ASSERT_EQ(here("mesh --sites 1000 -q -o t.hsc").rc, 0);
   // Never validated (the cache of validated files not read): no rank can validate the whole.
   test::Result r = mpirun(2, "slice t.hsc --offset 2.9", "HYPERSLICE_NO_CACHE=1");
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("not validated on this machine: run 'hyperslice validate t.hsc'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("rank 0 of 2: "), std::string::npos) << r.err;  // the rank that found it
   EXPECT_EQ(our_lines(r.err), 1) << r.err;
   ASSERT_EQ(here("validate t.hsc").rc, 0);
   // The self-check needs the whole complex.
@@ -119,6 +185,7 @@ TEST(Mpi, WhatItCannotDoIsRefusedOnceWithTheSameStatusOnEveryRank) {
   r = mpirun(2, "slice bad.hsc --offset 2.9");
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("bad.hsc: digest: the data does not match its digest"), std::string::npos) << r.err;
+  EXPECT_EQ(our_lines(r.err), 1) << r.err;
   // Nothing written where the job is refused.
   r = mpirun(2, "slice bad.hsc --offset 2.9 -o out.vtp");
   EXPECT_FALSE(std::filesystem::exists(dir() + "/out.vtp"));

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "cluster/deal.h"
@@ -30,7 +31,8 @@ int world_rank = 0, world_size = 1;
 bool started = false;
 
 // The error a step of the run met on some rank, the same on every rank: each rank runs `step`,
-// then all learn whether one failed and the lowest such rank's message, which every rank throws.
+// then all learn whether one failed and the lowest such rank's message, which every rank throws,
+// naming that rank ("rank 1 of 4: ...").
 template <class Step>
 void together(Step&& step) {
   std::string what;
@@ -48,7 +50,7 @@ void together(Step&& step) {
   std::string message(static_cast<std::size_t>(length), '\0');
   if (first == world_rank) message = what;
   MPI_Bcast(message.data(), length, MPI_CHAR, first, MPI_COMM_WORLD);
-  throw Error(message);
+  throw Error("rank " + std::to_string(first) + " of " + std::to_string(world_size) + ": " + message);
 }
 
 // A piece as bytes: counts, then each array.
@@ -90,6 +92,19 @@ SectionPiece unpack(const char* at) {
   return p;
 }
 
+// A rank's piece as a surface of its own (its file of a parallel .pvtp): the piece's vertices in
+// key order, its triangles over them, the whole complex's tetrahedron ids.
+Surface piece_surface(const SectionPiece& p) {
+  Surface s;
+  s.position = p.position;
+  s.normal = p.normal;
+  s.rgba = p.rgba;
+  s.triangles = p.triangles;
+  s.triangle_tet.assign(p.triangle_tet.begin(), p.triangle_tet.end());
+  s.active_tets.assign(p.active_tets.begin(), p.active_tets.end());
+  return s;
+}
+
 // Every rank's share sliced by h, merged on rank 0 (others get an empty section).
 class DistributedSource final : public SectionSource {
  public:
@@ -102,6 +117,7 @@ class DistributedSource final : public SectionSource {
       engine_->slice(h, local_);
       mine = own_piece(share_, local_, h);
     }
+    piece_ = piece_surface(mine);
     const std::vector<char> bytes = pack(mine);
     long long n = static_cast<long long>(bytes.size());
     std::vector<long long> sizes(world_rank == 0 ? world_size : 0);
@@ -126,6 +142,10 @@ class DistributedSource final : public SectionSource {
     for (int r = 0; r < world_size; ++r) pieces.push_back(unpack(all.data() + displs[r]));
     out = merge_pieces(pieces);
   }
+  int pieces() const override { return world_size; }
+  int piece_index() const override { return world_rank; }
+  const Surface& piece(const Surface&) const override { return piece_; }
+  void before_commit() override { MPI_Barrier(MPI_COMM_WORLD); }
   std::string backend() const override { return engine_ ? engine_->backend() : "serial"; }
   std::string device() const override {
     return (engine_ ? engine_->device() : std::string("none")) + ", " + std::to_string(world_size) + " MPI ranks";
@@ -134,7 +154,7 @@ class DistributedSource final : public SectionSource {
  private:
   RankShare share_;
   std::unique_ptr<Engine> engine_;
-  Surface local_;
+  Surface local_, piece_;
 };
 
 }  // namespace
@@ -199,7 +219,7 @@ void run_distributed_slice(const SliceJob& job, const std::function<void(const S
     // A failure among the collective slices (an output that cannot be written after all): the
     // other ranks wait in a gather this rank will not join, so the run ends here, the outputs
     // staged so far removed as the error unwound.
-    std::cerr << "hyperslice: error: " << one_line(e.what()) << "\n";
+    std::cerr << "hyperslice: error: rank " << world_rank << " of " << world_size << ": " << one_line(e.what()) << "\n";
     MPI_Abort(MPI_COMM_WORLD, 1);
   }
 }

@@ -74,6 +74,18 @@ void put_cells_and_write(VtkXmlWriter& w, const std::vector<float>& xyz, const s
   w.write(path, set);
 }
 
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    if (ch == '&') out += "&amp;";
+    else if (ch == '"') out += "&quot;";
+    else if (ch == '<') out += "&lt;";
+    else if (ch == '>') out += "&gt;";
+    else out += ch;
+  }
+  return out;
+}
+
 }  // namespace
 
 void write_ply(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
@@ -200,21 +212,36 @@ void write_pvd(const std::vector<TimeStep>& steps, const std::string& path, Outp
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
     out.precision(9);
-    for (const TimeStep& t : steps) {
-      std::string file;  // XML-escaped
-      for (const char ch : t.file) {
-        if (ch == '&') file += "&amp;";
-        else if (ch == '"') file += "&quot;";
-        else if (ch == '<') file += "&lt;";
-        else if (ch == '>') file += "&gt;";
-        else file += ch;
-      }
-      out << "    <DataSet timestep=\"" << t.time << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
-    }
+    for (const TimeStep& t : steps)
+      out << "    <DataSet timestep=\"" << t.time << "\" group=\"\" part=\"0\" file=\"" << xml_escaped(t.file) << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
   };
   if (set) set->add(path, write);
   else write_file_atomically(path, write);
+}
+
+void write_pvtp(const std::vector<std::string>& pieces, bool crossings, const std::string& path, OutputSet* set) {
+  const FileWriter write = [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+           "header_type=\"UInt64\">\n"
+        << "  <PPolyData GhostLevel=\"0\">\n"
+        << "    <PPointData Normals=\"Normals\">\n"
+        << "      <PDataArray type=\"Float32\" Name=\"Normals\" NumberOfComponents=\"3\"/>\n"
+        << "      <PDataArray type=\"Float32\" Name=\"angle\" NumberOfComponents=\"1\"/>\n"
+        << "      <PDataArray type=\"UInt8\" Name=\"rgb\" NumberOfComponents=\"3\"/>\n";
+    if (crossings) out << "      <PDataArray type=\"UInt8\" Name=\"self_intersection\" NumberOfComponents=\"1\"/>\n";
+    out << "    </PPointData>\n"
+        << "    <PPoints>\n      <PDataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+    for (const std::string& piece : pieces) out << "    <Piece Source=\"" << xml_escaped(piece) << "\"/>\n";
+    out << "  </PPolyData>\n</VTKFile>\n";
+  };
+  if (set) set->add(path, write);
+  else write_file_atomically(path, write);
+}
+
+std::string pvtp_piece_path(const std::string& pvtp, int piece) {
+  const std::string stem = ends_with(pvtp, ".pvtp") ? pvtp.substr(0, pvtp.size() - 5) : pvtp;
+  return stem + "_" + std::to_string(piece) + ".vtp";
 }
 
 void check_surface_path(const std::string& path) {

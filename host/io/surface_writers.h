@@ -55,6 +55,15 @@ struct TimeStep {
 };
 void write_pvd(const std::vector<TimeStep>& steps, const std::string& path, OutputSet* set = nullptr);
 
+// A ParaView parallel PolyData file (.pvtp) over pieces that write_vtp wrote (with curves
+// where `crossings`): the point arrays as write_vtp writes them, and each piece by its file name
+// relative to the .pvtp's folder (vtkXMLPPolyDataReader reads them as one dataset).
+void write_pvtp(const std::vector<std::string>& pieces, bool crossings, const std::string& path,
+                OutputSet* set = nullptr);
+// The file of piece k of a .pvtp: beside it, its stem with _k, as .vtp ("out.pvtp" ->
+// "out_0.vtp", as ParaView names pieces).
+std::string pvtp_piece_path(const std::string& pvtp, int piece);
+
 // By extension: .ply, .obj or .vtp; throws std::invalid_argument for anything else.
 void write_surface(const Surface& s, const std::string& path, OutputSet* set = nullptr,
                    const SectionLabels& labels = {}, const Polylines* lines = nullptr);

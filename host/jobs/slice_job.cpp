@@ -36,8 +36,11 @@ std::string vec_text(const glm::vec4& v) {
 }
 
 // What a section's file says of it: the complex, the hyperplane in full (the section's x, y, z
-// are along e1, e2, e3), the counts, and the crossings where the job has them.
-SectionLabels labels_of(const SectionReport& r, const std::string& provenance, const Hyperplane& h) {
+// are along e1, e2, e3), the counts, and the crossings where the job has them. A piece of a
+// parallel file (piece >= 0) has its own counts, its number and the count of pieces, and not
+// the whole section's topology (that is in the report).
+SectionLabels labels_of(const SectionReport& r, const std::string& provenance, const Hyperplane& h,
+                        const Surface* piece = nullptr, int piece_index = -1, int pieces = 0) {
   SectionLabels labels;
   labels.texts.push_back({"complex", provenance});
   labels.texts.push_back({"normal", r.normal_text});
@@ -46,10 +49,16 @@ SectionLabels labels_of(const SectionReport& r, const std::string& provenance, c
   labels.texts.push_back({"e1", vec_text(h.e1)});
   labels.texts.push_back({"e2", vec_text(h.e2)});
   labels.texts.push_back({"e3", vec_text(h.e3)});
-  labels.numbers.push_back({"triangles", double(r.surface->num_triangles())});
-  labels.numbers.push_back({"vertices", double(r.surface->num_vertices())});
-  labels.numbers.push_back({"euler", double(r.topology.euler)});
-  labels.numbers.push_back({"components", double(r.topology.components)});
+  const Surface& counted = piece ? *piece : *r.surface;
+  labels.numbers.push_back({"triangles", double(counted.num_triangles())});
+  labels.numbers.push_back({"vertices", double(counted.num_vertices())});
+  if (piece) {
+    labels.numbers.push_back({"piece", double(piece_index)});
+    labels.numbers.push_back({"pieces", double(pieces)});
+  } else {
+    labels.numbers.push_back({"euler", double(r.topology.euler)});
+    labels.numbers.push_back({"components", double(r.topology.components)});
+  }
   if (r.isovalue) {
     labels.texts.push_back({"field", r.field});
     labels.numbers.push_back({"isovalue", *r.isovalue});
@@ -57,7 +66,7 @@ SectionLabels labels_of(const SectionReport& r, const std::string& provenance, c
   if (r.embedded) {
     labels.numbers.push_back({"self_intersection_curves", double(r.crossing.curves)});
     labels.numbers.push_back({"self_intersection_length", r.crossing.length});
-    labels.numbers.push_back({"near_misses", double(r.near.size())});
+    if (!piece) labels.numbers.push_back({"near_misses", double(r.near.size())});
   }
   return labels;
 }
@@ -68,11 +77,14 @@ std::vector<std::string> output_paths(const SliceJob& job, std::size_t count, st
   if (job.output.empty()) return paths;
   for (std::size_t k = 0; k < count; ++k) {
     paths.push_back(numbered(job.output, k, count));
-    check_surface_path(paths.back());
+    if (ends_with(paths.back(), ".pvtp")) check_output_path(paths.back());  // its pieces: each process its own
+    else check_surface_path(paths.back());
   }
-  // A VTP sweep also gets a ParaView collection, OUT.pvd, timed by offset (or isovalue).
-  if (paths.size() > 1 && ends_with(job.output, ".vtp")) {
-    pvd = job.output.substr(0, job.output.size() - 4) + ".pvd";
+  // A VTP sweep (or one of parallel files) also gets a ParaView collection, OUT.pvd, timed by
+  // offset (or isovalue).
+  const bool parallel = ends_with(job.output, ".pvtp");
+  if (paths.size() > 1 && (ends_with(job.output, ".vtp") || parallel)) {
+    pvd = job.output.substr(0, job.output.size() - (parallel ? 5 : 4)) + ".pvd";
     check_output_path(pvd);
   }
   return paths;
@@ -143,6 +155,14 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
   const std::vector<double> offsets =
       job.isovalues ? scaled_isovalues(!c.field_name.empty(), c.field_scale, job.file, job.offsets) : job.offsets;
   for (double d : offsets) Hyperplane::make(job.normal, d);  // refuses a bad hyperplane before slicing
+  // A parallel file: every process writes its piece of each section.
+  const bool parallel = ends_with(job.output, ".pvtp");
+  std::vector<std::string> my_pieces;
+  if (parallel)
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      my_pieces.push_back(pvtp_piece_path(numbered(job.output, k, offsets.size()), source.piece_index()));
+      check_output_path(my_pieces.back());
+    }
   OutputSet outputs;
   std::vector<TimeStep> steps;
   std::optional<SelfCheck> check;  // the double points once, for every section of the run
@@ -163,25 +183,38 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     if (isosurface) r.isovalue = offsets[k] / c.field_scale, r.field = c.field_name;
     r.tets = static_cast<std::size_t>(c.tets);
     r.surface = &s;
+    if (check) {
+      r.embedded = check->embedded();
+      r.crossing = section_crossings(check->surface, h);
+    }
+    if (parallel) {
+      const Surface& mine = source.piece(s);
+      write_vtp(mine, my_pieces[k], &outputs, labels_of(r, c.provenance, h, &mine, source.piece_index(), source.pieces()),
+                check ? &r.crossing.lines : nullptr);
+    }
     if (!writes) continue;  // a rank other than the first: its slices only take part
     r.topology = analyze(s);
     r.backend = source.backend();
     r.device = source.device();
     if (job.engine.profile) r.stages = source.last_stages();
     r.near_miss = job.near_miss;
-    if (check) {
-      r.embedded = check->embedded();
-      r.crossing = section_crossings(check->surface, h);
-      r.near = find_near_misses(s, job.near_miss, &r.crossing);
+    if (check) r.near = find_near_misses(s, job.near_miss, &r.crossing);
+    if (parallel) {
+      std::vector<std::string> names;
+      for (int p = 0; p < source.pieces(); ++p)
+        names.push_back(std::filesystem::path(pvtp_piece_path(paths[k], p)).filename().string());
+      write_pvtp(names, check.has_value(), paths[k], &outputs);
+    } else if (!paths.empty()) {
+      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr);
     }
     if (!paths.empty()) {
-      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr);
       if (!pvd.empty())
         steps.push_back({r.isovalue ? *r.isovalue : offsets[k], std::filesystem::path(paths[k]).filename().string()});
     }
     on_section(r);
   }
   if (!pvd.empty()) write_pvd(steps, pvd, &outputs);
+  source.before_commit();
   outputs.commit();
 }
 

@@ -23,7 +23,9 @@ struct SliceJob {
   // The offsets d, or with `isovalues` the field values f of a graph complex (cut at d = K f).
   std::vector<double> offsets{0.0};
   bool isovalues = false;
-  std::string output;  // .ply, .obj or .vtp; numbered _NNNN for several offsets
+  // .ply, .obj, .vtp or .pvtp (a ParaView parallel file over one piece per process, each
+  // written by its process); numbered _NNNN for several offsets.
+  std::string output;
   EngineOptions engine;
   int repeat = 1;          // slices per offset; the report's time is their median
   bool crossings = false;  // the self-check once, its curves cut with every section
@@ -75,6 +77,15 @@ class SectionSource {
   virtual std::vector<StageTime> last_stages() const { return {}; }
   // The self-check of the whole complex (--crossings); none where the source holds only a part.
   virtual std::optional<SelfCheck> selfcheck() { return std::nullopt; }
+  // A parallel file's pieces (-o OUT.pvtp): how many there are, which one this process writes,
+  // and its piece of the last slice (`last`, what slice() gave this process, for a source of
+  // one piece).
+  virtual int pieces() const { return 1; }
+  virtual int piece_index() const { return 0; }
+  virtual const Surface& piece(const Surface& last) const { return last; }
+  // Called on every process once its outputs are staged, before they land: where the source is
+  // a run's ranks, it returns on each only when all have staged theirs.
+  virtual void before_commit() {}
 };
 
 // What the reports and the files say of the complex.
