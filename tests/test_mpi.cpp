@@ -99,6 +99,65 @@ TEST(Mpi, SliceUnderMpirunWritesTheSingleProcessFilesByteForByte) {
   }
 }
 
+// A cube of n^3 cells, each cut into the 6 tetrahedra of its Kuhn subdivision (the paths from
+// corner 0 to corner 7 along the axes, so that neighbouring cubes agree on their faces), with
+// the point field F = x^2 + y^2 + z^2 (centred), as a legacy VTK file.
+void write_kuhn_box(const std::string& path, int n) {
+  std::ofstream f(path);
+  const int m = n + 1;
+  f << "# vtk DataFile Version 3.0\nkuhn box\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << m * m * m << " double\n";
+  for (int z = 0; z < m; ++z)
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) f << x << ' ' << y << ' ' << z << '\n';
+  const int cells = 6 * n * n * n;
+  f << "CELLS " << cells << ' ' << 5 * cells << '\n';
+  const int axes[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        for (const auto& a : axes) {
+          int c[3] = {x, y, z};
+          f << 4;
+          for (int step = 0; step < 4; ++step) {
+            if (step > 0) ++c[a[step - 1]];
+            f << ' ' << c[0] + m * (c[1] + m * c[2]);
+          }
+          f << '\n';
+        }
+  f << "CELL_TYPES " << cells << '\n';
+  for (int k = 0; k < cells; ++k) f << "10\n";
+  f << "POINT_DATA " << m * m * m << "\nSCALARS F double 1\nLOOKUP_TABLE default\n";
+  const double h = 0.5 * n;
+  for (int z = 0; z < m; ++z)
+    for (int y = 0; y < m; ++y)
+      for (int x = 0; x < m; ++x) f << ((x - h) * (x - h) + (y - h) * (y - h) + (z - h) * (z - h)) / (h * h) << '\n';
+}
+
+// An imported mesh with a field: its isosurfaces under mpirun are the single process's files.
+TEST(Mpi, IsosurfacesOfAnImportedFieldAreTheSingleProcesss) {
+  write_kuhn_box(dir() + "/kuhn.vtk", 12);
+  ASSERT_EQ(here("import kuhn.vtk --field F -q -o kuhn.hsc").rc, 0);
+  ASSERT_EQ(here("validate kuhn.hsc").rc, 0);
+  const test::Result one = here("slice kuhn.hsc --isovalues 0.3:1.5:3 -o iso_one.vtp --json");
+  ASSERT_EQ(one.rc, 0) << one.err;
+  for (const int ranks : {2, 4}) {
+    const std::string many = "iso" + std::to_string(ranks);
+    const test::Result r = mpirun(ranks, "slice kuhn.hsc --isovalues 0.3:1.5:3 -o " + many + ".vtp --json");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_EQ(reports(r.out), reports(one.out)) << ranks << " ranks";
+    for (int k = 0; k < 3; ++k) {
+      const std::string suffix = "_000" + std::to_string(k) + ".vtp";
+      EXPECT_EQ(bytes_of(dir() + "/" + many + suffix), bytes_of(dir() + "/iso_one" + suffix)) << ranks << " ranks, " << k;
+    }
+  }
+  // The spheres F = 0.3 and 0.9 inside the box, F = 1.5 cut by it (a surface with boundary).
+  const std::vector<nlohmann::json> j = reports(one.out);
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[0]["euler"], 2);
+  EXPECT_EQ(j[1]["euler"], 2);
+  EXPECT_EQ(j[2]["watertight"], false);
+}
+
 // The count of triangles in a .vtp piece, from its own field data ("triangles").
 int piece_triangles(const std::string& path) {
   const std::string text = slurp(path);
