@@ -51,13 +51,14 @@ int our_lines(const std::string& err) {
   return n;
 }
 
-// The JSON Lines of a report without what differs by design: the device and the times.
+// The JSON Lines of a report without what differs by design: the device, the times and the
+// ranks' figures.
 std::vector<nlohmann::json> reports(const std::string& text) {
   std::vector<nlohmann::json> out;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     nlohmann::json j = nlohmann::json::parse(line);
-    for (const char* k : {"device", "ms", "ms_min"}) j.erase(k);
+    for (const char* k : {"device", "ms", "ms_min", "ranks"}) j.erase(k);
     out.push_back(j);
   }
   return out;
@@ -79,6 +80,28 @@ TEST(Mpi, SliceUnderMpirunWritesTheSingleProcessFilesByteForByte) {
       const test::Result r = mpirun(ranks, "slice " + name + ".hsc --sweep " + m.sweep + " -o " + many + ".vtp --json");
       ASSERT_EQ(r.rc, 0) << name << ", " << ranks << " ranks: " << r.err;
       EXPECT_EQ(reports(r.out), reports(one.out)) << name << ", " << ranks << " ranks";
+      // Each rank's figures, on rank 0's report: the deal covers the complex once, and the own
+      // tetrahedra cut are the section's.
+      std::istringstream lines(r.out);
+      for (std::string line; std::getline(lines, line);) {
+        const nlohmann::json j = nlohmann::json::parse(line);
+        if (ranks == 1) {
+          EXPECT_FALSE(j.contains("ranks"));
+          continue;
+        }
+        ASSERT_EQ(j["ranks"].size(), std::size_t(ranks)) << line;
+        std::int64_t own = 0, cut = 0;
+        for (int k = 0; k < ranks; ++k) {
+          const nlohmann::json& f = j["ranks"][k];
+          EXPECT_EQ(f["rank"], k);
+          EXPECT_GT(f["ghost_tets"].get<std::int64_t>(), 0);
+          EXPECT_GE(f["slice_ms"].get<double>(), 0.0);
+          own += f["own_tets"].get<std::int64_t>();
+          cut += f["cut_tets"].get<std::int64_t>();
+        }
+        EXPECT_EQ(own, j["tets"].get<std::int64_t>());
+        EXPECT_EQ(cut, j["active_tets"].get<std::int64_t>());
+      }
       for (int k = 0; k < (name == "torus3" ? 4 : 3); ++k) {
         const std::string suffix = "_000" + std::to_string(k) + ".vtp";
         EXPECT_EQ(bytes_of(dir() + "/" + many + suffix), bytes_of(dir() + "/one_" + name + suffix))

@@ -2,11 +2,13 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -53,14 +55,16 @@ void together(Step&& step) {
   throw Error("rank " + std::to_string(first) + " of " + std::to_string(world_size) + ": " + message);
 }
 
-// A piece as bytes: counts, then each array.
-std::vector<char> pack(const SectionPiece& p) {
+// A piece as bytes: the rank's figures, counts, then each array.
+std::vector<char> pack(const SectionPiece& p, const RankFigures& f) {
   const std::uint64_t counts[4] = {p.key.size(), p.triangles.size(), p.triangle_tet.size(), p.active_tets.size()};
   std::vector<char> out;
   auto put = [&](const void* data, std::size_t n) {
     const char* c = static_cast<const char*>(data);
     out.insert(out.end(), c, c + n);
   };
+  static_assert(std::is_trivially_copyable_v<RankFigures>, "figures travel as bytes");
+  put(&f, sizeof f);
   put(counts, sizeof counts);
   put(p.key.data(), 8 * p.key.size());
   put(p.position.data(), 16 * p.position.size());
@@ -72,7 +76,9 @@ std::vector<char> pack(const SectionPiece& p) {
   return out;
 }
 
-SectionPiece unpack(const char* at) {
+SectionPiece unpack(const char* at, RankFigures& f) {
+  std::memcpy(&f, at, sizeof f);
+  at += sizeof f;
   std::uint64_t counts[4];
   std::memcpy(counts, at, sizeof counts);
   at += sizeof counts;
@@ -108,17 +114,31 @@ Surface piece_surface(const SectionPiece& p) {
 // Every rank's share sliced by h, merged on rank 0 (others get an empty section).
 class DistributedSource final : public SectionSource {
  public:
-  DistributedSource(RankShare share, const EngineOptions& options) : share_(std::move(share)) {
+  DistributedSource(RankShare share, const EngineOptions& options, double read_s) : share_(std::move(share)) {
     if (share_.own > 0) engine_ = make_share_engine(share_, options);
+    mine_.rank = world_rank;
+    mine_.own_tets = share_.own;
+    mine_.ghost_tets = share_.num_tets() - share_.own;
+    mine_.read_s = read_s;
   }
   void slice(const Hyperplane& h, Surface& out) override {
+    using Clock = std::chrono::steady_clock;
+    auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     SectionPiece mine;
-    if (engine_) {
-      engine_->slice(h, local_);
-      mine = own_piece(share_, local_, h);
-    }
+    const auto t0 = Clock::now();
+    if (engine_) engine_->slice(h, local_);
+    const auto t1 = Clock::now();
+    if (engine_) mine = own_piece(share_, local_, h);
     piece_ = piece_surface(mine);
-    const std::vector<char> bytes = pack(mine);
+    mine_.cut_tets = static_cast<std::int64_t>(mine.active_tets.size());
+    mine_.slice_ms = ms(t0, t1);
+    mine_.piece_ms = ms(t1, Clock::now());
+    mine_.bytes = static_cast<std::int64_t>(sizeof(RankFigures) + 32 + 8 * mine.key.size() + 36 * mine.key.size() +
+                                            4 * mine.triangles.size() + 8 * mine.triangle_tet.size() +
+                                            8 * mine.active_tets.size());
+    mine_.exchange_ms = last_exchange_ms_;  // a slice's own exchange is timed after it is sent
+    const auto t2 = Clock::now();
+    const std::vector<char> bytes = pack(mine, mine_);
     long long n = static_cast<long long>(bytes.size());
     std::vector<long long> sizes(world_rank == 0 ? world_size : 0);
     MPI_Gather(&n, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
@@ -136,12 +156,16 @@ class DistributedSource final : public SectionSource {
     }
     MPI_Gatherv(bytes.data(), static_cast<int>(n), MPI_CHAR, all.data(), counts.data(), displs.data(), MPI_CHAR, 0,
                 MPI_COMM_WORLD);
+    last_exchange_ms_ = ms(t2, Clock::now());
     out = Surface{};
     if (world_rank != 0) return;
     std::vector<SectionPiece> pieces;
-    for (int r = 0; r < world_size; ++r) pieces.push_back(unpack(all.data() + displs[r]));
+    figures_.assign(static_cast<std::size_t>(world_size), RankFigures{});
+    for (int r = 0; r < world_size; ++r) pieces.push_back(unpack(all.data() + displs[r], figures_[r]));
+    figures_[0].exchange_ms = last_exchange_ms_;
     out = merge_pieces(pieces);
   }
+  std::vector<RankFigures> rank_figures() const override { return figures_; }
   int pieces() const override { return world_size; }
   int piece_index() const override { return world_rank; }
   const Surface& piece(const Surface&) const override { return piece_; }
@@ -155,6 +179,9 @@ class DistributedSource final : public SectionSource {
   RankShare share_;
   std::unique_ptr<Engine> engine_;
   Surface local_, piece_;
+  RankFigures mine_;
+  double last_exchange_ms_ = 0.0;     // this rank's gather of the slice before
+  std::vector<RankFigures> figures_;  // on rank 0: every rank's, for the last slice
 };
 
 }  // namespace
@@ -210,7 +237,12 @@ void run_distributed_slice(const SliceJob& job, const std::function<void(const S
   });
   const Deal deal = deal_round_robin(layout.tets, world_size);
   std::unique_ptr<DistributedSource> source;
-  together([&] { source = std::make_unique<DistributedSource>(make_share(*rows, deal, world_rank), job.engine); });
+  together([&] {
+    const auto start = std::chrono::steady_clock::now();
+    RankShare share = make_share(*rows, deal, world_rank);
+    const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    source = std::make_unique<DistributedSource>(std::move(share), job.engine, read_s);
+  });
   rows.reset();  // the share holds its own copy of what it read
   const SliceSubject subject{layout.provenance, layout.field_name, layout.field_scale, layout.tets};
   try {

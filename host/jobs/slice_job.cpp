@@ -197,6 +197,7 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     r.backend = source.backend();
     r.device = source.device();
     if (job.engine.profile) r.stages = source.last_stages();
+    r.ranks = source.rank_figures();
     r.near_miss = job.near_miss;
     if (check) r.near = find_near_misses(s, job.near_miss, &r.crossing);
     if (parallel) {
@@ -270,6 +271,14 @@ nlohmann::ordered_json to_json(const SectionReport& r) {
     j["near_misses"] = {{"count", r.near.size()}, {"factor", r.near_miss}, {"places", places}};
   }
   if (!r.stages.empty()) j["stages_ms"] = stages_json(r.stages);
+  if (!r.ranks.empty()) {
+    nlohmann::ordered_json ranks = nlohmann::ordered_json::array();
+    for (const RankFigures& f : r.ranks)
+      ranks.push_back({{"rank", f.rank}, {"own_tets", f.own_tets}, {"ghost_tets", f.ghost_tets}, {"cut_tets", f.cut_tets},
+                       {"read_s", f.read_s}, {"slice_ms", f.slice_ms}, {"piece_ms", f.piece_ms},
+                       {"exchange_ms", f.exchange_ms}, {"bytes", f.bytes}});
+    j["ranks"] = ranks;
+  }
   return j;
 }
 

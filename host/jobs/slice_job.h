@@ -32,6 +32,19 @@ struct SliceJob {
   double near_miss = kNearMissFactor;
 };
 
+// What one rank of a distributed run did for the last slice of a section (rank 0 reports them
+// all): its share, what the slice cut of its own, and where its time went.
+struct RankFigures {
+  int rank = 0;
+  std::int64_t own_tets = 0, ghost_tets = 0;  // its share (the ghost layer beside its own)
+  std::int64_t cut_tets = 0;                  // of its own, cut by this section
+  double read_s = 0.0;                        // reading its share from the file, once
+  double slice_ms = 0.0;                      // its engine's slice of its share
+  double piece_ms = 0.0;                      // taking its own piece and packing it
+  double exchange_ms = 0.0;                   // the gather to rank 0 (waiting included)
+  std::int64_t bytes = 0;                     // of its piece, sent to rank 0
+};
+
 // One section of a job, as reported.
 struct SectionReport {
   double offset = 0.0;
@@ -44,6 +57,7 @@ struct SectionReport {
   std::string backend, device;
   Timing time;
   std::vector<StageTime> stages;  // EngineOptions::profile: the last slice's stages
+  std::vector<RankFigures> ranks;  // a distributed run: each rank's, in rank order
   // With SliceJob::crossings:
   std::optional<bool> embedded;
   CrossingCurves crossing;
@@ -75,6 +89,9 @@ class SectionSource {
   virtual std::string backend() const = 0;
   virtual std::string device() const = 0;
   virtual std::vector<StageTime> last_stages() const { return {}; }
+  // A distributed run's ranks for the last slice (on the first rank; empty elsewhere, and for
+  // one process).
+  virtual std::vector<RankFigures> rank_figures() const { return {}; }
   // The self-check of the whole complex (--crossings); none where the source holds only a part.
   virtual std::optional<SelfCheck> selfcheck() { return std::nullopt; }
   // A parallel file's pieces (-o OUT.pvtp): how many there are, which one this process writes,
