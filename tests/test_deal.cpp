@@ -36,8 +36,13 @@ TEST(Deal, EveryTetrahedronGoesToOneRank) {
           EXPECT_EQ(std::count(owner.begin(), owner.end(), -1), 0);
         }
   EXPECT_THROW(deal_round_robin(10, 0), std::invalid_argument);
-  EXPECT_THROW(deal_round_robin(10, 65), std::invalid_argument);
-  EXPECT_THROW(deal_round_robin(10, 2, 0), std::invalid_argument);
+  EXPECT_THROW(deal_round_robin(10, kMaxDealRanks + 1), std::invalid_argument);
+  EXPECT_THROW(deal_round_robin(10, 2, -1), std::invalid_argument);
+  // The default chunk: 4096 on a large complex, smaller where a rank would get under 16 chunks.
+  EXPECT_EQ(deal_round_robin(5300000, 4).chunk, kDealChunk);
+  EXPECT_EQ(deal_round_robin(5300000, 4096).chunk, 5300000 / (16 * 4096));
+  EXPECT_EQ(deal_round_robin(13000, 3).chunk, 13000 / 48);
+  EXPECT_EQ(deal_round_robin(100, 3).chunk, 64);
 }
 
 // The cut tetrahedra per rank sum to the engine's active set on every plate offset, and the
@@ -95,6 +100,33 @@ TEST(Deal, TheGhostLayerIsEveryOtherRanksTetrahedronOnAnEdgeOfTheRank) {
       for (int r = 0; r < deal.ranks; ++r) EXPECT_EQ(got[r], static_cast<std::int64_t>(ghosts[r].size())) << "rank " << r;
     }
     EXPECT_EQ(ghosts_per_rank(d, deal_blocks(c->num_tets(), 1)), std::vector<std::int64_t>{0});
+    // One rank at a time, for any number of ranks: the same counts.
+    for (const Deal& deal : {deal_round_robin(c->num_tets(), 5, 32), deal_blocks(c->num_tets(), 7)}) {
+      const std::vector<std::int64_t> all = ghosts_per_rank(d, deal);
+      for (int r = 0; r < deal.ranks; ++r) EXPECT_EQ(ghosts_of_rank(d, deal, r), all[r]) << "rank " << r;
+    }
+    EXPECT_THROW(ghosts_per_rank(d, deal_round_robin(c->num_tets(), 65, 1)), std::invalid_argument);
+  }
+}
+
+// A sweep's cut counts in one pass: per offset, what cut_per_rank counts one offset at a time
+// (offsets away from the vertices' heights, where the two roundings could differ).
+TEST(Deal, ASweepsCutsPerRankAreEachOffsetsCuts) {
+  const TetComplex& c = test::torus3(2000);
+  const std::vector<std::uint32_t> glue = pack_gluings(c);
+  const DeviceArrays d = device_arrays(c, glue);
+  std::vector<double> offsets;
+  for (int k = 0; k < 25; ++k) offsets.push_back(-6.9 + 13.8 * k / 24.0 + 1e-4 * k);
+  for (const glm::dvec4 n : {glm::dvec4(0, 0, 0, 1), glm::dvec4(1, 1, 0, 1)}) {
+    const Deal deal = deal_round_robin(c.num_tets(), 6, 50);
+    const auto sweep = cut_per_rank_sweep(d, deal, n, offsets);
+    ASSERT_EQ(sweep.size(), offsets.size());
+    std::int64_t total = 0;
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      EXPECT_EQ(sweep[k], cut_per_rank(d, deal, Hyperplane::make(n, offsets[k]))) << "offset " << k;
+      for (const std::int64_t x : sweep[k]) total += x;
+    }
+    EXPECT_GT(total, 1000);
   }
 }
 

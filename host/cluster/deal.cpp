@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <glm/geometric.hpp>
+
 #include "common/slice.h"
 #include "complex/ring_pass.h"
 
@@ -13,7 +15,8 @@ namespace hs {
 namespace {
 
 void check_ranks(int ranks, std::int64_t chunk) {
-  if (ranks < 1 || ranks > 64) throw std::invalid_argument("ranks: " + std::to_string(ranks) + ", must be 1 to 64");
+  if (ranks < 1 || ranks > kMaxDealRanks)
+    throw std::invalid_argument("ranks: " + std::to_string(ranks) + ", must be 1 to " + std::to_string(kMaxDealRanks));
   if (chunk < 1) throw std::invalid_argument("chunk: " + std::to_string(chunk) + ", must be at least 1");
 }
 
@@ -33,6 +36,7 @@ std::int64_t Deal::tets_of(int rank) const {
 }
 
 Deal deal_round_robin(std::int64_t tets, int ranks, std::int64_t chunk) {
+  if (chunk == 0) chunk = default_chunk(tets, ranks);
   check_ranks(ranks, chunk);
   return Deal{tets, ranks, chunk};
 }
@@ -54,7 +58,57 @@ std::vector<std::int64_t> cut_per_rank(const DeviceArrays& d, const Deal& deal, 
   return cut;
 }
 
+std::int64_t default_chunk(std::int64_t tets, int ranks) {
+  return std::clamp<std::int64_t>(tets / (16 * std::int64_t(std::max(1, ranks))), 64, kDealChunk);
+}
+
+std::vector<std::vector<std::int64_t>> cut_per_rank_sweep(const DeviceArrays& d, const Deal& deal,
+                                                         const glm::dvec4& normal, const std::vector<double>& offsets) {
+  const std::size_t K = offsets.size();
+  // A difference array per rank over the offsets: +1 at the first offset that cuts a
+  // tetrahedron, -1 past the last.
+  std::vector<std::vector<std::int64_t>> diff(static_cast<std::size_t>(deal.ranks), std::vector<std::int64_t>(K + 1, 0));
+  std::vector<double> height(static_cast<std::size_t>(d.vertices));
+  const glm::dvec4 n(Hyperplane::make(normal, 0.0).normal);  // the unit normal, as the slices have it
+  for (std::int64_t v = 0; v < d.vertices; ++v) height[v] = glm::dot(n, glm::dvec4(d.position[v]));
+  for (std::int64_t t = 0; t < d.tets; ++t) {
+    double lo = height[d.tet_vertices[4 * t]], hi = lo;
+    for (int i = 1; i < 4; ++i) {
+      lo = std::min(lo, height[d.tet_vertices[4 * t + i]]);
+      hi = std::max(hi, height[d.tet_vertices[4 * t + i]]);
+    }
+    // Cut by d when lo < d <= hi.
+    const std::size_t first = static_cast<std::size_t>(std::upper_bound(offsets.begin(), offsets.end(), lo) - offsets.begin());
+    const std::size_t past = static_cast<std::size_t>(std::upper_bound(offsets.begin(), offsets.end(), hi) - offsets.begin());
+    if (first >= past) continue;
+    std::vector<std::int64_t>& mine = diff[static_cast<std::size_t>(deal.rank_of(t))];
+    ++mine[first];
+    --mine[past];
+  }
+  std::vector<std::vector<std::int64_t>> cut(K, std::vector<std::int64_t>(static_cast<std::size_t>(deal.ranks), 0));
+  for (int r = 0; r < deal.ranks; ++r) {
+    std::int64_t running = 0;
+    for (std::size_t k = 0; k < K; ++k) cut[k][r] = running += diff[r][k];
+  }
+  return cut;
+}
+
+std::int64_t ghosts_of_rank(const DeviceArrays& d, const Deal& deal, int rank) {
+  std::vector<std::int32_t> met;
+  for (const auto& [first, last] : deal.ranges(rank))
+    for (std::int64_t t = first; t < last; ++t)
+      for (hs_uint e = 0; e < 6u; ++e) {
+        hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
+        do
+          if (deal.rank_of(w.tet) != rank) met.push_back(w.tet);
+        while (hs_ring_step(&w, d.glue));
+      }
+  std::sort(met.begin(), met.end());
+  return static_cast<std::int64_t>(std::unique(met.begin(), met.end()) - met.begin());
+}
+
 std::vector<std::int64_t> ghosts_per_rank(const DeviceArrays& d, const Deal& deal) {
+  if (deal.ranks > 64) throw std::invalid_argument("ghosts_per_rank: at most 64 ranks (ghosts_of_rank takes any)");
   // Bit q of ghost_of[t]: some edge of t is also an edge of a tetrahedron of rank q. One thread:
   // a ring's visit writes the marks of all its tetrahedra (complex/ring_pass.h allows only the
   // owner's on several).

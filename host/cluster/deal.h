@@ -34,9 +34,15 @@ struct Deal {
 // edges across), chosen by the measurements in docs/DESIGN.md, "Virtual processors on ranks"
 // (the best balance of those measured, for a ghost layer about as large as the rank's own).
 inline constexpr std::int64_t kDealChunk = 4096;
+// The chunk a run deals with: kDealChunk, smaller where that would leave a rank fewer than 16
+// chunks (at most T / (16 N), at least 64 tetrahedra), so that a small complex, or a large
+// number of ranks, still spreads every hyperplane's cut over all of them.
+std::int64_t default_chunk(std::int64_t tets, int ranks);
 
-// Round robin in chunks; throws std::invalid_argument for ranks < 1, ranks > 64 or chunk < 1.
-Deal deal_round_robin(std::int64_t tets, int ranks, std::int64_t chunk = kDealChunk);
+// Round robin in chunks (by default default_chunk); throws std::invalid_argument for ranks < 1,
+// ranks > kMaxDealRanks or chunk < 1.
+inline constexpr int kMaxDealRanks = 4096;
+Deal deal_round_robin(std::int64_t tets, int ranks, std::int64_t chunk = 0);
 // One compact block of consecutive tetrahedra per rank (what a graph partitioner's compact
 // parts amount to in a spatial order). Same errors.
 Deal deal_blocks(std::int64_t tets, int ranks);
@@ -45,9 +51,20 @@ Deal deal_blocks(std::int64_t tets, int ranks);
 // above, as the slice counts them). Precondition: the arrays passed check_device_structure.
 std::vector<std::int64_t> cut_per_rank(const DeviceArrays& d, const Deal& deal, const Hyperplane& h);
 
+// Per offset and rank, the tetrahedra that the hyperplanes n.x = offsets[k] (n normalized, as
+// Hyperplane::make does) cut, counted by each
+// tetrahedron's range of n.x over its vertices (min < d <= max: a sweep's counts in one pass
+// over the tetrahedra, where cut_per_rank would take one per offset). Offsets ascending.
+std::vector<std::vector<std::int64_t>> cut_per_rank_sweep(const DeviceArrays& d, const Deal& deal,
+                                                         const glm::dvec4& normal, const std::vector<double>& offsets);
+
 // Per rank, its ghost layer: the tetrahedra of other ranks that share an edge with one of its
-// own (every edge ring walked once). Precondition: as above.
+// own (every edge ring walked once). Throws std::invalid_argument beyond 64 ranks (a rank's
+// neighbours are a 64-bit mask). Precondition: as above.
 std::vector<std::int64_t> ghosts_per_rank(const DeviceArrays& d, const Deal& deal);
+// The ghost layer of one rank, for any number of ranks: the ring round every edge of each of its
+// own tetrahedra walked (a ring once per own tetrahedron on it). Precondition: as above.
+std::int64_t ghosts_of_rank(const DeviceArrays& d, const Deal& deal, int rank);
 
 // The largest count over the mean (1 for a perfect balance; 0 for no work at all).
 double imbalance(const std::vector<std::int64_t>& per_rank);
