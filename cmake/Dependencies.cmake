@@ -87,6 +87,15 @@ if(HS_WITH_REGINA)
   set_property(TARGET Regina::engine PROPERTY INTERFACE_LINK_LIBRARIES LibXml2::LibXml2 "${GMPXX_LIBRARY}" "${GMP_LIBRARY}")
 endif()
 
+if(HS_WITH_GLTF)
+  # tinygltf builds and serializes the document; meshoptimizer compresses its meshes.
+  find_package(TinyGLTF QUIET)
+  find_package(meshoptimizer QUIET)
+  if(NOT TinyGLTF_FOUND OR NOT meshoptimizer_FOUND)
+    message(FATAL_ERROR "tinygltf or meshoptimizer not found: install the Debian packages libtinygltf-dev and libmeshoptimizer-dev (scripts/setup.sh), or configure with -DHS_WITH_GLTF=OFF (then .glb and .gltf are refused)")
+  endif()
+endif()
+
 if(HS_WITH_CGAL)
   # Header-only: the seams' Delaunay step (meshing/delaunay3d.cpp, on both threads through TBB)
   # and the tests' oracle of the seams (CGAL's periodic Delaunay).

@@ -5,7 +5,7 @@
 #   engine      hyperslice_engine      resident complex, virtual-processor layer, both slicing paths
 #   cluster     hyperslice_cluster     the tetrahedra dealt out to ranks: deals, shares, their pieces merged
 #               hyperslice_mpi         slice under mpirun                     (MPI)
-#   io          hyperslice_io          section writers (PLY, OBJ, VTP)
+#   io          hyperslice_io          section writers (PLY, OBJ, VTP, PVTP, glTF sweeps)
 #   perf        hyperslice_perf        stopwatch, median-of-repeats, peak memory
 #   vtkpeer     hyperslice_vtkpeer     VTK's contour filter: the tests' oracle, bench's peer  (VTK)
 #   topology    hyperslice_topology    the topology timeline: critical points, one slice per interval
@@ -48,9 +48,15 @@ add_library(hyperslice_cluster STATIC cluster/deal.cpp cluster/file_rows.cpp clu
 target_include_directories(hyperslice_cluster PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_cluster PUBLIC hyperslice_engine PRIVATE hs_kernel_headers hs_warnings)
 
-add_library(hyperslice_io STATIC io/surface_writers.cpp)
+add_library(hyperslice_io STATIC io/gltf_sweep.cpp io/surface_writers.cpp)
 target_include_directories(hyperslice_io PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_io PUBLIC hyperslice_engine PRIVATE hs_warnings)
+target_link_libraries(hyperslice_io PUBLIC hyperslice_engine PRIVATE nlohmann_json::nlohmann_json hs_warnings)
+if(HS_WITH_GLTF)
+  target_link_libraries(hyperslice_io PRIVATE TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
+  target_compile_definitions(hyperslice_io PRIVATE HS_HAVE_GLTF=1)
+else()
+  target_compile_definitions(hyperslice_io PRIVATE HS_HAVE_GLTF=0)
+endif()
 
 add_library(hyperslice_perf STATIC perf/memory.cpp)
 target_include_directories(hyperslice_perf PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

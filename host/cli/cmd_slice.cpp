@@ -91,7 +91,7 @@ void add_slice_command(CLI::App& app) {
   add_backend_option(cmd, a->engine.backend);
   cmd->add_option("--device", a->device, "OpenCL device index, or 'list' to list them");
   add_hue_option(cmd, a->engine.hue);
-  cmd->add_option("-o,--output", a->output, "write the section: .ply, .obj, .vtp, or .pvtp (ParaView's parallel file: OUT_K.vtp beside it, one piece per MPI rank, each written by its rank); numbered for a sweep, which gets OUT.pvd too for .vtp and .pvtp");
+  cmd->add_option("-o,--output", a->output, "write the section: .ply, .obj, .vtp, .pvtp (ParaView's parallel file: OUT_K.vtp beside it, one piece per MPI rank, each written by its rank), or .glb / .gltf (glTF 2.0: the whole sweep in one file, a node per offset shown in turn by its animation, meshopt-compressed); the others numbered for a sweep, which gets OUT.pvd too for .vtp and .pvtp");
   cmd->add_flag("--json", a->json, "one JSON object per offset");
   cmd->add_flag("--crossings", a->crossings,
                 "run the self-check once and report, and write as lines, the curves where each section crosses itself");

@@ -9,6 +9,7 @@
 #include "complex/trusted_file.h"
 #include "files/atomic_file.h"
 #include "files/error.h"
+#include "io/gltf_sweep.h"
 #include "io/surface_writers.h"
 
 namespace hs {
@@ -71,10 +72,39 @@ SectionLabels labels_of(const SectionReport& r, const std::string& provenance, c
   return labels;
 }
 
+// A glTF node's extras: the section's labels, the hyperplane's vectors as numbers.
+GltfFrameLabels frame_labels(const SectionReport& r, const std::string& provenance, const Hyperplane& h) {
+  GltfFrameLabels labels;
+  labels.texts.push_back({"complex", provenance});
+  labels.texts.push_back({"normal_text", r.normal_text});
+  labels.numbers.push_back({"offset", r.offset});
+  labels.vectors.push_back({"unit_normal", glm::dvec4(h.normal)});
+  labels.vectors.push_back({"e1", glm::dvec4(h.e1)});
+  labels.vectors.push_back({"e2", glm::dvec4(h.e2)});
+  labels.vectors.push_back({"e3", glm::dvec4(h.e3)});
+  labels.numbers.push_back({"triangles", double(r.surface->num_triangles())});
+  labels.numbers.push_back({"vertices", double(r.surface->num_vertices())});
+  labels.numbers.push_back({"euler", double(r.topology.euler)});
+  labels.numbers.push_back({"components", double(r.topology.components)});
+  if (r.isovalue) {
+    labels.texts.push_back({"field", r.field});
+    labels.numbers.push_back({"isovalue", *r.isovalue});
+  }
+  return labels;
+}
+
 // Every output path of the job, checked (none written yet); the .pvd's path or "".
 std::vector<std::string> output_paths(const SliceJob& job, std::size_t count, std::string& pvd) {
   std::vector<std::string> paths;
   if (job.output.empty()) return paths;
+  // A glTF file holds the whole sweep, a node per offset.
+  if (is_gltf_path(job.output)) {
+    if (!gltf_available())
+      throw ArgumentError("-o " + job.output + ": this build writes no glTF (configured with -DHS_WITH_GLTF=OFF)");
+    if (job.crossings) throw ArgumentError("-o " + job.output + ": a glTF sweep has no self-intersection curves; use .vtp");
+    check_output_path(job.output);
+    return {job.output};
+  }
   for (std::size_t k = 0; k < count; ++k) {
     paths.push_back(numbered(job.output, k, count));
     if (ends_with(paths.back(), ".pvtp")) check_output_path(paths.back());  // its pieces: each process its own
@@ -165,6 +195,8 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     }
   OutputSet outputs;
   std::vector<TimeStep> steps;
+  std::unique_ptr<GltfSweep> gltf;
+  if (writes && !paths.empty() && is_gltf_path(paths[0])) gltf = std::make_unique<GltfSweep>();
   std::optional<SelfCheck> check;  // the double points once, for every section of the run
   if (job.crossings) {
     check = source.selfcheck();
@@ -200,7 +232,9 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     r.ranks = source.rank_figures();
     r.near_miss = job.near_miss;
     if (check) r.near = find_near_misses(s, job.near_miss, &r.crossing);
-    if (parallel) {
+    if (gltf) {
+      gltf->add(s, frame_labels(r, c.provenance, h));
+    } else if (parallel) {
       std::vector<std::string> names;
       for (int p = 0; p < source.pieces(); ++p)
         names.push_back(std::filesystem::path(pvtp_piece_path(paths[k], p)).filename().string());
@@ -208,13 +242,14 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     } else if (!paths.empty()) {
       write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr);
     }
-    if (!paths.empty()) {
+    if (!paths.empty() && !gltf) {
       if (!pvd.empty())
         steps.push_back({r.isovalue ? *r.isovalue : offsets[k], std::filesystem::path(paths[k]).filename().string()});
     }
     on_section(r);
   }
   if (!pvd.empty()) write_pvd(steps, pvd, &outputs);
+  if (gltf) gltf->write(paths[0], &outputs);
   source.before_commit();
   outputs.commit();
 }

@@ -24,7 +24,8 @@ struct SliceJob {
   std::vector<double> offsets{0.0};
   bool isovalues = false;
   // .ply, .obj, .vtp or .pvtp (a ParaView parallel file over one piece per process, each
-  // written by its process); numbered _NNNN for several offsets.
+  // written by its process), numbered _NNNN for several offsets; or .glb / .gltf, the whole
+  // sweep in one glTF file (io/gltf_sweep.h).
   std::string output;
   EngineOptions engine;
   int repeat = 1;          // slices per offset; the report's time is their median

@@ -1,0 +1,64 @@
+// A sweep of sections as one glTF 2.0 file (.glb, or .gltf with its buffer as a data URI), for
+// the web and for Blender: one node per offset with its mesh (POSITION, NORMAL, COLOR_0, and
+// the orientation angle as TEXCOORD_0 = (angle / pi, 0.5), as in the PLY), the hyperplane of
+// each offset in the node's extras, and an animation that shows one node at a time: each
+// offset for kGltfFrameSeconds, by KHR_node_visibility (animated through KHR_animation_pointer)
+// and, for viewers that lack it, by the node's scale (1 while shown, 0 otherwise). The mesh
+// data is compressed by meshoptimizer (EXT_meshopt_compression, required: its fallback buffer
+// holds no bytes: lossless, the triangles in order, though its index codec may rotate a
+// triangle's corners, keeping its winding); the animation's few bytes are not. The document
+// is built and serialized by
+// tinygltf; the buffers' compressed form, which tinygltf cannot express, is set in its JSON.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "engine/surface.h"
+#include "files/atomic_file.h"
+
+namespace hs {
+
+inline constexpr double kGltfFrameSeconds = 0.1;
+
+// What a node's extras say of its section: numbers and 4-vectors under names.
+struct GltfFrameLabels {
+  std::vector<std::pair<std::string, double>> numbers;     // e.g. {"offset", 2.9}
+  std::vector<std::pair<std::string, glm::dvec4>> vectors;  // e.g. {"normal", n}
+  std::vector<std::pair<std::string, std::string>> texts;   // e.g. {"complex", provenance}
+};
+
+// Whether this build writes glTF (HS_WITH_GLTF).
+bool gltf_available();
+
+// Collects the sections of a sweep, each compressed as it is added, and writes them as one
+// file. Throws FileError (files/error.h) where the file cannot be written, std::runtime_error
+// where meshoptimizer refuses a buffer, std::logic_error in a build without glTF.
+class GltfSweep {
+ public:
+  GltfSweep();
+  ~GltfSweep();
+  GltfSweep(const GltfSweep&) = delete;
+  GltfSweep& operator=(const GltfSweep&) = delete;
+
+  // One frame: the section (its vertices, normals, colours and triangles are copied, compressed).
+  void add(const Surface& s, const GltfFrameLabels& labels);
+  std::size_t frames() const;
+  // The file, .glb (binary) or .gltf (JSON), by the rules of files/atomic_file.h (into `set`).
+  void write(const std::string& path, OutputSet* set = nullptr) const;
+
+ private:
+  struct Data;
+  std::unique_ptr<Data> data_;
+};
+
+// .glb or .gltf.
+bool is_gltf_path(const std::string& path);
+
+}  // namespace hs
