@@ -47,7 +47,7 @@ endif()
 
 if(HS_WITH_VTK)
   find_package(VTK QUIET COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonTransforms FiltersCore
-               IOLegacy IOXML IOParallelXML)
+               IOLegacy IOXML IOParallelXML IOGeometry)
   if(NOT VTK_FOUND)
     message(FATAL_ERROR "VTK not found: install the Debian package libvtk9-dev (scripts/setup.sh), or configure with -DHS_WITH_VTK=OFF (then .vtu and .vtk are refused)")
   endif()

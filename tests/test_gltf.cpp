@@ -11,10 +11,21 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include <tiny_gltf.h>
+
+#if HS_WITH_VTK
+#include <vtkCompositeDataIterator.h>
+#include <vtkGLTFReader.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#endif
 
 #include "cli_support.h"
 #include "engine/engine.h"
@@ -205,6 +216,48 @@ TEST(Gltf, TheCommandWritesOneFileForTheSweepOrRefuses) {
   EXPECT_FALSE(std::filesystem::exists(d + "/c.glb"));
   r = test::run("slice " + d + "/g.hsc --offset 2.9 -o " + d + "/no/such/x.glb");
   EXPECT_NE(r.rc, 0);
+}
+
+// --no-compress: plain buffers, which any glTF reader takes: tinygltf's loader and VTK's
+// vtkGLTFReader read every section's triangles.
+TEST(Gltf, UncompressedSweepsAreReadByTinygltfAndVtk) {
+  if (!gltf_available()) GTEST_SKIP() << "built without glTF";
+  const std::string d = test::dir();
+  ASSERT_EQ(test::run("mesh --sites 1500 -q -o " + d + "/u.hsc").rc, 0);
+  const test::Result one = test::run("slice " + d + "/u.hsc --sweep 0.5:6.5:4 --json");
+  ASSERT_EQ(one.rc, 0) << one.err;
+  std::vector<int> triangles;
+  std::istringstream lines(one.out);
+  for (std::string line; std::getline(lines, line);) triangles.push_back(nlohmann::json::parse(line)["triangles"]);
+  ASSERT_EQ(triangles.size(), 4u);
+  ASSERT_EQ(test::run("slice " + d + "/u.hsc --sweep 0.5:6.5:4 --no-compress -o " + d + "/u.glb").rc, 0);
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model m;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&m, &err, &warn, d + "/u.glb")) << err;
+  EXPECT_TRUE(m.extensionsRequired.empty());
+  ASSERT_EQ(m.nodes.size(), 4u);
+  int total = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const tinygltf::Primitive& p = m.meshes[m.nodes[k].mesh].primitives[0];
+    EXPECT_EQ(m.accessors[p.indices].count, 3u * triangles[k]) << k;
+    EXPECT_EQ(m.nodes[k].scale[0], k == 0 ? 1.0 : 0.0);
+    total += triangles[k];
+  }
+  EXPECT_GT(std::filesystem::file_size(d + "/u.glb"), 0u);
+#if HS_WITH_VTK
+  vtkNew<vtkGLTFReader> reader;
+  reader->SetFileName((d + "/u.glb").c_str());
+  reader->Update();
+  vtkMultiBlockDataSet* out = reader->GetOutput();
+  ASSERT_NE(out, nullptr);
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(out->NewIterator());
+  vtkIdType polys = 0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    if (auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject())) polys += pd->GetNumberOfPolys();
+  EXPECT_EQ(polys, total);
+#endif
 }
 
 }  // namespace

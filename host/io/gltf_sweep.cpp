@@ -34,7 +34,7 @@ namespace {
 // One attribute or index stream of a frame: its raw size and its meshopt encoding.
 struct Stream {
   std::size_t count = 0, stride = 0;  // elements (vertices, or indices) and bytes each
-  std::vector<unsigned char> encoded;
+  std::vector<unsigned char> encoded;  // meshopt's encoding, or the raw bytes uncompressed
   std::size_t raw_bytes() const { return count * stride; }
 };
 
@@ -50,10 +50,11 @@ std::size_t aligned4(std::size_t n) { return (n + 3) & ~std::size_t(3); }
 }  // namespace
 
 struct GltfSweep::Data {
+  bool compress = true;
   std::vector<Frame> frames;
 };
 
-GltfSweep::GltfSweep() : data_(std::make_unique<Data>()) {}
+GltfSweep::GltfSweep(bool compress) : data_(std::make_unique<Data>()) { data_->compress = compress; }
 GltfSweep::~GltfSweep() = default;
 std::size_t GltfSweep::frames() const { return data_->frames.size(); }
 
@@ -61,20 +62,29 @@ std::size_t GltfSweep::frames() const { return data_->frames.size(); }
 
 namespace {
 
-Stream encode_vertices(const void* data, std::size_t count, std::size_t stride) {
+Stream encode_vertices(const void* data, std::size_t count, std::size_t stride, bool compress) {
   Stream s;
   s.count = count;
   s.stride = stride;
+  if (!compress) {
+    s.encoded.assign(static_cast<const unsigned char*>(data), static_cast<const unsigned char*>(data) + count * stride);
+    return s;
+  }
   s.encoded.resize(meshopt_encodeVertexBufferBound(count, stride));
   s.encoded.resize(meshopt_encodeVertexBuffer(s.encoded.data(), s.encoded.size(), data, count, stride));
   if (s.encoded.empty()) throw std::runtime_error("meshoptimizer could not encode a vertex stream");
   return s;
 }
 
-Stream encode_indices(const std::vector<std::uint32_t>& indices, std::size_t vertices) {
+Stream encode_indices(const std::vector<std::uint32_t>& indices, std::size_t vertices, bool compress) {
   Stream s;
   s.count = indices.size();
   s.stride = 4;
+  if (!compress) {
+    const unsigned char* c = reinterpret_cast<const unsigned char*>(indices.data());
+    s.encoded.assign(c, c + 4 * indices.size());
+    return s;
+  }
   s.encoded.resize(meshopt_encodeIndexBufferBound(indices.size(), vertices));
   s.encoded.resize(meshopt_encodeIndexBuffer(s.encoded.data(), s.encoded.size(), indices.data(), indices.size()));
   if (s.encoded.empty()) throw std::runtime_error("meshoptimizer could not encode an index stream");
@@ -114,11 +124,12 @@ void GltfSweep::add(const Surface& s, const GltfFrameLabels& labels) {
       uv[2 * v + 1] = 0.5f;
       rgba[v] = s.rgba[v] | 0xFF000000u;  // 0xAABBGGRR: bytes R, G, B, A in memory, as COLOR_0 wants
     }
-    f.position = encode_vertices(xyz.data(), V, 12);
-    f.normal = encode_vertices(nrm.data(), V, 12);
-    f.colour = encode_vertices(rgba.data(), V, 4);
-    f.uv = encode_vertices(uv.data(), V, 8);
-    f.index = encode_indices(s.triangles, V);
+    const bool z = data_->compress;
+    f.position = encode_vertices(xyz.data(), V, 12, z);
+    f.normal = encode_vertices(nrm.data(), V, 12, z);
+    f.colour = encode_vertices(rgba.data(), V, 4, z);
+    f.uv = encode_vertices(uv.data(), V, 8, z);
+    f.index = encode_indices(s.triangles, V, z);
   }
   data_->frames.push_back(std::move(f));
 }
@@ -133,14 +144,16 @@ void GltfSweep::write(const std::string& path, OutputSet* set) const {
   std::vector<unsigned char> bin;  // buffer 0: the compressed streams, then the animation
   std::size_t fallback = 0;        // buffer 1's length: the streams uncompressed, no bytes stored
   std::vector<std::pair<int, nlohmann::ordered_json>> compressed;  // each view's extension
+  const bool compress = data_->compress;
   auto add_view = [&](const Stream& s, bool indices) {
     tinygltf::BufferView v;
-    v.buffer = 1;
-    v.byteOffset = fallback;
+    v.buffer = compress ? 1 : 0;
+    v.byteOffset = compress ? fallback : bin.size();
     v.byteLength = s.raw_bytes();
     if (!indices) v.byteStride = s.stride;
     v.target = indices ? TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER : TINYGLTF_TARGET_ARRAY_BUFFER;
-    compressed.push_back({static_cast<int>(m.bufferViews.size()),
+    if (compress)
+      compressed.push_back({static_cast<int>(m.bufferViews.size()),
                           {{"buffer", 0},
                            {"byteOffset", bin.size()},
                            {"byteLength", s.encoded.size()},
@@ -251,9 +264,12 @@ void GltfSweep::write(const std::string& path, OutputSet* set) const {
     visibility_samplers.push_back(static_cast<int>(animation.samplers.size() - 1));
   }
   m.animations.push_back(animation);
-  m.buffers.resize(2);
-  m.extensionsUsed = {"EXT_meshopt_compression", "KHR_node_visibility", "KHR_animation_pointer"};
-  m.extensionsRequired = {"EXT_meshopt_compression"};
+  m.buffers.resize(compress ? 2 : 1);
+  m.extensionsUsed = {"KHR_node_visibility", "KHR_animation_pointer"};
+  if (compress) {
+    m.extensionsUsed.insert(m.extensionsUsed.begin(), "EXT_meshopt_compression");
+    m.extensionsRequired = {"EXT_meshopt_compression"};
+  }
 
   tinygltf::TinyGLTF writer;
   std::ostringstream text;
@@ -280,9 +296,10 @@ void GltfSweep::write(const std::string& path, OutputSet* set) const {
     }
     buffer0["uri"] = uri;
   }
-  j["buffers"] = nlohmann::ordered_json::array(
-      {buffer0, {{"byteLength", std::max<std::size_t>(fallback, 4)},
-                 {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}});
+  j["buffers"] = nlohmann::ordered_json::array({buffer0});
+  if (compress)
+    j["buffers"].push_back({{"byteLength", std::max<std::size_t>(fallback, 4)},
+                            {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
   for (const auto& [view, ext] : compressed) j["bufferViews"][view]["extensions"]["EXT_meshopt_compression"] = ext;
   for (std::size_t k = 0; k < K; ++k)
     j["animations"][0]["channels"].push_back(

@@ -42,7 +42,9 @@ bool gltf_available();
 // where meshoptimizer refuses a buffer, std::logic_error in a build without glTF.
 class GltfSweep {
  public:
-  GltfSweep();
+  // compress: the meshes meshopt-compressed (EXT_meshopt_compression, required); false: plain
+  // buffers any glTF reader takes, about twice the size.
+  explicit GltfSweep(bool compress = true);
   ~GltfSweep();
   GltfSweep(const GltfSweep&) = delete;
   GltfSweep& operator=(const GltfSweep&) = delete;

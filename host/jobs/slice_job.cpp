@@ -196,7 +196,7 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
   OutputSet outputs;
   std::vector<TimeStep> steps;
   std::unique_ptr<GltfSweep> gltf;
-  if (writes && !paths.empty() && is_gltf_path(paths[0])) gltf = std::make_unique<GltfSweep>();
+  if (writes && !paths.empty() && is_gltf_path(paths[0])) gltf = std::make_unique<GltfSweep>(job.compress);
   std::optional<SelfCheck> check;  // the double points once, for every section of the run
   if (job.crossings) {
     check = source.selfcheck();

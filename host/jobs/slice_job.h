@@ -30,6 +30,7 @@ struct SliceJob {
   EngineOptions engine;
   int repeat = 1;          // slices per offset; the report's time is their median
   bool crossings = false;  // the self-check once, its curves cut with every section
+  bool compress = true;    // glTF: meshopt-compressed meshes (false: plain, for readers without meshopt)
   double near_miss = kNearMissFactor;
 };
 
