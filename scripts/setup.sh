@@ -22,6 +22,7 @@ packages=(
   libcgal-dev                         # CGAL: the seams' Delaunay step, and the tests' oracle of them
   libtbb-dev                          # TBB: CGAL's Delaunay step on every thread
   libtinygltf-dev libmeshoptimizer-dev  # sweeps as glTF 2.0, meshopt-compressed
+  python3-meshio                      # the tests read every .vtu back with meshio
   libopenmpi-dev openmpi-bin          # slice under mpirun (OpenMPI)
   libglfw3-dev libimgui-dev           # the interactive viewer
   ffmpeg                              # render --sweep's MP4 and GIF (optional at run time; tested)

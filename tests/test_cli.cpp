@@ -51,6 +51,33 @@ TEST(Cli, MeshThenInfoJsonReportsAClosedOrientableManifold) {
 
 // Either library triangulates the seams; for sites in general position both give the same
 // complex, and the provenance names the one that is not the default.
+// meshio, as much of the Python world reads meshes, reads the .vtu the commands write (one
+// writer for mesh --vtu and import --vtu), with w alone as a point array.
+TEST(Cli, MeshioReadsTheVtuFiles) {
+  const std::string python = "/usr/bin/python3";
+  if (run(python + " -c 'import meshio'", false).rc != 0) GTEST_SKIP() << "no meshio (Debian: python3-meshio)";
+  const std::string d = dir();
+  ASSERT_EQ(run("mesh --sites 1000 -q -o " + d + "/mio.hsc --vtu " + d + "/mio.vtu").rc, 0);
+  const std::string script =
+      "import meshio, sys\n"
+      "for path in sys.argv[1:]:\n"
+      "    m = meshio.read(path)\n"
+      "    tets = sum(len(c.data) for c in m.cells if c.type == 'tetra')\n"
+      "    print(path.split('/')[-1], len(m.points), tets, ' '.join(sorted(m.point_data)))\n";
+  std::ofstream(d + "/read.py") << script;
+  const Result r = run(python + " " + d + "/read.py " + d + "/mio.vtu", false);
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto info = nlohmann::json::parse(run("info " + d + "/mio.hsc --json").out);
+  std::istringstream line(r.out);
+  std::string name, arrays;
+  long points = 0, tets = 0;
+  line >> name >> points >> tets;
+  std::getline(line, arrays);
+  EXPECT_EQ(points, info["vertices"].get<long>());
+  EXPECT_EQ(tets, info["tets"].get<long>());
+  for (const char* a : {"R4", "normal4", "param", "w"}) EXPECT_NE(arrays.find(a), std::string::npos) << a << ":" << arrays;
+}
+
 TEST(Cli, MeshWithEitherTriangulator) {
   std::string body[2];
   int k = 0;
@@ -237,6 +264,11 @@ TEST(Cli, SliceJsonReportsTheSectionOnBothBackends) {
   for (const char* name : {"Name=\"e1\"", "Name=\"e3\"", "Name=\"unit_normal\"", "Name=\"offset\"", "Name=\"triangles\"",
                            "Name=\"euler\""})
     EXPECT_NE(vtp.find(name), std::string::npos) << name;
+  // The collection's times to the last bit, as the field data has the offsets (17 digits).
+  ASSERT_EQ(run("slice " + file + " --sweep 0:1:4 -o " + dir() + "/third.vtp").rc, 0);
+  EXPECT_NE(slurp(dir() + "/third.pvd").find("timestep=\"0.33333333333333331\""), std::string::npos)
+      << slurp(dir() + "/third.pvd");
+  EXPECT_NE(slurp(dir() + "/third_0001.vtp").find(">0.33333333333333331<"), std::string::npos);
   r = run("slice " + file + " --offset 3 --json");  // misses the sphere: empty, not an error
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["triangles"], 0);

@@ -698,9 +698,14 @@ TEST(VtuExport, ProjectionsReadBackByVtk) {
     reader->Update();
     vtkUnstructuredGrid* grid = reader->GetOutput();
     ASSERT_EQ(grid->GetNumberOfPoints(), c.num_vertices());
-    auto* name = vtkStringArray::SafeDownCast(grid->GetFieldData()->GetAbstractArray("projection"));
-    ASSERT_NE(name, nullptr);
-    EXPECT_EQ(name->GetValue(0), vtu_projection_name(projection));
+    vtkDataArray* code = grid->GetFieldData()->GetArray("projection");
+    ASSERT_NE(code, nullptr);
+    EXPECT_EQ(code->GetTuple1(0), static_cast<double>(projection));
+    vtkDataArray* w = grid->GetPointData()->GetArray("w");
+    ASSERT_NE(w, nullptr);
+    EXPECT_EQ(grid->GetPointData()->GetScalars(), w);
+    for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); v += 97)
+      EXPECT_EQ(float(w->GetTuple1(v)), c.position[static_cast<std::size_t>(v)].w) << v;
     std::set<std::array<float, 3>> distinct;
     for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v) {
       double p[3];

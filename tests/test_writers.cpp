@@ -39,16 +39,19 @@ TEST(Writers, PlyReadsBackExactly) {
   EXPECT_NE(header.find("format binary_little_endian 1.0"), std::string::npos);
   EXPECT_NE(header.find("element vertex " + std::to_string(s.num_vertices()) + "\n"), std::string::npos);
   EXPECT_NE(header.find("element face " + std::to_string(s.num_triangles()) + "\n"), std::string::npos);
-  EXPECT_NE(header.find("property float angle\nproperty float u\nproperty float v\n"), std::string::npos);
-  ASSERT_EQ(bytes.size(), end + 39 * s.num_vertices() + 13 * s.num_triangles());
+  EXPECT_NE(header.find("property float angle\nproperty float u\nproperty float v\nproperty float s\nproperty float t\n"),
+            std::string::npos);
+  ASSERT_EQ(bytes.size(), end + 47 * s.num_vertices() + 13 * s.num_triangles());
   const char* p = bytes.data() + end;
-  for (std::size_t v = 0; v < s.num_vertices(); ++v, p += 39) {
-    float f[6], angle, uv[2];
+  for (std::size_t v = 0; v < s.num_vertices(); ++v, p += 47) {
+    float f[6], angle, uv[4];
     std::memcpy(f, p, 24);
     std::memcpy(&angle, p + 27, 4);
-    std::memcpy(uv, p + 31, 8);
+    std::memcpy(uv, p + 31, 16);
     ASSERT_NEAR(uv[0] * 3.14159265f, angle, 1e-6f);  // the angle survives readers that keep only u, v
     ASSERT_EQ(uv[1], 0.5f);
+    ASSERT_EQ(uv[2], uv[0]);  // and those that keep only s, t
+    ASSERT_EQ(uv[3], 0.5f);
     for (int k = 0; k < 3; ++k) {
       ASSERT_EQ(f[k], s.position[v][k]);
       ASSERT_EQ(f[3 + k], s.normal[v][k]);

@@ -99,14 +99,15 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
       << "property float x\nproperty float y\nproperty float z\n"
       << "property float nx\nproperty float ny\nproperty float nz\n"
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float angle\n"
-      // The angle again as a texture coordinate u = angle / pi (v = 0.5): VTK's and Blender's
-      // PLY readers drop unknown properties but keep u and v (as TCoords, as a UV map).
-      << "property float u\nproperty float v\n"
+      // The angle again as a texture coordinate u = angle / pi (v = 0.5), under both names the
+      // readers know: VTK's PLY reader keeps u v (as TCoords), Blender's only s t (as a UV
+      // map), MeshLab's s t; each drops the properties it does not know.
+      << "property float u\nproperty float v\nproperty float s\nproperty float t\n"
       << "element face " << s.num_triangles() << "\nproperty list uchar uint vertex_indices\n";
     if (E > 0) f << "element edge " << E << "\nproperty int vertex1\nproperty int vertex2\n";
     f << "end_header\n";
     std::vector<char> buf;
-    buf.reserve(s.num_vertices() * 39);
+    buf.reserve(s.num_vertices() * 47);
     for (std::size_t v = 0; v < s.num_vertices(); ++v) {
       const float xyz[7] = {s.position[v].x, s.position[v].y, s.position[v].z,
                             s.normal[v].x,   s.normal[v].y,   s.normal[v].z, s.normal[v].w};
@@ -117,9 +118,9 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
                                     static_cast<unsigned char>((c >> 16) & 0xFF)};
       buf.insert(buf.end(), rgb, rgb + 3);
       buf.insert(buf.end(), p + 24, p + 28);
-      const float uv[2] = {s.normal[v].w / 3.14159265f, 0.5f};
+      const float uv[4] = {s.normal[v].w / 3.14159265f, 0.5f, s.normal[v].w / 3.14159265f, 0.5f};
       const char* q = reinterpret_cast<const char*>(uv);
-      buf.insert(buf.end(), q, q + 8);
+      buf.insert(buf.end(), q, q + 16);
     }
     for (std::size_t k = 0; k < L; ++k) {
       const glm::vec4 p = lines->points[k];
@@ -128,9 +129,9 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
       buf.insert(buf.end(), x, x + 24);
       const unsigned char rgb[3] = {kCrossingRgba & 0xFF, (kCrossingRgba >> 8) & 0xFF, (kCrossingRgba >> 16) & 0xFF};
       buf.insert(buf.end(), rgb, rgb + 3);
-      const float tail[3] = {0.0f, 0.0f, 0.5f};
+      const float tail[5] = {0.0f, 0.0f, 0.5f, 0.0f, 0.5f};
       const char* t = reinterpret_cast<const char*>(tail);
-      buf.insert(buf.end(), t, t + 12);
+      buf.insert(buf.end(), t, t + 20);
     }
     f.write(buf.data(), static_cast<std::streamsize>(buf.size()));
     for (std::size_t t = 0; t < s.num_triangles(); ++t) {
@@ -211,7 +212,7 @@ void write_pvd(const std::vector<TimeStep>& steps, const std::string& path, Outp
   const FileWriter write = [&](std::ostream& out) {
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
-    out.precision(9);
+    out.precision(17);  // the offsets as the field data has them, to the last bit
     for (const TimeStep& t : steps)
       out << "    <DataSet timestep=\"" << t.time << "\" group=\"\" part=\"0\" file=\"" << xml_escaped(t.file) << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";

@@ -25,8 +25,9 @@ struct SectionLabels {
 // or empty): their points follow the surface's vertices, with a zero normal, angle 0 and the
 // curve colour, and the segments are written as the format's lines.
 //
-// PLY, binary little-endian: vertex x y z nx ny nz (float) red green blue (uchar) angle u v
-// (float; u = angle / pi, v = 0.5, for readers that keep only texture coordinates); face
+// PLY, binary little-endian: vertex x y z nx ny nz (float) red green blue (uchar) angle u v s t
+// (float; u = s = angle / pi, v = t = 0.5, for readers that keep only texture coordinates,
+// under either name); face
 // vertex_indices (uchar count, uint indices); with lines, edge vertex1 vertex2 (int).
 void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
                const Polylines* lines = nullptr);

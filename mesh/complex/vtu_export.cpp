@@ -94,8 +94,19 @@ void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set, Vtu
 
   VtkXmlWriter w("UnstructuredGrid", "NumberOfPoints=\"" + std::to_string(V) + "\" NumberOfCells=\"" +
                                          std::to_string(T) + "\"");
-  w.field_string("projection", vtu_projection_name(projection));
-  w.open("PointData");
+  // Numbers only in the field data: meshio refuses a file with a string array in it.
+  w.field_number("projection", static_cast<double>(projection));
+  // w alone, so that ParaView's Contour runs on it without a Calculator; a field's graph also
+  // carries the field by its name (F = w / K).
+  std::vector<float> height(V), field(c.is_graph() ? V : 0);
+  for (std::uint64_t v = 0; v < V; ++v) height[v] = c.position[v].w;
+  for (std::uint64_t v = 0; v < field.size(); ++v) field[v] = static_cast<float>(double(c.position[v].w) / c.field_scale);
+  w.open("PointData", "Scalars=\"w\"");
+  w.array("Float32", "w", 1, height.data(), 4 * V);
+  if (!field.empty()) {
+    const bool taken = c.field_name == "w" || c.field_name == "R4" || c.field_name == "normal4" || c.field_name == "param";
+    w.array("Float32", taken ? c.field_name + "_field" : c.field_name, 1, field.data(), 4 * V);
+  }
   w.array("Float32", "R4", 4, c.position.data(), 16 * V);
   if (!c.normal4.empty()) w.array("Float32", "normal4", 4, c.normal4.data(), 16 * V);
   if (c.has_param()) w.array("Float32", "param", 3, c.param.data(), 12 * V);

@@ -24,9 +24,12 @@ inline constexpr double kStereographicPole[4] = {0.1, 0.2, 0.3, 0.92736184954957
 VtuProjection parse_vtu_projection(const std::string& name);
 const char* vtu_projection_name(VtuProjection p);
 
-// Points by `projection`; point data "R4" (all four coordinates), "normal4" and "param" (a
-// model's point of P, where the complex has one: not sphere3, not imported meshes); cell data
-// "tet" (the tetrahedron id); field data "projection" (its name). Written by the rules of
+// Points by `projection`; point data "w" (the fourth coordinate alone, the active scalars: a
+// ParaView Contour on it gives the sections w = d), the field by its name on a field's graph
+// (F = w / K), "R4" (all four coordinates), "normal4" and "param" (a model's point of P, where
+// the complex has one: not sphere3, not imported meshes); cell data "tet" (the tetrahedron
+// id); field data "projection", the projection's number (VtuProjection: 0 xyz, 1 xyw, 2 xzw,
+// 3 yzw, 4 stereographic; no strings, which meshio refuses). Written by the rules of
 // files/atomic_file.h (into `set` when given). Throws FileError.
 void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set = nullptr,
                VtuProjection projection = VtuProjection::Xyz);

@@ -55,9 +55,11 @@ void VtkXmlWriter::array(const char* type, const std::string& name, int componen
                          std::uint64_t bytes) {
   xml_ << std::string(2 * depth_, ' ') << "<DataArray type=\"" << type << "\""
        << (name.empty() ? "" : " Name=\"" + name + "\"") << " NumberOfComponents=\"" << components
-       << "\" format=\"appended\" offset=\"" << offset_ << "\"/>\n";
+       << "\" format=\"appended\" offset=\"";
+  before_offset_.push_back(xml_.str());
+  xml_.str("");
+  xml_ << "\"/>\n";
   blocks_.push_back({data, bytes});
-  offset_ += 8 + bytes;
 }
 
 void VtkXmlWriter::write(const std::string& path, OutputSet* set) const {
@@ -65,8 +67,19 @@ void VtkXmlWriter::write(const std::string& path, OutputSet* set) const {
     f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"" << type_ << "\" version=\"1.0\" "
       << "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <" << type_ << ">\n";
     if (!field_data_.str().empty()) f << "    <FieldData>\n" << field_data_.str() << "    </FieldData>\n";
-    f << "    <Piece " << piece_attributes_ << ">\n" << xml_.str() << "    </Piece>\n  </" << type_ << ">\n  <AppendedData encoding=\"raw\">\n   _";
-    for (const Block& b : blocks_) {
+    // The blocks follow in the reverse order of their arrays in the XML (the last array's
+    // block first). VTK reads a block wherever its offset points; meshio, converting the raw
+    // blocks in their order, looks each offset up in the XML after rewriting the ones before,
+    // and in declaration order a rewritten offset can equal a later raw one (seen: a .vtu's
+    // `param` and `tet` swapped). In reverse order the array it looks for comes first.
+    std::vector<std::uint64_t> offset(blocks_.size(), 0);
+    std::uint64_t at = 0;
+    for (std::size_t k = blocks_.size(); k-- > 0;) offset[k] = at, at += 8 + blocks_[k].bytes;
+    f << "    <Piece " << piece_attributes_ << ">\n";
+    for (std::size_t k = 0; k < blocks_.size(); ++k) f << before_offset_[k] << offset[k];
+    f << xml_.str() << "    </Piece>\n  </" << type_ << ">\n  <AppendedData encoding=\"raw\">\n   _";
+    for (std::size_t k = blocks_.size(); k-- > 0;) {
+      const Block& b = blocks_[k];
       f.write(reinterpret_cast<const char*>(&b.bytes), 8);
       f.write(static_cast<const char*>(b.data), static_cast<std::streamsize>(b.bytes));
     }

@@ -40,7 +40,9 @@ class VtkXmlWriter {
   std::string type_, piece_attributes_;
   std::ostringstream field_data_, xml_;
   std::vector<Block> blocks_;
-  std::uint64_t offset_ = 0;
+  // The piece's XML up to each array's offset value (xml_ holds what follows the last): the
+  // offsets are known only at write(), since the blocks are appended in reverse order.
+  std::vector<std::string> before_offset_;
   int depth_ = 3;
 };
 
