@@ -264,6 +264,12 @@ TEST(Cli, SliceJsonReportsTheSectionOnBothBackends) {
   for (const char* name : {"Name=\"e1\"", "Name=\"e3\"", "Name=\"unit_normal\"", "Name=\"offset\"", "Name=\"triangles\"",
                            "Name=\"euler\""})
     EXPECT_NE(vtp.find(name), std::string::npos) << name;
+  // The hyperplane as numbers a ParaView Calculator can use: 4-tuples of Float64.
+  for (const char* name : {"normal", "unit_normal", "e1", "e2", "e3"})
+    EXPECT_NE(vtp.find("type=\"Float64\" Name=\"" + std::string(name) + "\" NumberOfComponents=\"4\""), std::string::npos)
+        << name;
+  EXPECT_NE(vtp.find("Name=\"unit_normal\" NumberOfComponents=\"4\" NumberOfTuples=\"1\" format=\"ascii\">0 0 0 1<"),
+            std::string::npos);
   // The collection's times to the last bit, as the field data has the offsets (17 digits).
   ASSERT_EQ(run("slice " + file + " --sweep 0:1:4 -o " + dir() + "/third.vtp").rc, 0);
   EXPECT_NE(slurp(dir() + "/third.pvd").find("timestep=\"0.33333333333333331\""), std::string::npos)

@@ -82,7 +82,7 @@ void add_slice_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("slice", "Cut a complex by the hyperplane n.x = d and report or write the section");
   cmd->add_option("file", a->file, "complex file written by 'hyperslice mesh'");
   add_revalidate_option(cmd);
-  auto* off = cmd->add_option("--offset", a->offset, "offset d of the hyperplane n.x = d")->capture_default_str();
+  auto* off = cmd->add_option("--offset", a->offset, "offset d of the hyperplane n.x = d (n normalized); a vertex on it (n.x = d exactly) counts as above, so a section never holds a face of a tetrahedron")->capture_default_str();
   cmd->add_option("--sweep", a->sweep, "A:B:COUNT: COUNT offsets from A to B (inclusive); JSON Lines with --json")
       ->excludes(off);
   cmd->add_option("--isovalues", a->isovalues,

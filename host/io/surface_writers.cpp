@@ -39,6 +39,12 @@ std::vector<std::string> label_lines(const SectionLabels& labels) {
     v << value;
     lines.push_back(one_line(name) + " " + v.str());
   }
+  for (const auto& [name, x] : labels.vectors) {
+    std::ostringstream v;
+    v.precision(9);
+    v << x.x << ',' << x.y << ',' << x.z << ',' << x.w;
+    lines.push_back(one_line(name) + " " + v.str());
+  }
   return lines;
 }
 
@@ -199,6 +205,7 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const 
   VtkXmlWriter w("PolyData", polydata_counts(V, E, F));
   for (const auto& [name, value] : labels.texts) w.field_string(name, value);
   for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
+  for (const auto& [name, value] : labels.vectors) w.field_vector(name, value);
   w.open("PointData", "Normals=\"Normals\"");
   w.array("Float32", "Normals", 3, nrm.data(), 12 * V);
   w.array("Float32", "angle", 1, angle.data(), 4 * V);

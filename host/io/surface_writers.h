@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "files/atomic_file.h"
 #include "engine/surface.h"
 
@@ -18,6 +20,9 @@ namespace hs {
 // characters replaced).
 struct SectionLabels {
   std::vector<std::pair<std::string, double>> numbers;     // e.g. {"isovalue", 0.5}
+  // 4-vectors: in VTP one tuple of 4 Float64 components (a ParaView Calculator can use them),
+  // in PLY and OBJ comments "name x,y,z,w".
+  std::vector<std::pair<std::string, glm::dvec4>> vectors;  // e.g. {"unit_normal", n}
   std::vector<std::pair<std::string, std::string>> texts;  // e.g. {"field", "temperature"}
 };
 

@@ -29,13 +29,6 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-std::string vec_text(const glm::vec4& v) {
-  std::ostringstream text;
-  text.precision(9);
-  text << v.x << "," << v.y << "," << v.z << "," << v.w;
-  return text.str();
-}
-
 // What a section's file says of it: the complex, the hyperplane in full (the section's x, y, z
 // are along e1, e2, e3), the counts, and the crossings where the job has them. A piece of a
 // parallel file (piece >= 0) has its own counts, its number and the count of pieces, and not
@@ -44,12 +37,12 @@ SectionLabels labels_of(const SectionReport& r, const std::string& provenance, c
                         const Surface* piece = nullptr, int piece_index = -1, int pieces = 0) {
   SectionLabels labels;
   labels.texts.push_back({"complex", provenance});
-  labels.texts.push_back({"normal", r.normal_text});
+  labels.vectors.push_back({"normal", r.normal});
   labels.numbers.push_back({"offset", r.offset});
-  labels.texts.push_back({"unit_normal", vec_text(h.normal)});
-  labels.texts.push_back({"e1", vec_text(h.e1)});
-  labels.texts.push_back({"e2", vec_text(h.e2)});
-  labels.texts.push_back({"e3", vec_text(h.e3)});
+  labels.vectors.push_back({"unit_normal", glm::dvec4(h.normal)});
+  labels.vectors.push_back({"e1", glm::dvec4(h.e1)});
+  labels.vectors.push_back({"e2", glm::dvec4(h.e2)});
+  labels.vectors.push_back({"e3", glm::dvec4(h.e3)});
   const Surface& counted = piece ? *piece : *r.surface;
   labels.numbers.push_back({"triangles", double(counted.num_triangles())});
   labels.numbers.push_back({"vertices", double(counted.num_vertices())});
@@ -212,6 +205,7 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     r.time = time_repeated(job.repeat, [&] { source.slice(h, s); });
     r.offset = offsets[k];
     r.normal_text = job.normal_text;
+    r.normal = job.normal;
     if (isosurface) r.isovalue = offsets[k] / c.field_scale, r.field = c.field_name;
     r.tets = static_cast<std::size_t>(c.tets);
     r.surface = &s;

@@ -51,6 +51,7 @@ struct RankFigures {
 struct SectionReport {
   double offset = 0.0;
   std::string normal_text;
+  glm::dvec4 normal{0, 0, 0, 1};  // as the job gave it (not normalized)
   std::optional<double> isovalue;  // a graph complex cut along w: the field value
   std::string field;
   std::size_t tets = 0;              // of the complex

@@ -33,6 +33,14 @@ void VtkXmlWriter::field_number(const std::string& name, double value) {
               << "\" NumberOfTuples=\"1\" format=\"ascii\">" << v.str() << "</DataArray>\n";
 }
 
+void VtkXmlWriter::field_vector(const std::string& name, const glm::dvec4& value) {
+  std::ostringstream v;
+  v.precision(17);
+  v << value.x << ' ' << value.y << ' ' << value.z << ' ' << value.w;
+  field_data_ << "      <DataArray type=\"Float64\" Name=\"" << xml_attribute(name)
+              << "\" NumberOfComponents=\"4\" NumberOfTuples=\"1\" format=\"ascii\">" << v.str() << "</DataArray>\n";
+}
+
 void VtkXmlWriter::field_string(const std::string& name, const std::string& value) {
   // VTK's ASCII string arrays: each byte as a decimal code, each string ended by 0.
   field_data_ << "      <DataArray type=\"String\" Name=\"" << xml_attribute(name)

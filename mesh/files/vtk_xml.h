@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "files/atomic_file.h"
 
 namespace hs {
@@ -23,6 +25,8 @@ class VtkXmlWriter {
   // Field data of the whole dataset (what ParaView shows as the dataset's "Field Data"): one
   // number, or one string, under a name.
   void field_number(const std::string& name, double value);
+  // One tuple of four numbers (Float64, 17 digits).
+  void field_vector(const std::string& name, const glm::dvec4& value);
   void field_string(const std::string& name, const std::string& value);
   // A data array of `components` values per tuple, `bytes` long, appended after the XML. The
   // data must stay alive until write(). type: "Float32", "Int32", "Int64", "UInt8". An empty
