@@ -52,8 +52,9 @@ TEST(Cli, MeshThenInfoJsonReportsAClosedOrientableManifold) {
 // Either library triangulates the seams; for sites in general position both give the same
 // complex, and the provenance names the one that is not the default.
 // meshio, as much of the Python world reads meshes, reads the .vtu the commands write (one
-// writer for mesh --vtu and import --vtu), with w alone as a point array.
-TEST(Cli, MeshioReadsTheVtuFiles) {
+// writer for mesh --vtu and import --vtu), with w alone as a point array, and the PLY and OBJ
+// sections, crossing curves included.
+TEST(Cli, MeshioReadsTheVtuPlyAndObjFiles) {
   const std::string python = "/usr/bin/python3";
   if (run(python + " -c 'import meshio'", false).rc != 0) GTEST_SKIP() << "no meshio (Debian: python3-meshio)";
   const std::string d = dir();
@@ -76,6 +77,34 @@ TEST(Cli, MeshioReadsTheVtuFiles) {
   EXPECT_EQ(points, info["vertices"].get<long>());
   EXPECT_EQ(tets, info["tets"].get<long>());
   for (const char* a : {"R4", "normal4", "param", "w"}) EXPECT_NE(arrays.find(a), std::string::npos) << a << ":" << arrays;
+  // Sections with their crossing curves: the PLY's surface alone (the curves beside it, in a PLY
+  // of vertices and edges, which meshio's PLY reader does not take), the OBJ's curve points each
+  // with a vn and a vt.
+  ASSERT_EQ(run("mesh --model " + std::string(HS_SOURCE_DIR) + "/mesh/models/figure8_torus3.toml --sites 1500 -q -o " + d + "/f8.hsc").rc, 0);
+  const Result x = run("slice " + d + "/f8.hsc --offset 0.1 --crossings --json -o " + d + "/x.ply");
+  ASSERT_EQ(x.rc, 0) << x.err;
+  const auto j = nlohmann::json::parse(x.out);
+  ASSERT_GT(j["self_intersection"]["segments"].get<long>(), 0) << x.out;
+  ASSERT_EQ(run("slice " + d + "/f8.hsc --offset 0.1 --crossings -o " + d + "/x.obj").rc, 0);
+  const std::string curves = slurp(d + "/x_crossings.ply");
+  EXPECT_NE(curves.find("element edge " + std::to_string(j["self_intersection"]["segments"].get<long>()) + "\n"),
+            std::string::npos);
+  EXPECT_EQ(slurp(d + "/x.ply").find("element edge"), std::string::npos);
+  const std::string both =
+      "import meshio, sys\n"
+      "for path in sys.argv[1:]:\n"
+      "    m = meshio.read(path)\n"
+      "    print(len(m.points), sum(len(c.data) for c in m.cells if c.type == 'triangle'))\n";
+  std::ofstream(d + "/read2.py") << both;
+  const Result r2 = run(python + " " + d + "/read2.py " + d + "/x.ply " + d + "/x.obj", false);
+  ASSERT_EQ(r2.rc, 0) << r2.err;
+  std::istringstream counts(r2.out);
+  long ply_points = 0, ply_triangles = 0, obj_points = 0, obj_triangles = 0;
+  counts >> ply_points >> ply_triangles >> obj_points >> obj_triangles;
+  EXPECT_EQ(ply_points, j["vertices"].get<long>());
+  EXPECT_EQ(ply_triangles, j["triangles"].get<long>());
+  EXPECT_EQ(obj_triangles, j["triangles"].get<long>());
+  EXPECT_GT(obj_points, ply_points);  // the curve points follow the surface's
 }
 
 TEST(Cli, MeshWithEitherTriangulator) {

@@ -94,14 +94,20 @@ std::string xml_escaped(const std::string& text) {
 
 }  // namespace
 
+std::string crossings_path(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  const std::size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + "_crossings";
+  return path.substr(0, dot) + "_crossings" + path.substr(dot);
+}
+
 void write_ply(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
                const Polylines* lines) {
-  const std::size_t L = lines ? lines->points.size() : 0, E = lines ? lines->num_segments() : 0;
   write_output(path, [&](std::ostream& f) {
     f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice cross-section\n";
     for (const auto& line : label_lines(labels)) f << "comment " << line << "\n";
     f
-      << "element vertex " << s.num_vertices() + L << "\n"
+      << "element vertex " << s.num_vertices() << "\n"
       << "property float x\nproperty float y\nproperty float z\n"
       << "property float nx\nproperty float ny\nproperty float nz\n"
       << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float angle\n"
@@ -110,7 +116,6 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
       // map), MeshLab's s t; each drops the properties it does not know.
       << "property float u\nproperty float v\nproperty float s\nproperty float t\n"
       << "element face " << s.num_triangles() << "\nproperty list uchar uint vertex_indices\n";
-    if (E > 0) f << "element edge " << E << "\nproperty int vertex1\nproperty int vertex2\n";
     f << "end_header\n";
     std::vector<char> buf;
     buf.reserve(s.num_vertices() * 47);
@@ -128,24 +133,26 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set, const 
       const char* q = reinterpret_cast<const char*>(uv);
       buf.insert(buf.end(), q, q + 16);
     }
-    for (std::size_t k = 0; k < L; ++k) {
-      const glm::vec4 p = lines->points[k];
-      const float xyz[6] = {p.x, p.y, p.z, 0.0f, 0.0f, 0.0f};
-      const char* x = reinterpret_cast<const char*>(xyz);
-      buf.insert(buf.end(), x, x + 24);
-      const unsigned char rgb[3] = {kCrossingRgba & 0xFF, (kCrossingRgba >> 8) & 0xFF, (kCrossingRgba >> 16) & 0xFF};
-      buf.insert(buf.end(), rgb, rgb + 3);
-      const float tail[5] = {0.0f, 0.0f, 0.5f, 0.0f, 0.5f};
-      const char* t = reinterpret_cast<const char*>(tail);
-      buf.insert(buf.end(), t, t + 20);
-    }
     f.write(buf.data(), static_cast<std::streamsize>(buf.size()));
     for (std::size_t t = 0; t < s.num_triangles(); ++t) {
       put(f, static_cast<unsigned char>(3));
       f.write(reinterpret_cast<const char*>(&s.triangles[3 * t]), 12);
     }
-    for (std::size_t e = 0; e < E; ++e)
-      for (int i = 0; i < 2; ++i) put(f, static_cast<std::int32_t>(s.num_vertices() + lines->segments[2 * e + i]));
+  }, set);
+  if (!lines || lines->empty()) return;
+  // The curves in a file of their own: joined to the surface's vertices, an edge element made
+  // meshio refuse the file and MeshLab count the curve points into the surface's genus.
+  write_output(crossings_path(path), [&](std::ostream& f) {
+    f << "ply\nformat binary_little_endian 1.0\ncomment hyperslice self-intersection curves of a cross-section\n";
+    for (const auto& line : label_lines(labels)) f << "comment " << line << "\n";
+    f << "element vertex " << lines->points.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "element edge " << lines->num_segments() << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+    for (const glm::vec4& p : lines->points) {
+      const float xyz[3] = {p.x, p.y, p.z};
+      f.write(reinterpret_cast<const char*>(xyz), 12);
+    }
+    for (std::size_t e = 0; e < lines->num_segments(); ++e)
+      for (int i = 0; i < 2; ++i) put(f, static_cast<std::int32_t>(lines->segments[2 * e + i]));
   }, set);
 }
 
@@ -161,6 +168,10 @@ void write_obj(const Surface& s, const std::string& path, OutputSet* set, const 
     for (const auto& n : s.normal) f << "vn " << n.x << ' ' << n.y << ' ' << n.z << '\n';
     // The orientation angle as a texture coordinate, u = angle / pi, as in the PLY.
     for (const auto& n : s.normal) f << "vt " << n.w / 3.14159265f << " 0.5\n";
+    // The curve points have a normal and a texture coordinate too (zero, and 0 0.5), so that
+    // every v has its vn and vt: readers that pair them by index (meshio) take the file.
+    if (lines)
+      for (std::size_t k = 0; k < lines->points.size(); ++k) f << "vn 0 0 0\nvt 0 0.5\n";
     for (std::size_t t = 0; t < s.num_triangles(); ++t) {
       f << 'f';
       for (int i = 0; i < 3; ++i) {

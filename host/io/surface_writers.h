@@ -27,17 +27,21 @@ struct SectionLabels {
 };
 
 // Each section writer takes the section's self-intersection curves as `lines` (none when null
-// or empty): their points follow the surface's vertices, with a zero normal, angle 0 and the
-// curve colour, and the segments are written as the format's lines.
+// or empty): in VTP and OBJ their points follow the surface's vertices, with a zero normal,
+// angle 0 and the curve colour, and the segments are written as the format's lines; PLY writes
+// them to a file of their own.
 //
 // PLY, binary little-endian: vertex x y z nx ny nz (float) red green blue (uchar) angle u v s t
 // (float; u = s = angle / pi, v = t = 0.5, for readers that keep only texture coordinates,
-// under either name); face
-// vertex_indices (uchar count, uint indices); with lines, edge vertex1 vertex2 (int).
+// under either name); face vertex_indices (uchar count, uint indices). The curves, where given,
+// go to a PLY of their own beside it (crossings_path: vertex x y z, edge vertex1 vertex2 int),
+// in the same set.
+std::string crossings_path(const std::string& path);  // "out.ply" -> "out_crossings.ply"
 void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
                const Polylines* lines = nullptr);
 // Wavefront OBJ with vertex normals and the angle as a texture coordinate (v, vn, vt u 0.5 with
-// u = angle / pi, f a/a/a b/b/b c/c/c); with lines, a group self_intersections of l a b.
+// u = angle / pi, f a/a/a b/b/b c/c/c); with lines, a group self_intersections of l a b, and
+// a vn and vt for every curve point too (zero, 0 0.5), so that every v has both.
 void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
                const Polylines* lines = nullptr);
 // VTK XML PolyData: point arrays Normals (3), angle (1), rgb (3 x UInt8), self_intersection

@@ -102,6 +102,8 @@ std::vector<std::string> output_paths(const SliceJob& job, std::size_t count, st
     paths.push_back(numbered(job.output, k, count));
     if (ends_with(paths.back(), ".pvtp")) check_output_path(paths.back());  // its pieces: each process its own
     else check_surface_path(paths.back());
+    // A PLY's crossing curves land beside it, in a file of their own.
+    if (job.crossings && ends_with(paths.back(), ".ply")) check_output_path(crossings_path(paths.back()));
   }
   // A VTP sweep (or one of parallel files) also gets a ParaView collection, OUT.pvd, timed by
   // offset (or isovalue).
