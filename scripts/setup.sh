@@ -23,6 +23,7 @@ packages=(
   libtbb-dev                          # TBB: CGAL's Delaunay step on every thread
   libtinygltf-dev libmeshoptimizer-dev  # sweeps as glTF 2.0, meshopt-compressed
   python3-meshio                      # the tests read every .vtu back with meshio
+  python3-jsonschema                  # the tests check every command's JSON against docs/schema.json
   libopenmpi-dev openmpi-bin          # slice under mpirun (OpenMPI)
   libglfw3-dev libimgui-dev           # the interactive viewer
   ffmpeg                              # render --sweep's MP4 and GIF (optional at run time; tested)

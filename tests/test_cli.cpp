@@ -51,6 +51,43 @@ TEST(Cli, MeshThenInfoJsonReportsAClosedOrientableManifold) {
 
 // Either library triangulates the seams; for sites in general position both give the same
 // complex, and the provenance names the one that is not the default.
+// One schema for every command's JSON (docs/schema.json): each command's objects, each line of
+// a sweep's, validated by the jsonschema package (Debian: python3-jsonschema).
+TEST(Cli, EveryCommandsJsonFollowsTheSchema) {
+  const std::string python = "/usr/bin/python3";
+  if (run(python + " -c 'import jsonschema'", false).rc != 0) GTEST_SKIP() << "no jsonschema (Debian: python3-jsonschema)";
+  const std::string d = dir() + "/schema";
+  std::filesystem::create_directories(d);
+  ASSERT_EQ(run("mesh --sites 800 -q -o " + d + "/t.hsc").rc, 0);
+  ASSERT_EQ(run("mesh --model graph3 --sites 800 -q -o " + d + "/g.hsc").rc, 0);
+  std::string all;
+  for (const std::string& c : std::vector<std::string>{
+           "mesh --sites 800 -q -o " + d + "/m.hsc --json", "info " + d + "/t.hsc --json", "validate " + d + "/t.hsc --json",
+        "slice " + d + "/t.hsc --sweep 1:3:3 --normal 1,0,0,2 --json --stages", "selfcheck " + d + "/t.hsc --json",
+        "slice " + d + "/t.hsc --offset 0.5 --crossings --json", "timeline " + d + "/t.hsc --json",
+        "timeline " + d + "/g.hsc --json", "models --json", "upgrade " + d + "/t.hsc -o " + d + "/u.hsc --json"}) {
+    const Result r = run(c);
+    ASSERT_EQ(r.rc, 0) << c << ": " << r.err;
+    ASSERT_FALSE(r.out.empty()) << c;
+    all += r.out;
+  }
+  std::ofstream(d + "/all.jsonl") << all;
+  const std::string check =
+      "import json, sys, jsonschema\n"
+      "schema = json.load(open(sys.argv[1]))\n"
+      "jsonschema.Draft7Validator.check_schema(schema)\n"
+      "v = jsonschema.Draft7Validator(schema)\n"
+      "n = 0\n"
+      "for line in open(sys.argv[2]):\n"
+      "    for e in v.iter_errors(json.loads(line)):\n"
+      "        print(line[:80], '|', e.message); n += 1\n"
+      "sys.exit(1 if n else 0)\n";
+  std::ofstream(d + "/check.py") << check;
+  const Result r = run(python + " " + d + "/check.py " + HS_SOURCE_DIR + "/docs/schema.json " + d + "/all.jsonl", false);
+  EXPECT_EQ(r.rc, 0) << r.out << r.err;
+  EXPECT_GE(lines(all), 12);
+}
+
 // meshio, as much of the Python world reads meshes, reads the .vtu the commands write (one
 // writer for mesh --vtu and import --vtu), with w alone as a point array, and the PLY and OBJ
 // sections, crossing curves included.

@@ -226,11 +226,15 @@ TEST(Cli, TimelineTableJsonAndPicture) {
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("sphere"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Morse's bookkeeping holds"), std::string::npos) << r.out;
-  for (const char* backend : {"serial", "opencl"}) {
+  for (const char* backend : {"serial", "opencl", "auto"}) {
     r = run("timeline " + file + " --json --backend " + std::string(backend));
     ASSERT_EQ(r.rc, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    EXPECT_EQ(j["backend"], backend);
+    if (std::string(backend) != "auto") {
+      EXPECT_EQ(j["backend"], backend);
+    }
+    // The device is the backend's: the sequential path's is the host.
+    EXPECT_EQ(j["device"].get<std::string>() == "host (one thread)", j["backend"] == "serial") << j["device"];
     ASSERT_EQ(j["critical"].size(), 2u);
     EXPECT_EQ(j["critical"][0]["index"], 0);
     EXPECT_EQ(j["critical"][1]["index"], 3);

@@ -32,6 +32,13 @@ CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue) {
 }
 
 void print_json(const nlohmann::ordered_json& j) {
+  // Every object names the schema it follows (docs/schema.json), first.
+  if (j.is_object() && !j.contains("schema")) {
+    nlohmann::ordered_json with = {{"schema", kJsonSchema}};
+    for (auto it = j.begin(); it != j.end(); ++it) with[it.key()] = it.value();
+    std::cout << with.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+    return;
+  }
   std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
 }
 

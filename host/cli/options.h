@@ -22,6 +22,9 @@ CLI::Option* add_backend_option(CLI::App* cmd, Backend& backend);
 CLI::Option* add_hue_option(CLI::App* cmd, HueMode& hue);
 
 // Prints one JSON value on a line of stdout (invalid UTF-8 in strings replaced, not fatal).
+// The version of the commands' JSON (docs/schema.json): every object printed carries it as
+// "schema". Raised when a key changes its type or meaning.
+inline constexpr int kJsonSchema = 1;
 void print_json(const nlohmann::ordered_json& j);
 
 // --revalidate: validate the complex file in full even when it was validated before

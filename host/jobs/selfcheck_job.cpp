@@ -70,7 +70,7 @@ nlohmann::ordered_json to_json(const SelfCheckResult& r) {
                         {"area", s.area},
                         {"surfaces", parts}};
   j["index_bytes"] = s.index_bytes;
-  j["ms"] = {{"index", s.index_ms},
+  j["stages_ms"] = {{"index", s.index_ms},
              {"search", s.search_ms},
              {"weld", s.weld_ms},
              {"total", s.index_ms + s.search_ms + s.weld_ms}};

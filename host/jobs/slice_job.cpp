@@ -208,7 +208,7 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     r.offset = offsets[k];
     r.normal_text = job.normal_text;
     r.normal = job.normal;
-    if (isosurface) r.isovalue = offsets[k] / c.field_scale, r.field = c.field_name;
+    if (isosurface) r.isovalue = offsets[k] / c.field_scale, r.field = c.field_name, r.field_scale = c.field_scale;
     r.tets = static_cast<std::size_t>(c.tets);
     r.surface = &s;
     if (check) {
@@ -271,9 +271,10 @@ nlohmann::ordered_json stages_json(const std::vector<StageTime>& stages) {
 nlohmann::ordered_json to_json(const SectionReport& r) {
   nlohmann::ordered_json j;
   j["offset"] = r.offset;
-  j["normal"] = r.normal_text;
+  // As every command's JSON has them: the normal as given, four numbers; the field an object.
+  j["normal"] = {r.normal.x, r.normal.y, r.normal.z, r.normal.w};
   if (r.isovalue) {
-    j["field"] = r.field;
+    j["field"] = {{"name", r.field}, {"scale", r.field_scale}};
     j["isovalue"] = *r.isovalue;
   }
   j["tets"] = r.tets;

@@ -54,6 +54,7 @@ struct SectionReport {
   glm::dvec4 normal{0, 0, 0, 1};  // as the job gave it (not normalized)
   std::optional<double> isovalue;  // a graph complex cut along w: the field value
   std::string field;
+  double field_scale = 1.0;
   std::size_t tets = 0;              // of the complex
   const Surface* surface = nullptr;  // the section (valid during the callback)
   SurfaceTopology topology;

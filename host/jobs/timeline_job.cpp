@@ -148,7 +148,8 @@ TimelineReport run_timeline_job(const TimelineJob& job) {
   r.timeline = compute_timeline(*engine, h, job.options);
   r.file = job.file;
   r.normal_text = job.normal_text;
-  r.device = engine->device();
+  r.normal = job.normal;
+  r.device = r.timeline.device;
   r.min_persistence = job.options.min_persistence;
   r.isosurface = c.is_graph() && h.normal == glm::vec4(0, 0, 0, 1);
   r.field = c.field_name();
@@ -160,8 +161,10 @@ nlohmann::ordered_json to_json(const TimelineReport& r) {
   const Timeline& tl = r.timeline;
   nlohmann::ordered_json j;
   j["file"] = r.file;
+  // The normal as given (as slice --json has it), and the unit normal the offsets are for.
+  j["normal"] = {r.normal.x, r.normal.y, r.normal.z, r.normal.w};
   const glm::vec4 n = tl.plane.normal;
-  j["normal"] = {n.x, n.y, n.z, n.w};
+  j["unit_normal"] = {n.x, n.y, n.z, n.w};
   if (r.isosurface) j["field"] = {{"name", r.field}, {"scale", r.field_scale}};
   j["backend"] = tl.backend;
   j["device"] = r.device;
@@ -178,7 +181,7 @@ nlohmann::ordered_json to_json(const TimelineReport& r) {
   j["events"] = events_json(tl);
   j["timeline"] = merged_json(r);
   j["bookkeeping"] = {{"holds", tl.disagreements.empty()}, {"disagreements", tl.disagreements}};
-  j["ms"] = {{"critical_points", tl.critical_ms}, {"slices", tl.slices_ms}, {"total", tl.total_ms}};
+  j["stages_ms"] = {{"critical_points", tl.critical_ms}, {"slices", tl.slices_ms}, {"total", tl.total_ms}};
   return j;
 }
 

@@ -21,6 +21,7 @@ struct TimelineJob {
 
 struct TimelineReport {
   std::string file, normal_text, device;
+  glm::dvec4 normal{0, 0, 0, 1};  // as given
   Timeline timeline;
   double min_persistence = 0.0;
   // A graph complex swept along w: the timeline of its field's isosurfaces (values f = d / K).

@@ -249,8 +249,11 @@ Timeline compute_timeline(Engine& engine, const Hyperplane& h, const TimelineOpt
   Timeline tl;
   tl.plane = h;
   tl.plane.offset = 0.0f;
-  tl.backend = engine.backend();
   tl.critical = find_critical_points(engine, tl.plane);
+  // The path and device of the critical points, the timeline's whole-complex query (an Auto
+  // engine slices its small sections elsewhere afterwards): named together.
+  tl.backend = engine.backend();
+  tl.device = engine.device();
   tl.critical_ms = ms_since(start);
   if (tl.critical.empty()) throw std::invalid_argument("the complex has no critical point: it has no tetrahedra");
   const std::vector<float> top = group_events(tl);

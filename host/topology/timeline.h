@@ -70,7 +70,7 @@ struct MergedInterval {
 
 struct Timeline {
   Hyperplane plane;  // its normal; offset 0
-  std::string backend;
+  std::string backend, device;  // of the critical points (the whole-complex query)
   std::vector<CriticalPoint> critical;  // increasing (offset, vertex)
   std::vector<TimelineEvent> events;
   std::vector<TimelineInterval> intervals;  // events.size() + 1
