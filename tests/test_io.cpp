@@ -197,12 +197,17 @@ TEST(ComplexFile, VtuIsWellFormedUnstructuredGrid) {
   EXPECT_NE(head.find("Name=\"R4\" NumberOfComponents=\"4\""), std::string::npos);
   const std::string tail(b.end() - 40, b.end());
   EXPECT_NE(tail.find("</VTKFile>"), std::string::npos);
-  // Appended blocks: the first block's byte count is 16 per vertex (the R4 array).
+  // Appended blocks, in the reverse order of their arrays (vtk_xml.cpp says why): the first is
+  // the cell types' (a byte per tetrahedron), and R4's, where its offset says, 16 per vertex.
   const std::size_t at = head.find("encoding=\"raw\">") + 15;
   ASSERT_EQ(head.find('_', at), at + 4);  // newline and indent, then the underscore
   const std::size_t start = at + 5;
   std::uint64_t bytes = 0;
   std::memcpy(&bytes, b.data() + start, 8);
+  EXPECT_EQ(bytes, std::uint64_t(c.num_tets()));
+  const std::size_t r4 = head.find("offset=\"", head.find("Name=\"R4\"")) + 8;
+  const std::uint64_t offset = std::stoull(head.substr(r4, head.find('"', r4) - r4));
+  std::memcpy(&bytes, b.data() + start + offset, 8);
   EXPECT_EQ(bytes, 16u * std::uint64_t(c.num_vertices()));
 }
 
