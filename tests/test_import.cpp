@@ -682,6 +682,19 @@ TEST(ImportCli, FromAGmshPartToIsosurfacesThatParaViewLabels) {
   EXPECT_GT(reader->GetOutput()->GetNumberOfCells(), 0);
   r = run("slice " + d + "/part.hsc --isovalues 30:70:3 --normal 1,0,0,0");
   EXPECT_NE(r.err.find("takes the default --normal"), std::string::npos) << r.err;
+  // The imported graph's .vtu keeps the field by its name, F = w / K, beside w itself.
+  r = run("import -q " + d + "/part.msh --field temperature --field-scale 0.1 -o " + d + "/part2.hsc --vtu " + d +
+          "/part2.vtu");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  vtkNew<vtkXMLUnstructuredGridReader> grid;
+  grid->SetFileName((d + "/part2.vtu").c_str());
+  grid->Update();
+  vtkDataArray* temperature = grid->GetOutput()->GetPointData()->GetArray("temperature");
+  vtkDataArray* w = grid->GetOutput()->GetPointData()->GetArray("w");
+  ASSERT_NE(temperature, nullptr);
+  ASSERT_NE(w, nullptr);
+  for (vtkIdType v = 0; v < w->GetNumberOfTuples(); v += 37)
+    EXPECT_NEAR(temperature->GetTuple1(v), w->GetTuple1(v) / 0.1, 1e-4 * std::abs(temperature->GetTuple1(v)) + 1e-6) << v;
 }
 #endif
 
