@@ -22,17 +22,15 @@
 
 #include "engine/surface.h"
 #include "files/atomic_file.h"
+#include "io/surface_writers.h"
 
 namespace hs {
 
 inline constexpr double kGltfFrameSeconds = 0.1;
 
-// What a node's extras say of its section: numbers and 4-vectors under names.
-struct GltfFrameLabels {
-  std::vector<std::pair<std::string, double>> numbers;     // e.g. {"offset", 2.9}
-  std::vector<std::pair<std::string, glm::dvec4>> vectors;  // e.g. {"normal", n}
-  std::vector<std::pair<std::string, std::string>> texts;   // e.g. {"complex", provenance}
-};
+// What a node's extras say of its section: the labels its other files have (numbers, 4-vectors
+// as arrays, texts).
+using GltfFrameLabels = SectionLabels;
 
 // Whether this build writes glTF (HS_WITH_GLTF).
 bool gltf_available();

@@ -65,27 +65,6 @@ SectionLabels labels_of(const SectionReport& r, const std::string& provenance, c
   return labels;
 }
 
-// A glTF node's extras: the section's labels, the hyperplane's vectors as numbers.
-GltfFrameLabels frame_labels(const SectionReport& r, const std::string& provenance, const Hyperplane& h) {
-  GltfFrameLabels labels;
-  labels.texts.push_back({"complex", provenance});
-  labels.texts.push_back({"normal_text", r.normal_text});
-  labels.numbers.push_back({"offset", r.offset});
-  labels.vectors.push_back({"unit_normal", glm::dvec4(h.normal)});
-  labels.vectors.push_back({"e1", glm::dvec4(h.e1)});
-  labels.vectors.push_back({"e2", glm::dvec4(h.e2)});
-  labels.vectors.push_back({"e3", glm::dvec4(h.e3)});
-  labels.numbers.push_back({"triangles", double(r.surface->num_triangles())});
-  labels.numbers.push_back({"vertices", double(r.surface->num_vertices())});
-  labels.numbers.push_back({"euler", double(r.topology.euler)});
-  labels.numbers.push_back({"components", double(r.topology.components)});
-  if (r.isovalue) {
-    labels.texts.push_back({"field", r.field});
-    labels.numbers.push_back({"isovalue", *r.isovalue});
-  }
-  return labels;
-}
-
 // Every output path of the job, checked (none written yet); the .pvd's path or "".
 std::vector<std::string> output_paths(const SliceJob& job, std::size_t count, std::string& pvd) {
   std::vector<std::string> paths;
@@ -229,7 +208,7 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     r.near_miss = job.near_miss;
     if (check) r.near = find_near_misses(s, job.near_miss, &r.crossing);
     if (gltf) {
-      gltf->add(s, frame_labels(r, c.provenance, h));
+      gltf->add(s, labels_of(r, c.provenance, h));
     } else if (parallel) {
       std::vector<std::string> names;
       for (int p = 0; p < source.pieces(); ++p)
