@@ -72,6 +72,20 @@ TEST(ReginaCli, ExportPrintsHomologyIsosigAndWritesTheFile) {
   r = test::run("export " + file + " --isosig");
   ASSERT_EQ(r.rc, 0);
   EXPECT_EQ(r.out, j["isosig"].get<std::string>() + "\n");
+  // The simplified triangulation's signature: seconds, and a triangulation of the same
+  // manifold (Regina rebuilds it from the signature: the same homology, valid and closed).
+  r = test::run("export " + file + " --isosig-simplified --json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const auto k = nlohmann::json::parse(r.out);
+  const std::string sig = k["isosig_simplified"];
+  EXPECT_FALSE(k.contains("isosig"));
+  const regina::Triangulation<3> rebuilt = regina::Triangulation<3>::fromIsoSig(sig);
+  EXPECT_EQ(static_cast<long>(rebuilt.size()), k["simplified_tetrahedra"].get<long>());
+  EXPECT_EQ(rebuilt.homology().str(), "0");
+  EXPECT_TRUE(rebuilt.isValid() && rebuilt.isClosed());
+  EXPECT_EQ(rebuilt.isoSig(), sig);
+  EXPECT_LT(isosig_seconds_estimate(37000) / 60.0, 60.0);  // the README's "about an hour"
+  EXPECT_GT(isosig_seconds_estimate(37000) / 60.0, 40.0);
   r = test::run("export " + test::dir() + "/none.hsc");
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("none.hsc"), std::string::npos);

@@ -40,7 +40,7 @@ regina::Triangulation<3> to_regina(const TetComplex& c) {
 
 }  // namespace
 
-ReginaSummary regina_summary(const TetComplex& c, bool isosig) {
+ReginaSummary regina_summary(const TetComplex& c, bool isosig, bool isosig_simplified) {
   const regina::Triangulation<3> tri = to_regina(c);
   ReginaSummary s;
   s.tetrahedra = static_cast<long>(tri.size());
@@ -55,6 +55,7 @@ ReginaSummary regina_summary(const TetComplex& c, bool isosig) {
   small.simplifyToLocalMinimum();
   s.homology = small.homology().str();
   s.simplified_tetrahedra = static_cast<long>(small.size());
+  if (isosig_simplified) s.isosig_simplified = small.isoSig();
   return s;
 }
 
@@ -65,7 +66,7 @@ void write_regina_file(const TetComplex& c, const std::string& path) {
   });
 }
 
-nlohmann::ordered_json to_json(const ReginaSummary& s, const std::string& file, bool isosig,
+nlohmann::ordered_json to_json(const ReginaSummary& s, const std::string& file, bool isosig, bool isosig_simplified,
                                const std::string& regina_file) {
   nlohmann::ordered_json j;
   j["file"] = file;
@@ -73,6 +74,7 @@ nlohmann::ordered_json to_json(const ReginaSummary& s, const std::string& file, 
   if (isosig) j["isosig"] = s.isosig;
   j["homology_h1"] = s.homology;
   j["simplified_tetrahedra"] = s.simplified_tetrahedra;
+  if (isosig_simplified) j["isosig_simplified"] = s.isosig_simplified;
   j["valid"] = s.valid;
   j["orientable"] = s.orientable;
   j["closed"] = s.closed;

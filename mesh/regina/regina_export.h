@@ -21,17 +21,28 @@ struct ReginaSummary {
   bool closed = false;
   long tetrahedra = 0;
   long simplified_tetrahedra = 0;  // after Regina's simplifyToLocalMinimum (the homology's input)
+  // The isomorphism signature of that simplified triangulation (seconds where the mesh's own
+  // takes minutes): a signature of the same manifold, though not a canonical one (another mesh
+  // of it may simplify to another triangulation).
+  std::string isosig_simplified;
 };
+
+// What Regina's isoSig() of a T-tetrahedron mesh costs here, in seconds: quadratic, about 3.5
+// minutes at 10,000 (measured 2 to 5 minutes at 8,000 to 11,000 tetrahedra).
+inline double isosig_seconds_estimate(long tetrahedra) {
+  const double n = double(tetrahedra) / 1e4;
+  return 210.0 * n * n;
+}
 
 // Regina's reading of the complex; the isomorphism signature only with `isosig` (Regina
 // tries every starting tetrahedron and labelling: quadratic in the size, seconds at a
 // thousand tetrahedra, minutes at a few thousand). Throws std::invalid_argument for a complex
 // whose gluings are inconsistent (validate() would refuse it first).
-ReginaSummary regina_summary(const TetComplex& c, bool isosig);
+ReginaSummary regina_summary(const TetComplex& c, bool isosig, bool isosig_simplified = false);
 
 // The export command's --json object (isosig only when it was asked for; regina_file when one
 // was written) and its text.
-nlohmann::ordered_json to_json(const ReginaSummary& s, const std::string& file, bool isosig,
+nlohmann::ordered_json to_json(const ReginaSummary& s, const std::string& file, bool isosig, bool isosig_simplified,
                                const std::string& regina_file);
 std::string describe(const ReginaSummary& s, const std::string& file, const std::string& regina_file);
 
