@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <cassert>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -55,10 +56,18 @@ void together(Step&& step) {
   throw Error("rank " + std::to_string(first) + " of " + std::to_string(world_size) + ": " + message);
 }
 
+// The bytes pack() makes of a piece: the figures, four counts, then per vertex a key, a position,
+// a normal and a colour, the triangles' ids, their tetrahedra and the cut tetrahedra.
+std::size_t packed_bytes(const SectionPiece& p) {
+  return sizeof(RankFigures) + 4 * 8 + (8 + 16 + 16 + 4) * p.key.size() + 4 * p.triangles.size() +
+         8 * p.triangle_tet.size() + 8 * p.active_tets.size();
+}
+
 // A piece as bytes: the rank's figures, counts, then each array.
 std::vector<char> pack(const SectionPiece& p, const RankFigures& f) {
   const std::uint64_t counts[4] = {p.key.size(), p.triangles.size(), p.triangle_tet.size(), p.active_tets.size()};
   std::vector<char> out;
+  out.reserve(packed_bytes(p));
   auto put = [&](const void* data, std::size_t n) {
     const char* c = static_cast<const char*>(data);
     out.insert(out.end(), c, c + n);
@@ -133,12 +142,11 @@ class DistributedSource final : public SectionSource {
     mine_.cut_tets = static_cast<std::int64_t>(mine.active_tets.size());
     mine_.slice_ms = ms(t0, t1);
     mine_.piece_ms = ms(t1, Clock::now());
-    mine_.bytes = static_cast<std::int64_t>(sizeof(RankFigures) + 32 + 8 * mine.key.size() + 36 * mine.key.size() +
-                                            4 * mine.triangles.size() + 8 * mine.triangle_tet.size() +
-                                            8 * mine.active_tets.size());
+    mine_.bytes = static_cast<std::int64_t>(packed_bytes(mine));
     mine_.exchange_ms = last_exchange_ms_;  // a slice's own exchange is timed after it is sent
     const auto t2 = Clock::now();
     const std::vector<char> bytes = pack(mine, mine_);
+    assert(bytes.size() == packed_bytes(mine));
     long long n = static_cast<long long>(bytes.size());
     std::vector<long long> sizes(world_rank == 0 ? world_size : 0);
     MPI_Gather(&n, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);

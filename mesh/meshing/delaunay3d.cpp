@@ -70,9 +70,8 @@ bool spans_space(const std::vector<glm::dvec3>& p) {
     return glm::dot(n, n);
   });
   const glm::dvec3 n = glm::cross(b - a, p[ic] - a);
-  const auto [id, vol] = farthest([&](const glm::dvec3& x) { return std::abs(glm::dot(n, x - a)); });
-  (void)id;
-  return area2 > 0.0 && vol > 1e-12 * std::sqrt(area2) * std::sqrt(ab2);
+  const double volume = farthest([&](const glm::dvec3& x) { return std::abs(glm::dot(n, x - a)); }).second;
+  return area2 > 0.0 && volume > 1e-12 * std::sqrt(area2) * std::sqrt(ab2);
 }
 
 TetQuads with_tetgen(const std::vector<glm::dvec3>& points) {
