@@ -47,7 +47,7 @@ def main(argv):
     # Rank 0's wait for rank 1's piece: the gather of one piece, latency and transfer.
     exchange = ranks[0]["exchange_ms"]
     bandwidth = ranks[1]["bytes"] / max(exchange, 1e-6)  # bytes per ms, latency folded in
-    merge = max(two["ms"] - max(r["slice_ms"] + r["piece_ms"] for r in ranks) - exchange, 0.0)
+    merge = ranks[0].get("merge_ms", max(two["ms"] - max(r["slice_ms"] + r["piece_ms"] for r in ranks) - exchange, 0.0))
     c_merge = merge / cut
     print("MODEL (not a measurement): plate 4 of the 800k file, one core per rank")
     print(f"measured: one process {t_one:.2f} ms for {cut} cut tetrahedra; with 2 ranks {two['ms']:.2f} ms;")

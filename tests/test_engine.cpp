@@ -116,6 +116,58 @@ TEST(Engine, ZeroCopyOutputMatchesReadBack) {
   }
 }
 
+// The vertex owners a distributed rank keys by (EngineOptions::vertex_owners): each vertex's
+// edge named by the lowest tetrahedron around it (the complexes of the zoo have one edge per
+// pair of vertices) and its local edge, crossed by the hyperplane, in the order of the
+// vertices; the same on both paths, zero copy or read back, and the section otherwise the one
+// without them.
+TEST_P(EngineOn, VertexOwnersNameEachVertexsEdgeOnBothPaths) {
+  const TetComplex& c = GetParam().get();
+  EngineOptions with{Backend::Serial};
+  with.vertex_owners = true;
+  const auto serial = make_engine(c, with);
+  with.backend = Backend::OpenCL;
+  const auto opencl = make_engine(c, with);
+  with.zero_copy = false;
+  const auto read_back = make_engine(c, with);
+  std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> lowest;
+  for (std::int32_t t = static_cast<std::int32_t>(c.num_tets()) - 1; t >= 0; --t)
+    for (int e = 0; e < 6; ++e) {
+      const std::int32_t a = c.vertex(t, HS_EDGE_END[e][0]), b = c.vertex(t, HS_EDGE_END[e][1]);
+      lowest[{std::min(a, b), std::max(a, b)}] = t;
+    }
+  Rng rng(test::seed() + 150);
+  Surface s, o, r, plain;
+  for (int k = 0; k < 4; ++k) {
+    const Hyperplane h = random_plane(rng, c);
+    serial->slice(h, s);
+    opencl->slice(h, o);
+    read_back->slice(h, r);
+    engines(c).serial->slice(h, plain);
+    ASSERT_EQ(s.vertex_owner.size(), s.num_vertices());
+    EXPECT_EQ(s.vertex_owner, o.vertex_owner);
+    EXPECT_EQ(s.vertex_owner, r.vertex_owner);
+    EXPECT_TRUE(plain.vertex_owner.empty());
+    EXPECT_EQ(s.triangles, plain.triangles);
+    EXPECT_EQ(s.position, plain.position);
+    for (std::size_t v = 0; v < s.num_vertices(); ++v) {
+      const std::uint32_t owner = s.vertex_owner[v];
+      ASSERT_LT(owner >> 3, s.active_tets.size());
+      ASSERT_LT(owner & 7u, 6u);
+      if (v > 0) {
+        ASSERT_GT(owner, s.vertex_owner[v - 1]) << "vertex " << v;
+      }
+      const std::int32_t t = s.active_tets[owner >> 3];
+      const std::int32_t a = c.vertex(t, HS_EDGE_END[owner & 7u][0]), b = c.vertex(t, HS_EDGE_END[owner & 7u][1]);
+      EXPECT_EQ(lowest.at({std::min(a, b), std::max(a, b)}), t) << "vertex " << v;
+      const double sa = glm::dot(glm::dvec4(c.position[a]), glm::dvec4(h.normal)) - h.offset;
+      const double sb = glm::dot(glm::dvec4(c.position[b]), glm::dvec4(h.normal)) - h.offset;
+      EXPECT_LE(std::min(sa, sb), 1e-5) << "vertex " << v;
+      EXPECT_GE(std::max(sa, sb), -1e-5) << "vertex " << v;
+    }
+  }
+}
+
 // Oracles that do not use the kernels: every output point is on H and on a crossed edge of
 // its tetrahedron; there is one output vertex per crossed edge; a generic section of a closed
 // complex is watertight and consistently oriented.

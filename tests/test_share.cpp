@@ -78,7 +78,7 @@ TEST(Share, TheRanksPiecesMergeIntoTheWholeSectionBitForBit) {
           if (!engines[r]) continue;
           Surface s;
           engines[r]->slice(h, s);
-          pieces.push_back(own_piece(shares[r], s, h));
+          pieces.push_back(own_piece(shares[r], s));
         }
         expect_same_surface(merge_pieces(pieces), want,
                             std::string(k.name) + ", " + std::to_string(deal.ranks) + " ranks of chunks of " +

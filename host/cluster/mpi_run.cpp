@@ -137,8 +137,7 @@ class DistributedSource final : public SectionSource {
     const auto t0 = Clock::now();
     if (engine_) engine_->slice(h, local_);
     const auto t1 = Clock::now();
-    if (engine_) mine = own_piece(share_, local_, h);
-    piece_ = piece_surface(mine);
+    if (engine_) mine = own_piece(share_, local_);
     mine_.cut_tets = static_cast<std::int64_t>(mine.active_tets.size());
     mine_.slice_ms = ms(t0, t1);
     mine_.piece_ms = ms(t1, Clock::now());
@@ -166,17 +165,25 @@ class DistributedSource final : public SectionSource {
                 MPI_COMM_WORLD);
     last_exchange_ms_ = ms(t2, Clock::now());
     out = Surface{};
+    piece_made_ = false;
+    mine_piece_ = std::move(mine);
     if (world_rank != 0) return;
     std::vector<SectionPiece> pieces;
     figures_.assign(static_cast<std::size_t>(world_size), RankFigures{});
     for (int r = 0; r < world_size; ++r) pieces.push_back(unpack(all.data() + displs[r], figures_[r]));
     figures_[0].exchange_ms = last_exchange_ms_;
+    const auto t3 = Clock::now();
     out = merge_pieces(pieces);
+    figures_[0].merge_ms = ms(t3, Clock::now());
   }
   std::vector<RankFigures> rank_figures() const override { return figures_; }
   int pieces() const override { return world_size; }
   int piece_index() const override { return world_rank; }
-  const Surface& piece(const Surface&) const override { return piece_; }
+  // Made when a writer asks (a parallel file), not for every slice.
+  const Surface& piece(const Surface&) const override {
+    if (!piece_made_) piece_ = piece_surface(mine_piece_), piece_made_ = true;
+    return piece_;
+  }
   void before_commit() override { MPI_Barrier(MPI_COMM_WORLD); }
   std::string backend() const override { return engine_ ? engine_->backend() : "serial"; }
   std::string device() const override {
@@ -186,7 +193,10 @@ class DistributedSource final : public SectionSource {
  private:
   RankShare share_;
   std::unique_ptr<Engine> engine_;
-  Surface local_, piece_;
+  Surface local_;
+  SectionPiece mine_piece_;  // of the last slice
+  mutable Surface piece_;
+  mutable bool piece_made_ = false;
   RankFigures mine_;
   double last_exchange_ms_ = 0.0;     // this rank's gather of the slice before
   std::vector<RankFigures> figures_;  // on rank 0: every rank's, for the last slice

@@ -188,61 +188,53 @@ RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank) {
 
 std::unique_ptr<Engine> make_share_engine(const RankShare& share, const EngineOptions& options) {
   if (!share.resident) throw std::invalid_argument("rank " + std::to_string(share.rank) + " holds no tetrahedra");
-  return make_engine(share.resident, options);
+  EngineOptions o = options;
+  o.vertex_owners = true;  // own_piece keys the vertices by them
+  return make_engine(share.resident, o);
 }
 
-SectionPiece own_piece(const RankShare& share, const Surface& s, const Hyperplane& h) {
+SectionPiece own_piece(const RankShare& share, const Surface& s) {
   SectionPiece p;
   if (!share.resident) return p;
-  const ResidentComplex& c = *share.resident;
-  const hs_int4* tets = c.tets.data();
-  const hs_uint* glue = c.glue.data();
-  // Each surface vertex's edge: the (tetrahedron, local edge) of a triangle corner on it, as
-  // hs_triangles (kernels/common/slice.h) reads them; its key is the edge's owner in the whole
-  // complex, the first tetrahedron of its ring (every ring round an edge of an own tetrahedron
-  // is whole in the share, and the share keeps the whole complex's order).
-  const std::uint32_t flip = h.left_handed ? 1u : 0u, one = 1u + flip, two = 2u - flip;
-  auto key_of = [&](std::int64_t t, std::uint32_t e) {
-    hs_ring_walk w = hs_ring_begin(static_cast<hs_int>(t), e);
-    std::int64_t first = t;
-    std::uint32_t first_edge = e;
-    do {
-      if (w.tet < first) first = w.tet, first_edge = hs_ring_edge(&w);
-    } while (hs_ring_step(&w, glue));
-    return (static_cast<std::uint64_t>(share.global_tet[first]) << 3) | first_edge;
-  };
-  // The vertices the own triangles use, each with a corner on it (4 t + slot of the corner).
-  std::vector<std::int64_t> corner_of(s.num_vertices(), -1);
-  for (std::size_t tri = 0; tri < s.num_triangles(); ++tri) {
-    const std::int64_t t = s.triangle_tet[tri];
-    if (!share.owns(t)) continue;
-    for (int k = 0; k < 3; ++k)
-      if (corner_of[s.triangles[3 * tri + k]] < 0) corner_of[s.triangles[3 * tri + k]] = std::int64_t(3 * tri + k);
+  if (s.vertex_owner.size() != s.num_vertices())
+    throw std::logic_error("own_piece: the section has no vertex owners (EngineOptions::vertex_owners)");
+  // The own triangles, and the vertices they use.
+  const std::size_t nt = s.num_triangles(), nv = s.num_vertices();
+  std::vector<std::uint8_t> own(nt), used(nv, 0);
+  std::size_t own_triangles = 0;
+  for (std::size_t tri = 0; tri < nt; ++tri) {
+    own[tri] = share.owns(s.triangle_tet[tri]) ? 1 : 0;
+    if (!own[tri]) continue;
+    ++own_triangles;
+    for (int k = 0; k < 3; ++k) used[s.triangles[3 * tri + k]] = 1;
   }
-  // In the engine's order, which is their keys' (a surface vertex is numbered by its owner, the
-  // first tetrahedron of its edge's ring, whole in the share and in the whole complex's order):
-  // the pieces come sorted, and merge in one pass.
-  std::vector<std::uint32_t> piece_of(s.num_vertices(), 0);
-  for (std::size_t id = 0; id < s.num_vertices(); ++id) {
-    if (corner_of[id] < 0) continue;
-    const std::size_t tri = static_cast<std::size_t>(corner_of[id]) / 3;
-    const int k = static_cast<int>(corner_of[id] % 3);
-    const std::int64_t t = s.triangle_tet[tri];
-    const hs_uint code = hs_case_of(tets[t], c.position.data(), h.normal, h.offset);
-    const std::uint32_t word = HS_CASE_TRIANGLE_WORD[code];
-    const bool second = tri > 0 && s.triangle_tet[tri - 1] == t;  // a tetrahedron's second triangle follows its first
-    const std::uint32_t base = second ? 3u : 0u, corner_slot[3] = {base, base + one, base + two};
+  // Each one's key is its edge's owner in the whole complex: the router's owner in the share,
+  // the first tetrahedron of the edge's ring (every ring round an edge of an own tetrahedron is
+  // whole in the share, and the share keeps the whole complex's order), by its global id. The
+  // engine numbers the vertices in their owners' order, so the keys come sorted and the pieces
+  // merge in one pass.
+  const std::size_t own_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+  p.key.reserve(own_vertices);
+  p.position.reserve(own_vertices);
+  p.normal.reserve(own_vertices);
+  p.rgba.reserve(own_vertices);
+  std::vector<std::uint32_t> piece_of(nv, 0);
+  for (std::size_t id = 0; id < nv; ++id) {
+    if (!used[id]) continue;
+    const std::uint32_t owner = s.vertex_owner[id];
+    const std::int64_t t = s.active_tets[owner >> 3];
     piece_of[id] = static_cast<std::uint32_t>(p.key.size());
-    p.key.push_back(key_of(t, hs_word_edge(word, corner_slot[k])));
+    p.key.push_back((static_cast<std::uint64_t>(share.global_tet[t]) << 3) | (owner & 7u));
     p.position.push_back(s.position[id]);
     p.normal.push_back(s.normal[id]);
     p.rgba.push_back(s.rgba[id]);
   }
-  for (std::size_t tri = 0; tri < s.num_triangles(); ++tri) {
-    const std::int64_t t = s.triangle_tet[tri];
-    if (!share.owns(t)) continue;
+  p.triangles.reserve(3 * own_triangles);
+  p.triangle_tet.reserve(own_triangles);
+  for (std::size_t tri = 0; tri < nt; ++tri) {
+    if (!own[tri]) continue;
     for (int k = 0; k < 3; ++k) p.triangles.push_back(piece_of[s.triangles[3 * tri + k]]);
-    p.triangle_tet.push_back(share.global_tet[t]);
+    p.triangle_tet.push_back(share.global_tet[s.triangle_tet[tri]]);
   }
   for (const std::int32_t t : s.active_tets)
     if (share.owns(t)) p.active_tets.push_back(share.global_tet[t]);
@@ -255,7 +247,19 @@ Surface merge_pieces(const std::vector<SectionPiece>& pieces) {
   Surface out;
   const std::size_t n = pieces.size();
   std::vector<std::vector<std::uint32_t>> id(n);
-  for (std::size_t p = 0; p < n; ++p) id[p].resize(pieces[p].key.size());
+  std::size_t keys = 0, triangles = 0, cut = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    id[p].resize(pieces[p].key.size());
+    keys += pieces[p].key.size();
+    triangles += pieces[p].triangle_tet.size();
+    cut += pieces[p].active_tets.size();
+  }
+  out.position.reserve(keys);  // at most: shared vertices come once
+  out.normal.reserve(keys);
+  out.rgba.reserve(keys);
+  out.triangles.reserve(3 * triangles);
+  out.triangle_tet.reserve(triangles);
+  out.active_tets.reserve(cut);
   std::vector<std::size_t> at(n, 0);
   for (;;) {
     std::size_t best = n;
@@ -292,8 +296,12 @@ Surface merge_pieces(const std::vector<SectionPiece>& pieces) {
     for (int k = 0; k < 3; ++k) out.triangles.push_back(id[best][from.triangles[3 * t + k]]);
     out.triangle_tet.push_back(static_cast<std::int32_t>(from.triangle_tet[t]));
   }
-  for (const SectionPiece& p : pieces) out.active_tets.insert(out.active_tets.end(), p.active_tets.begin(), p.active_tets.end());
-  std::sort(out.active_tets.begin(), out.active_tets.end());
+  // Each piece's cut tetrahedra are in order: merged, not sorted (a sort was half the merge's time).
+  for (const SectionPiece& p : pieces) {
+    const auto middle = static_cast<std::ptrdiff_t>(out.active_tets.size());
+    out.active_tets.insert(out.active_tets.end(), p.active_tets.begin(), p.active_tets.end());
+    std::inplace_merge(out.active_tets.begin(), out.active_tets.begin() + middle, out.active_tets.end());
+  }
   return out;
 }
 

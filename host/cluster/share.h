@@ -66,7 +66,8 @@ struct RankShare {
 // share fails the engine's guard. Precondition: the rows passed check_device_structure.
 RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank);
 
-// An engine over the share (the whole complex's orientation kept: see ComplexRows).
+// An engine over the share (the whole complex's orientation kept: see ComplexRows), delivering
+// the vertex owners that own_piece keys by.
 // Precondition: own > 0 (a rank the deal gave no tetrahedra slices nothing).
 std::unique_ptr<Engine> make_share_engine(const RankShare& share, const EngineOptions& options = {});
 
@@ -83,8 +84,9 @@ struct SectionPiece {
   std::vector<std::int64_t> active_tets;     // its own cut tetrahedra, global, in order
 };
 
-// The piece of a section that the share's engine sliced into `s` by h.
-SectionPiece own_piece(const RankShare& share, const Surface& s, const Hyperplane& h);
+// The piece of a section that the share's engine (make_share_engine) sliced into `s`. Throws
+// std::logic_error where `s` lacks its vertex owners (an engine not made for the share).
+SectionPiece own_piece(const RankShare& share, const Surface& s);
 
 // The pieces of all ranks as the single process's section: vertices in key order (one per key,
 // the ranks that share an edge compute it alike), triangles and cut tetrahedra in the order of

@@ -60,6 +60,9 @@ struct EngineOptions {
   // processors"). A one-off slice of a large file thus never loads PoCL (0.13 s, 77 MB).
   // 0, or a device named (device >= 0): the OpenCL path from the start.
   double auto_opencl_after_ms = kAutoOpenClAfterMs;
+  // Deliver Surface::vertex_owner with every slice (the router's own addresses: a distributed
+  // rank keys its piece's vertices by them, cluster/share.h).
+  bool vertex_owners = false;
 };
 
 // What the last slice touched, for the benchmark's floor (benchsuite): the tetrahedra of the

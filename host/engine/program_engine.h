@@ -31,7 +31,7 @@ class ProgramEngine final : public Engine {
         host_(std::move(host)),
         vars_(path_, *host_),
         slice_(path_, vars_, host_->num_vertices(), host_->num_tets(), hue_bits(*host_, o.hue),
-               blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(host_->block_box)),
+               blocks ? std::move(blocks) : std::make_shared<LiveBlocks>(host_->block_box), o.vertex_owners),
         critical_(path_, vars_, *host_, o.link_capacity),
         double_points_(path_, vars_, *host_) {
     folded_hue_ = host_->non_orientable;

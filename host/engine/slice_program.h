@@ -29,9 +29,16 @@ class SliceProgram {
  public:
   // Builds the program (a program that does not build throws, cl_path.h) and reserves the
   // per-slice variables over vertices, tetrahedra and blocks. `r` and `blocks` outlive it.
+  // With vertex_owners, each slice also delivers Surface::vertex_owner.
   SliceProgram(Path& path, const ResidentVars<Path>& r, hs_uint vertices, hs_uint tets, hs_uint hue_bits,
-               std::shared_ptr<LiveBlocks> blocks)
-      : path_(path), r_(r), V_(vertices), T_(tets), hue_bits_(hue_bits), blocks_(std::move(blocks)) {
+               std::shared_ptr<LiveBlocks> blocks, bool vertex_owners = false)
+      : path_(path),
+        r_(r),
+        V_(vertices),
+        T_(tets),
+        hue_bits_(hue_bits),
+        vertex_owners_(vertex_owners),
+        blocks_(std::move(blocks)) {
     path_.template build<kernels::slice::vertex_side>();
     path_.reserve(live_list_, scan_blocks(T_) + 1);
     path_.reserve(cases_, T_);
@@ -113,6 +120,7 @@ class SliceProgram {
     path_.deliver(out_rgba_, out.rgba);
     path_.deliver(out_tri_, out.triangles);
     path_.deliver(out_tri_tet_, out.triangle_tet);
+    if (vertex_owners_) path_.deliver(vertex_owner_, out.vertex_owner);
     return traffic;
   }
 
@@ -133,6 +141,8 @@ class SliceProgram {
     path_.output(out_rgba_, out.rgba);
     path_.output(out_tri_, out.triangles);
     path_.output(out_tri_tet_, out.triangle_tet);
+    out.vertex_owner.resize(vertex_owners_ ? verts : 0);
+    if (vertex_owners_) path_.output(vertex_owner_, out.vertex_owner);
   }
   void reserve_active(std::size_t active, std::size_t verts) {
     path_.reserve(active_, active);
@@ -148,6 +158,7 @@ class SliceProgram {
   Path& path_;
   const ResidentVars<Path>& r_;
   const hs_uint V_, T_, hue_bits_;
+  const bool vertex_owners_;
   std::shared_ptr<LiveBlocks> blocks_;  // culling runs on the host
   // Per-slice parallel variables over vertices, tetrahedra, blocks and active tetrahedra.
   // Side values; the heights n.x of normal kept_.n and each sub-block's range of them.

@@ -16,6 +16,9 @@ struct Surface {
   std::vector<std::uint32_t> triangles;     // three vertex ids per triangle
   std::vector<std::int32_t> triangle_tet;   // the tetrahedron each triangle comes from
   std::vector<std::int32_t> active_tets;    // tetrahedra the hyperplane cuts, in order
+  // Only with EngineOptions::vertex_owners, else empty: per vertex, the edge it lies on as its
+  // owner names it, slot << 3 | local edge, where active_tets[slot] is the owner tetrahedron.
+  std::vector<std::uint32_t> vertex_owner;
 
   std::size_t num_vertices() const { return position.size(); }
   std::size_t num_triangles() const { return triangles.size() / 3; }

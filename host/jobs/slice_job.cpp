@@ -287,7 +287,7 @@ nlohmann::ordered_json to_json(const SectionReport& r) {
     for (const RankFigures& f : r.ranks)
       ranks.push_back({{"rank", f.rank}, {"own_tets", f.own_tets}, {"ghost_tets", f.ghost_tets}, {"cut_tets", f.cut_tets},
                        {"read_s", f.read_s}, {"slice_ms", f.slice_ms}, {"piece_ms", f.piece_ms},
-                       {"exchange_ms", f.exchange_ms}, {"bytes", f.bytes}});
+                       {"exchange_ms", f.exchange_ms}, {"merge_ms", f.merge_ms}, {"bytes", f.bytes}});
     j["ranks"] = ranks;
   }
   return j;

@@ -44,6 +44,7 @@ struct RankFigures {
   double slice_ms = 0.0;                      // its engine's slice of its share
   double piece_ms = 0.0;                      // taking its own piece and packing it
   double exchange_ms = 0.0;                   // the gather to rank 0 (waiting included)
+  double merge_ms = 0.0;                      // rank 0's merge of the pieces (0 on the others)
   std::int64_t bytes = 0;                     // of its piece, sent to rank 0
 };
 
