@@ -15,6 +15,7 @@ option(HS_WITH_VTK "Read .vtu and .vtk meshes through VTK; VTK's contour filter 
 option(HS_WITH_GMSH "Read Gmsh .msh meshes through Gmsh's SDK" ON)
 option(HS_WITH_REGINA "Export complexes to Regina (data files, isomorphism signatures, homology) through Regina's library" ON)
 option(HS_WITH_MPI "Run slice under mpirun with the complex dealt out to the ranks (OpenMPI)" ON)
+option(HS_WITH_WEB "hyperslice share: the page's slicer compiled to WebAssembly by emscripten (found, else share says it is missing)" ON)
 option(HS_WITH_GLTF "Write sweeps as glTF 2.0 (.glb, .gltf) through tinygltf, meshoptimizer-compressed" ON)
 option(HS_WITH_CGAL "Triangulate the seams with CGAL (on every thread through TBB) and test them against CGAL's periodic Delaunay; OFF: TetGen, no oracle" ON)
 

@@ -14,6 +14,7 @@
 #   demo        hyperslice_demo        the paper's Plates                    (graphics)
 #   viewer      hyperslice_viewer      the interactive window                (graphics)
 #   plot        hyperslice_plot        timeline pictures (Cairo: PNG, SVG)   (graphics)
+#   web         hyperslice_web         `share`: one HTML page that slices the complex (emscripten)
 #   jobs        hyperslice_jobs        the commands' work as library calls (slice, timeline, info)
 #   cli         hyperslice             the command line: parse, call, print
 find_package(OpenCL REQUIRED)
@@ -88,9 +89,10 @@ endif()
 
 # The commands' work as library calls (the CLI parses, calls one, prints): slice, timeline and
 # info jobs, and the JSON and text of what they report.
-add_library(hyperslice_jobs STATIC jobs/import_job.cpp jobs/info_job.cpp jobs/mesh_job.cpp jobs/requests.cpp jobs/selfcheck_job.cpp jobs/slice_job.cpp jobs/timeline_job.cpp)
+add_library(hyperslice_jobs STATIC jobs/import_job.cpp jobs/info_job.cpp jobs/mesh_job.cpp jobs/requests.cpp jobs/selfcheck_job.cpp
+            jobs/share_job.cpp jobs/slice_job.cpp jobs/timeline_job.cpp)
 target_include_directories(hyperslice_jobs PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_jobs PUBLIC hyperslice_engine hyperslice_topology hyperslice_io hyperslice_meshing
+target_link_libraries(hyperslice_jobs PUBLIC hyperslice_engine hyperslice_topology hyperslice_io hyperslice_meshing hyperslice_web
                       hyperslice_import hyperslice_perf nlohmann_json::nlohmann_json PRIVATE hs_warnings)
 
 # slice under mpirun: the MPI world, the ranks' digest check and gathering (cluster/mpi_run.h).
@@ -98,6 +100,66 @@ if(HS_WITH_MPI)
   add_library(hyperslice_mpi STATIC cluster/mpi_run.cpp)
   target_link_libraries(hyperslice_mpi PUBLIC hyperslice_jobs hyperslice_cluster PRIVATE MPI::MPI_CXX hs_warnings)
 endif()
+
+# The page of `hyperslice share`: its slicer is the engine's sequential path compiled by
+# emscripten (web/slicer_wasm.cpp over the same sources and generated kernels as
+# hyperslice_engine), embedded with the page's template and script into the binary.
+set(HS_WEB_GEN "${CMAKE_CURRENT_BINARY_DIR}/web")
+file(MAKE_DIRECTORY "${HS_WEB_GEN}/glm-include")
+set(HS_SLICER_JS "-")
+if(HS_WITH_WEB)
+  find_program(HS_EMXX em++)
+  if(HS_EMXX)
+    # Debian's emscripten runs its tools on node with Debian's node modules (acorn).
+    file(CREATE_LINK "${GLM_INCLUDE_DIR}/glm" "${HS_WEB_GEN}/glm-include/glm" SYMBOLIC)
+    set(HS_SLICER_SOURCES
+      "${CMAKE_CURRENT_SOURCE_DIR}/web/slicer_wasm.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/engine/engine_serial.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/engine/hyperplane.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/engine/live_blocks.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/engine/resident.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/engine/surface.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/engine/critical.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/engine/double_points.cpp"
+      "${PROJECT_BINARY_DIR}/kernels/slice_host.cpp"
+      "${PROJECT_BINARY_DIR}/kernels/critical_host.cpp"
+      "${PROJECT_BINARY_DIR}/kernels/double_points_host.cpp"
+      "${PROJECT_SOURCE_DIR}/mesh/complex/device_form.cpp"
+      "${PROJECT_SOURCE_DIR}/mesh/complex/validate.cpp"
+      "${PROJECT_SOURCE_DIR}/mesh/files/huge_pages.cpp")
+    file(GLOB_RECURSE HS_SLICER_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*.h"
+         "${PROJECT_SOURCE_DIR}/kernels/common/*.h" "${PROJECT_SOURCE_DIR}/mesh/complex/*.h")
+    set(HS_SLICER_JS "${HS_WEB_GEN}/hs_slicer.js")
+    add_custom_command(
+      OUTPUT "${HS_SLICER_JS}"
+      COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs
+              ${HS_EMXX} -O2 -std=c++20 -ffp-contract=off -fexceptions
+              -isystem "${HS_WEB_GEN}/glm-include" -I "${CMAKE_CURRENT_SOURCE_DIR}" -I "${PROJECT_SOURCE_DIR}/mesh"
+              -I "${PROJECT_SOURCE_DIR}/kernels" -I "${PROJECT_BINARY_DIR}/kernels/include"
+              ${HS_SLICER_SOURCES}
+              -sMODULARIZE=1 -sEXPORT_NAME=HsSlicer -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2147483648
+              -sENVIRONMENT=web,node -sEXPORTED_FUNCTIONS=_malloc,_free -sEXPORTED_RUNTIME_METHODS=UTF8ToString
+              -o "${HS_SLICER_JS}"
+      DEPENDS ${HS_SLICER_SOURCES} ${HS_SLICER_HEADERS} hs_kernels_on_host
+      COMMENT "Compiling the page's slicer to WebAssembly (emscripten)"
+      VERBATIM)
+  else()
+    message(STATUS "emscripten (em++) not found: hyperslice share will say so; install the Debian package emscripten")
+  endif()
+endif()
+set(HS_PAGE_ASSETS "${HS_WEB_GEN}/page_assets.cpp")
+add_custom_command(
+  OUTPUT "${HS_PAGE_ASSETS}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${HS_PAGE_ASSETS} -DNAMESPACE=hs::page_assets "-DNAMES=kPageHtml\;kPageJs\;kSlicerJs"
+          "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/web/page.html\;${CMAKE_CURRENT_SOURCE_DIR}/web/page.js\;${HS_SLICER_JS}"
+          -P "${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake"
+  DEPENDS "${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake" web/page.html web/page.js
+          $<$<NOT:$<STREQUAL:${HS_SLICER_JS},->>:${HS_SLICER_JS}>
+  COMMENT "Embedding the page's template, script and slicer")
+find_package(ZLIB REQUIRED)
+add_library(hyperslice_web STATIC web/share_page.cpp "${HS_PAGE_ASSETS}")
+target_include_directories(hyperslice_web PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hyperslice_web PUBLIC hs_glm nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB hs_warnings)
 
 set(HS_CLI_SOURCES
   cli/main.cpp
@@ -110,6 +172,7 @@ set(HS_CLI_SOURCES
   cli/cmd_slice.cpp
   cli/cmd_timeline.cpp
   cli/cmd_selfcheck.cpp
+  cli/cmd_share.cpp
 )
 set(HS_CLI_LIBS hyperslice_jobs hyperslice_benchsuite hyperslice_topology hyperslice_import hyperslice_io hyperslice_meshing hs_cli11 nlohmann_json::nlohmann_json)
 

@@ -24,6 +24,7 @@ void add_slice_command(CLI::App& app);
 void add_timeline_command(CLI::App& app);
 void add_selfcheck_command(CLI::App& app);
 void add_export_command(CLI::App& app);
+void add_share_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 // The graphics commands; in a build without graphics (-DHS_WITH_GRAPHICS=OFF) they say so in
 // one line and exit 1.

@@ -28,6 +28,7 @@ void add_commands(CLI::App& app) {
   hs::cli::add_timeline_command(app);
   hs::cli::add_selfcheck_command(app);
   hs::cli::add_export_command(app);
+  hs::cli::add_share_command(app);
   hs::cli::add_render_command(app);
   hs::cli::add_demo_command(app);
   hs::cli::add_bench_command(app);

@@ -1,0 +1,78 @@
+#include "jobs/share_job.h"
+
+#include <filesystem>
+#include <sstream>
+
+#include "complex/trusted_file.h"
+#include "files/atomic_file.h"
+#include "files/error.h"
+#include "jobs/timeline_job.h"
+
+namespace hs {
+
+ShareReport run_share_job(const ShareJob& job) {
+  if (!have_page_slicer())
+    throw std::runtime_error("share: this build has no page slicer (emscripten was not found when it was built): "
+                             "install the Debian package emscripten and rebuild");
+  check_output_path(job.output);
+  const TrustedFile trusted = open_valid_complex(job.file, ComplexFile::Arrays::Engine);
+  const ComplexFile& c = trusted.file;
+  if (c.num_tets() == 0) throw FileError(job.file, "the complex has no tetrahedra");
+  if (c.num_tets() > kMaxPageTets)
+    throw FileError(job.file, std::to_string(c.num_tets()) + " tetrahedra: too large for a page (at most " +
+                                  std::to_string(kMaxPageTets) +
+                                  ": the browser holds the complex four times in at most 2 GiB while it opens, "
+                                  "and a larger page takes longer to open than a reader waits)");
+  TimelineJob tj;
+  tj.file = job.file;
+  tj.engine.backend = Backend::Auto;
+  const TimelineReport timeline = run_timeline_job(tj);
+  const DeviceArrays d = c.arrays();
+  PageComplex page;
+  page.vertices = d.vertices;
+  page.tets = d.tets;
+  page.position = d.position;
+  page.normal4 = c.exact_normals() ? d.normal4 : nullptr;
+  page.tet_vertices = d.tet_vertices;
+  page.glue = d.glue;
+  page.non_orientable = !trusted.validation.topology.oriented;
+  page.name = std::filesystem::path(job.file).stem().string();
+  page.field = c.field_name();
+  page.field_scale = c.field_scale();
+  page.timeline = to_json(timeline)["timeline"];  // the merged intervals
+  if (job.offset) page.default_offset = *job.offset, page.has_default_offset = true;
+  ShareReport r;
+  r.file = job.file;
+  r.output = job.output;
+  r.vertices = d.vertices;
+  r.tets = d.tets;
+  r.timeline_intervals = timeline.timeline.merged.size();
+  const std::string html = make_share_page(page, &r.figures);
+  write_file_atomically(job.output, [&](std::ostream& out) { out << html; });
+  return r;
+}
+
+nlohmann::ordered_json to_json(const ShareReport& r) {
+  nlohmann::ordered_json j;
+  j["file"] = r.file;
+  j["output"] = r.output;
+  j["vertices"] = r.vertices;
+  j["tets"] = r.tets;
+  j["timeline_intervals"] = r.timeline_intervals;
+  j["page_bytes"] = r.figures.page_bytes;
+  j["payload_bytes"] = r.figures.payload_bytes;
+  j["packed_bytes"] = r.figures.packed_bytes;
+  j["slicer_bytes"] = r.figures.slicer_bytes;
+  return j;
+}
+
+std::string describe(const ShareReport& r) {
+  std::ostringstream s;
+  s << r.output << ": a page of " << r.file << " (" << r.tets << " tetrahedra, " << r.timeline_intervals
+    << " timeline intervals), " << r.figures.page_bytes / 1024 << " KiB: the complex "
+    << r.figures.payload_bytes / 1024 << " KiB (" << r.figures.packed_bytes / 1024 << " KiB unpacked), the slicer "
+    << r.figures.slicer_bytes / 1024 << " KiB; open it in a browser, no network needed";
+  return s.str();
+}
+
+}  // namespace hs

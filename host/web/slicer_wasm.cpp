@@ -1,0 +1,138 @@
+// The page's slicer (docs/DESIGN.md, "The page"): the engine's sequential path compiled to
+// WebAssembly by emscripten: the same slicing program (engine/slice_program.h), the same
+// per-processor steps (kernels/common) and the same section topology (engine/surface.h) as
+// `hyperslice slice --backend serial`, so a section on the page is the one the command makes,
+// bit for bit. The page hands it the complex's arrays (web/share_page.h describes them) and asks
+// for sections; every result stays in this module's memory until the next call.
+#include <emscripten/emscripten.h>
+
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/colour.h"
+#include "engine/engine.h"
+#include "engine/engine_internal.h"
+#include "engine/hyperplane.h"
+#include "engine/resident.h"
+#include "engine/surface.h"
+
+namespace {
+
+struct State {
+  std::unique_ptr<hs::Engine> engine;
+  std::shared_ptr<const hs::ResidentComplex> complex;
+  hs::Surface section;
+  hs::SurfaceTopology topology;
+  std::string components;  // "2 x torus", as the command reports it
+  std::string error;
+  std::vector<float> basis;  // the last hyperplane's e1, e2, e3, n (16 floats)
+};
+
+State& state() {
+  static State s;
+  return s;
+}
+
+std::string named(const std::vector<hs::ComponentTopology>& parts) {
+  // Equal surfaces counted, in order of first appearance ("2 x torus, sphere").
+  std::vector<std::pair<std::string, int>> counts;
+  for (const auto& c : parts) {
+    const std::string n = c.name();
+    bool found = false;
+    for (auto& [name, k] : counts)
+      if (name == n) ++k, found = true;
+    if (!found) counts.emplace_back(n, 1);
+  }
+  std::string out;
+  for (const auto& [name, k] : counts) {
+    if (!out.empty()) out += ", ";
+    out += k > 1 ? std::to_string(k) + " x " + name : name;
+  }
+  return out.empty() ? "empty" : out;
+}
+
+}  // namespace
+
+extern "C" {
+
+// Takes over the arrays (each allocated with malloc by the page, freed here): V vertices'
+// positions and, with exact, their 4-normals (4 floats each); T tetrahedra's vertex ids and
+// gluing words (4 each). Returns 0, or 1 with hs_web_error() naming the problem.
+EMSCRIPTEN_KEEPALIVE int hs_web_load(std::int32_t V, std::int32_t T, float* position, float* normal4,
+                                     std::int32_t* tets, std::uint32_t* glue, std::int32_t exact,
+                                     std::int32_t non_orientable) {
+  State& s = state();
+  s.error.clear();
+  try {
+    hs::DeviceForm d;
+    d.position.resize(static_cast<std::size_t>(V));
+    d.vertex_normal4.resize(static_cast<std::size_t>(V));
+    std::memcpy(d.position.data(), position, 16 * static_cast<std::size_t>(V));
+    if (exact) std::memcpy(d.vertex_normal4.data(), normal4, 16 * static_cast<std::size_t>(V));
+    d.exact_normals = exact != 0;
+    d.tets.resize(static_cast<std::size_t>(T));
+    std::memcpy(d.tets.data(), tets, 16 * static_cast<std::size_t>(T));
+    d.glue.assign(glue, glue + 4 * static_cast<std::size_t>(T));
+    hs::ResidentComplex r = hs::make_resident(std::move(d), hs::kScanBlock);
+    r.non_orientable = non_orientable != 0;
+    s.complex = std::make_shared<const hs::ResidentComplex>(std::move(r));
+    hs::EngineOptions o{hs::Backend::Serial};
+    s.engine = hs::make_serial_engine(o, s.complex, nullptr);
+  } catch (const std::exception& e) {
+    s.error = e.what();
+  }
+  std::free(position);
+  std::free(normal4);
+  std::free(tets);
+  std::free(glue);
+  return s.error.empty() ? 0 : 1;
+}
+
+// Slices by the hyperplane n.x = d (n need not be unit: Hyperplane::make normalises it, as the
+// command does). Returns the triangle count, or -1 with hs_web_error().
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_slice(double nx, double ny, double nz, double nw, double d) {
+  State& s = state();
+  s.error.clear();
+  if (!s.engine) {
+    s.error = "no complex loaded";
+    return -1;
+  }
+  try {
+    const hs::Hyperplane h = hs::Hyperplane::make({nx, ny, nz, nw}, d);
+    s.engine->slice(h, s.section);
+    s.topology = hs::analyze(s.section);
+    s.components = named(hs::analyze_components(s.section));
+    s.basis.clear();
+    for (const glm::vec4& v : {h.e1, h.e2, h.e3, h.normal})
+      for (int k = 0; k < 4; ++k) s.basis.push_back(v[k]);
+  } catch (const std::exception& e) {
+    s.error = e.what();
+    return -1;
+  }
+  return static_cast<std::int32_t>(s.section.num_triangles());
+}
+
+EMSCRIPTEN_KEEPALIVE const char* hs_web_error() { return state().error.c_str(); }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_vertices() { return static_cast<std::int32_t>(state().section.num_vertices()); }
+// xyzw per vertex (w = 0): the section in its hyperplane's basis.
+EMSCRIPTEN_KEEPALIVE const float* hs_web_positions() { return &state().section.position.data()->x; }
+// Unit shading normal xyz and the orientation angle in w, per vertex.
+EMSCRIPTEN_KEEPALIVE const float* hs_web_normals() { return &state().section.normal.data()->x; }
+EMSCRIPTEN_KEEPALIVE const std::uint32_t* hs_web_rgba() { return state().section.rgba.data(); }
+EMSCRIPTEN_KEEPALIVE const std::uint32_t* hs_web_triangles() { return state().section.triangles.data(); }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_active_tets() { return static_cast<std::int32_t>(state().section.active_tets.size()); }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_euler() { return static_cast<std::int32_t>(state().topology.euler); }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_components() { return static_cast<std::int32_t>(state().topology.components); }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_watertight() { return state().topology.watertight ? 1 : 0; }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_orientable() { return state().topology.orientable ? 1 : 0; }
+EMSCRIPTEN_KEEPALIVE const char* hs_web_named() { return state().components.c_str(); }
+EMSCRIPTEN_KEEPALIVE const float* hs_web_basis() { return state().basis.data(); }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_folded() { return state().engine && state().engine->folded_hue() ? 1 : 0; }
+// The colour of an orientation angle (radians), as the engine colours vertices: the colour bar.
+EMSCRIPTEN_KEEPALIVE std::uint32_t hs_web_colour(float theta) { return hs_angle_rgba(theta); }
+
+}  // extern "C"
