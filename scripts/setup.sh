@@ -25,6 +25,9 @@ packages=(
   python3-meshio                      # the tests read every .vtu back with meshio
   python3-jsonschema                  # the tests check every command's JSON against docs/schema.json
   libopenmpi-dev openmpi-bin          # slice under mpirun (OpenMPI)
+  zlib1g-dev                          # share: the page's complex, deflated
+  emscripten                          # share: the page's slicer, compiled to WebAssembly
+  chromium                            # the tests open the page in headless Chromium
   libglfw3-dev libimgui-dev           # the interactive viewer
   ffmpeg                              # render --sweep's MP4 and GIF (optional at run time; tested)
   xvfb xauth                          # its tests run under a virtual X server

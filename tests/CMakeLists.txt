@@ -17,6 +17,7 @@ if(HS_BUILD_TESTS)
     test_writers.cpp
     test_io.cpp
     test_jobs.cpp
+    test_page.cpp
     test_perm.cpp
     test_seams.cpp
     test_sites.cpp
@@ -58,7 +59,7 @@ if(HS_BUILD_TESTS)
 
   add_executable(hs_tests ${HS_TEST_SOURCES})
   target_include_directories(hs_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(hs_tests PRIVATE ${HS_TEST_LIBS} GTest::gtest_main hs_warnings)
+  target_link_libraries(hs_tests PRIVATE ${HS_TEST_LIBS} ZLIB::ZLIB GTest::gtest_main hs_warnings)
   target_compile_definitions(hs_tests PRIVATE
     HS_BINARY="$<TARGET_FILE:hyperslice>"
     HS_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
@@ -110,6 +111,16 @@ if(HS_BUILD_TESTS)
           "${HS_TEST_ENVIRONMENT};GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}")
       endforeach()
     endforeach()
+  endif()
+
+  # The page of `hyperslice share` in headless Chromium over the DevTools protocol
+  # (tests/web/test_page.py); skipped (77) without Chromium or where the build has no slicer.
+  if(HS_EMXX)
+    add_test(NAME Web.ThePageSlicesTheComplexAsTheEngineDoes
+      COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/web/test_page.py" "$<TARGET_FILE:hyperslice>"
+              "${CMAKE_CURRENT_BINARY_DIR}/tmp/web")
+    set_tests_properties(Web.ThePageSlicesTheComplexAsTheEngineDoes PROPERTIES ENVIRONMENT "${HS_TEST_ENVIRONMENT}"
+                         SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 
   # A launch with two arguments out of the kernel's order does not compile; in order, it does

@@ -18,6 +18,7 @@
 #include "benchsuite/spec.h"
 #include "cli_support.h"
 #include "test_support.h"
+#include "web/share_page.h"
 
 namespace {
 
@@ -65,7 +66,8 @@ TEST(Cli, EveryCommandsJsonFollowsTheSchema) {
            "mesh --sites 800 -q -o " + d + "/m.hsc --json", "info " + d + "/t.hsc --json", "validate " + d + "/t.hsc --json",
         "slice " + d + "/t.hsc --sweep 1:3:3 --normal 1,0,0,2 --json --stages", "selfcheck " + d + "/t.hsc --json",
         "slice " + d + "/t.hsc --offset 0.5 --crossings --json", "timeline " + d + "/t.hsc --json",
-        "timeline " + d + "/g.hsc --json", "models --json", "upgrade " + d + "/t.hsc -o " + d + "/u.hsc --json"}) {
+        "timeline " + d + "/g.hsc --json", "models --json", "upgrade " + d + "/t.hsc -o " + d + "/u.hsc --json",
+        hs::have_page_slicer() ? "share " + d + "/t.hsc -o " + d + "/t.html --json" : "models --json"}) {
     const Result r = run(c);
     ASSERT_EQ(r.rc, 0) << c << ": " << r.err;
     ASSERT_FALSE(r.out.empty()) << c;

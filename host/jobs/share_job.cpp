@@ -1,5 +1,6 @@
 #include "jobs/share_job.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -18,9 +19,9 @@ ShareReport run_share_job(const ShareJob& job) {
   const TrustedFile trusted = open_valid_complex(job.file, ComplexFile::Arrays::Engine);
   const ComplexFile& c = trusted.file;
   if (c.num_tets() == 0) throw FileError(job.file, "the complex has no tetrahedra");
-  if (c.num_tets() > kMaxPageTets)
+  if (c.num_tets() > std::min(job.max_tets, kMaxPageTets))
     throw FileError(job.file, std::to_string(c.num_tets()) + " tetrahedra: too large for a page (at most " +
-                                  std::to_string(kMaxPageTets) +
+                                  std::to_string(std::min(job.max_tets, kMaxPageTets)) +
                                   ": the browser holds the complex four times in at most 2 GiB while it opens, "
                                   "and a larger page takes longer to open than a reader waits)");
   TimelineJob tj;

@@ -14,6 +14,7 @@ namespace hs {
 struct ShareJob {
   std::string file, output;
   std::optional<double> offset;  // where the page opens (default: the middle of the range along w)
+  std::int64_t max_tets = kMaxPageTets;  // refused above (the tests lower it)
 };
 
 struct ShareReport {
@@ -25,7 +26,7 @@ struct ShareReport {
 
 // Checks the output path, loads and validates the complex, computes its timeline along w,
 // writes the page (atomically: files/atomic_file.h). Throws FileError for a file that cannot be
-// read, is not valid, holds no tetrahedra or more than kMaxPageTets (before anything is
+// read, is not valid, holds no tetrahedra or more than max_tets (before anything is
 // written), OutputError for an output that may not be written, std::runtime_error where this
 // build has no page slicer.
 ShareReport run_share_job(const ShareJob& job);

@@ -123,7 +123,10 @@
     const state = { offset: 0, ax: 0, ay: 0, az: 0, azimuth: -35, elevation: 30, distance: 0 };
     const folded = M._hs_web_folded() === 1;
     let range = [0, 1], frameBox = null, section = null, dirty = true;
-    let wRange = null;  // the complex's offsets along w: the timeline's ends
+    // The complex's offsets along w: the timeline's ends.
+    const wRange = [Infinity, -Infinity];
+    for (let v = 0; v < meta.vertices; ++v)
+      wRange[0] = Math.min(wRange[0], position[4 * v + 3]), wRange[1] = Math.max(wRange[1], position[4 * v + 3]);
 
     // The timeline's merged intervals (timeline --json's "timeline"), the unbounded ends at the
     // complex's range along w.
@@ -155,7 +158,6 @@
           }
       }
       range = [lo, hi];
-      if (!wRange && n[0] === 0 && n[1] === 0 && n[2] === 0) wRange = [lo, hi];
       if (basis) frameBox = [blo, bhi];
     }
 
@@ -276,6 +278,20 @@
       page.folded = folded;
     }
 
+    // Frames the current section's box, as `hyperslice render` frames the one it draws (the page
+    // otherwise frames the complex's projection, which holds every parallel section).
+    function frameSection() {
+      const nv = M._hs_web_vertices();
+      if (!nv) return;
+      const p = new Float32Array(M.HEAPF32.buffer, M._hs_web_positions(), 4 * nv);
+      const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+      for (let v = 0; v < nv; ++v)
+        for (let k = 0; k < 3; ++k) lo[k] = Math.min(lo[k], p[4 * v + k]), hi[k] = Math.max(hi[k], p[4 * v + k]);
+      frameBox = [lo, hi];
+      state.distance = 0;
+      dirty = true;
+    }
+
     function camera() {
       const [lo, hi] = frameBox;
       const target = [0, 1, 2].map((k) => 0.5 * (lo[k] + hi[k]));
@@ -361,6 +377,7 @@
     $("offset").addEventListener("input", (e) => setOffset(range[0] + (Number(e.target.value) / 1000) * (range[1] - range[0])));
     for (const k of ["ax", "ay", "az"])
       $(k).addEventListener("input", () => setNormal(Number($("ax").value), Number($("ay").value), Number($("az").value)));
+    $("frame").addEventListener("click", frameSection);
     $("prev").addEventListener("click", () => change(-1));
     $("next").addEventListener("click", () => change(1));
     $("save").addEventListener("click", () => {
@@ -420,6 +437,7 @@
       restore: (fragment) => { restore(fragment); draw(); return page.state(); },
       link,
       // The picture alone, the whole window (as `hyperslice render` draws it), or with the panel.
+      frameSection: () => { frameSection(); draw(); },
       showPanel: (on) => { $("panel").hidden = !on; document.body.classList.toggle("bare", !on); draw(); },
       nextChange: () => { change(1); return page.section(); },
       // Frames per second while the offset moves across its range, by this page's own clock:
