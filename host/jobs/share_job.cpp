@@ -7,6 +7,7 @@
 #include "complex/trusted_file.h"
 #include "files/atomic_file.h"
 #include "files/error.h"
+#include "jobs/selfcheck_job.h"
 #include "jobs/timeline_job.h"
 
 namespace hs {
@@ -42,7 +43,22 @@ ShareReport run_share_job(const ShareJob& job) {
   page.field_scale = c.field_scale();
   page.timeline = to_json(timeline)["timeline"];  // the merged intervals
   if (job.offset) page.default_offset = *job.offset, page.has_default_offset = true;
+  // The self-intersection curves of an immersed complex: its double-point surface, which the
+  // page cuts by each hyperplane. A self-check the job refuses (too many candidate pairs) is
+  // said in the page and the report, and the page has no curves.
+  SelfCheckJob check;
+  check.file = job.file;
+  check.engine.backend = Backend::Auto;
   ShareReport r;
+  try {
+    const SelfCheckResult sc = run_selfcheck_job(check);
+    r.embedded = sc.check.embedded();
+    page.double_point_position = sc.check.surface.position;
+    page.double_point_triangles = sc.check.surface.triangles;
+    r.double_point_triangles = sc.check.surface.num_triangles();
+  } catch (const ArgumentError& e) {
+    page.double_points_note = r.double_points_note = std::string("the self-check did not run: ") + e.what();
+  }
   r.file = job.file;
   r.output = job.output;
   r.vertices = d.vertices;
@@ -60,6 +76,8 @@ nlohmann::ordered_json to_json(const ShareReport& r) {
   j["vertices"] = r.vertices;
   j["tets"] = r.tets;
   j["timeline_intervals"] = r.timeline_intervals;
+  if (r.double_points_note.empty()) j["embedded"] = r.embedded;
+  j["double_point_triangles"] = r.double_point_triangles;
   j["page_bytes"] = r.figures.page_bytes;
   j["payload_bytes"] = r.figures.payload_bytes;
   j["packed_bytes"] = r.figures.packed_bytes;
@@ -70,7 +88,11 @@ nlohmann::ordered_json to_json(const ShareReport& r) {
 std::string describe(const ShareReport& r) {
   std::ostringstream s;
   s << r.output << ": a page of " << r.file << " (" << r.tets << " tetrahedra, " << r.timeline_intervals
-    << " timeline intervals), " << r.figures.page_bytes / 1024 << " KiB: the complex "
+    << " timeline intervals, "
+    << (r.double_points_note.empty() ? (r.embedded ? std::string("embedded")
+                                                   : std::to_string(r.double_point_triangles) + " double-point triangles")
+                                     : r.double_points_note)
+    << "), " << r.figures.page_bytes / 1024 << " KiB: the complex "
     << r.figures.payload_bytes / 1024 << " KiB (" << r.figures.packed_bytes / 1024 << " KiB unpacked), the slicer "
     << r.figures.slicer_bytes / 1024 << " KiB; open it in a browser, no network needed";
   return s.str();

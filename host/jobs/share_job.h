@@ -21,6 +21,9 @@ struct ShareReport {
   std::string file, output;
   std::int64_t vertices = 0, tets = 0;
   std::size_t timeline_intervals = 0;
+  bool embedded = true;                    // the self-check found no double points
+  std::size_t double_point_triangles = 0;  // of the double-point surface the page carries
+  std::string double_points_note;          // why the self-check did not run, or empty
   PageFigures figures;
 };
 

@@ -25,9 +25,9 @@ using Key = std::array<std::int32_t, HS_DP_KEY_WORDS>;
 
 struct KeyHash {
   std::size_t operator()(const Key& k) const {
-    std::size_t h = 1469598103934665603ull;
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits wherever size_t is smaller (WebAssembly)
     for (const std::int32_t w : k) h = (h ^ static_cast<std::uint32_t>(w)) * 1099511628211ull;
-    return h;
+    return static_cast<std::size_t>(h);
   }
 };
 

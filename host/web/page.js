@@ -75,6 +75,35 @@
   out vec4 frag;
   void main() { frag = vec4(shade, 1.0); }`;
 
+  // The self-intersection curves: white, drawn a little in front of the surface they lie on
+  // (the renderer's depth bias).
+  const LINE_VERTEX_SHADER = `#version 300 es
+  layout(location = 0) in vec3 position;
+  uniform mat4 view;
+  uniform mat4 projection;
+  void main() {
+    gl_Position = projection * (view * vec4(position, 1.0));
+    gl_Position.z -= 0.002 * gl_Position.w;
+  }`;
+  const LINE_FRAGMENT_SHADER = `#version 300 es
+  precision highp float;
+  out vec4 frag;
+  void main() { frag = vec4(1.0); }`;
+
+  function makeProgram(gl, vs, fs) {
+    const program = gl.createProgram();
+    for (const [kind, src] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]]) {
+      const s = gl.createShader(kind);
+      gl.shaderSource(s, src);
+      gl.compileShader(s);
+      if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error("a shader does not compile: " + gl.getShaderInfoLog(s));
+      gl.attachShader(program, s);
+    }
+    gl.linkProgram(program);
+    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error("the shaders do not link: " + gl.getProgramInfoLog(program));
+    return program;
+  }
+
   async function start() {
     let meta;
     try {
@@ -103,7 +132,9 @@
       return fail("its slicer does not start (" + e.message + ")");
     }
     const V = meta.vertices, T = meta.tets;
-    const parts = [["position", 16 * V], ["normal4", meta.exact_normals ? 16 * V : 0], ["tets", 16 * T], ["glue", 16 * T]];
+    const D = meta.double_point_vertices || 0, F = meta.double_point_triangles || 0;
+    const parts = [["position", 16 * V], ["normal4", meta.exact_normals ? 16 * V : 0], ["tets", 16 * T], ["glue", 16 * T],
+                   ["dp_position", 16 * D], ["dp_triangles", 12 * F]];
     const ptr = {};
     let at = 0;
     for (const [name, n] of parts) {
@@ -115,6 +146,9 @@
     if (M._hs_web_load(V, T, ptr.position, ptr.normal4, ptr.tets, ptr.glue, meta.exact_normals ? 1 : 0,
                        meta.non_orientable ? 1 : 0) !== 0)
       return fail("the slicer refuses its complex: " + M.UTF8ToString(M._hs_web_error()));
+    if (F > 0 && M._hs_web_load_double_points(D, F, ptr.dp_position, ptr.dp_triangles) !== 0)
+      return fail("the slicer refuses its double points: " + M.UTF8ToString(M._hs_web_error()));
+    if (F === 0) M._free(ptr.dp_position), M._free(ptr.dp_triangles);
     run(gl, M, meta, position);
   }
 
@@ -161,16 +195,13 @@
       if (basis) frameBox = [blo, bhi];
     }
 
-    const program = gl.createProgram();
-    for (const [kind, src] of [[gl.VERTEX_SHADER, VERTEX_SHADER], [gl.FRAGMENT_SHADER, FRAGMENT_SHADER]]) {
-      const s = gl.createShader(kind);
-      gl.shaderSource(s, src);
-      gl.compileShader(s);
-      if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) return fail("a shader does not compile: " + gl.getShaderInfoLog(s));
-      gl.attachShader(program, s);
+    let program, lineProgram;
+    try {
+      program = makeProgram(gl, VERTEX_SHADER, FRAGMENT_SHADER);
+      lineProgram = makeProgram(gl, LINE_VERTEX_SHADER, LINE_FRAGMENT_SHADER);
+    } catch (e) {
+      return fail(e.message);
     }
-    gl.linkProgram(program);
-    if (!gl.getProgramParameter(program, gl.LINK_STATUS)) return fail("the shaders do not link: " + gl.getProgramInfoLog(program));
     const vao = gl.createVertexArray();
     gl.bindVertexArray(vao);
     const buffers = { position: gl.createBuffer(), normal: gl.createBuffer(), colour: gl.createBuffer(), index: gl.createBuffer() };
@@ -185,6 +216,15 @@
     gl.vertexAttribPointer(2, 4, gl.UNSIGNED_BYTE, true, 4, 0);
     gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, buffers.index);
     const uView = gl.getUniformLocation(program, "view"), uProjection = gl.getUniformLocation(program, "projection");
+    const lineVao = gl.createVertexArray();
+    gl.bindVertexArray(lineVao);
+    const lineBuffers = { position: gl.createBuffer(), index: gl.createBuffer() };
+    gl.bindBuffer(gl.ARRAY_BUFFER, lineBuffers.position);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 3, gl.FLOAT, false, 16, 0);
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, lineBuffers.index);
+    gl.bindVertexArray(null);
+    const lView = gl.getUniformLocation(lineProgram, "view"), lProjection = gl.getUniformLocation(lineProgram, "projection");
 
     // One section by the slicer, its arrays uploaded as they lie in the module's memory.
     function slice() {
@@ -194,6 +234,7 @@
       if (tris < 0) return fail("the slicer failed: " + M.UTF8ToString(M._hs_web_error()));
       const nv = M._hs_web_vertices();
       const f32 = (p, n) => new Float32Array(M.HEAPF32.buffer, p, n);
+      gl.bindVertexArray(vao);
       gl.bindBuffer(gl.ARRAY_BUFFER, buffers.position);
       gl.bufferData(gl.ARRAY_BUFFER, f32(M._hs_web_positions(), 4 * nv), gl.DYNAMIC_DRAW);
       gl.bindBuffer(gl.ARRAY_BUFFER, buffers.normal);
@@ -207,7 +248,15 @@
         euler: M._hs_web_euler(), components: M._hs_web_components(), watertight: M._hs_web_watertight() === 1,
         orientable: M._hs_web_orientable() === 1, named: M.UTF8ToString(M._hs_web_named()),
         slice_ms: performance.now() - t0,
+        crossing_curves: M._hs_web_crossing_curves(), crossing_segments: M._hs_web_crossing_segments(),
       };
+      gl.bindVertexArray(lineVao);
+      gl.bindBuffer(gl.ARRAY_BUFFER, lineBuffers.position);
+      gl.bufferData(gl.ARRAY_BUFFER, f32(M._hs_web_crossing_point_data(), 4 * M._hs_web_crossing_points()), gl.DYNAMIC_DRAW);
+      gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, lineBuffers.index);
+      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(M.HEAPU32.buffer, M._hs_web_crossing_segment_data(),
+                                                             2 * section.crossing_segments), gl.DYNAMIC_DRAW);
+      gl.bindVertexArray(null);
       if (!frameBox) measure(Array.from(new Float32Array(M.HEAPF32.buffer, M._hs_web_basis(), 16)));
       showStats();
       dirty = true;
@@ -225,7 +274,10 @@
       $("stats").append(named, s.triangles + " triangles, " + s.vertices + " vertices, " + s.active_tets +
                         " cut tetrahedra\nEuler characteristic " + s.euler + ", " + s.components + " component" +
                         (s.components === 1 ? "" : "s") + (s.watertight ? ", closed" : "") + "\nnormal (" +
-                        s.normal.map((x) => x.toFixed(3)).join(", ") + ")");
+                        s.normal.map((x) => x.toFixed(3)).join(", ") + ")" +
+                        (s.crossing_curves ? "\ncrosses itself along " + s.crossing_curves + " curve" +
+                                             (s.crossing_curves === 1 ? "" : "s") + " (white)" : "") +
+                        (meta.double_points_note ? "\n" + meta.double_points_note : ""));
       drawTimeline();
     }
 
@@ -318,6 +370,14 @@
       gl.uniformMatrix4fv(uProjection, false, perspective(cam.fov, w / h, 0.01 * cam.distance, 10 * cam.distance));
       gl.bindVertexArray(vao);
       if (section.triangles) gl.drawElements(gl.TRIANGLES, 3 * section.triangles, gl.UNSIGNED_INT, 0);
+      if (section.crossing_segments) {
+        gl.useProgram(lineProgram);
+        gl.uniformMatrix4fv(lView, false, cam.view);
+        gl.uniformMatrix4fv(lProjection, false, perspective(cam.fov, w / h, 0.01 * cam.distance, 10 * cam.distance));
+        gl.bindVertexArray(lineVao);
+        gl.drawElements(gl.LINES, 2 * section.crossing_segments, gl.UNSIGNED_INT, 0);
+      }
+      gl.bindVertexArray(null);
       dirty = false;
     }
 

@@ -79,6 +79,8 @@ PagePayload pack_page_complex(const PageComplex& c) {
   if (c.normal4) put(c.normal4, 16 * V);
   put(c.tet_vertices, 16 * T);
   put(c.glue, 16 * T);
+  put(c.double_point_position.data(), 16 * c.double_point_position.size());
+  put(c.double_point_triangles.data(), 4 * c.double_point_triangles.size());
   PagePayload p;
   p.bytes = raw.size();
   p.checksum = fnv1a(reinterpret_cast<const unsigned char*>(raw.data()), raw.size());
@@ -106,6 +108,9 @@ std::string make_share_page(const PageComplex& c, PageFigures* figures) {
   meta["checksum"] = payload.checksum;
   if (!c.field.empty()) meta["field"] = c.field, meta["field_scale"] = c.field_scale;
   if (c.has_default_offset) meta["default_offset"] = c.default_offset;
+  meta["double_point_vertices"] = c.double_point_position.size();
+  meta["double_point_triangles"] = c.double_point_triangles.size() / 3;
+  if (!c.double_points_note.empty()) meta["double_points_note"] = c.double_points_note;
   meta["timeline"] = c.timeline;
   std::string page = page_assets::kPageHtml;
   const std::string text = base64(payload.deflated);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
@@ -37,6 +38,11 @@ struct PageComplex {
   nlohmann::ordered_json timeline;        // timeline --json's "timeline" along w (the merged intervals), or null
   double default_offset = 0.0;            // where the page opens
   bool has_default_offset = false;
+  // The double-point surface in R^4 of an immersed complex (the self-check's), which the page
+  // cuts by each hyperplane into the section's self-intersection curves; empty where embedded.
+  std::vector<glm::vec4> double_point_position;
+  std::vector<std::uint32_t> double_point_triangles;  // three vertex ids each
+  std::string double_points_note;  // why there are none, where the self-check did not run
 };
 
 struct PageFigures {
@@ -48,7 +54,8 @@ struct PageFigures {
 std::string make_share_page(const PageComplex& c, PageFigures* figures = nullptr);
 
 // The packed complex the page carries, before base64: the arrays (position f32[4V], normal4
-// f32[4V] where exact, tetrahedra i32[4T], gluing words u32[4T], little-endian) deflated in
+// f32[4V] where exact, tetrahedra i32[4T], gluing words u32[4T], then the double-point
+// surface's positions f32[4D] and triangles u32[3F], little-endian) deflated in
 // zlib's format (what the browser's DecompressionStream("deflate") reads), and FNV-1a over the
 // arrays' bytes, which the page checks. Exposed for the tests.
 struct PagePayload {

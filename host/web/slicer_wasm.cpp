@@ -19,6 +19,7 @@
 #include "engine/hyperplane.h"
 #include "engine/resident.h"
 #include "engine/surface.h"
+#include "topology/selfcheck.h"
 
 namespace {
 
@@ -30,6 +31,8 @@ struct State {
   std::string components;  // "2 x torus", as the command reports it
   std::string error;
   std::vector<float> basis;  // the last hyperplane's e1, e2, e3, n (16 floats)
+  hs::DoublePointSurface double_points;  // of an immersed complex, else empty
+  hs::CrossingCurves crossings;          // of the last section
 };
 
 State& state() {
@@ -92,6 +95,24 @@ EMSCRIPTEN_KEEPALIVE int hs_web_load(std::int32_t V, std::int32_t T, float* posi
   return s.error.empty() ? 0 : 1;
 }
 
+// Takes over the double-point surface (malloc'd by the page, freed here): D vertices in R^4
+// (4 floats each), F triangles (3 vertex ids each). Every later slice also cuts it by its
+// hyperplane (topology/selfcheck.h: section_crossings). Returns 0, or 1 with hs_web_error().
+EMSCRIPTEN_KEEPALIVE int hs_web_load_double_points(std::int32_t D, std::int32_t F, float* position, std::uint32_t* triangles) {
+  State& s = state();
+  s.error.clear();
+  s.double_points = hs::DoublePointSurface{};
+  s.double_points.position.resize(static_cast<std::size_t>(D));
+  std::memcpy(s.double_points.position.data(), position, 16 * static_cast<std::size_t>(D));
+  s.double_points.triangles.assign(triangles, triangles + 3 * static_cast<std::size_t>(F));
+  for (const std::uint32_t v : s.double_points.triangles)
+    if (v >= static_cast<std::uint32_t>(D)) s.error = "a double-point triangle names a vertex that is not there";
+  if (!s.error.empty()) s.double_points = hs::DoublePointSurface{};
+  std::free(position);
+  std::free(triangles);
+  return s.error.empty() ? 0 : 1;
+}
+
 // Slices by the hyperplane n.x = d (n need not be unit: Hyperplane::make normalises it, as the
 // command does). Returns the triangle count, or -1 with hs_web_error().
 EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_slice(double nx, double ny, double nz, double nw, double d) {
@@ -106,6 +127,7 @@ EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_slice(double nx, double ny, double nz, 
     s.engine->slice(h, s.section);
     s.topology = hs::analyze(s.section);
     s.components = named(hs::analyze_components(s.section));
+    s.crossings = s.double_points.empty() ? hs::CrossingCurves{} : hs::section_crossings(s.double_points, h);
     s.basis.clear();
     for (const glm::vec4& v : {h.e1, h.e2, h.e3, h.normal})
       for (int k = 0; k < 4; ++k) s.basis.push_back(v[k]);
@@ -130,6 +152,13 @@ EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_components() { return static_cast<std::
 EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_watertight() { return state().topology.watertight ? 1 : 0; }
 EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_orientable() { return state().topology.orientable ? 1 : 0; }
 EMSCRIPTEN_KEEPALIVE const char* hs_web_named() { return state().components.c_str(); }
+// The section's self-intersection curves: points (xyzw, w = 0, in the section's coordinates)
+// and segments (two point ids each), and their count of connected curves.
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_crossing_points() { return static_cast<std::int32_t>(state().crossings.lines.points.size()); }
+EMSCRIPTEN_KEEPALIVE const float* hs_web_crossing_point_data() { return &state().crossings.lines.points.data()->x; }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_crossing_segments() { return static_cast<std::int32_t>(state().crossings.lines.num_segments()); }
+EMSCRIPTEN_KEEPALIVE const std::uint32_t* hs_web_crossing_segment_data() { return state().crossings.lines.segments.data(); }
+EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_crossing_curves() { return static_cast<std::int32_t>(state().crossings.curves); }
 EMSCRIPTEN_KEEPALIVE const float* hs_web_basis() { return state().basis.data(); }
 EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_folded() { return state().engine && state().engine->folded_hue() ? 1 : 0; }
 // The colour of an orientation angle (radians), as the engine colours vertices: the colour bar.

@@ -65,6 +65,7 @@ class Browser:
         self.call("Page.navigate", session=True, url=url)
         while not any(e.get("method") == "Page.loadEventFired" for e in self.events):
             self.events.append(self._read())
+        self.exceptions = [e for e in self.events if e.get("method") == "Runtime.exceptionThrown"]
         self.events.clear()
 
     def eval(self, expression):

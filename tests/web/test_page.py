@@ -90,6 +90,8 @@ def main(hs, work):
     b = cdp.Browser(width=960, height=720)
     try:
         b.open("file://" + page)
+        check(not b.exceptions, "the page's scripts run without an uncaught exception %s" % [
+            e["params"]["exceptionDetails"].get("exception", {}).get("description", "") for e in b.exceptions])
         first = b.eval("hsPage.ready.then(s => s)")
         check(first["triangles"] > 0 and b.eval("hsPage.error") is None, "the page loads and shows a section")
         print("      first picture %.0f ms after navigation" % b.eval("hsPage.first_picture_ms"))
@@ -155,9 +157,13 @@ def main(hs, work):
         run(hs, "share", klein, "-o", kpage)
         b.open("file://" + kpage)
         s = b.eval("hsPage.ready.then(() => hsPage.setOffset(0.5))")
-        e = json.loads(run(hs, "slice", klein, "--offset", "0.5", "--backend", "serial", "--json"))
+        e = json.loads(run(hs, "slice", klein, "--offset", "0.5", "--backend", "serial", "--crossings", "--json"))
         check(b.eval("hsPage.folded") is True and s["triangles"] == e["triangles"] and s["euler"] == e["euler"],
               "klein3's page folds its colour bar; its section at 0.5 is the engine's (%s)" % s["named"])
+        x = e["self_intersection"]
+        check(s["crossing_curves"] == x["curves"] > 0 and s["crossing_segments"] == x["segments"],
+              "klein3's page draws where the section crosses itself: %d curves of %d segments (slice --crossings: "
+              "%d, %d)" % (s["crossing_curves"], s["crossing_segments"], x["curves"], x["segments"]))
 
         # A damaged page shows an error, not a blank canvas.
         text = open(page).read()
