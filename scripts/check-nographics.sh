@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Builds the smallest hyperslice (-DHS_WITH_GRAPHICS=OFF -DHS_WITH_VTK=OFF -DHS_WITH_GMSH=OFF
-# -DHS_WITH_REGINA=OFF) into build-nographics/ and checks that it meshes, slices and tells the
+# -DHS_WITH_REGINA=OFF -DHS_WITH_WEB=OFF) into build-nographics/ and checks that it meshes, slices and tells the
 # timeline, that its graphics commands, the VTK and Gmsh formats and the Regina export say in
 # one line that they are not in this build, and that the binary links no EGL, OpenGL, GLFW,
 # libpng, Cairo, VTK, Gmsh or Regina library.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-nographics -DCMAKE_BUILD_TYPE=Release -DHS_WITH_GRAPHICS=OFF -DHS_WITH_VTK=OFF \
-  -DHS_WITH_GMSH=OFF -DHS_WITH_REGINA=OFF -DHS_BUILD_TESTS=OFF \
+  -DHS_WITH_GMSH=OFF -DHS_WITH_REGINA=OFF -DHS_WITH_WEB=OFF -DHS_BUILD_TESTS=OFF \
   -DHS_BUILD_BENCH=OFF >/dev/null
 cmake --build build-nographics -j"$(nproc)" --target hyperslice >/dev/null
 bin=build-nographics/host/hyperslice
@@ -32,6 +32,12 @@ if "$bin" export "$tmp/s.hsc" 2>"$tmp/err"; then
   exit 1
 fi
 grep -q "this build has no Regina" "$tmp/err"
+if "$bin" share "$tmp/s.hsc" -o "$tmp/s.html" 2>"$tmp/err"; then
+  echo "check-nographics: share succeeded in a build without the page's slicer" >&2
+  exit 1
+fi
+grep -q "this build has no page slicer" "$tmp/err"
+[ "$(wc -l <"$tmp/err")" -eq 1 ] && [ ! -e "$tmp/s.html" ]
 for ext in vtu msh; do
   : >"$tmp/m.$ext"
   if "$bin" import "$tmp/m.$ext" --field F -q -o "$tmp/m.hsc" 2>"$tmp/err"; then
@@ -46,4 +52,4 @@ if ldd "$bin" | grep -Eiq 'libEGL|libGL|libOpenGL|glfw|libpng|libcairo|libvtk|li
   ldd "$bin" | grep -Ei 'libEGL|libGL|libOpenGL|glfw|libpng|libcairo|libvtk|libgmsh|libregina' >&2
   exit 1
 fi
-echo "check-nographics: the build without graphics, VTK, Gmsh and Regina meshes, slices and tells the timeline, refuses the rest in one line, and links none of their libraries"
+echo "check-nographics: the build without graphics, VTK, Gmsh, Regina and the page's slicer meshes, slices and tells the timeline, refuses the rest in one line, and links none of their libraries"

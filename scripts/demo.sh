@@ -4,8 +4,8 @@
 # sheet, and the table beside the paper's figures (plates.md, plates.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
-scripts/build.sh >/dev/null
+scripts/setup.sh --plates
+scripts/build.sh --plates >/dev/null
 export POCL_CACHE_DIR="${POCL_CACHE_DIR:-$PWD/build/pocl-cache}"
 export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$PWD/build/mesa-cache}"
 build/host/hyperslice demo -o plates "$@"

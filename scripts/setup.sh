@@ -4,7 +4,10 @@
 # since a fresh machine's package lists may be empty.
 set -euo pipefail
 
-packages=(
+# What the Plates need (scripts/demo.sh: `setup.sh --plates`): the engine, the mesher (TetGen),
+# PoCL, the pictures (EGL, Mesa, libpng, Cairo) and the viewer's stack, which the graphics build
+# includes.
+plates=(
   cmake g++ make pkg-config
   libtet1.5-dev                       # TetGen, the library
   pocl-opencl-icd ocl-icd-opencl-dev  # PoCL (OpenCL on the CPU) and the ICD loader
@@ -12,11 +15,16 @@ packages=(
   libglm-dev libcli11-dev nlohmann-json3-dev
   libssl-dev                          # SHA-256 (OpenSSL): the complex file's digest, the validated-file cache
   libtomlplusplus-dev libmuparser-dev # model description files: TOML, formulas
-  libgtest-dev libbenchmark-dev
+  zlib1g-dev                          # share: the page's complex, deflated
   libegl-dev libgl-dev libopengl-dev  # headless OpenGL through EGL (glvnd)
   libegl-mesa0 libglx-mesa0 libgl1-mesa-dri  # Mesa's EGL and GLX, llvmpipe
   libpng-dev
   libcairo2-dev fonts-dejavu-core     # timeline pictures (PNG, SVG) and their text
+  libglfw3-dev libimgui-dev           # the interactive viewer
+)
+# Everything else the commands, the tests and the benchmarks use (scripts/test.sh).
+rest=(
+  libgtest-dev libbenchmark-dev
   libvtk9-dev libgmsh-dev             # VTK (.vtu, .vtk, the contour oracle) and Gmsh (.msh)
   regina-normal-dev                   # Regina: export, isomorphism signatures, homology
   libcgal-dev                         # CGAL: the seams' Delaunay step, and the tests' oracle of them
@@ -25,13 +33,13 @@ packages=(
   python3-meshio                      # the tests read every .vtu back with meshio
   python3-jsonschema                  # the tests check every command's JSON against docs/schema.json
   libopenmpi-dev openmpi-bin          # slice under mpirun (OpenMPI)
-  zlib1g-dev                          # share: the page's complex, deflated
   emscripten                          # share: the page's slicer, compiled to WebAssembly
   chromium                            # the tests open the page in headless Chromium
-  libglfw3-dev libimgui-dev           # the interactive viewer
   ffmpeg                              # render --sweep's MP4 and GIF (optional at run time; tested)
-  xvfb xauth                          # its tests run under a virtual X server
+  xvfb xauth                          # the viewer's tests run under a virtual X server
 )
+packages=("${plates[@]}")
+if [ "${1:-}" != "--plates" ]; then packages+=("${rest[@]}"); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -39,7 +47,17 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# The web tests' npm packages, pinned in tests/web/package.json, into tests/web/node_modules
+# (ignored by git); a failure only skips those tests, so it does not stop the set-up.
+npm_packages() {
+  if [ "${1:-}" = "--plates" ] || [ -d tests/web/node_modules/three ] || ! command -v npm >/dev/null 2>&1; then return 0; fi
+  (cd tests/web && npm install --no-audit --no-fund --loglevel=error >"${TMPDIR:-/tmp}/hyperslice-npm.log" 2>&1) ||
+    echo "setup: npm could not install tests/web's packages (the glTF web test will skip): ${TMPDIR:-/tmp}/hyperslice-npm.log" >&2
+}
+cd "$(dirname "$0")/.."
+
 if [ ${#missing[@]} -eq 0 ]; then
+  npm_packages "${1:-}"
   exit 0
 fi
 
@@ -65,3 +83,4 @@ if ! $sudo apt-get install -y --no-install-recommends --no-remove "${missing[@]}
   echo "setup: apt-get's log: ${TMPDIR:-/tmp}/hyperslice-setup.log" >&2
   exit 1
 fi
+npm_packages "${1:-}"

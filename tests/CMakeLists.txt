@@ -122,6 +122,15 @@ if(HS_BUILD_TESTS)
     set_tests_properties(Web.ThePageSlicesTheComplexAsTheEngineDoes PROPERTIES ENVIRONMENT "${HS_TEST_ENVIRONMENT}"
                          SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
+  # A sweep as glTF in Khronos' validator and three.js's GLTFLoader (tests/web/test_gltf.py; the
+  # npm packages of tests/web/package.json, which scripts/setup.sh installs); skipped (77) without.
+  if(HS_WITH_GLTF)
+    add_test(NAME Web.SweepsAsGltfPassKhronosValidatorAndThreeJs
+      COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/web/test_gltf.py" "$<TARGET_FILE:hyperslice>"
+              "${CMAKE_CURRENT_BINARY_DIR}/tmp/web-gltf")
+    set_tests_properties(Web.SweepsAsGltfPassKhronosValidatorAndThreeJs PROPERTIES ENVIRONMENT "${HS_TEST_ENVIRONMENT}"
+                         SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
 
   # A launch with two arguments out of the kernel's order does not compile; in order, it does
   # (tests/compile_fail/swapped_arguments.cpp). Runs the compiler on the generated signatures.

@@ -105,8 +105,11 @@ TEST(Gltf, ASweepDecodesToTheEnginesSectionsOneShownAtATime) {
   sweep.write(path);
   const Glb g = read_glb(path);
   EXPECT_EQ(g.json["asset"]["version"], "2.0");
-  EXPECT_EQ(g.json["extensionsRequired"], nlohmann::json::array({"EXT_meshopt_compression"}));
-  ASSERT_EQ(g.json["nodes"].size(), offsets.size());
+  EXPECT_EQ(g.json["extensionsRequired"], nlohmann::json::array({"EXT_meshopt_compression", "KHR_mesh_quantization"}));
+  std::size_t meshes = 0;
+  for (const Surface& s : sections) meshes += s.num_triangles() > 0;
+  ASSERT_EQ(g.json["nodes"].size(), offsets.size() + meshes);  // a frame's node, and a child for each mesh
+  ASSERT_EQ(g.json["scenes"][0]["nodes"].size(), offsets.size());
   EXPECT_TRUE(g.json["buffers"][1]["extensions"]["EXT_meshopt_compression"]["fallback"].get<bool>());
   EXPECT_FALSE(g.json["buffers"][1].contains("uri"));
   EXPECT_EQ(g.json["buffers"][0]["byteLength"].get<std::size_t>(), g.bin.size());
@@ -121,20 +124,37 @@ TEST(Gltf, ASweepDecodesToTheEnginesSectionsOneShownAtATime) {
       continue;
     }
     ASSERT_GT(s.num_triangles(), 100u) << k;
-    const nlohmann::json& p = g.json["meshes"][node["mesh"].get<int>()]["primitives"][0];
-    const std::vector<float> xyz = as<float>(decoded(g, p["attributes"]["POSITION"]));
-    const std::vector<float> nrm = as<float>(decoded(g, p["attributes"]["NORMAL"]));
+    // The mesh on the frame's child, whose translation and uniform scale undo the quantization.
+    ASSERT_FALSE(node.contains("mesh")) << k;
+    ASSERT_EQ(node["children"].size(), 1u) << k;
+    const nlohmann::json& holder = g.json["nodes"][node["children"][0].get<int>()];
+    const double step = holder["scale"][0];
+    EXPECT_EQ(holder["scale"][1].get<double>(), step);
+    EXPECT_EQ(holder["scale"][2].get<double>(), step);
+    const nlohmann::json& p = g.json["meshes"][holder["mesh"].get<int>()]["primitives"][0];
+    const std::vector<std::int16_t> xyz = as<std::int16_t>(decoded(g, p["attributes"]["POSITION"]));
+    const std::vector<std::int8_t> nrm = as<std::int8_t>(decoded(g, p["attributes"]["NORMAL"]));
     const std::vector<std::uint32_t> rgba = as<std::uint32_t>(decoded(g, p["attributes"]["COLOR_0"]));
-    const std::vector<float> uv = as<float>(decoded(g, p["attributes"]["TEXCOORD_0"]));
+    const std::vector<std::uint16_t> uv = as<std::uint16_t>(decoded(g, p["attributes"]["TEXCOORD_0"]));
     const std::vector<std::uint32_t> indices = as<std::uint32_t>(decoded(g, p["indices"]));
-    ASSERT_EQ(xyz.size(), 3 * s.num_vertices());
+    ASSERT_EQ(xyz.size(), 4 * s.num_vertices());
+    // Within half a step of the engine's positions (the step at most 1/65534 of the box's
+    // largest side), half an int8 step of its normals, half a uint16 step of the angle.
+    float box = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+      float lo = s.position[0][i], hi = lo;
+      for (std::size_t v = 0; v < s.num_vertices(); ++v) lo = std::min(lo, s.position[v][i]), hi = std::max(hi, s.position[v][i]);
+      box = std::max(box, hi - lo);
+    }
+    EXPECT_LE(step, box / 65534.0 * (1 + 1e-9));
     for (std::size_t v = 0; v < s.num_vertices(); ++v) {
       for (int i = 0; i < 3; ++i) {
-        ASSERT_EQ(xyz[3 * v + i], s.position[v][i]) << k << ", vertex " << v;  // lossless: the same bits
-        ASSERT_EQ(nrm[3 * v + i], s.normal[v][i]);
+        const double x = holder["translation"][i].get<double>() + step * xyz[4 * v + i];
+        ASSERT_NEAR(x, s.position[v][i], 0.5 * step + 1e-6) << k << ", vertex " << v;
+        ASSERT_NEAR(nrm[4 * v + i] / 127.0, s.normal[v][i], 0.5 / 127.0 + 1e-6);
       }
       ASSERT_EQ(rgba[v], s.rgba[v] | 0xFF000000u);
-      ASSERT_FLOAT_EQ(uv[2 * v], s.normal[v].w / 3.14159265f);
+      ASSERT_NEAR(uv[2 * v] / 65535.0, s.normal[v].w / 3.14159265, 0.5 / 65535.0 + 1e-6);
     }
     // The same triangles in the same order, each with its winding (meshopt's index codec may
     // rotate a triangle's corners, which keeps it).
@@ -148,8 +168,8 @@ TEST(Gltf, ASweepDecodesToTheEnginesSectionsOneShownAtATime) {
     EXPECT_EQ(rotated(indices), rotated(s.triangles)) << k;
     const nlohmann::json& a = g.json["accessors"][p["attributes"]["POSITION"].get<int>()];
     for (int i = 0; i < 3; ++i) {
-      float lo = xyz[i], hi = xyz[i];
-      for (std::size_t v = 0; v < s.num_vertices(); ++v) lo = std::min(lo, xyz[3 * v + i]), hi = std::max(hi, xyz[3 * v + i]);
+      int lo = xyz[i], hi = xyz[i];
+      for (std::size_t v = 0; v < s.num_vertices(); ++v) lo = std::min<int>(lo, xyz[4 * v + i]), hi = std::max<int>(hi, xyz[4 * v + i]);
       EXPECT_EQ(a["min"][i].get<double>(), double(lo));
       EXPECT_EQ(a["max"][i].get<double>(), double(hi));
     }
@@ -202,7 +222,7 @@ TEST(Gltf, TheCommandWritesOneFileForTheSweepOrRefuses) {
   EXPECT_TRUE(std::filesystem::exists(d + "/g.glb"));
   EXPECT_FALSE(std::filesystem::exists(d + "/g_0000.glb"));
   const Glb g = read_glb(d + "/g.glb");
-  EXPECT_EQ(g.json["nodes"].size(), 7u);
+  EXPECT_EQ(g.json["scenes"][0]["nodes"].size(), 7u);  // a node per offset (each with its mesh's child)
   EXPECT_EQ(g.json["nodes"][6]["extras"]["offset"].get<double>(), 6.5);
   // .gltf: the same document, its buffer a data URI.
   ASSERT_EQ(test::run("slice " + d + "/g.hsc --sweep 0.5:6.5:7 -o " + d + "/g.gltf").rc, 0);

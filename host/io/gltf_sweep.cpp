@@ -1,6 +1,7 @@
 #include "io/gltf_sweep.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -42,6 +43,12 @@ struct Frame {
   std::size_t vertices = 0, triangles = 0;
   Stream position, normal, colour, uv, index;
   glm::dvec3 lo{0.0}, hi{0.0};
+  // Quantized (compressed sweeps): positions are centre + step * q for int16 q, what the mesh's
+  // node's translation and uniform scale say; qlo, qhi the accessor's bounds in q.
+  bool quantized = false;
+  glm::dvec3 centre{0.0};
+  double step = 1.0;
+  std::array<int, 3> qlo{}, qhi{};
   GltfFrameLabels labels;
 };
 
@@ -125,10 +132,38 @@ void GltfSweep::add(const Surface& s, const GltfFrameLabels& labels) {
       rgba[v] = s.rgba[v] | 0xFF000000u;  // 0xAABBGGRR: bytes R, G, B, A in memory, as COLOR_0 wants
     }
     const bool z = data_->compress;
-    f.position = encode_vertices(xyz.data(), V, 12, z);
-    f.normal = encode_vertices(nrm.data(), V, 12, z);
+    if (z) {
+      // KHR_mesh_quantization, as gltfpack writes a sweep for the web: positions as int16 in the
+      // frame's box (a step of at most 1/65534 of its largest side), normals as int8, the
+      // angle's coordinate as uint16; each stream padded to 4 bytes, as the extension asks.
+      f.quantized = true;
+      f.centre = 0.5 * (f.lo + f.hi);
+      const double half = 0.5 * std::max({f.hi.x - f.lo.x, f.hi.y - f.lo.y, f.hi.z - f.lo.z});
+      f.step = half > 0.0 ? half / 32767.0 : 1.0;
+      std::vector<std::int16_t> qxyz(4 * V, 0);
+      std::vector<std::int8_t> qn(4 * V, 0);
+      std::vector<std::uint16_t> quv(2 * V, 32768);
+      for (int k = 0; k < 3; ++k) f.qlo[k] = 32767, f.qhi[k] = -32767;
+      auto clamp = [](double x, double lo, double hi) { return std::min(hi, std::max(lo, x)); };
+      for (std::size_t v = 0; v < V; ++v) {
+        for (int k = 0; k < 3; ++k) {
+          const int q = static_cast<int>(std::lround(clamp((double(xyz[3 * v + k]) - f.centre[k]) / f.step, -32767, 32767)));
+          qxyz[4 * v + k] = static_cast<std::int16_t>(q);
+          f.qlo[k] = std::min(f.qlo[k], q);
+          f.qhi[k] = std::max(f.qhi[k], q);
+          qn[4 * v + k] = static_cast<std::int8_t>(std::lround(clamp(double(nrm[3 * v + k]), -1, 1) * 127.0));
+        }
+        quv[2 * v] = static_cast<std::uint16_t>(std::lround(clamp(double(uv[2 * v]), 0, 1) * 65535.0));
+      }
+      f.position = encode_vertices(qxyz.data(), V, 8, z);
+      f.normal = encode_vertices(qn.data(), V, 4, z);
+      f.uv = encode_vertices(quv.data(), V, 4, z);
+    } else {
+      f.position = encode_vertices(xyz.data(), V, 12, z);
+      f.normal = encode_vertices(nrm.data(), V, 12, z);
+      f.uv = encode_vertices(uv.data(), V, 8, z);
+    }
     f.colour = encode_vertices(rgba.data(), V, 4, z);
-    f.uv = encode_vertices(uv.data(), V, 8, z);
     f.index = encode_indices(s.triangles, V, z);
   }
   data_->frames.push_back(std::move(f));
@@ -177,6 +212,7 @@ void GltfSweep::write(const std::string& path, OutputSet* set) const {
     return static_cast<int>(m.accessors.size() - 1);
   };
   tinygltf::Scene scene;
+  std::vector<tinygltf::Node> holders;  // the quantized meshes' nodes, after the K frames'
   for (std::size_t k = 0; k < K; ++k) {
     const Frame& f = frames[k];
     tinygltf::Node node;
@@ -195,27 +231,50 @@ void GltfSweep::write(const std::string& path, OutputSet* set) const {
     if (f.triangles > 0) {
       tinygltf::Primitive p;
       p.mode = TINYGLTF_MODE_TRIANGLES;
-      const int pos = add_accessor(add_view(f.position, false), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, f.vertices);
-      m.accessors[pos].minValues = {f.lo.x, f.lo.y, f.lo.z};
-      m.accessors[pos].maxValues = {f.hi.x, f.hi.y, f.hi.z};
+      const bool q = f.quantized;
+      const int pos = add_accessor(add_view(f.position, false),
+                                   q ? TINYGLTF_COMPONENT_TYPE_SHORT : TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
+                                   f.vertices);
+      if (q) {
+        m.accessors[pos].minValues = {double(f.qlo[0]), double(f.qlo[1]), double(f.qlo[2])};
+        m.accessors[pos].maxValues = {double(f.qhi[0]), double(f.qhi[1]), double(f.qhi[2])};
+      } else {
+        m.accessors[pos].minValues = {f.lo.x, f.lo.y, f.lo.z};
+        m.accessors[pos].maxValues = {f.hi.x, f.hi.y, f.hi.z};
+      }
       p.attributes["POSITION"] = pos;
-      p.attributes["NORMAL"] =
-          add_accessor(add_view(f.normal, false), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, f.vertices);
+      p.attributes["NORMAL"] = add_accessor(add_view(f.normal, false),
+                                            q ? TINYGLTF_COMPONENT_TYPE_BYTE : TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                            TINYGLTF_TYPE_VEC3, f.vertices, q);
       p.attributes["COLOR_0"] = add_accessor(add_view(f.colour, false), TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
                                              TINYGLTF_TYPE_VEC4, f.vertices, true);
-      p.attributes["TEXCOORD_0"] =
-          add_accessor(add_view(f.uv, false), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, f.vertices);
+      p.attributes["TEXCOORD_0"] = add_accessor(add_view(f.uv, false),
+                                                q ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                                TINYGLTF_TYPE_VEC2, f.vertices, q);
       p.indices = add_accessor(add_view(f.index, true), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                f.index.count);
       tinygltf::Mesh mesh;
       mesh.name = node.name;
       mesh.primitives.push_back(p);
       m.meshes.push_back(mesh);
-      node.mesh = static_cast<int>(m.meshes.size() - 1);
+      if (q) {
+        // The mesh on a child whose transform undoes the quantization: the frame's own node
+        // keeps its animated scale (the visibility fallback) and its labels.
+        tinygltf::Node holder;
+        holder.name = node.name + " (quantized)";
+        holder.mesh = static_cast<int>(m.meshes.size() - 1);
+        holder.translation = {f.centre.x, f.centre.y, f.centre.z};
+        holder.scale = {f.step, f.step, f.step};
+        holders.push_back(holder);
+        node.children.push_back(static_cast<int>(K + holders.size() - 1));
+      } else {
+        node.mesh = static_cast<int>(m.meshes.size() - 1);
+      }
     }
     m.nodes.push_back(node);
     scene.nodes.push_back(static_cast<int>(k));
   }
+  for (tinygltf::Node& h : holders) m.nodes.push_back(std::move(h));
   m.scenes.push_back(scene);
   m.defaultScene = 0;
   // The animation: key times k * kGltfFrameSeconds for k = 0 .. K; node k shown from its time to
@@ -267,8 +326,8 @@ void GltfSweep::write(const std::string& path, OutputSet* set) const {
   m.buffers.resize(compress ? 2 : 1);
   m.extensionsUsed = {"KHR_node_visibility", "KHR_animation_pointer"};
   if (compress) {
-    m.extensionsUsed.insert(m.extensionsUsed.begin(), "EXT_meshopt_compression");
-    m.extensionsRequired = {"EXT_meshopt_compression"};
+    m.extensionsUsed.insert(m.extensionsUsed.begin(), {"EXT_meshopt_compression", "KHR_mesh_quantization"});
+    m.extensionsRequired = {"EXT_meshopt_compression", "KHR_mesh_quantization"};
   }
 
   tinygltf::TinyGLTF writer;

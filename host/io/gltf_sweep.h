@@ -4,9 +4,12 @@
 // each offset in the node's extras, and an animation that shows one node at a time: each
 // offset for kGltfFrameSeconds, by KHR_node_visibility (animated through KHR_animation_pointer)
 // and, for viewers that lack it, by the node's scale (1 while shown, 0 otherwise). The mesh
-// data is compressed by meshoptimizer (EXT_meshopt_compression, required: its fallback buffer
-// holds no bytes: lossless, the triangles in order, though its index codec may rotate a
-// triangle's corners, keeping its winding); the animation's few bytes are not. The document
+// data is quantized (KHR_mesh_quantization: positions as int16 in each frame's box, on a child
+// node whose transform undoes it; normals as int8; the angle's coordinate as uint16) and
+// compressed by meshoptimizer (EXT_meshopt_compression, both required: the fallback buffer
+// holds no bytes; the triangles in order, though its index codec may rotate a triangle's
+// corners, keeping its winding); the animation's few bytes are not. Without compression the
+// engine's floats are written as they are, on the frame's node. The document
 // is built and serialized by
 // tinygltf; the buffers' compressed form, which tinygltf cannot express, is set in its JSON.
 #pragma once

@@ -8,7 +8,7 @@ import tempfile
 
 
 class Browser:
-    def __init__(self, chromium="/usr/bin/chromium", width=960, height=720):
+    def __init__(self, chromium="/usr/bin/chromium", width=960, height=720, offline=True):
         self.profile = tempfile.mkdtemp(prefix="hs-chromium-")
         to_chrome_r, self._to_chrome = os.pipe()
         self._from_chrome, from_chrome_w = os.pipe()
@@ -33,8 +33,9 @@ class Browser:
         for domain in ("Page", "Runtime", "Network"):
             self.call(domain + ".enable", session=True)
         # No network: a page that reached for one would fail to load what it asked for.
-        self.call("Network.emulateNetworkConditions", session=True, offline=True, latency=0,
-                  downloadThroughput=-1, uploadThroughput=-1)
+        if offline:
+            self.call("Network.emulateNetworkConditions", session=True, offline=True, latency=0,
+                      downloadThroughput=-1, uploadThroughput=-1)
         self.call("Emulation.setDeviceMetricsOverride", session=True, width=width, height=height,
                   deviceScaleFactor=1, mobile=False)
 
