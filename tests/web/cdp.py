@@ -3,6 +3,7 @@ browser reads NUL-terminated JSON messages on its fd 3 and writes them on its fd
 import base64
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 
@@ -18,10 +19,11 @@ class Browser:
                 "--disable-sync", "--disable-quic", "--no-first-run", "--disable-extensions",
                 "--allow-file-access-from-files", "--user-data-dir=" + self.profile,
                 "--window-size=%d,%d" % (width, height), "about:blank"]
-        # The browser's ends of the pipes as its fds 3 and 4, by the shell's redirections.
-        wrap = ["/bin/sh", "-c", 'exec "$@" 3<&%d 4>&%d' % (to_chrome_r, from_chrome_w), "chromium"]
+        # The browser's ends of the pipes as its fds 3 and 4, by the shell's redirections (bash:
+        # dash reads only one-digit descriptors).
+        wrap = ["/bin/bash", "-c", 'exec "$@" 3<&%d 4>&%d' % (to_chrome_r, from_chrome_w), "chromium"]
         self.proc = subprocess.Popen(wrap + args, pass_fds=(to_chrome_r, from_chrome_w),
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                     stdout=subprocess.DEVNULL, stderr=open(os.path.join(self.profile, "stderr.log"), "w"))
         os.close(to_chrome_r)
         os.close(from_chrome_w)
         self._buf = b""
@@ -87,3 +89,6 @@ class Browser:
         except Exception:
             pass
         self.proc.wait(timeout=20)
+        os.close(self._to_chrome)
+        os.close(self._from_chrome)
+        shutil.rmtree(self.profile, ignore_errors=True)
