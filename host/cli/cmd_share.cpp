@@ -44,6 +44,7 @@ void add_share_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "the page to write (.html)")->required();
   cmd->add_option("--offset", a->offset, "where the page opens (default: the middle of the complex's range along w)");
   cmd->add_flag("--json", a->json, "print one JSON object");
+  add_revalidate_option(cmd);
   cmd->callback([a] { run_share(*a); });
 }
 
