@@ -34,6 +34,11 @@ if(NOT muparser_FOUND)
   message(FATAL_ERROR "muparser not found: install the Debian package libmuparser-dev (scripts/setup.sh)")
 endif()
 
+find_package(ZLIB QUIET)
+if(NOT ZLIB_FOUND)
+  message(FATAL_ERROR "zlib not found: install the Debian package zlib1g-dev (scripts/setup.sh)")
+endif()
+
 find_package(OpenSSL QUIET COMPONENTS Crypto)
 if(NOT OpenSSL_FOUND)
   message(FATAL_ERROR "OpenSSL not found: install the Debian package libssl-dev (scripts/setup.sh)")

@@ -159,7 +159,6 @@ add_custom_command(
   DEPENDS "${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake" web/page.html web/page.js
           $<$<NOT:$<STREQUAL:${HS_SLICER_JS},->>:${HS_SLICER_JS}>
   COMMENT "Embedding the page's template, script and slicer")
-find_package(ZLIB REQUIRED)
 add_library(hyperslice_web STATIC web/share_page.cpp "${HS_PAGE_ASSETS}")
 target_include_directories(hyperslice_web PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hyperslice_web PUBLIC hs_glm nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB hs_warnings)

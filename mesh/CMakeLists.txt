@@ -15,7 +15,7 @@ add_library(hyperslice_files STATIC
   files/vtk_xml.cpp
 )
 target_include_directories(hyperslice_files PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hyperslice_files PRIVATE OpenSSL::Crypto Threads::Threads hs_warnings)
+target_link_libraries(hyperslice_files PRIVATE OpenSSL::Crypto ZLIB::ZLIB Threads::Threads hs_warnings)
 
 # mesh/complex: the core data type every module shares (permutations, TetComplex, cell-tuples,
 # gluing, validation, the .hsc file, VTU export). No TetGen.

@@ -31,6 +31,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridWriter.h>
@@ -45,8 +46,8 @@
 #include "files/atomic_file.h"
 #include "complex/complex_file.h"
 #include "complex/vtu_export.h"
-#include "complex/vtu_export.h"
 #include "engine/engine.h"
+#include "io/surface_writers.h"
 #include "import/gmsh_part.h"
 #include "import/import.h"
 #include "jobs/import_job.h"
@@ -745,6 +746,74 @@ TEST(VtuExport, ProjectionsReadBackByVtk) {
     else EXPECT_LT(distinct.size(), std::size_t(c.num_vertices()));
   }
   EXPECT_THROW(parse_vtu_projection("polar"), std::invalid_argument);
+}
+
+// The .vtp and .vtu writers' zlib compression (the default, as ParaView saves): VTK's readers
+// give the same points, cells and arrays, to the bit, as from the raw file, which is larger and
+// says no compressor; an empty section, whose arrays have no blocks, reads as empty.
+TEST(VtkXml, CompressedFilesReadAsTheRawOnes) {
+  const TetComplex& c = test::torus3(2000);
+  auto engine = make_engine(c, {Backend::Serial});
+  Surface s, empty;
+  engine->slice(Hyperplane::make({0, 0, 0, 1}, 2.9), s);
+  engine->slice(Hyperplane::make({0, 0, 0, 1}, 40.0), empty);
+  ASSERT_GT(s.num_triangles(), 1000u);
+  const std::string d = test::dir();
+  write_vtp(s, d + "/z.vtp", nullptr, {}, nullptr, true);
+  write_vtp(s, d + "/raw.vtp", nullptr, {}, nullptr, false);
+  write_vtp(empty, d + "/empty.vtp", nullptr, {}, nullptr, true);
+  write_vtu(c, d + "/z.vtu", nullptr, VtuProjection::Xyz, true);
+  write_vtu(c, d + "/raw.vtu", nullptr, VtuProjection::Xyz, false);
+  for (const char* ext : {"vtp", "vtu"}) {
+    const std::string z = d + "/z." + ext, raw = d + "/raw." + ext;
+    EXPECT_NE(test::slurp(z).find("compressor=\"vtkZLibDataCompressor\""), std::string::npos) << ext;
+    EXPECT_EQ(test::slurp(raw).find("compressor="), std::string::npos) << ext;
+    EXPECT_LT(std::filesystem::file_size(z), std::filesystem::file_size(raw) * 3 / 4) << ext;
+  }
+  auto read_vtp = [](const std::string& path) {
+    vtkNew<vtkXMLPolyDataReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    vtkSmartPointer<vtkPolyData> out = r->GetOutput();
+    return out;
+  };
+  auto same = [](vtkDataSet* a, vtkDataSet* b, const std::string& what) {
+    ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints()) << what;
+    ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells()) << what;
+    for (vtkIdType v = 0; v < a->GetNumberOfPoints(); ++v) {
+      double p[3], q[3];
+      a->GetPoint(v, p);
+      b->GetPoint(v, q);
+      ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << what << ", point " << v;
+    }
+    ASSERT_EQ(a->GetPointData()->GetNumberOfArrays(), b->GetPointData()->GetNumberOfArrays()) << what;
+    for (int k = 0; k < a->GetPointData()->GetNumberOfArrays(); ++k) {
+      vtkDataArray* x = a->GetPointData()->GetArray(k);
+      vtkDataArray* y = b->GetPointData()->GetArray(x->GetName());
+      ASSERT_NE(y, nullptr) << what << ": " << x->GetName();
+      for (vtkIdType t = 0; t < x->GetNumberOfTuples(); ++t)
+        for (int j = 0; j < x->GetNumberOfComponents(); ++j)
+          ASSERT_EQ(x->GetComponent(t, j), y->GetComponent(t, j)) << what << ": " << x->GetName() << ", " << t;
+    }
+    for (vtkIdType f = 0; f < a->GetNumberOfCells(); f += 13) {
+      vtkNew<vtkIdList> p, q;
+      a->GetCellPoints(f, p);
+      b->GetCellPoints(f, q);
+      ASSERT_EQ(p->GetNumberOfIds(), q->GetNumberOfIds());
+      for (vtkIdType i = 0; i < p->GetNumberOfIds(); ++i) ASSERT_EQ(p->GetId(i), q->GetId(i)) << what << ", cell " << f;
+    }
+  };
+  const auto zp = read_vtp(d + "/z.vtp"), rp = read_vtp(d + "/raw.vtp");
+  EXPECT_EQ(zp->GetNumberOfPoints(), static_cast<vtkIdType>(s.num_vertices()));
+  same(zp, rp, "vtp");
+  EXPECT_EQ(read_vtp(d + "/empty.vtp")->GetNumberOfPoints(), 0);
+  vtkNew<vtkXMLUnstructuredGridReader> zu, ru;
+  zu->SetFileName((d + "/z.vtu").c_str());
+  ru->SetFileName((d + "/raw.vtu").c_str());
+  zu->Update();
+  ru->Update();
+  EXPECT_EQ(zu->GetOutput()->GetNumberOfCells(), c.num_tets());
+  same(zu->GetOutput(), ru->GetOutput(), "vtu");
 }
 
 }  // namespace

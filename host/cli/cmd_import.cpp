@@ -18,6 +18,7 @@ namespace {
 
 struct ImportArgs {
   std::string file, output, vtu, field, position4, vtu_projection = "xyz";
+  bool no_compress = false;
   double field_scale = 1.0;
   bool json = false, quiet = false;
 };
@@ -40,6 +41,7 @@ void run_import(const ImportArgs& a) {
   job.output = a.output;
   job.vtu = a.vtu;
   job.vtu_projection = a.vtu_projection;
+  job.compress = !a.no_compress;
   job.options.field = a.field;
   job.options.field_scale = a.field_scale;
   if (!a.position4.empty()) job.options.position4 = split_names(a.position4);
@@ -90,6 +92,7 @@ void add_import_command(CLI::App& app) {
       ->excludes(field);
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the complex as VTK XML UnstructuredGrid");
+  cmd->add_flag("--no-compress", a->no_compress, "with --vtu: raw arrays (zlib-compressed by default, as ParaView saves)");
   cmd->add_option("--vtu-projection", a->vtu_projection,
                   "the .vtu's points from R^4: xyz (drop w), xyw, xzw, yzw, or stereographic")
       ->capture_default_str();

@@ -24,6 +24,7 @@ struct MeshArgs {
   int lattice = 0, relax = -1, slivers = -1;
   std::string triangulator;
   std::string output, vtu, vtu_projection = "xyz";
+  bool no_compress = false;
   bool json = false, quiet = false;
 };
 
@@ -45,6 +46,7 @@ void run_mesh(const MeshArgs& a) {
   job.output = a.output;
   job.vtu = a.vtu;
   job.vtu_projection = a.vtu_projection;
+  job.compress = !a.no_compress;
   if (!a.quiet) job.progress = [](const std::string& line) { progress_line("mesh", line); };
   const MeshResult r = run_mesh_job(job);
   if (a.json) print_json(to_json(r));
@@ -119,6 +121,7 @@ void add_mesh_command(CLI::App& app) {
       ->check(CLI::IsMember({"cgal", "tetgen"}));
   cmd->add_option("-o,--output", a->output, "output complex file (.hsc)")->required();
   cmd->add_option("--vtu", a->vtu, "also write the tetrahedra as VTK XML UnstructuredGrid");
+  cmd->add_flag("--no-compress", a->no_compress, "with --vtu: raw arrays (zlib-compressed by default, as ParaView saves)");
   cmd->add_option("--vtu-projection", a->vtu_projection,
                   "the .vtu's points from R^4: xyz (drop w), xyw, xzw, yzw, or stereographic (from the top of the "
                   "bounding sphere: a 3-sphere one to one)")

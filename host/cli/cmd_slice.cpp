@@ -24,7 +24,7 @@ struct SliceArgs {
   bool json = false;
   int repeat = 1;
   bool crossings = false;              // run the self-check and cut its double points with each section
-  bool no_compress = false;            // glTF meshes uncompressed
+  bool no_compress = false;            // .vtp arrays and glTF meshes uncompressed
   double near_miss = kNearMissFactor;  // flag components closer than this many local mesh sizes
 };
 
@@ -96,8 +96,9 @@ void add_slice_command(CLI::App& app) {
   cmd->add_option("-o,--output", a->output, "write the section: .ply, .obj, .vtp, .pvtp (ParaView's parallel file: OUT_K.vtp beside it, one piece per MPI rank, each written by its rank), or .glb / .gltf (glTF 2.0: the whole sweep in one file, a node per offset shown in turn by its animation, meshopt-compressed); the others numbered for a sweep, which gets OUT.pvd too for .vtp and .pvtp");
   cmd->add_flag("--json", a->json, "one JSON object per offset");
   cmd->add_flag("--no-compress", a->no_compress,
-                "with -o .glb or .gltf: the meshes uncompressed, for readers without EXT_meshopt_compression "
-                "(Blender, VTK), about twice the size");
+                "write raw arrays: .vtp without zlib (compressed by default, as ParaView saves), .glb / .gltf "
+                "with the engine's floats, not quantized and meshopt-compressed (for readers without those "
+                "extensions: Blender, VTK), about three times the size");
   cmd->add_flag("--crossings", a->crossings,
                 "run the self-check once and report, and write as lines, the curves where each section crosses itself");
   cmd->add_option("--near-miss", a->near_miss,

@@ -190,7 +190,7 @@ void write_obj(const Surface& s, const std::string& path, OutputSet* set, const 
 }
 
 void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
-               const Polylines* lines) {
+               const Polylines* lines, bool compress) {
   const std::size_t S = s.num_vertices(), F = s.num_triangles();
   const std::size_t L = lines ? lines->points.size() : 0, E = lines ? lines->num_segments() : 0;
   const std::size_t V = S + L;
@@ -213,7 +213,7 @@ void write_vtp(const Surface& s, const std::string& path, OutputSet* set, const 
   }
   std::vector<std::int64_t> segments(2 * E);
   for (std::size_t e = 0; e < 2 * E; ++e) segments[e] = static_cast<std::int64_t>(S + lines->segments[e]);
-  VtkXmlWriter w("PolyData", polydata_counts(V, E, F));
+  VtkXmlWriter w("PolyData", polydata_counts(V, E, F), compress);
   for (const auto& [name, value] : labels.texts) w.field_string(name, value);
   for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
   for (const auto& [name, value] : labels.vectors) w.field_vector(name, value);
@@ -270,15 +270,15 @@ void check_surface_path(const std::string& path) {
 }
 
 void write_surface(const Surface& s, const std::string& path, OutputSet* set, const SectionLabels& labels,
-                   const Polylines* lines) {
+                   const Polylines* lines, bool compress) {
   if (ends_with(path, ".ply")) return write_ply(s, path, set, labels, lines);
   if (ends_with(path, ".obj")) return write_obj(s, path, set, labels, lines);
-  if (ends_with(path, ".vtp")) return write_vtp(s, path, set, labels, lines);
+  if (ends_with(path, ".vtp")) return write_vtp(s, path, set, labels, lines, compress);
   throw std::invalid_argument("-o " + path + ": the output must end in .ply, .obj or .vtp");
 }
 
 void write_double_points(const std::vector<glm::vec4>& points, const std::vector<std::uint32_t>& triangles,
-                         const std::string& path, OutputSet* set, const SectionLabels& labels) {
+                         const std::string& path, OutputSet* set, const SectionLabels& labels, bool compress) {
   const std::size_t V = points.size(), F = triangles.size() / 3;
   if (ends_with(path, ".vtp")) {
     std::vector<float> xyz(3 * V), w4(V);
@@ -286,7 +286,7 @@ void write_double_points(const std::vector<glm::vec4>& points, const std::vector
       for (int k = 0; k < 3; ++k) xyz[3 * v + k] = points[v][k];
       w4[v] = points[v].w;
     }
-    VtkXmlWriter w("PolyData", polydata_counts(V, 0, F));
+    VtkXmlWriter w("PolyData", polydata_counts(V, 0, F), compress);
     for (const auto& [name, value] : labels.texts) w.field_string(name, value);
     for (const auto& [name, value] : labels.numbers) w.field_number(name, value);
     w.open("PointData", "Scalars=\"w\"");

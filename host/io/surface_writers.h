@@ -45,9 +45,11 @@ void write_ply(const Surface& s, const std::string& path, OutputSet* set = nullp
 void write_obj(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
                const Polylines* lines = nullptr);
 // VTK XML PolyData: point arrays Normals (3), angle (1), rgb (3 x UInt8), self_intersection
-// (UInt8, 1 on the curves' points); triangles as Polys, curve segments as Lines.
+// (UInt8, 1 on the curves' points); triangles as Polys, curve segments as Lines. With compress
+// (the default) the appended arrays are zlib-compressed as ParaView saves them
+// (files/vtk_xml.h); without, raw.
 void write_vtp(const Surface& s, const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
-               const Polylines* lines = nullptr);
+               const Polylines* lines = nullptr, bool compress = true);
 // The colour of self-intersection curves in files, 0xAABBGGRR: white, as in the pictures.
 inline constexpr std::uint32_t kCrossingRgba = 0xFFFFFFFFu;
 
@@ -55,7 +57,8 @@ inline constexpr std::uint32_t kCrossingRgba = 0xFFFFFFFFu;
 // points and w as a point array "w"; PLY with x y z w per vertex; OBJ with x y z (w in a
 // comment line per vertex, "# w"). By extension, as write_surface.
 void write_double_points(const std::vector<glm::vec4>& points, const std::vector<std::uint32_t>& triangles,
-                         const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {});
+                         const std::string& path, OutputSet* set = nullptr, const SectionLabels& labels = {},
+                         bool compress = true);
 // A ParaView collection (.pvd) of a sweep's VTP files: one DataSet per file with its time
 // value (the offset, or the isovalue), file names relative to the collection's folder, so
 // ParaView's time axis is the sweep's parameter rather than the file index.
@@ -76,7 +79,7 @@ std::string pvtp_piece_path(const std::string& pvtp, int piece);
 
 // By extension: .ply, .obj or .vtp; throws std::invalid_argument for anything else.
 void write_surface(const Surface& s, const std::string& path, OutputSet* set = nullptr,
-                   const SectionLabels& labels = {}, const Polylines* lines = nullptr);
+                   const SectionLabels& labels = {}, const Polylines* lines = nullptr, bool compress = true);
 // The checks write_surface makes of the extension and of the target (check_output_path),
 // without writing. Throws std::invalid_argument or FileError.
 void check_surface_path(const std::string& path);

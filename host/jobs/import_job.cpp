@@ -58,7 +58,7 @@ ImportResult run_import_job(const ImportJob& job) {
   Stopwatch save_clock;
   OutputSet outputs;
   save_complex(r.complex, job.output, &outputs);
-  if (!job.vtu.empty()) write_vtu(r.complex, job.vtu, &outputs, projection);
+  if (!job.vtu.empty()) write_vtu(r.complex, job.vtu, &outputs, projection, job.compress);
   outputs.commit();
   r.report.stages.push_back({"save", save_clock.seconds()});
   for (const auto& st : r.report.stages) r.seconds += st.seconds;

@@ -14,6 +14,7 @@ namespace hs {
 struct ImportJob {
   std::string file;  // .vtu, .vtk or .msh
   std::string output, vtu, vtu_projection = "xyz";
+  bool compress = true;  // the .vtu's arrays zlib-compressed (false: raw)
   ImportOptions options;    // the field (and its scale) or the 4-positions
   ImportProgress progress;  // a line per stage, and a line a second between them
 };

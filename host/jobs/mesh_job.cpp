@@ -88,7 +88,7 @@ MeshResult run_mesh_job(const MeshJob& job) {
   Stopwatch save_clock;
   OutputSet outputs;  // the .hsc and the .vtu land together or not at all
   save_complex(r.complex, job.output, &outputs);
-  if (!job.vtu.empty()) write_vtu(r.complex, job.vtu, &outputs, projection);
+  if (!job.vtu.empty()) write_vtu(r.complex, job.vtu, &outputs, projection, job.compress);
   outputs.commit();
   r.report.stages.push_back({"save", save_clock.seconds()});
   r.peak_rss_mib = peak_rss_mib();

@@ -28,6 +28,7 @@ struct MeshJob {
   int slivers = -1;                 // rounds of sliver removal; -1: the default
   std::string triangulator;         // the seams' Delaunay step: cgal or tetgen; empty: the default
   std::string output, vtu, vtu_projection = "xyz";
+  bool compress = true;  // the .vtu's arrays zlib-compressed (false: raw)
   ProgressFn progress;  // a line at the start of each long step (and the save)
 };
 

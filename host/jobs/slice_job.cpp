@@ -197,7 +197,7 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
     if (parallel) {
       const Surface& mine = source.piece(s);
       write_vtp(mine, my_pieces[k], &outputs, labels_of(r, c.provenance, h, &mine, source.piece_index(), source.pieces()),
-                check ? &r.crossing.lines : nullptr);
+                check ? &r.crossing.lines : nullptr, job.compress);
     }
     if (!writes) continue;  // a rank other than the first: its slices only take part
     r.topology = analyze(s);
@@ -215,7 +215,8 @@ void run_slice_job_on(const SliceJob& job, const SliceSubject& c, SectionSource&
         names.push_back(std::filesystem::path(pvtp_piece_path(paths[k], p)).filename().string());
       write_pvtp(names, check.has_value(), paths[k], &outputs);
     } else if (!paths.empty()) {
-      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr);
+      write_surface(s, paths[k], &outputs, labels_of(r, c.provenance, h), check ? &r.crossing.lines : nullptr,
+                    job.compress);
     }
     if (!paths.empty() && !gltf) {
       if (!pvd.empty())

@@ -30,7 +30,9 @@ struct SliceJob {
   EngineOptions engine;
   int repeat = 1;          // slices per offset; the report's time is their median
   bool crossings = false;  // the self-check once, its curves cut with every section
-  bool compress = true;    // glTF: meshopt-compressed meshes (false: plain, for readers without meshopt)
+  // .vtp and .pvtp pieces: zlib-compressed arrays; glTF: quantized, meshopt-compressed meshes
+  // (false: the raw floats, for readers without zlib or those extensions)
+  bool compress = true;
   double near_miss = kNearMissFactor;
 };
 

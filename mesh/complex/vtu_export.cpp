@@ -83,7 +83,7 @@ std::vector<float> projected(const TetComplex& c, VtuProjection projection) {
 
 }  // namespace
 
-void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set, VtuProjection projection) {
+void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set, VtuProjection projection, bool compress) {
   const std::uint64_t V = static_cast<std::uint64_t>(c.num_vertices()), T = static_cast<std::uint64_t>(c.num_tets());
   const std::vector<float> xyz = projected(c, projection);
   std::vector<std::int64_t> offsets(T);
@@ -93,7 +93,8 @@ void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set, Vtu
   for (std::uint64_t t = 0; t < T; ++t) ids[t] = static_cast<std::int32_t>(t);
 
   VtkXmlWriter w("UnstructuredGrid", "NumberOfPoints=\"" + std::to_string(V) + "\" NumberOfCells=\"" +
-                                         std::to_string(T) + "\"");
+                                         std::to_string(T) + "\"",
+                 compress);
   // Numbers only in the field data: meshio refuses a file with a string array in it.
   w.field_number("projection", static_cast<double>(projection));
   // w alone, so that ParaView's Contour runs on it without a Calculator; a field's graph also

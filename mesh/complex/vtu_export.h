@@ -29,9 +29,10 @@ const char* vtu_projection_name(VtuProjection p);
 // (F = w / K), "R4" (all four coordinates), "normal4" and "param" (a model's point of P, where
 // the complex has one: not sphere3, not imported meshes); cell data "tet" (the tetrahedron
 // id); field data "projection", the projection's number (VtuProjection: 0 xyz, 1 xyw, 2 xzw,
-// 3 yzw, 4 stereographic; no strings, which meshio refuses). Written by the rules of
-// files/atomic_file.h (into `set` when given). Throws FileError.
+// 3 yzw, 4 stereographic; no strings, which meshio refuses). The appended arrays
+// zlib-compressed as ParaView saves them, unless !compress (files/vtk_xml.h). Written by the
+// rules of files/atomic_file.h (into `set` when given). Throws FileError.
 void write_vtu(const TetComplex& c, const std::string& path, OutputSet* set = nullptr,
-               VtuProjection projection = VtuProjection::Xyz);
+               VtuProjection projection = VtuProjection::Xyz, bool compress = true);
 
 }  // namespace hs

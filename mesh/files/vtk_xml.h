@@ -17,7 +17,10 @@ class VtkXmlWriter {
  public:
   // type: "UnstructuredGrid" or "PolyData"; piece_attributes: the Piece element's attributes,
   // e.g. NumberOfPoints="8" NumberOfCells="1".
-  VtkXmlWriter(const std::string& type, const std::string& piece_attributes);
+  // zlib: the appended arrays compressed as VTK's vtkZLibDataCompressor writes them (blocks of
+  // 32 KiB, each deflated in zlib's format, a UInt64 header of the block count, sizes and
+  // compressed sizes), as ParaView saves; every reader of VTK's XML formats reads it.
+  VtkXmlWriter(const std::string& type, const std::string& piece_attributes, bool zlib = false);
   // Opens and closes an element inside the piece ("PointData", "Points", ...), with optional
   // attributes (Normals="Normals").
   void open(const std::string& element, const std::string& attributes = "");
@@ -42,6 +45,7 @@ class VtkXmlWriter {
     std::uint64_t bytes;
   };
   std::string type_, piece_attributes_;
+  bool zlib_ = false;
   std::ostringstream field_data_, xml_;
   std::vector<Block> blocks_;
   // The piece's XML up to each array's offset value (xml_ holds what follows the last): the
