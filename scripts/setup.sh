@@ -31,6 +31,7 @@ rest=(
   libtbb-dev                          # TBB: CGAL's Delaunay step on every thread
   libtinygltf-dev libmeshoptimizer-dev  # sweeps as glTF 2.0, meshopt-compressed
   python3-meshio                      # the tests read every .vtu back with meshio
+  python3-vtk9                        # and with VTK's readers from Python (tests/interop)
   python3-jsonschema                  # the tests check every command's JSON against docs/schema.json
   libopenmpi-dev openmpi-bin          # slice under mpirun (OpenMPI)
   emscripten                          # share: the page's slicer, compiled to WebAssembly
@@ -56,8 +57,25 @@ npm_packages() {
 }
 cd "$(dirname "$0")/.."
 
+# ParaView 5.11's pvpython for the interop test, from Debian's .debs unpacked into
+# tests/interop/paraview (ignored by git): installed, paraview would conflict with libvtk9-dev.
+# A failure only leaves its column of the test unchecked.
+paraview_unpacked() {
+  local dir=tests/interop/paraview
+  if [ "${1:-}" = "--plates" ] || [ -x "$dir/usr/bin/pvpython" ]; then return 0; fi
+  local tmp
+  tmp=$(mktemp -d)
+  if (cd "$tmp" && apt-get download paraview python3-paraview >"${TMPDIR:-/tmp}/hyperslice-paraview.log" 2>&1); then
+    mkdir -p "$dir" && for deb in "$tmp"/*.deb; do dpkg -x "$deb" "$dir"; done
+  else
+    echo "setup: could not fetch Debian's paraview for the interop test (its ParaView column is skipped): ${TMPDIR:-/tmp}/hyperslice-paraview.log" >&2
+  fi
+  rm -rf "$tmp"
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   npm_packages "${1:-}"
+  paraview_unpacked "${1:-}"
   exit 0
 fi
 
@@ -84,3 +102,4 @@ if ! $sudo apt-get install -y --no-install-recommends --no-remove "${missing[@]}
   exit 1
 fi
 npm_packages "${1:-}"
+paraview_unpacked "${1:-}"

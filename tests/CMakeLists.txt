@@ -132,6 +132,16 @@ if(HS_BUILD_TESTS)
                          SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 
+  # Every output read back by VTK, meshio and ParaView's pvpython, and the README's table of
+  # what survives made from their answers (tests/interop/test_interop.py).
+  if(HS_WITH_VTK AND HS_WITH_GLTF)
+    add_test(NAME Interop.EveryOutputReadBackByTheToolsAsTheReadmeSays
+      COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/interop/test_interop.py" "$<TARGET_FILE:hyperslice>"
+              "${CMAKE_CURRENT_BINARY_DIR}/tmp/interop")
+    set_tests_properties(Interop.EveryOutputReadBackByTheToolsAsTheReadmeSays PROPERTIES
+                         ENVIRONMENT "${HS_TEST_ENVIRONMENT}" TIMEOUT 600)
+  endif()
+
   # A launch with two arguments out of the kernel's order does not compile; in order, it does
   # (tests/compile_fail/swapped_arguments.cpp). Runs the compiler on the generated signatures.
   add_test(NAME ProgramLaunch.SwappedArgumentsDoNotCompile
