@@ -52,8 +52,6 @@ struct Frame {
   GltfFrameLabels labels;
 };
 
-std::size_t aligned4(std::size_t n) { return (n + 3) & ~std::size_t(3); }
-
 }  // namespace
 
 struct GltfSweep::Data {
@@ -68,6 +66,8 @@ std::size_t GltfSweep::frames() const { return data_->frames.size(); }
 #if HS_HAVE_GLTF
 
 namespace {
+
+std::size_t aligned4(std::size_t n) { return (n + 3) & ~std::size_t(3); }
 
 Stream encode_vertices(const void* data, std::size_t count, std::size_t stride, bool compress) {
   Stream s;
