@@ -1,5 +1,6 @@
 // Complex files: round trip bit for bit; damaged, truncated and wrong-version files refused.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cstring>
 #include <filesystem>
@@ -189,7 +190,7 @@ TEST(ComplexFile, FailedWriteLeavesNoFile) {
 TEST(ComplexFile, VtuIsWellFormedUnstructuredGrid) {
   const TetComplex& c = test::torus3(600);
   const std::string path = tmp("t.vtu");
-  write_vtu(c, path);
+  write_vtu(c, path, nullptr, VtuProjection::Xyz, false);
   const std::vector<char> b = read_bytes(path);
   const std::string head(b.begin(), b.begin() + std::min<std::size_t>(b.size(), 2000));
   EXPECT_EQ(head.rfind("<?xml", 0), 0u);
@@ -209,6 +210,42 @@ TEST(ComplexFile, VtuIsWellFormedUnstructuredGrid) {
   const std::uint64_t offset = std::stoull(head.substr(r4, head.find('"', r4) - r4));
   std::memcpy(&bytes, b.data() + start + offset, 8);
   EXPECT_EQ(bytes, 16u * std::uint64_t(c.num_vertices()));
+}
+
+// Compressed (the default), each block is vtkZLibDataCompressor's: UInt64 block count, block
+// size 32768, the last partial block's size, the compressed sizes, then zlib streams; the first
+// block, the cell types, inflates to a VTK_TETRA (10) per tetrahedron.
+TEST(ComplexFile, CompressedVtuBlocksAreVtksZlibLayout) {
+  const TetComplex& c = test::torus3(6500);
+  const std::string path = tmp("z.vtu");
+  write_vtu(c, path);
+  const std::vector<char> b = read_bytes(path);
+  const std::string head(b.begin(), b.begin() + std::min<std::size_t>(b.size(), 2000));
+  EXPECT_NE(head.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  const std::size_t start = head.find("encoding=\"raw\">") + 15 + 5;
+  std::uint64_t h[3];
+  std::memcpy(h, b.data() + start, 24);
+  const std::uint64_t T = static_cast<std::uint64_t>(c.num_tets());
+  ASSERT_GT(T, 32768u);  // more than one block
+  EXPECT_EQ(h[0], (T + 32767) / 32768);
+  EXPECT_EQ(h[1], 32768u);
+  EXPECT_EQ(h[2], T % 32768);
+  std::vector<std::uint64_t> sizes(h[0]);
+  std::memcpy(sizes.data(), b.data() + start + 24, 8 * h[0]);
+  std::size_t at = start + 24 + 8 * h[0];
+  std::string types;
+  for (std::uint64_t k = 0; k < h[0]; ++k) {
+    std::string block(k + 1 < h[0] || h[2] == 0 ? 32768 : h[2], '\0');
+    uLongf n = static_cast<uLongf>(block.size());
+    ASSERT_EQ(uncompress(reinterpret_cast<Bytef*>(block.data()), &n, reinterpret_cast<const Bytef*>(b.data() + at),
+                         static_cast<uLong>(sizes[k])),
+              Z_OK)
+        << "block " << k;
+    ASSERT_EQ(n, block.size());
+    types += block;
+    at += sizes[k];
+  }
+  EXPECT_EQ(types, std::string(T, char(10)));
 }
 
 }  // namespace
