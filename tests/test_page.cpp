@@ -27,17 +27,6 @@ std::string page_dir(const std::string& name) {
   return d;
 }
 
-PageComplex page_of(const ComplexFile& f, const DeviceArrays& d) {
-  PageComplex p;
-  p.vertices = d.vertices;
-  p.tets = d.tets;
-  p.position = d.position;
-  p.normal4 = f.exact_normals() ? d.normal4 : nullptr;
-  p.tet_vertices = d.tet_vertices;
-  p.glue = d.glue;
-  return p;
-}
-
 // The payload is zlib's format over the arrays in the order the page reads them, and its
 // checksum is FNV-1a over exactly those bytes.
 TEST(Page, ThePackedComplexUnpacksToTheEnginesArrays) {
@@ -45,7 +34,7 @@ TEST(Page, ThePackedComplexUnpacksToTheEnginesArrays) {
   save_complex(test::torus3(1000), dir + "/t.hsc");
   const ComplexFile f = ComplexFile::open(dir + "/t.hsc");
   const DeviceArrays d = f.arrays();
-  const PagePayload p = pack_page_complex(page_of(f, d));
+  const PagePayload p = pack_page_complex(page_complex(f, "t"));
   const std::size_t V = static_cast<std::size_t>(d.vertices), T = static_cast<std::size_t>(d.tets);
   const std::size_t normals = f.exact_normals() ? 16 * V : 0;
   ASSERT_EQ(p.bytes, 16 * V + normals + 32 * T);
@@ -74,7 +63,7 @@ TEST(Page, ThePartsAreFilledInAndStayInsideTheirElements) {
   const std::string dir = page_dir("parts");
   save_complex(test::torus3(1000), dir + "/t.hsc");
   const ComplexFile f = ComplexFile::open(dir + "/t.hsc");
-  PageComplex c = page_of(f, f.arrays());
+  PageComplex c = page_complex(f, "t");
   c.name = "a</script><b>";
   PageFigures figures;
   const std::string page = make_share_page(c, &figures);

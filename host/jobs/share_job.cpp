@@ -12,6 +12,21 @@
 
 namespace hs {
 
+PageComplex page_complex(const ComplexFile& f, const std::string& name) {
+  const DeviceArrays d = f.arrays();
+  PageComplex page;
+  page.vertices = d.vertices;
+  page.tets = d.tets;
+  page.position = d.position;
+  page.normal4 = f.exact_normals() ? d.normal4 : nullptr;
+  page.tet_vertices = d.tet_vertices;
+  page.glue = d.glue;
+  page.name = name;
+  page.field = f.field_name();
+  page.field_scale = f.field_scale();
+  return page;
+}
+
 ShareReport run_share_job(const ShareJob& job) {
   if (!have_page_slicer())
     throw std::runtime_error("share: this build has no page slicer (emscripten was not found when it was built): "
@@ -29,18 +44,8 @@ ShareReport run_share_job(const ShareJob& job) {
   tj.file = job.file;
   tj.engine.backend = Backend::Auto;
   const TimelineReport timeline = run_timeline_job(tj);
-  const DeviceArrays d = c.arrays();
-  PageComplex page;
-  page.vertices = d.vertices;
-  page.tets = d.tets;
-  page.position = d.position;
-  page.normal4 = c.exact_normals() ? d.normal4 : nullptr;
-  page.tet_vertices = d.tet_vertices;
-  page.glue = d.glue;
+  PageComplex page = page_complex(c, std::filesystem::path(job.file).stem().string());
   page.non_orientable = !trusted.validation.topology.oriented;
-  page.name = std::filesystem::path(job.file).stem().string();
-  page.field = c.field_name();
-  page.field_scale = c.field_scale();
   page.timeline = to_json(timeline)["timeline"];  // the merged intervals
   if (job.offset) page.default_offset = *job.offset, page.has_default_offset = true;
   // The self-intersection curves of an immersed complex: its double-point surface, which the
@@ -61,8 +66,8 @@ ShareReport run_share_job(const ShareJob& job) {
   }
   r.file = job.file;
   r.output = job.output;
-  r.vertices = d.vertices;
-  r.tets = d.tets;
+  r.vertices = page.vertices;
+  r.tets = page.tets;
   r.timeline_intervals = timeline.timeline.merged.size();
   const std::string html = make_share_page(page, &r.figures);
   write_file_atomically(job.output, [&](std::ostream& out) { out << html; });

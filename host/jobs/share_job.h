@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "complex/complex_file.h"
 #include "web/share_page.h"
 
 namespace hs {
@@ -26,6 +27,10 @@ struct ShareReport {
   std::string double_points_note;          // why the self-check did not run, or empty
   PageFigures figures;
 };
+
+// What a page carries of a complex file's arrays (viewed: `f` must outlive it), with its name
+// and field; no timeline, no double points.
+PageComplex page_complex(const ComplexFile& f, const std::string& name);
 
 // Checks the output path, loads and validates the complex, computes its timeline along w,
 // writes the page (atomically: files/atomic_file.h). Throws FileError for a file that cannot be

@@ -13,6 +13,8 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from checks import check, run, status  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(HERE))
 README = os.path.join(ROOT, "README.md")
 BEGIN = "<!-- interop table: made by tests/interop/test_interop.py --write-readme; checked by ctest -->"
@@ -48,20 +50,6 @@ EXPECT = {
                  "sweep.glb": {"point_data": ["COLOR_0"]}, "complex.vtu": COMPLEX, "complex_raw.vtu": COMPLEX},
 }
 TOOLS = [("vtk", "VTK 9.1 (its readers)"), ("meshio", "meshio 5.3"), ("paraview", "ParaView 5.11 (pvpython)")]
-failures = []
-
-
-def check(ok, what):
-    print(("ok    " if ok else "FAIL  ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def run(*args):
-    r = subprocess.run(list(args), capture_output=True, text=True)
-    if r.returncode != 0:
-        raise RuntimeError("%s: %s" % (" ".join(args), r.stderr.strip()[-500:]))
-    return r.stdout
 
 
 def make_files(hs, d, seed):
@@ -170,7 +158,7 @@ def main(hs, work, write):
         check(have == want, "the README's table is the one the tools' answers make" +
               ("" if have == want else " (rewrite it: tests/interop/test_interop.py %s %s --write-readme):\n%s" % (
                   hs, work, made)))
-    return 1 if failures else 0
+    return status()
 
 
 if __name__ == "__main__":

@@ -10,29 +10,16 @@ import http.server
 import json
 import os
 import shutil
-import subprocess
 import sys
 import threading
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import cdp  # noqa: E402
+from checks import check, run, status  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 MODULES = os.path.join(HERE, "node_modules")
-failures = []
-
-
-def check(ok, what):
-    print(("ok    " if ok else "FAIL  ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def run(*args):
-    r = subprocess.run(list(args), capture_output=True, text=True)
-    if r.returncode != 0:
-        raise RuntimeError("%s: %s" % (" ".join(args), r.stderr.strip()))
-    return r.stdout
 
 
 VALIDATE = """
@@ -116,7 +103,7 @@ def main(hs, work):
     finally:
         b.close()
         server.shutdown()
-    return 1 if failures else 0
+    return status()
 
 
 if __name__ == "__main__":

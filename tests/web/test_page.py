@@ -6,30 +6,17 @@ usage: test_page.py HYPERSLICE WORKDIR   (exit 0: all held; 77: no chromium, ski
 HS_TEST_SEED sets the meshes' seed (default 1)."""
 import json
 import os
-import subprocess
 import sys
 import zlib
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import cdp  # noqa: E402
+from checks import check, run, status  # noqa: E402
 
 CHROMIUM = "/usr/bin/chromium"
-failures = []
-
-
-def check(ok, what):
-    print(("ok    " if ok else "FAIL  ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def run(hs, *args):
-    r = subprocess.run([hs, *args], capture_output=True, text=True)
-    if r.returncode != 0:
-        raise RuntimeError("hyperslice %s: %s" % (" ".join(args), r.stderr.strip()))
-    return r.stdout
 
 
 def read_png(data):
@@ -178,7 +165,7 @@ def main(hs, work):
         check(bool(err) and bool(shown) and "damaged" in shown, "a damaged page says so: %s" % shown)
     finally:
         b.close()
-    return 1 if failures else 0
+    return status()
 
 
 if __name__ == "__main__":
