@@ -4,7 +4,7 @@
 #   cl          hyperslice_cl          OpenCL runtime: devices, context, queue, program builds
 #   engine      hyperslice_engine      resident complex, virtual-processor layer, both slicing paths
 #   cluster     hyperslice_cluster     the tetrahedra dealt out to ranks: deals, shares, their pieces merged
-#               hyperslice_mpi         slice under mpirun                     (MPI)
+#               hyperslice_mpi         slice and timeline under mpirun        (MPI)
 #   io          hyperslice_io          section writers (PLY, OBJ, VTP, PVTP, glTF sweeps)
 #   perf        hyperslice_perf        stopwatch, median-of-repeats, peak memory
 #   vtkpeer     hyperslice_vtkpeer     VTK's contour filter: the tests' oracle, bench's peer  (VTK)

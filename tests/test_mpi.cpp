@@ -239,6 +239,36 @@ TEST(Mpi, ParallelFilesHaveOnePiecePerRankThatVtkReadsAsTheSection) {
   EXPECT_FALSE(std::filesystem::exists(dir() + "/nowhere"));
 }
 
+// The timeline under mpirun: the ranks find the lower links of their vertices (a share with the
+// stars of its vertices), gather them, and slice the intervals together; the critical points,
+// events, merged intervals and bookkeeping are the single process's, on a closed, a
+// non-orientable and a bounded complex, along w and an oblique normal.
+TEST(Mpi, TimelineUnderMpirunIsTheSingleProcesss) {
+  auto parts = [](const std::string& text) {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    return nlohmann::json{{"critical", j["critical"]}, {"events", j["events"]}, {"timeline", j["timeline"]},
+                          {"bookkeeping", j["bookkeeping"]}};
+  };
+  for (const char* model : {"torus3", "klein3", "graph3"}) {
+    const std::string name = std::string("tl_") + model;
+    ASSERT_EQ(here(std::string("mesh --model ") + model + " --sites 2000 -q -o " + name + ".hsc").rc, 0) << model;
+    ASSERT_EQ(here("validate " + name + ".hsc").rc, 0) << model;
+    for (const std::string normal : {"0,0,0,1", "0.2,-0.1,0.3,1"}) {
+      const test::Result one = here("timeline " + name + ".hsc --normal " + normal + " --json");
+      ASSERT_EQ(one.rc, 0) << one.err;
+      const nlohmann::json want = parts(one.out);
+      ASSERT_GT(want["critical"].size(), 2u) << model;
+      for (const int ranks : {2, 3}) {
+        const test::Result r = mpirun(ranks, "timeline " + name + ".hsc --normal " + normal + " --json");
+        ASSERT_EQ(r.rc, 0) << model << ", " << ranks << " ranks: " << r.err;
+        EXPECT_EQ(parts(r.out), want) << model << ", normal " << normal << ", " << ranks << " ranks";
+        EXPECT_NE(nlohmann::json::parse(r.out)["device"].get<std::string>().find(std::to_string(ranks) + " MPI ranks"),
+                  std::string::npos);
+      }
+    }
+  }
+}
+
 TEST(Mpi, WhatItCannotDoIsRefusedOnceWithTheSameStatusOnEveryRank) {
   ASSERT_EQ(here("mesh --sites 1000 -q -o t.hsc").rc, 0);
   // Never validated (the cache of validated files not read): no rank can validate the whole.
@@ -253,10 +283,10 @@ TEST(Mpi, WhatItCannotDoIsRefusedOnceWithTheSameStatusOnEveryRank) {
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(r.err.find("--crossings: the self-check needs the whole complex"), std::string::npos) << r.err;
   EXPECT_EQ(our_lines(r.err), 1) << r.err;
-  // Only slice runs distributed.
+  // Only slice and timeline run distributed.
   r = mpirun(2, "info t.hsc");
   EXPECT_EQ(r.rc, 2);
-  EXPECT_NE(r.err.find("only 'slice' runs under mpirun (2 ranks)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("only 'slice' and 'timeline' run under mpirun (2 ranks)"), std::string::npos) << r.err;
   EXPECT_EQ(our_lines(r.err), 1) << r.err;
   // A byte of the body changed: the ranks' block digests do not make the header's.
   {

@@ -9,6 +9,9 @@
 #include "cli/options.h"
 #include "files/error.h"
 #include "jobs/timeline_job.h"
+#ifdef HS_WITH_MPI
+#include "cluster/mpi_run.h"
+#endif
 #ifdef HS_WITH_GRAPHICS
 #include "plot/timeline_plot.h"
 #endif
@@ -53,7 +56,14 @@ void run_timeline(const TimelineArgs& a) {
     throw ArgumentError("-o: this build has no graphics (configure with -DHS_WITH_GRAPHICS=ON for pictures)");
 #endif
   }
+#ifdef HS_WITH_MPI
+  // Under mpirun the ranks find the critical points and slice together; rank 0 reports.
+  const bool distributed = mpi_size() > 1;
+  const TimelineReport r = distributed ? run_distributed_timeline(job) : run_timeline_job(job);
+  if (distributed && mpi_rank() != 0) return;
+#else
   const TimelineReport r = run_timeline_job(job);
+#endif
 #ifdef HS_WITH_GRAPHICS
   if (!a.output.empty()) {
     TimelinePlotLabels labels;

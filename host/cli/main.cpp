@@ -92,13 +92,13 @@ int main(int argc, char** argv) {
   add_commands(app);
   if (const int status = answer_before_parsing(app, argc, argv); status >= 0) return status;
 #ifdef HS_WITH_MPI
-  // Under mpirun: MPI for the run's length; only `slice` runs distributed, and only rank 0
-  // says anything (cluster/mpi_run.h).
+  // Under mpirun: MPI for the run's length; only `slice` and `timeline` run distributed, and
+  // only rank 0 says anything (cluster/mpi_run.h).
   hs::MpiSession mpi(argc, argv);
   const bool quiet = hs::mpi_rank() != 0;
-  if (hs::mpi_size() > 1 && (argc < 2 || std::string(argv[1]) != "slice")) {
+  if (hs::mpi_size() > 1 && (argc < 2 || (std::string(argv[1]) != "slice" && std::string(argv[1]) != "timeline"))) {
     if (!quiet)
-      std::cerr << "hyperslice: only 'slice' runs under mpirun (" << hs::mpi_size()
+      std::cerr << "hyperslice: only 'slice' and 'timeline' run under mpirun (" << hs::mpi_size()
                 << " ranks); run the other commands in one process\n";
     return 2;
   }

@@ -176,6 +176,51 @@ class DistributedSource final : public SectionSource {
     out = merge_pieces(pieces);
     figures_[0].merge_ms = ms(t3, Clock::now());
   }
+  // The lower-link code and height of every vertex of the whole complex, on every rank
+  // (a VertexStars share): each rank's engine finds those of the vertices it reports
+  // (reported_vertices), and all ranks gather them. Collective.
+  void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) {
+    struct Link {
+      std::int64_t vertex;
+      std::uint32_t code;
+      float height;
+    };
+    static_assert(sizeof(Link) == 16 && std::is_trivially_copyable_v<Link>, "links travel as bytes");
+    std::vector<Link> mine;
+    if (engine_) {
+      std::vector<std::uint32_t> local_code;
+      std::vector<float> local_height;
+      engine_->vertex_links(h, local_code, local_height);
+      for (const std::int32_t v : reported_vertices(share_))
+        mine.push_back({share_.global_vertex[static_cast<std::size_t>(v)], local_code[static_cast<std::size_t>(v)],
+                        local_height[static_cast<std::size_t>(v)]});
+    }
+    int n = static_cast<int>(16 * mine.size());
+    std::vector<int> counts(static_cast<std::size_t>(world_size)), displs(static_cast<std::size_t>(world_size));
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    long long total = 0;
+    for (int r = 0; r < world_size; ++r) {
+      displs[static_cast<std::size_t>(r)] = static_cast<int>(total);
+      total += counts[static_cast<std::size_t>(r)];
+    }
+    if (total > (1ll << 31) - 1) throw std::length_error("more than 2 GiB of vertex links gathered");
+    std::vector<Link> all(static_cast<std::size_t>(total / 16));
+    MPI_Allgatherv(mine.data(), n, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, MPI_COMM_WORLD);
+    const std::size_t V = static_cast<std::size_t>(vertices_);
+    code.assign(V, 0);
+    height.assign(V, 0.0f);
+    std::vector<std::uint8_t> seen(V, 0);
+    for (const Link& l : all) {
+      if (l.vertex < 0 || static_cast<std::size_t>(l.vertex) >= V || seen[static_cast<std::size_t>(l.vertex)])
+        throw std::logic_error("the ranks' vertex links overlap or fall outside the complex");
+      seen[static_cast<std::size_t>(l.vertex)] = 1;
+      code[static_cast<std::size_t>(l.vertex)] = l.code;
+      height[static_cast<std::size_t>(l.vertex)] = l.height;
+    }
+    if (all.size() != V) throw std::logic_error("the ranks' vertex links miss a vertex of the complex");
+  }
+  void set_vertices(std::int64_t v) { vertices_ = v; }
+  std::string engine_backend() const { return engine_ ? engine_->backend() : "serial"; }
   std::vector<RankFigures> rank_figures() const override { return figures_; }
   int pieces() const override { return world_size; }
   int piece_index() const override { return world_rank; }
@@ -198,8 +243,31 @@ class DistributedSource final : public SectionSource {
   mutable Surface piece_;
   mutable bool piece_made_ = false;
   RankFigures mine_;
+  std::int64_t vertices_ = 0;         // of the whole complex
   double last_exchange_ms_ = 0.0;     // this rank's gather of the slice before
   std::vector<RankFigures> figures_;  // on rank 0: every rank's, for the last slice
+};
+
+// The whole complex as one engine to the timeline (topology/timeline.h), on every rank at once:
+// its slices are the distributed source's (rank 0 gets the section, the others empty ones),
+// its vertex links gathered from the ranks. Every rank calls the same queries in the same order
+// (the timeline chooses its slices from the critical points, which all ranks share).
+class DistributedEngine final : public Engine {
+ public:
+  explicit DistributedEngine(DistributedSource& source) : source_(source) {}
+  void slice(const Hyperplane& h, Surface& out) override { source_.slice(h, out); }
+  std::string backend() const override { return source_.engine_backend(); }
+  void vertex_links(const Hyperplane& h, std::vector<std::uint32_t>& code, std::vector<float>& height) override {
+    source_.vertex_links(h, code, height);
+  }
+  void double_pairs(DoublePairs&) override {
+    throw ArgumentError("the self-check needs the whole complex; not under mpirun");
+  }
+  std::string device() const override { return source_.device(); }
+  unsigned parallelism() const override { return static_cast<unsigned>(world_size); }
+
+ private:
+  DistributedSource& source_;
 };
 
 }  // namespace
@@ -219,28 +287,33 @@ MpiSession::~MpiSession() {
 int mpi_rank() { return world_rank; }
 int mpi_size() { return world_size; }
 
-void run_distributed_slice(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
-  together([&] {
-    if (job.crossings) throw ArgumentError("--crossings: the self-check needs the whole complex; not under mpirun");
-    if (world_rank == 0) check_slice_job(job);
-  });
+namespace {
+
+// What every distributed command starts with: the file's layout and remembered validation
+// (rank 0's cache), its digest checked over the blocks a share per rank, and this rank's share.
+struct OpenedShare {
+  ComplexFile::Layout layout;
+  std::unique_ptr<DistributedSource> source;
+};
+
+OpenedShare open_distributed(const std::string& file, const EngineOptions& engine, ShareHalo halo) {
+  OpenedShare o;
   // The file's validation, remembered by rank 0 (the cache is the user's, perhaps on its node
   // only), and its orientation, which every rank's hue needs.
-  ComplexFile::Layout layout;
   int non_orientable = 0;
   together([&] {
-    layout = ComplexFile::read_layout(job.file);
+    o.layout = ComplexFile::read_layout(file);
     if (world_rank == 0) {
-      const auto v = remembered_validation(layout.key, layout.vertices, layout.tets);
+      const auto v = remembered_validation(o.layout.key, o.layout.vertices, o.layout.tets);
       if (!v)
-        throw FileError(job.file, "not validated on this machine: run 'hyperslice validate " + job.file +
-                                      "' once in one process (a full validation needs the whole complex)");
+        throw FileError(file, "not validated on this machine: run 'hyperslice validate " + file +
+                                  "' once in one process (a full validation needs the whole complex)");
       non_orientable = v->topology.oriented ? 0 : 1;
     }
   });
   MPI_Bcast(&non_orientable, 1, MPI_INT, 0, MPI_COMM_WORLD);
   std::unique_ptr<FileRows> rows;
-  together([&] { rows = std::make_unique<FileRows>(job.file, non_orientable != 0); });
+  together([&] { rows = std::make_unique<FileRows>(file, non_orientable != 0); });
   // The digest: each rank hashes blocks rank, rank + N, ...; all learn every block's digest.
   const std::size_t blocks = rows->blocks();
   std::vector<unsigned char> digests(32 * blocks, 0), mine(32 * blocks, 0);
@@ -250,18 +323,29 @@ void run_distributed_slice(const SliceJob& job, const std::function<void(const S
   });
   MPI_Allreduce(mine.data(), digests.data(), static_cast<int>(digests.size()), MPI_UNSIGNED_CHAR, MPI_BOR, MPI_COMM_WORLD);
   together([&] {
-    if (sha256(digests.data(), digests.size()) != layout.digest)
-      throw FileError(job.file, "digest: the data does not match its digest (the file is damaged)");
+    if (sha256(digests.data(), digests.size()) != o.layout.digest)
+      throw FileError(file, "digest: the data does not match its digest (the file is damaged)");
   });
-  const Deal deal = deal_round_robin(layout.tets, world_size);
-  std::unique_ptr<DistributedSource> source;
+  const Deal deal = deal_round_robin(o.layout.tets, world_size);
   together([&] {
     const auto start = std::chrono::steady_clock::now();
-    RankShare share = make_share(*rows, deal, world_rank);
+    RankShare share = make_share(*rows, deal, world_rank, halo);
     const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    source = std::make_unique<DistributedSource>(std::move(share), job.engine, read_s);
+    o.source = std::make_unique<DistributedSource>(std::move(share), engine, read_s);
   });
-  rows.reset();  // the share holds its own copy of what it read
+  return o;  // the share holds its own copy of what it read
+}
+
+}  // namespace
+
+void run_distributed_slice(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section) {
+  together([&] {
+    if (job.crossings) throw ArgumentError("--crossings: the self-check needs the whole complex; not under mpirun");
+    if (world_rank == 0) check_slice_job(job);
+  });
+  OpenedShare opened = open_distributed(job.file, job.engine, ShareHalo::Edges);
+  const ComplexFile::Layout& layout = opened.layout;
+  DistributedSource* source = opened.source.get();
   const SliceSubject subject{layout.provenance, layout.field_name, layout.field_scale, layout.tets};
   try {
     run_slice_job_on(job, subject, *source, world_rank == 0, on_section);
@@ -272,6 +356,35 @@ void run_distributed_slice(const SliceJob& job, const std::function<void(const S
     std::cerr << "hyperslice: error: rank " << world_rank << " of " << world_size << ": " << one_line(e.what()) << "\n";
     MPI_Abort(MPI_COMM_WORLD, 1);
   }
+}
+
+TimelineReport run_distributed_timeline(const TimelineJob& job) {
+  if (!(job.options.min_persistence >= 0.0 && job.options.min_persistence < 1.0))
+    throw ArgumentError("--min-persistence must be in [0, 1)");
+  const Hyperplane h = Hyperplane::make(job.normal, 0.0);
+  OpenedShare opened = open_distributed(job.file, job.engine, ShareHalo::VertexStars);
+  opened.source->set_vertices(opened.layout.vertices);
+  DistributedEngine engine(*opened.source);
+  TimelineOptions options = job.options;
+  if (world_rank != 0) options.progress = nullptr;
+  TimelineReport r;
+  try {
+    r.timeline = compute_timeline(engine, h, options);
+  } catch (const std::exception& e) {
+    // As a slice's: the other ranks wait in a collective this rank will not join.
+    std::cerr << "hyperslice: error: rank " << world_rank << " of " << world_size << ": " << one_line(e.what()) << "\n";
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  r.file = job.file;
+  r.normal_text = job.normal_text;
+  r.normal = job.normal;
+  r.device = r.timeline.device;
+  r.min_persistence = job.options.min_persistence;
+  const bool graph = !opened.layout.field_name.empty();
+  r.isosurface = graph && h.normal == glm::vec4(0, 0, 0, 1);
+  r.field = opened.layout.field_name;
+  r.field_scale = opened.layout.field_scale;
+  return r;
 }
 
 }  // namespace hs

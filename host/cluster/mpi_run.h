@@ -1,5 +1,5 @@
 // hyperslice under mpirun (docs/DESIGN.md, "Virtual processors on ranks"): the MPI world, and
-// `slice` with the complex dealt out to the ranks. Each rank reads from the file only its
+// `slice` and `timeline` with the complex dealt out to the ranks. Each rank reads from the file only its
 // share (cluster/file_rows.h, cluster/share.h) and a share of the blocks whose digests the ranks
 // check together; each slice is a collective step: every rank slices its share, and rank 0
 // gathers the pieces of their own tetrahedra and merges them into the single process's section
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "jobs/slice_job.h"
+#include "jobs/timeline_job.h"
 
 namespace hs {
 
@@ -35,5 +36,12 @@ int mpi_size();  // 1 outside mpirun
 // Refused, on every rank with the same message: --crossings (the self-check needs the whole
 // complex), an unvalidated or damaged file, a version 1 file. Throws FileError, ArgumentError.
 void run_distributed_slice(const SliceJob& job, const std::function<void(const SectionReport&)>& on_section);
+
+// run_timeline_job on every rank of the world (mpi_size() > 1; all ranks call it with the same
+// job): the complex dealt out with the stars of its vertices as the ghost layer, the lower links
+// found by the ranks and gathered, the timeline's slices distributed as run_distributed_slice's.
+// The report is rank 0's (the others' sections are empty). The file must have been validated
+// before, as for a slice. Throws FileError, ArgumentError.
+TimelineReport run_distributed_timeline(const TimelineJob& job);
 
 }  // namespace hs

@@ -124,7 +124,7 @@ std::unique_ptr<ComplexRows> rows_of(const DeviceArrays& d, bool exact_normals) 
   return std::make_unique<ArrayRows>(d, exact_normals);
 }
 
-RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank) {
+RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank, ShareHalo halo) {
   if (rank < 0 || rank >= deal.ranks) throw std::invalid_argument("rank " + std::to_string(rank) + " of " + std::to_string(deal.ranks));
   RankShare s;
   s.rank = rank;
@@ -149,6 +149,40 @@ RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank) {
       }
     }
   std::vector<std::uint8_t>().swap(seen);
+  if (halo == ShareHalo::VertexStars) {
+    // Each vertex of an own tetrahedron once: its star, from the tetrahedron across the facets
+    // that hold the vertex (those other than the one opposite it).
+    BitSet starred(V);
+    std::vector<std::int64_t> stack, star;
+    for (const auto& [lo, hi] : deal.ranges(rank))
+      for (std::int64_t t = lo; t < hi; ++t) {
+        std::int32_t tv[4];
+        std::uint32_t tg[4];
+        rows.tet(t, tv, tg);
+        for (const std::int32_t x : tv) {
+          if (starred.test(x)) continue;
+          starred.set(x);
+          stack.assign(1, t);
+          star.assign(1, t);
+          while (!stack.empty()) {
+            const std::int64_t u = stack.back();
+            stack.pop_back();
+            held.set(u);
+            std::int32_t v[4];
+            std::uint32_t g[4];
+            rows.tet(u, v, g);
+            for (int f = 0; f < 4; ++f) {
+              if (v[f] == x || g[f] == HS_GLUE_BOUNDARY) continue;
+              const std::int64_t next = g[f] >> 5;
+              if (std::find(star.begin(), star.end(), next) != star.end()) continue;
+              if (static_cast<std::int64_t>(star.size()) > bound) throw std::logic_error("a vertex star larger than the complex");
+              star.push_back(next);
+              stack.push_back(next);
+            }
+          }
+        }
+      }
+  }
   held.index();
   s.global_tet = held.members();
   BitSet vertices(V);
@@ -184,6 +218,23 @@ RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank) {
   r.non_orientable = s.non_orientable;
   s.resident = std::make_shared<const ResidentComplex>(std::move(r));
   return s;
+}
+
+std::vector<std::int32_t> reported_vertices(const RankShare& share) {
+  std::vector<std::int32_t> out;
+  if (!share.resident) return out;
+  const hs_int4* tets = share.resident->tets.data();
+  // The share keeps the whole complex's order: a vertex's first local tetrahedron is the lowest
+  // of its star where the share holds the star whole.
+  std::vector<std::int64_t> first(share.global_vertex.size(), -1);
+  for (std::int64_t t = 0; t < share.num_tets(); ++t) {
+    const hs_int4 v = tets[t];
+    for (const std::int32_t x : {v.x, v.y, v.z, v.w})
+      if (first[static_cast<std::size_t>(x)] < 0) first[static_cast<std::size_t>(x)] = t;
+  }
+  for (std::size_t x = 0; x < first.size(); ++x)
+    if (first[x] >= 0 && share.owns(first[x])) out.push_back(static_cast<std::int32_t>(x));
+  return out;
 }
 
 std::unique_ptr<Engine> make_share_engine(const RankShare& share, const EngineOptions& options) {

@@ -59,12 +59,23 @@ struct RankShare {
   bool owns(std::int64_t local_tet) const { return deal.rank_of(global_tet[local_tet]) == rank; }
 };
 
+// The ghost layer a share holds: the rings around its own tetrahedra's edges (what a slice's
+// router and welding read), or also the stars of their vertices (what the lower links of the
+// timeline's critical points read: every tetrahedron around each vertex of an own tetrahedron).
+enum class ShareHalo { Edges, VertexStars };
+
 // The share of `rank`: its tetrahedra by the deal, then the rings around each of their edges
-// walked on the rows (every tetrahedron met joins the ghost layer), then the vertices of all of
-// them; what it holds is marked in bitmaps over the whole complex's tetrahedra and vertices (a
-// bit each), the rows read as the walks ask for them. Throws std::invalid_argument where the
-// share fails the engine's guard. Precondition: the rows passed check_device_structure.
-RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank);
+// walked on the rows (every tetrahedron met joins the ghost layer), with VertexStars the stars
+// of their vertices too (walked through the facets around each vertex), then the vertices of
+// all of them; what it holds is marked in bitmaps over the whole complex's tetrahedra and
+// vertices (a bit each), the rows read as the walks ask for them. Throws std::invalid_argument
+// where the share fails the engine's guard. Precondition: the rows passed check_device_structure.
+RankShare make_share(const ComplexRows& rows, const Deal& deal, int rank, ShareHalo halo = ShareHalo::Edges);
+
+// The vertices whose lower links this rank reports (a VertexStars share): those whose star's
+// lowest tetrahedron is its own, whose stars it holds whole; every vertex of the complex is one
+// rank's. Local vertex ids, increasing.
+std::vector<std::int32_t> reported_vertices(const RankShare& share);
 
 // An engine over the share (the whole complex's orientation kept: see ComplexRows), delivering
 // the vertex owners that own_piece keys by.
