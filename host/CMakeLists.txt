@@ -122,6 +122,7 @@ if(HS_WITH_WEB)
       "${CMAKE_CURRENT_SOURCE_DIR}/engine/critical.cpp"
       "${CMAKE_CURRENT_SOURCE_DIR}/engine/double_points.cpp"
       "${CMAKE_CURRENT_SOURCE_DIR}/topology/selfcheck.cpp"
+      "${CMAKE_CURRENT_SOURCE_DIR}/topology/timeline.cpp"
       "${PROJECT_BINARY_DIR}/kernels/slice_host.cpp"
       "${PROJECT_BINARY_DIR}/kernels/critical_host.cpp"
       "${PROJECT_BINARY_DIR}/kernels/double_points_host.cpp"
@@ -130,7 +131,7 @@ if(HS_WITH_WEB)
       "${PROJECT_SOURCE_DIR}/mesh/files/huge_pages.cpp"
       "${PROJECT_SOURCE_DIR}/mesh/files/machine.cpp")
     file(GLOB_RECURSE HS_SLICER_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*.h"
-         "${CMAKE_CURRENT_SOURCE_DIR}/topology/selfcheck.h" "${PROJECT_SOURCE_DIR}/mesh/files/*.h"
+         "${CMAKE_CURRENT_SOURCE_DIR}/topology/*.h" "${PROJECT_SOURCE_DIR}/mesh/files/*.h"
          "${PROJECT_SOURCE_DIR}/kernels/common/*.h" "${PROJECT_SOURCE_DIR}/mesh/complex/*.h")
     set(HS_SLICER_JS "${HS_WEB_GEN}/hs_slicer.js")
     add_custom_command(

@@ -367,23 +367,15 @@ TimelineReport run_distributed_timeline(const TimelineJob& job) {
   DistributedEngine engine(*opened.source);
   TimelineOptions options = job.options;
   if (world_rank != 0) options.progress = nullptr;
-  TimelineReport r;
+  Timeline timeline;
   try {
-    r.timeline = compute_timeline(engine, h, options);
+    timeline = compute_timeline(engine, h, options);
   } catch (const std::exception& e) {
     // As a slice's: the other ranks wait in a collective this rank will not join.
     std::cerr << "hyperslice: error: rank " << world_rank << " of " << world_size << ": " << one_line(e.what()) << "\n";
     MPI_Abort(MPI_COMM_WORLD, 1);
   }
-  r.file = job.file;
-  r.normal_text = job.normal_text;
-  r.normal = job.normal;
-  r.device = r.timeline.device;
-  r.min_persistence = job.options.min_persistence;
-  const bool graph = !opened.layout.field_name.empty();
-  r.isosurface = graph && h.normal == glm::vec4(0, 0, 0, 1);
-  r.field = opened.layout.field_name;
-  r.field_scale = opened.layout.field_scale;
+  const TimelineReport r = timeline_report(job, std::move(timeline), opened.layout.field_name, opened.layout.field_scale);
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "complex/trusted_file.h"
@@ -40,10 +41,13 @@ ShareReport run_share_job(const ShareJob& job) {
                                   std::to_string(std::min(job.max_tets, kMaxPageTets)) +
                                   ": the browser holds the complex four times in at most 2 GiB while it opens, "
                                   "and a larger page takes longer to open than a reader waits)");
+  // The timeline along w, on an engine over the file already open.
   TimelineJob tj;
   tj.file = job.file;
   tj.engine.backend = Backend::Auto;
-  const TimelineReport timeline = run_timeline_job(tj);
+  const std::unique_ptr<Engine> engine = make_engine(c, tj.engine);
+  const TimelineReport timeline = timeline_report(tj, compute_timeline(*engine, Hyperplane::make(tj.normal, 0.0), tj.options),
+                                                  c.field_name(), c.field_scale());
   PageComplex page = page_complex(c, std::filesystem::path(job.file).stem().string());
   page.non_orientable = !trusted.validation.topology.oriented;
   page.timeline = to_json(timeline)["timeline"];  // the merged intervals

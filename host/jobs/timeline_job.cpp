@@ -144,16 +144,21 @@ TimelineReport run_timeline_job(const TimelineJob& job) {
   const ComplexFile& c = trusted.file;
   if (c.num_tets() == 0) throw FileError(job.file, "the complex has no tetrahedra");
   std::unique_ptr<Engine> engine = make_engine(c, job.engine);
+  return timeline_report(job, compute_timeline(*engine, h, job.options), c.field_name(), c.field_scale());
+}
+
+TimelineReport timeline_report(const TimelineJob& job, Timeline timeline, const std::string& field_name,
+                               double field_scale) {
   TimelineReport r;
-  r.timeline = compute_timeline(*engine, h, job.options);
+  r.timeline = std::move(timeline);
   r.file = job.file;
   r.normal_text = job.normal_text;
   r.normal = job.normal;
   r.device = r.timeline.device;
   r.min_persistence = job.options.min_persistence;
-  r.isosurface = c.is_graph() && h.normal == glm::vec4(0, 0, 0, 1);
-  r.field = c.field_name();
-  r.field_scale = c.field_scale();
+  r.isosurface = !field_name.empty() && r.timeline.plane.normal == glm::vec4(0, 0, 0, 1);
+  r.field = field_name;
+  r.field_scale = field_scale;
   return r;
 }
 

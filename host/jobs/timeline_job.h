@@ -37,6 +37,11 @@ struct TimelineReport {
 // holds no tetrahedra, and whatever the engine throws.
 TimelineReport run_timeline_job(const TimelineJob& job);
 
+// The report of a timeline computed for `job` (by run_timeline_job, or on an engine of the
+// caller's: the distributed one, the share page's) of a complex with that field (empty: none).
+TimelineReport timeline_report(const TimelineJob& job, Timeline timeline, const std::string& field_name,
+                               double field_scale);
+
 // The timeline command's --json object, and its text.
 nlohmann::ordered_json to_json(const TimelineReport& r);
 std::string describe(const TimelineReport& r);

@@ -20,6 +20,7 @@
 #include "engine/resident.h"
 #include "engine/surface.h"
 #include "topology/selfcheck.h"
+#include "topology/timeline.h"
 
 namespace {
 
@@ -28,7 +29,7 @@ struct State {
   std::shared_ptr<const hs::ResidentComplex> complex;
   hs::Surface section;
   hs::SurfaceTopology topology;
-  std::string components;  // "2 x torus", as the command reports it
+  std::string components;  // "2 x torus + sphere", as the timeline names a section
   std::string error;
   std::vector<float> basis;  // the last hyperplane's e1, e2, e3, n (16 floats)
   hs::DoublePointSurface double_points;  // of an immersed complex, else empty
@@ -38,24 +39,6 @@ struct State {
 State& state() {
   static State s;
   return s;
-}
-
-std::string named(const std::vector<hs::ComponentTopology>& parts) {
-  // Equal surfaces counted, in order of first appearance ("2 x torus, sphere").
-  std::vector<std::pair<std::string, int>> counts;
-  for (const auto& c : parts) {
-    const std::string n = c.name();
-    bool found = false;
-    for (auto& [name, k] : counts)
-      if (name == n) ++k, found = true;
-    if (!found) counts.emplace_back(n, 1);
-  }
-  std::string out;
-  for (const auto& [name, k] : counts) {
-    if (!out.empty()) out += ", ";
-    out += k > 1 ? std::to_string(k) + " x " + name : name;
-  }
-  return out.empty() ? "empty" : out;
 }
 
 }  // namespace
@@ -126,7 +109,7 @@ EMSCRIPTEN_KEEPALIVE std::int32_t hs_web_slice(double nx, double ny, double nz, 
     const hs::Hyperplane h = hs::Hyperplane::make({nx, ny, nz, nw}, d);
     s.engine->slice(h, s.section);
     s.topology = hs::analyze(s.section);
-    s.components = named(hs::analyze_components(s.section));
+    s.components = hs::section_shape(s.section).describe();  // as the timeline names it
     s.crossings = s.double_points.empty() ? hs::CrossingCurves{} : hs::section_crossings(s.double_points, h);
     s.basis.clear();
     for (const glm::vec4& v : {h.e1, h.e2, h.e3, h.normal})

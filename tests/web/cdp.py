@@ -1,6 +1,7 @@
 """A Chrome DevTools Protocol client over --remote-debugging-pipe (no websocket, no npm): the
 browser reads NUL-terminated JSON messages on its fd 3 and writes them on its fd 4."""
 import base64
+import fcntl
 import json
 import os
 import shutil
@@ -19,10 +20,16 @@ class Browser:
                 "--disable-sync", "--disable-quic", "--no-first-run", "--disable-extensions",
                 "--allow-file-access-from-files", "--user-data-dir=" + self.profile,
                 "--window-size=%d,%d" % (width, height), "about:blank"]
-        # The browser's ends of the pipes as its fds 3 and 4, by the shell's redirections (bash:
-        # dash reads only one-digit descriptors).
-        wrap = ["/bin/bash", "-c", 'exec "$@" 3<&%d 4>&%d' % (to_chrome_r, from_chrome_w), "chromium"]
-        self.proc = subprocess.Popen(wrap + args, pass_fds=(to_chrome_r, from_chrome_w),
+        # The browser's ends of the pipes as its fds 3 and 4, set in the child before it runs
+        # the browser (first moved above 9, so that neither dup2 overwrites the other's source);
+        # pass_fds keeps 3 and 4 open through the exec.
+        def as_fds_3_and_4():
+            r = fcntl.fcntl(to_chrome_r, fcntl.F_DUPFD, 10)
+            w = fcntl.fcntl(from_chrome_w, fcntl.F_DUPFD, 10)
+            os.dup2(r, 3)
+            os.dup2(w, 4)
+
+        self.proc = subprocess.Popen(args, preexec_fn=as_fds_3_and_4, pass_fds=(3, 4),
                                      stdout=subprocess.DEVNULL, stderr=open(os.path.join(self.profile, "stderr.log"), "w"))
         os.close(to_chrome_r)
         os.close(from_chrome_w)
